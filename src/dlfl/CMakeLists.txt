@@ -1,0 +1,8 @@
+add_library(topmod_dlfl STATIC
+  mesh.cpp
+  builder.cpp
+  validate.cpp
+  stats.cpp
+)
+target_include_directories(topmod_dlfl PUBLIC ${PROJECT_SOURCE_DIR}/src)
+topmod_warnings(topmod_dlfl)

@@ -1,0 +1,520 @@
+#include "dlfl/builder.h"
+
+#include <algorithm>
+#include <numeric>
+#include <string>
+
+#include "dlfl/validate.h"
+
+namespace topmod {
+
+// The builders fill the mesh's arrays directly; this is the only code outside Mesh
+// that may.
+class MeshBuilderAccess {
+ public:
+  static void assign(Mesh& m, std::vector<Mesh::CornerRecord> corners, std::vector<Mesh::FaceRecord> faces,
+                     std::vector<uint32_t> vertex_corner, std::vector<Vec3> positions, size_t num_edges) {
+    m.num_corners_ = corners.size();
+    m.num_faces_ = faces.size();
+    m.num_vertices_ = positions.size();
+    m.num_edges_ = num_edges;
+    m.corners_ = std::move(corners);
+    m.faces_ = std::move(faces);
+    m.vertex_corner_ = std::move(vertex_corner);
+    m.positions_ = std::move(positions);
+  }
+  static void set_texcoords(Mesh& m, std::vector<Vec2> t) {
+    m.has_texcoords_ = true;
+    m.texcoords_ = std::move(t);
+  }
+  static void set_normals(Mesh& m, std::vector<Vec3> n) {
+    m.has_normals_ = true;
+    m.normals_ = std::move(n);
+  }
+  static void set_materials(Mesh& m, std::vector<uint32_t> mats, std::vector<std::string> names) {
+    if (!names.empty()) m.material_names_ = std::move(names);
+    bool any = std::any_of(mats.begin(), mats.end(), [](uint32_t x) { return x != 0; });
+    if (any) m.face_material_ = std::move(mats);
+  }
+  static void set_boundary(Mesh& m, std::vector<uint8_t> b) {
+    bool any = std::any_of(b.begin(), b.end(), [](uint8_t x) { return x != 0; });
+    if (any) m.face_boundary_ = std::move(b);
+  }
+};
+
+namespace {
+
+constexpr uint32_t kNone = Mesh::kNone;
+
+std::string edge_text(uint32_t u, uint32_t v) { return std::to_string(u) + "-" + std::to_string(v); }
+
+// Outgoing half-edges grouped by source vertex (compressed rows).
+struct OutgoingTable {
+  std::vector<uint32_t> start;   // per vertex + 1
+  std::vector<uint32_t> corner;  // half-edge (= corner) ids, grouped by source vertex
+};
+
+OutgoingTable outgoing_table(size_t num_vertices, const std::vector<uint32_t>& corner_vertex) {
+  OutgoingTable t;
+  t.start.assign(num_vertices + 1, 0);
+  for (uint32_t v : corner_vertex) ++t.start[v + 1];
+  for (size_t i = 0; i < num_vertices; ++i) t.start[i + 1] += t.start[i];
+  t.corner.resize(corner_vertex.size());
+  std::vector<uint32_t> fill(t.start.begin(), t.start.end() - 1);
+  for (uint32_t c = 0; c < corner_vertex.size(); ++c) t.corner[fill[corner_vertex[c]]++] = c;
+  return t;
+}
+
+// The working form of a polygon list: per corner its vertex, face and successor.
+struct Corners {
+  std::vector<uint32_t> vertex, face, next;
+  std::vector<uint32_t> face_offsets;
+  uint32_t size() const { return uint32_t(vertex.size()); }
+  uint32_t target(uint32_t c) const { return vertex[next[c]]; }
+};
+
+Corners make_corners(const std::vector<uint32_t>& offsets, const std::vector<uint32_t>& verts,
+                     const std::vector<uint32_t>& vmap) {
+  Corners k;
+  k.face_offsets = offsets;
+  const size_t n = verts.size();
+  k.vertex.resize(n);
+  k.face.resize(n);
+  k.next.resize(n);
+  for (uint32_t f = 0; f + 1 < offsets.size(); ++f) {
+    const uint32_t b = offsets[f], e = offsets[f + 1];
+    for (uint32_t c = b; c < e; ++c) {
+      k.vertex[c] = vmap[verts[c]];
+      k.face[c] = f;
+      k.next[c] = c + 1 == e ? b : c + 1;
+    }
+  }
+  return k;
+}
+
+// Pairs each half-edge u->v with a v->u. mate[c] = kNone where none exists. Sets
+// *duplicate to a corner whose directed edge occurs twice (kNone if none).
+std::vector<uint32_t> pair_half_edges(const Corners& k, size_t num_vertices, uint32_t* duplicate) {
+  OutgoingTable out = outgoing_table(num_vertices, k.vertex);
+  std::vector<uint32_t> mate(k.size(), kNone);
+  *duplicate = kNone;
+  for (uint32_t c = 0; c < k.size(); ++c) {
+    const uint32_t u = k.vertex[c], v = k.target(c);
+    // A second u->v among u's outgoing half-edges makes the pairing ambiguous.
+    uint32_t found = kNone;
+    for (uint32_t i = out.start[v]; i < out.start[v + 1]; ++i) {
+      const uint32_t d = out.corner[i];
+      if (k.target(d) == u && d != c) {
+        if (found != kNone) {
+          *duplicate = c;
+          break;
+        }
+        found = d;
+      }
+    }
+    if (*duplicate == kNone) {
+      for (uint32_t i = out.start[u]; i < out.start[u + 1]; ++i) {
+        const uint32_t d = out.corner[i];
+        if (d != c && k.target(d) == v) {
+          *duplicate = c;
+          break;
+        }
+      }
+    }
+    if (*duplicate != kNone) return mate;
+    mate[c] = found;
+  }
+  return mate;
+}
+
+// Faces around each undirected edge, used to find orientation conflicts and
+// non-manifold edges before the strict pairing.
+void reorient_faces(Corners& k, std::vector<uint8_t>& flipped, size_t* count) {
+  const uint32_t n = k.size();
+  struct Key {
+    uint64_t key;
+    uint32_t corner;
+  };
+  std::vector<Key> keys(n);
+  for (uint32_t c = 0; c < n; ++c) {
+    uint64_t a = k.vertex[c], b = k.target(c);
+    if (a > b) std::swap(a, b);
+    keys[c] = {(a << 32) | b, c};
+  }
+  std::sort(keys.begin(), keys.end(), [](const Key& x, const Key& y) {
+    return x.key != y.key ? x.key < y.key : x.corner < y.corner;
+  });
+  // For every corner, the other corner on the same undirected edge (or kNone).
+  std::vector<uint32_t> other(n, kNone);
+  for (uint32_t i = 0; i < n;) {
+    uint32_t j = i;
+    while (j < n && keys[j].key == keys[i].key) ++j;
+    if (j - i > 2) {
+      const uint32_t u = uint32_t(keys[i].key >> 32), v = uint32_t(keys[i].key & 0xffffffffu);
+      std::string faces;
+      for (uint32_t x = i; x < j && x < i + 4; ++x) faces += (x > i ? ", " : "") + std::to_string(k.face[keys[x].corner]);
+      throw BuildError("non-manifold edge " + edge_text(u, v) + ": used by " + std::to_string(j - i) +
+                           " faces (faces " + faces + (j - i > 4 ? ", ..." : "") + ")",
+                       k.face[keys[i].corner]);
+    }
+    if (j - i == 2) {
+      other[keys[i].corner] = keys[i + 1].corner;
+      other[keys[i + 1].corner] = keys[i].corner;
+    }
+    i = j;
+  }
+  const uint32_t F = uint32_t(k.face_offsets.size() - 1);
+  flipped.assign(F, 0);
+  std::vector<uint8_t> seen(F, 0);
+  std::vector<uint32_t> queue;
+  for (uint32_t seed = 0; seed < F; ++seed) {
+    if (seen[seed]) continue;
+    seen[seed] = 1;
+    queue.assign(1, seed);
+    while (!queue.empty()) {
+      const uint32_t f = queue.back();
+      queue.pop_back();
+      for (uint32_t c = k.face_offsets[f]; c < k.face_offsets[f + 1]; ++c) {
+        const uint32_t d = other[c];
+        if (d == kNone) continue;
+        const uint32_t g = k.face[d];
+        // Same direction on both sides means the two faces disagree.
+        const bool same_dir = k.vertex[c] == k.vertex[d];
+        const uint8_t want = uint8_t(flipped[f] ^ (same_dir ? 1 : 0));
+        if (g == f) {
+          if (want != flipped[f])
+            throw BuildError("non-orientable surface: face " + std::to_string(f) + " uses edge " +
+                                 edge_text(k.vertex[c], k.target(c)) + " twice in the same direction",
+                             f);
+          continue;
+        }
+        if (!seen[g]) {
+          seen[g] = 1;
+          flipped[g] = want;
+          queue.push_back(g);
+        } else if (flipped[g] != want) {
+          throw BuildError("non-orientable surface: the faces around edge " + edge_text(k.vertex[c], k.target(c)) +
+                               " cannot be wound consistently (faces " + std::to_string(f) + " and " +
+                               std::to_string(g) + ")",
+                           g);
+        }
+      }
+    }
+  }
+  *count = size_t(std::count(flipped.begin(), flipped.end(), 1));
+}
+
+}  // namespace
+
+Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options, BuildReport* report) {
+  BuildReport local;
+  BuildReport& rep = report ? *report : local;
+  rep = BuildReport{};
+  const size_t F = in.num_faces();
+  const size_t NV = in.positions.size();
+  if (F == 0) throw BuildError("the mesh has no faces");
+  if (in.face_offsets.back() != in.face_vertices.size()) throw BuildError("face offsets do not match the vertex list");
+  if (!in.texcoords.empty() && in.texcoords.size() != in.face_vertices.size())
+    throw BuildError("texture coordinates do not match the face corners");
+  if (!in.normals.empty() && in.normals.size() != in.face_vertices.size())
+    throw BuildError("normals do not match the face corners");
+  if (in.face_vertices.size() >= Mesh::kIndexMask) throw BuildError("too many face corners");
+
+  // Per face: at least two corners, indices in range, no vertex twice in a row.
+  std::vector<uint8_t> used(NV, 0);
+  for (uint32_t f = 0; f < F; ++f) {
+    const uint32_t b = in.face_offsets[f], e = in.face_offsets[f + 1];
+    if (e < b + 2) throw BuildError("face " + std::to_string(f) + " has " + std::to_string(e - b) + " corner(s); a face needs at least 2", f);
+    for (uint32_t c = b; c < e; ++c) {
+      const uint32_t v = in.face_vertices[c];
+      if (v >= NV)
+        throw BuildError("face " + std::to_string(f) + " uses vertex " + std::to_string(v) + ", but there are only " +
+                             std::to_string(NV) + " vertices",
+                         f);
+      const uint32_t w = in.face_vertices[c + 1 == e ? b : c + 1];
+      if (v == w)
+        throw BuildError("face " + std::to_string(f) + " repeats vertex " + std::to_string(v) +
+                             " consecutively (a self-loop): this is ambiguous in a polygon list; use the .dlfl format",
+                         f);
+      used[v] = 1;
+    }
+  }
+
+  // Drop unused vertices.
+  rep.vertex_map.resize(NV);
+  uint32_t nv = 0;
+  for (uint32_t v = 0; v < NV; ++v) {
+    if (used[v]) rep.vertex_map[v] = nv++;
+    else rep.vertex_map[v] = kNone;
+  }
+  rep.dropped_vertices = NV - nv;
+  if (rep.dropped_vertices && !options.drop_unused_vertices) {
+    for (uint32_t v = 0; v < NV; ++v)
+      if (!used[v]) throw BuildError("vertex " + std::to_string(v) + " is used by no face");
+  }
+
+  Corners k = make_corners(in.face_offsets, in.face_vertices, rep.vertex_map);
+  std::vector<uint32_t> corner_src(k.size());  // input entry of each corner (changes when faces are turned round)
+  std::iota(corner_src.begin(), corner_src.end(), 0u);
+
+  uint32_t duplicate = kNone;
+  std::vector<uint32_t> mate = pair_half_edges(k, nv, &duplicate);
+  bool needs_repair = duplicate != kNone || std::find(mate.begin(), mate.end(), kNone) != mate.end();
+
+  if (needs_repair && options.reorient) {
+    std::vector<uint8_t> flipped;
+    reorient_faces(k, flipped, &rep.reoriented_faces);
+    if (rep.reoriented_faces) {
+      // Turn a face round by reversing its corner entries.
+      for (uint32_t f = 0; f < F; ++f) {
+        if (!flipped[f]) continue;
+        std::reverse(k.vertex.begin() + k.face_offsets[f], k.vertex.begin() + k.face_offsets[f + 1]);
+        std::reverse(corner_src.begin() + k.face_offsets[f], corner_src.begin() + k.face_offsets[f + 1]);
+      }
+      mate = pair_half_edges(k, nv, &duplicate);
+    }
+  }
+  if (duplicate != kNone) {
+    const uint32_t f = k.face[duplicate];
+    const uint32_t u = k.vertex[duplicate], v = k.target(duplicate);
+    // Tell apart a face wound backwards from a true multi-edge.
+    throw BuildError("edge " + edge_text(u, v) + " is used twice in the same direction (face " + std::to_string(f) +
+                         "): either a face is wound inconsistently or an edge is used by three or more faces or doubled; "
+                         "multi-edges can only be stored in the .dlfl format",
+                     f);
+  }
+
+  // Boundary loops.
+  std::vector<uint32_t> boundary_start;  // first corner index of each boundary face
+  const uint32_t n_real = k.size();
+  std::vector<uint32_t> unmatched;
+  for (uint32_t c = 0; c < n_real; ++c)
+    if (mate[c] == kNone) unmatched.push_back(c);
+  if (!unmatched.empty()) {
+    if (!options.close_boundaries) {
+      const uint32_t c = unmatched.front();
+      throw BuildError("open mesh: edge " + edge_text(k.vertex[c], k.target(c)) + " of face " +
+                           std::to_string(k.face[c]) + " has no face on its other side",
+                       k.face[c]);
+    }
+    // prev within real faces
+    std::vector<uint32_t> prev(n_real);
+    for (uint32_t c = 0; c < n_real; ++c) prev[k.next[c]] = c;
+    // For an unmatched half-edge h = u->v, the boundary face has the side v->u; its
+    // next side starts at u and goes to x where x->u is the unmatched half-edge found
+    // by turning around u through the faces from h.
+    std::vector<uint32_t> bcorner(n_real, kNone);  // boundary corner created for unmatched h (starts v->u)
+    uint32_t next_corner = n_real;
+    for (uint32_t h : unmatched) bcorner[h] = next_corner++;
+    const uint32_t total = next_corner;
+    k.vertex.resize(total);
+    k.face.resize(total);
+    k.next.resize(total, kNone);
+    mate.resize(total, kNone);
+    corner_src.resize(total, kNone);
+    std::vector<uint32_t> bprev(total, kNone);
+    for (uint32_t h : unmatched) {
+      const uint32_t bc = bcorner[h];
+      k.vertex[bc] = k.target(h);
+      mate[bc] = h;
+      mate[h] = bc;
+      // Turn around u = vertex[h] from h to find the incoming unmatched half-edge.
+      uint32_t x = prev[h];  // side (y -> u)
+      size_t guard = 0;
+      while (mate[x] != kNone && mate[x] < n_real) {
+        x = prev[mate[x]];
+        if (++guard > n_real) throw BuildError("could not trace the boundary at vertex " + std::to_string(k.vertex[h]));
+      }
+      // x = (y -> u) is unmatched: its boundary corner starts at u and follows bc.
+      const uint32_t nb = bcorner[x];
+      if (nb == kNone || bprev[nb] != kNone)
+        throw BuildError("non-manifold vertex " + std::to_string(k.vertex[h]) + " on the boundary");
+      k.next[bc] = nb;
+      bprev[nb] = bc;
+    }
+    // Collect boundary cycles into faces.
+    std::vector<uint8_t> done(total, 0);
+    for (uint32_t h : unmatched) {
+      const uint32_t s = bcorner[h];
+      if (done[s]) continue;
+      boundary_start.push_back(s);
+      for (uint32_t c = s; !done[c]; c = k.next[c]) done[c] = 1;
+    }
+    rep.boundary_faces = boundary_start.size();
+  }
+
+  // Final storage: real corners keep their order; boundary faces' corners are
+  // renumbered so each boundary face's corners are consecutive, after all real ones.
+  const uint32_t n_total = k.size();
+  std::vector<uint32_t> order(n_total - n_real);  // new index - n_real -> old boundary corner
+  std::vector<uint32_t> renum(n_total);
+  std::iota(renum.begin(), renum.begin() + n_real, 0u);
+  std::vector<uint32_t> offsets = k.face_offsets;
+  {
+    uint32_t pos = n_real;
+    for (uint32_t s : boundary_start) {
+      uint32_t c = s;
+      do {
+        renum[c] = pos;
+        order[pos - n_real] = c;
+        ++pos;
+        c = k.next[c];
+      } while (c != s);
+      offsets.push_back(pos);
+    }
+  }
+  const uint32_t FT = uint32_t(offsets.size() - 1);
+  std::vector<Mesh::CornerRecord> corners(n_total);
+  std::vector<Mesh::FaceRecord> faces(FT);
+  for (uint32_t f = 0; f < FT; ++f) {
+    const uint32_t b = offsets[f], e = offsets[f + 1];
+    faces[f] = {b, e - b};
+    for (uint32_t c = b; c < e; ++c) {
+      const uint32_t old = c < n_real ? c : order[c - n_real];
+      const uint32_t m = renum[mate[old]];
+      corners[c] = {k.vertex[old], f, c + 1 == e ? b : c + 1, c == b ? e - 1 : c - 1, m < c ? m : (m | Mesh::kPrimaryBit)};
+    }
+  }
+  std::vector<uint32_t> vertex_corner(nv, kNone);
+  for (uint32_t c = n_total; c-- > 0;) vertex_corner[corners[c].vertex] = c;
+  std::vector<Vec3> positions(nv);
+  for (uint32_t v = 0; v < NV; ++v)
+    if (rep.vertex_map[v] != kNone) positions[rep.vertex_map[v]] = in.positions[v];
+
+  // The manifold disk condition: the corners at a vertex form one cycle.
+  {
+    std::vector<uint8_t> visited(n_total, 0);
+    std::vector<uint8_t> vertex_done(nv, 0);
+    for (uint32_t c0 = 0; c0 < n_total; ++c0) {
+      if (visited[c0]) continue;
+      const uint32_t v = corners[c0].vertex;
+      if (vertex_done[v]) {
+        throw BuildError("non-manifold vertex " + std::to_string(v) +
+                             ": its faces form more than one fan (the surface touches itself there)",
+                         c0 < n_real ? int64_t(k.face[c0]) : -1);
+      }
+      vertex_done[v] = 1;
+      uint32_t c = c0;
+      do {
+        visited[c] = 1;
+        c = corners[corners[c].prev].mate & Mesh::kIndexMask;  // next around the vertex
+      } while (c != c0);
+    }
+  }
+
+  const size_t num_edges = n_total / 2;
+  Mesh mesh;
+  MeshBuilderAccess::assign(mesh, std::move(corners), std::move(faces), std::move(vertex_corner), std::move(positions),
+                            num_edges);
+  if (!in.texcoords.empty()) {
+    std::vector<Vec2> t(n_total);
+    for (uint32_t c = 0; c < n_real; ++c) t[c] = in.texcoords[corner_src[c]];
+    MeshBuilderAccess::set_texcoords(mesh, std::move(t));
+  }
+  if (!in.normals.empty()) {
+    std::vector<Vec3> t(n_total);
+    for (uint32_t c = 0; c < n_real; ++c) t[c] = in.normals[corner_src[c]];
+    MeshBuilderAccess::set_normals(mesh, std::move(t));
+  }
+  if (!in.face_materials.empty() || !in.material_names.empty()) {
+    std::vector<uint32_t> mats(FT, 0);
+    for (uint32_t f = 0; f < F && f < in.face_materials.size(); ++f) mats[f] = in.face_materials[f];
+    MeshBuilderAccess::set_materials(mesh, std::move(mats), in.material_names);
+  }
+  if (!boundary_start.empty()) {
+    std::vector<uint8_t> b(FT, 0);
+    for (uint32_t f = uint32_t(F); f < FT; ++f) b[f] = 1;
+    MeshBuilderAccess::set_boundary(mesh, std::move(b));
+  }
+  return mesh;
+}
+
+Mesh build_corner_mesh(CornerMeshInput in) {
+  const size_t NV = in.positions.size();
+  const size_t NC = in.corner_vertex.size();
+  if (in.face_offsets.empty() || in.face_offsets.front() != 0 || in.face_offsets.back() != NC)
+    throw BuildError("face offsets do not cover the corners");
+  if (in.corner_mate.size() != NC) throw BuildError("corner mates do not match the corners");
+  if (NC >= Mesh::kIndexMask) throw BuildError("too many corners");
+  const uint32_t F = uint32_t(in.face_offsets.size() - 1);
+  std::vector<Mesh::CornerRecord> corners(NC);
+  std::vector<Mesh::FaceRecord> faces(F);
+  size_t num_edges = 0;
+  for (uint32_t f = 0; f < F; ++f) {
+    const uint32_t b = in.face_offsets[f], e = in.face_offsets[f + 1];
+    if (e <= b) throw BuildError("face " + std::to_string(f) + " has no corners", f);
+    faces[f] = {b, e - b};
+    for (uint32_t c = b; c < e; ++c) {
+      const uint32_t v = in.corner_vertex[c];
+      if (v >= NV) throw BuildError("corner " + std::to_string(c) + " uses vertex " + std::to_string(v) + ", out of range", f);
+      uint32_t m = in.corner_mate[c];
+      if (m == kNone) {
+        if (e - b != 1) throw BuildError("corner " + std::to_string(c) + " has no edge but its face is not a point-sphere", f);
+      } else {
+        if (m >= NC) throw BuildError("corner " + std::to_string(c) + " is paired with corner " + std::to_string(m) + ", out of range", f);
+        if (in.corner_mate[m] != c) throw BuildError("corners " + std::to_string(c) + " and " + std::to_string(m) + " are not paired both ways", f);
+        if (m == c) throw BuildError("corner " + std::to_string(c) + " is paired with itself", f);
+        if (m > c) {
+          m |= Mesh::kPrimaryBit;
+          ++num_edges;
+        }
+      }
+      corners[c] = {v, f, c + 1 == e ? b : c + 1, c == b ? e - 1 : c - 1, m};
+    }
+  }
+  // Sides must face each other: c runs u->v, its mate v->u.
+  for (uint32_t c = 0; c < NC; ++c) {
+    if (corners[c].mate == kNone) continue;
+    const uint32_t m = corners[c].mate & Mesh::kIndexMask;
+    if (corners[m].vertex != corners[corners[c].next].vertex)
+      throw BuildError("edge sides " + std::to_string(c) + " and " + std::to_string(m) +
+                           " do not face each other (the surface would not be oriented)",
+                       corners[c].face);
+  }
+  std::vector<uint32_t> vertex_corner(NV, kNone);
+  for (uint32_t c = uint32_t(NC); c-- > 0;) vertex_corner[corners[c].vertex] = c;
+  for (uint32_t v = 0; v < NV; ++v)
+    if (vertex_corner[v] == kNone) throw BuildError("vertex " + std::to_string(v) + " is used by no corner");
+  // One corner cycle per vertex.
+  {
+    std::vector<uint8_t> visited(NC, 0), vertex_done(NV, 0);
+    for (uint32_t c0 = 0; c0 < NC; ++c0) {
+      if (visited[c0]) continue;
+      const uint32_t v = corners[c0].vertex;
+      if (vertex_done[v])
+        throw BuildError("non-manifold vertex " + std::to_string(v) + ": its corners form more than one cycle", corners[c0].face);
+      vertex_done[v] = 1;
+      if (corners[c0].mate == kNone) {
+        visited[c0] = 1;
+        continue;
+      }
+      uint32_t c = c0;
+      do {
+        visited[c] = 1;
+        c = corners[corners[c].prev].mate & Mesh::kIndexMask;
+      } while (c != c0);
+    }
+  }
+  Mesh mesh;
+  MeshBuilderAccess::assign(mesh, std::move(corners), std::move(faces), std::move(vertex_corner), std::move(in.positions),
+                            num_edges);
+  if (!in.texcoords.empty()) {
+    if (in.texcoords.size() != NC) throw BuildError("texture coordinates do not match the corners");
+    MeshBuilderAccess::set_texcoords(mesh, std::move(in.texcoords));
+  }
+  if (!in.normals.empty()) {
+    if (in.normals.size() != NC) throw BuildError("normals do not match the corners");
+    MeshBuilderAccess::set_normals(mesh, std::move(in.normals));
+  }
+  if (!in.face_materials.empty() || !in.material_names.empty()) {
+    in.face_materials.resize(F, 0);
+    MeshBuilderAccess::set_materials(mesh, std::move(in.face_materials), std::move(in.material_names));
+  }
+  if (!in.face_boundary.empty()) {
+    in.face_boundary.resize(F, 0);
+    MeshBuilderAccess::set_boundary(mesh, std::move(in.face_boundary));
+  }
+  return mesh;
+}
+
+}  // namespace topmod

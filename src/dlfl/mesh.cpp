@@ -1,0 +1,500 @@
+#include "dlfl/mesh.h"
+
+#include <algorithm>
+#include <string>
+
+#include "dlfl/errors.h"
+
+namespace topmod {
+
+namespace {
+std::string corner_name(CornerId c) { return "corner " + std::to_string(c.idx); }
+}  // namespace
+
+CornerId Mesh::corner_at(FaceId f, uint32_t c) const {
+  CornerId x = first_corner(f);
+  for (uint32_t i = 0; i < c; ++i) x = next(x);
+  return x;
+}
+
+uint32_t Mesh::valence(VertexId v) const {
+  if (is_point_sphere(v)) return 0;
+  uint32_t n = 0;
+  for (CornerId c : vertex_corners(v)) {
+    (void)c;
+    ++n;
+  }
+  return n;
+}
+
+// ---- attributes ------------------------------------------------------------------------
+
+void Mesh::enable_texcoords() {
+  if (has_texcoords_) return;
+  has_texcoords_ = true;
+  texcoords_.assign(corners_.size(), Vec2{});
+}
+void Mesh::enable_normals() {
+  if (has_normals_) return;
+  has_normals_ = true;
+  normals_.assign(corners_.size(), Vec3{});
+}
+void Mesh::disable_texcoords() {
+  has_texcoords_ = false;
+  std::vector<Vec2>().swap(texcoords_);
+}
+void Mesh::disable_normals() {
+  has_normals_ = false;
+  std::vector<Vec3>().swap(normals_);
+}
+
+void Mesh::set_material(FaceId f, uint32_t m) {
+  if (face_material_.empty()) {
+    if (m == 0) return;
+    face_material_.assign(faces_.size(), 0);
+  }
+  face_material_[f.idx] = m;
+}
+
+uint32_t Mesh::add_material(const std::string& name) {
+  for (uint32_t i = 0; i < material_names_.size(); ++i)
+    if (material_names_[i] == name) return i;
+  material_names_.push_back(name);
+  return uint32_t(material_names_.size() - 1);
+}
+
+void Mesh::set_boundary(FaceId f, bool b) {
+  if (face_boundary_.empty()) {
+    if (!b) return;
+    face_boundary_.assign(faces_.size(), 0);
+  }
+  face_boundary_[f.idx] = b ? 1 : 0;
+}
+
+void Mesh::copy_corner_attributes(uint32_t from, uint32_t to) {
+  if (has_texcoords_) texcoords_[to] = texcoords_[from];
+  if (has_normals_) normals_[to] = normals_[from];
+}
+
+// ---- slots -----------------------------------------------------------------------------
+
+uint32_t Mesh::alloc_vertex(const Vec3& p) {
+  ++num_vertices_;
+  if (!free_vertices_.empty()) {
+    uint32_t v = free_vertices_.back();
+    free_vertices_.pop_back();
+    positions_[v] = p;
+    return v;
+  }
+  positions_.push_back(p);
+  vertex_corner_.push_back(kNone);
+  return uint32_t(positions_.size() - 1);
+}
+
+uint32_t Mesh::alloc_face() {
+  ++num_faces_;
+  uint32_t f;
+  if (!free_faces_.empty()) {
+    f = free_faces_.back();
+    free_faces_.pop_back();
+  } else {
+    f = uint32_t(faces_.size());
+    faces_.push_back({kNone, 0});
+    if (!face_material_.empty()) face_material_.push_back(0);
+    if (!face_boundary_.empty()) face_boundary_.push_back(0);
+  }
+  if (!face_material_.empty()) face_material_[f] = 0;
+  if (!face_boundary_.empty()) face_boundary_[f] = 0;
+  return f;
+}
+
+uint32_t Mesh::alloc_corner() {
+  ++num_corners_;
+  if (!free_corners_.empty()) {
+    uint32_t c = free_corners_.back();
+    free_corners_.pop_back();
+    return c;
+  }
+  corners_.push_back({kNone, kNone, kNone, kNone, kNone});
+  if (has_texcoords_) texcoords_.emplace_back();
+  if (has_normals_) normals_.emplace_back();
+  return uint32_t(corners_.size() - 1);
+}
+
+void Mesh::free_vertex(uint32_t v) {
+  --num_vertices_;
+  vertex_corner_[v] = kNone;
+  positions_[v] = Vec3{};
+  free_vertices_.push_back(v);
+}
+
+void Mesh::free_face(uint32_t f) {
+  --num_faces_;
+  faces_[f] = {kNone, 0};
+  if (!face_material_.empty()) face_material_[f] = 0;
+  if (!face_boundary_.empty()) face_boundary_[f] = 0;
+  free_faces_.push_back(f);
+}
+
+void Mesh::free_corner(uint32_t c) {
+  --num_corners_;
+  corners_[c] = {kNone, kNone, kNone, kNone, kNone};
+  if (has_texcoords_) texcoords_[c] = Vec2{};
+  if (has_normals_) normals_[c] = Vec3{};
+  free_corners_.push_back(c);
+}
+
+uint32_t Mesh::assign_face(uint32_t from, uint32_t to, uint32_t f, uint32_t watch, bool* saw_watch) {
+  uint32_t n = 0;
+  uint32_t c = from;
+  for (;;) {
+    corners_[c].face = f;
+    if (c == watch) *saw_watch = true;
+    ++n;
+    if (c == to) break;
+    c = corners_[c].next;
+  }
+  return n;
+}
+
+// ---- the four operators -------------------------------------------------------------------
+
+CreateVertexResult Mesh::create_vertex(const Vec3& p) {
+  uint32_t f = alloc_face();
+  uint32_t v = alloc_vertex(p);
+  uint32_t c = alloc_corner();
+  corners_[c] = {v, f, c, c, kNone};
+  if (has_texcoords_) texcoords_[c] = Vec2{};
+  if (has_normals_) normals_[c] = Vec3{};
+  faces_[f] = {c, 1};
+  vertex_corner_[v] = c;
+  return {VertexId(v), FaceId(f), CornerId(c)};
+}
+
+DeleteVertexResult Mesh::delete_vertex(VertexId v) {
+  if (!is_alive(v)) throw PreconditionError("delete_vertex: vertex " + std::to_string(v.idx) + " does not exist");
+  if (!is_point_sphere(v))
+    throw PreconditionError("delete_vertex: vertex " + std::to_string(v.idx) + " still has " +
+                            std::to_string(valence(v)) + " edge(s); only an isolated vertex can be deleted");
+  uint32_t c = vertex_corner_[v.idx];
+  uint32_t f = corners_[c].face;
+  // Freed in the reverse of create_vertex's allocation order, so that creating a
+  // vertex again reuses exactly these slots.
+  free_face(f);
+  free_vertex(v.idx);
+  free_corner(c);
+  return {FaceId(f), CornerId(c)};
+}
+
+InsertEdgeResult Mesh::insert_edge(CornerId c1h, CornerId c2h) {
+  if (!is_alive(c1h)) throw PreconditionError("insert_edge: " + corner_name(c1h) + " does not exist");
+  if (!is_alive(c2h)) throw PreconditionError("insert_edge: " + corner_name(c2h) + " does not exist");
+  InsertEdgeResult r;
+  if (c1h == c2h) return r;
+  const uint32_t c1 = c1h.idx, c2 = c2h.idx;
+  const uint32_t f1 = corners_[c1].face, f2 = corners_[c2].face;
+  const uint32_t p1 = corners_[c1].prev, p2 = corners_[c2].prev;
+
+  if (f1 == f2) {
+    // Split: f = (c2 y.. c1*), f' = (c1 x.. c2*).
+    const uint32_t c1s = alloc_corner();
+    const uint32_t c2s = alloc_corner();
+    const uint32_t nf = alloc_face();
+    corners_[c1s] = {corners_[c1].vertex, f1, kNone, kNone, kNone};
+    corners_[c2s] = {corners_[c2].vertex, nf, kNone, kNone, kNone};
+    copy_corner_attributes(c1, c1s);
+    copy_corner_attributes(c2, c2s);
+    link(p1, c1s);
+    link(c1s, c2);
+    link(p2, c2s);
+    link(c2s, c1);
+    set_mates(c1s, c2s);
+    bool first_moved = false;
+    const uint32_t n_new = assign_face(c1, c2s, nf, faces_[f1].first, &first_moved);
+    const uint32_t old_size = faces_[f1].size;
+    faces_[nf] = {c1, n_new};
+    faces_[f1].size = old_size + 2 - n_new;
+    if (first_moved) faces_[f1].first = c2;
+    if (!face_material_.empty()) face_material_[nf] = face_material_[f1];
+    ++num_edges_;
+    r.edge = EdgeId(c1s);
+    r.c1_copy = CornerId(c1s);
+    r.c2_copy = CornerId(c2s);
+    r.split = true;
+    r.face = FaceId(f1);
+    r.other_face = FaceId(nf);
+    return r;
+  }
+
+  // Merge f2 into f1: (c1* c2 .. pv(c2) c2* c1 .. pv(c1)). A point-sphere's corner
+  // stands for both itself and its copy.
+  const bool ps1 = corners_[c1].mate == kNone;
+  const bool ps2 = corners_[c2].mate == kNone;
+  const uint32_t c1s = ps1 ? c1 : alloc_corner();
+  const uint32_t c2s = ps2 ? c2 : alloc_corner();
+  const uint32_t s1 = faces_[f1].size, s2 = faces_[f2].size;
+  if (!ps1) {
+    corners_[c1s] = {corners_[c1].vertex, f1, kNone, kNone, kNone};
+    copy_corner_attributes(c1, c1s);
+  }
+  if (!ps2) {
+    corners_[c2s] = {corners_[c2].vertex, f1, kNone, kNone, kNone};
+    copy_corner_attributes(c2, c2s);
+  }
+  if (!ps1) link(p1, c1s);
+  link(c1s, c2);
+  if (!ps2) link(p2, c2s);
+  link(c2s, c1);
+  set_mates(c1s, c2s);
+  bool unused = false;
+  assign_face(c2, c2s, f1, kNone, &unused);
+  faces_[f1].size = s1 + s2 + (ps1 ? 0 : 1) + (ps2 ? 0 : 1);
+  free_face(f2);
+  ++num_edges_;
+  r.edge = EdgeId(c1s);
+  r.c1_copy = CornerId(c1s);
+  r.c2_copy = CornerId(c2s);
+  r.split = false;
+  r.face = FaceId(f1);
+  r.other_face = FaceId(f2);
+  return r;
+}
+
+DeleteEdgeResult Mesh::delete_edge(EdgeId e, bool cleanup) {
+  if (!is_alive(e)) throw PreconditionError("delete_edge: edge " + std::to_string(e.idx) + " does not exist");
+  DeleteEdgeResult r;
+  const uint32_t a = e.idx;
+  const uint32_t b = corners_[a].mate & kIndexMask;
+  const uint32_t u = corners_[a].vertex, w = corners_[b].vertex;
+  const uint32_t fa = corners_[a].face, fb = corners_[b].face;
+  const uint32_t na = corners_[a].next, nb = corners_[b].next;
+  const uint32_t pa = corners_[a].prev, pb = corners_[b].prev;
+  r.restore_c1 = CornerId(nb);
+  r.restore_c2 = CornerId(na);
+
+  // Survivors: a corner whose vertex would be left with no corner stays as that
+  // vertex's point-sphere.
+  bool keep_a = false, keep_b = false;
+  // Re-points a vertex's corner away from the corners being removed.
+  auto repoint = [&](uint32_t vtx, uint32_t candidate1, uint32_t candidate2) {
+    uint32_t& vc = vertex_corner_[vtx];
+    if (vc != a && vc != b) return;
+    if (candidate1 != a && candidate1 != b) vc = candidate1;
+    else vc = candidate2;
+  };
+
+  if (fa != fb) {
+    // Merge fb into fa: (na .. pa)(nb .. pb).
+    const bool mono_a = na == a, mono_b = nb == b;  // one-corner faces (self-loops)
+    r.split = false;
+    r.face = FaceId(fa);
+    r.other_face = FaceId(fb);
+    const uint32_t sa = faces_[fa].size, sb = faces_[fb].size;
+    if (mono_a && mono_b) {
+      // The lone loop of a one-vertex sphere: only the vertex remains.
+      keep_a = true;
+      corners_[a].next = corners_[a].prev = a;
+      corners_[a].mate = kNone;
+      faces_[fa] = {a, 1};
+    } else {
+      uint32_t start;
+      if (mono_a) {
+        link(pb, nb);
+        start = nb;
+      } else if (mono_b) {
+        link(pa, na);
+        start = na;
+      } else {
+        link(pa, nb);
+        link(pb, na);
+        start = na;
+      }
+      if (!mono_b) {
+        bool unused = false;
+        assign_face(nb, pb, fa, kNone, &unused);
+      }
+      uint32_t first = faces_[fa].first;
+      if (first == a) first = start;
+      faces_[fa] = {first, sa + sb - 2};
+      repoint(u, nb, na);
+      repoint(w, na, nb);
+    }
+    free_face(fb);
+  } else {
+    // Split: the face (a X b Y) becomes (Y) in fa and (X) in a new face.
+    r.split = true;
+    const bool x_empty = na == b, y_empty = nb == a;
+    keep_b = x_empty;
+    keep_a = y_empty;
+    const uint32_t old_first = faces_[fa].first;
+    const uint32_t nf = alloc_face();
+    if (!face_material_.empty()) face_material_[nf] = face_material_[fa];
+    bool first_in_x = false;
+    if (x_empty) {
+      corners_[b].next = corners_[b].prev = b;
+      corners_[b].mate = kNone;
+      corners_[b].face = nf;
+      faces_[nf] = {b, 1};
+    } else {
+      link(pb, na);
+      uint32_t n = assign_face(na, pb, nf, old_first, &first_in_x);
+      faces_[nf] = {na, n};
+    }
+    if (y_empty) {
+      corners_[a].next = corners_[a].prev = a;
+      corners_[a].mate = kNone;
+      faces_[fa] = {a, 1};
+    } else {
+      link(pa, nb);
+      uint32_t first = old_first;
+      if (first_in_x || first == a || first == b) first = nb;
+      faces_[fa] = {first, faces_[fa].size - 2 - faces_[nf].size + (x_empty ? 1 : 0)};
+    }
+    if (!keep_a) repoint(u, nb, na);
+    if (!keep_b) repoint(w, na, nb);
+    r.face = FaceId(fa);
+    r.other_face = FaceId(nf);
+  }
+  --num_edges_;
+
+  // Free in the reverse of insert_edge's allocation order (c1* then c2*).
+  if (!keep_b) free_corner(b);
+  if (!keep_a) free_corner(a);
+
+  // Point-spheres left behind, w's before u's so that re-creating u then w reuses
+  // the slots in order.
+  if (keep_b) {
+    r.point_sphere_vertices[r.point_spheres] = VertexId(w);
+    r.point_sphere_positions[r.point_spheres++] = positions_[w];
+  }
+  if (keep_a) {
+    r.point_sphere_vertices[r.point_spheres] = VertexId(u);
+    r.point_sphere_positions[r.point_spheres++] = positions_[u];
+  }
+  if (cleanup) {
+    for (int i = 0; i < r.point_spheres; ++i) delete_vertex(r.point_sphere_vertices[i]);
+  }
+  return r;
+}
+
+// ---- maintenance ---------------------------------------------------------------------------
+
+void Mesh::reserve(size_t vertices, size_t faces, size_t corners) {
+  positions_.reserve(vertices);
+  vertex_corner_.reserve(vertices);
+  faces_.reserve(faces);
+  corners_.reserve(corners);
+  if (has_texcoords_) texcoords_.reserve(corners);
+  if (has_normals_) normals_.reserve(corners);
+}
+
+size_t Mesh::memory_bytes() const {
+  size_t b = corners_.capacity() * sizeof(CornerRecord) + faces_.capacity() * sizeof(FaceRecord) +
+             vertex_corner_.capacity() * sizeof(uint32_t) + positions_.capacity() * sizeof(Vec3) +
+             texcoords_.capacity() * sizeof(Vec2) + normals_.capacity() * sizeof(Vec3) +
+             face_material_.capacity() * sizeof(uint32_t) + face_boundary_.capacity() +
+             (free_vertices_.capacity() + free_faces_.capacity() + free_corners_.capacity()) * sizeof(uint32_t);
+  return b + sizeof(Mesh);
+}
+
+bool Mesh::operator==(const Mesh& o) const {
+  return corners_ == o.corners_ && faces_ == o.faces_ && vertex_corner_ == o.vertex_corner_ &&
+         positions_ == o.positions_ && has_texcoords_ == o.has_texcoords_ && has_normals_ == o.has_normals_ &&
+         texcoords_ == o.texcoords_ && normals_ == o.normals_ && face_material_ == o.face_material_ &&
+         face_boundary_ == o.face_boundary_ && material_names_ == o.material_names_ &&
+         free_vertices_ == o.free_vertices_ && free_faces_ == o.free_faces_ && free_corners_ == o.free_corners_ &&
+         num_vertices_ == o.num_vertices_ && num_edges_ == o.num_edges_ && num_faces_ == o.num_faces_ &&
+         num_corners_ == o.num_corners_;
+}
+
+Mesh::CompactMap Mesh::compact() {
+  CompactMap map;
+  auto build_map = [](size_t n, auto alive) {
+    std::vector<uint32_t> m(n, kNone);
+    uint32_t next = 0;
+    for (uint32_t i = 0; i < n; ++i)
+      if (alive(i)) m[i] = next++;
+    return m;
+  };
+  map.vertices = build_map(vertex_corner_.size(), [&](uint32_t i) { return vertex_corner_[i] != kNone; });
+  map.faces = build_map(faces_.size(), [&](uint32_t i) { return faces_[i].first != kNone; });
+  map.corners = build_map(corners_.size(), [&](uint32_t i) { return corners_[i].face != kNone; });
+  if (is_compact()) return map;
+
+  std::vector<CornerRecord> corners(num_corners_);
+  std::vector<Vec2> tex(has_texcoords_ ? num_corners_ : 0);
+  std::vector<Vec3> nor(has_normals_ ? num_corners_ : 0);
+  for (uint32_t i = 0; i < corners_.size(); ++i) {
+    if (map.corners[i] == kNone) continue;
+    const CornerRecord& c = corners_[i];
+    CornerRecord& d = corners[map.corners[i]];
+    d.vertex = map.vertices[c.vertex];
+    d.face = map.faces[c.face];
+    d.next = map.corners[c.next];
+    d.prev = map.corners[c.prev];
+    d.mate = c.mate == kNone ? kNone : (map.corners[c.mate & kIndexMask] | (c.mate & kPrimaryBit));
+    if (has_texcoords_) tex[map.corners[i]] = texcoords_[i];
+    if (has_normals_) nor[map.corners[i]] = normals_[i];
+  }
+  std::vector<FaceRecord> faces(num_faces_);
+  std::vector<uint32_t> mats(face_material_.empty() ? 0 : num_faces_);
+  std::vector<uint8_t> bnd(face_boundary_.empty() ? 0 : num_faces_);
+  for (uint32_t i = 0; i < faces_.size(); ++i) {
+    if (map.faces[i] == kNone) continue;
+    faces[map.faces[i]] = {map.corners[faces_[i].first], faces_[i].size};
+    if (!mats.empty()) mats[map.faces[i]] = face_material_[i];
+    if (!bnd.empty()) bnd[map.faces[i]] = face_boundary_[i];
+  }
+  std::vector<uint32_t> vc(num_vertices_);
+  std::vector<Vec3> pos(num_vertices_);
+  for (uint32_t i = 0; i < vertex_corner_.size(); ++i) {
+    if (map.vertices[i] == kNone) continue;
+    vc[map.vertices[i]] = map.corners[vertex_corner_[i]];
+    pos[map.vertices[i]] = positions_[i];
+  }
+  corners_ = std::move(corners);
+  texcoords_ = std::move(tex);
+  normals_ = std::move(nor);
+  faces_ = std::move(faces);
+  face_material_ = std::move(mats);
+  face_boundary_ = std::move(bnd);
+  vertex_corner_ = std::move(vc);
+  positions_ = std::move(pos);
+  free_vertices_.clear();
+  free_faces_.clear();
+  free_corners_.clear();
+  return map;
+}
+
+// ---- ranks -----------------------------------------------------------------------------------
+
+namespace {
+template <class Id>
+uint32_t rank_in(const Mesh& m, Mesh::Range<Id> range, Id x) {
+  uint32_t r = 0;
+  for (Id y : range) {
+    if (y == x) return r;
+    ++r;
+  }
+  (void)m;
+  return Mesh::kNone;
+}
+template <class Id>
+Id by_rank(Mesh::Range<Id> range, uint32_t rank) {
+  uint32_t r = 0;
+  for (Id y : range) {
+    if (r == rank) return y;
+    ++r;
+  }
+  return Id();
+}
+}  // namespace
+
+uint32_t rank_of(const Mesh& m, VertexId v) { return rank_in(m, m.vertices(), v); }
+uint32_t rank_of(const Mesh& m, EdgeId e) { return rank_in(m, m.edges(), e); }
+uint32_t rank_of(const Mesh& m, FaceId f) { return rank_in(m, m.faces(), f); }
+VertexId vertex_by_rank(const Mesh& m, uint32_t rank) { return by_rank(m.vertices(), rank); }
+EdgeId edge_by_rank(const Mesh& m, uint32_t rank) { return by_rank(m.edges(), rank); }
+FaceId face_by_rank(const Mesh& m, uint32_t rank) { return by_rank(m.faces(), rank); }
+
+}  // namespace topmod

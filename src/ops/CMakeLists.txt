@@ -1,0 +1,5 @@
+add_library(topmod_ops STATIC
+  registry.cpp
+)
+target_link_libraries(topmod_ops PUBLIC topmod_dlfl)
+topmod_warnings(topmod_ops)

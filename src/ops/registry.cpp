@@ -1,0 +1,531 @@
+#include "ops/registry.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace topmod {
+
+const char* param_type_name(ParamType t) {
+  switch (t) {
+    case ParamType::Int: return "int";
+    case ParamType::Double: return "double";
+    case ParamType::Bool: return "bool";
+    case ParamType::Choice: return "choice";
+    case ParamType::String: return "string";
+    case ParamType::Vec3: return "vec3";
+    case ParamType::Face: return "face";
+    case ParamType::Faces: return "faces";
+    case ParamType::Edge: return "edge";
+    case ParamType::Edges: return "edges";
+    case ParamType::Vertex: return "vertex";
+    case ParamType::Vertices: return "vertices";
+    case ParamType::Corner: return "corner";
+    case ParamType::Corners: return "corners";
+  }
+  return "?";
+}
+
+// ---- ParamValues -----------------------------------------------------------------------
+
+const ParamValue& ParamValues::at(const std::string& name) const {
+  auto it = values_.find(name);
+  if (it == values_.end()) throw InvalidInput("parameter '" + name + "' was not given");
+  return it->second;
+}
+void ParamValues::set(const std::string& name, ParamValue v, bool given) {
+  values_[name] = std::move(v);
+  given_[name] = given;
+}
+bool ParamValues::given(const std::string& name) const {
+  auto it = given_.find(name);
+  return it != given_.end() && it->second;
+}
+long ParamValues::get_int(const std::string& n) const { return std::get<long>(at(n)); }
+double ParamValues::get_double(const std::string& n) const {
+  const ParamValue& v = at(n);
+  if (auto* i = std::get_if<long>(&v)) return double(*i);
+  return std::get<double>(v);
+}
+bool ParamValues::get_bool(const std::string& n) const { return std::get<bool>(at(n)); }
+const std::string& ParamValues::get_string(const std::string& n) const { return std::get<std::string>(at(n)); }
+Vec3 ParamValues::get_vec3(const std::string& n) const { return std::get<Vec3>(at(n)); }
+const std::vector<FaceId>& ParamValues::get_faces(const std::string& n) const {
+  return std::get<std::vector<FaceId>>(at(n));
+}
+const std::vector<EdgeId>& ParamValues::get_edges(const std::string& n) const {
+  return std::get<std::vector<EdgeId>>(at(n));
+}
+const std::vector<VertexId>& ParamValues::get_vertices(const std::string& n) const {
+  return std::get<std::vector<VertexId>>(at(n));
+}
+const std::vector<CornerPick>& ParamValues::get_corners(const std::string& n) const {
+  return std::get<std::vector<CornerPick>>(at(n));
+}
+FaceId ParamValues::get_face(const std::string& n) const {
+  const auto& v = get_faces(n);
+  return v.empty() ? FaceId() : v.front();
+}
+EdgeId ParamValues::get_edge(const std::string& n) const {
+  const auto& v = get_edges(n);
+  return v.empty() ? EdgeId() : v.front();
+}
+VertexId ParamValues::get_vertex(const std::string& n) const {
+  const auto& v = get_vertices(n);
+  return v.empty() ? VertexId() : v.front();
+}
+CornerPick ParamValues::get_corner(const std::string& n) const {
+  const auto& v = get_corners(n);
+  return v.empty() ? CornerPick{} : v.front();
+}
+
+// ---- Registry ------------------------------------------------------------------------------
+
+void Registry::add(OperatorSpec spec) {
+  std::vector<std::string> names = spec.aliases;
+  names.push_back(spec.name);
+  for (const auto& n : names)
+    if (index_.count(n)) throw std::logic_error("operator '" + n + "' is registered twice");
+  specs_.push_back(std::move(spec));
+  for (const auto& n : names) index_[n] = specs_.size() - 1;
+}
+
+const OperatorSpec* Registry::find(const std::string& name) const {
+  auto it = index_.find(name);
+  return it == index_.end() ? nullptr : &specs_[it->second];
+}
+
+std::vector<const OperatorSpec*> Registry::in_category(const std::string& category) const {
+  std::vector<const OperatorSpec*> r;
+  for (const auto& s : specs_)
+    if (s.category == category) r.push_back(&s);
+  return r;
+}
+
+// ---- parsing ----------------------------------------------------------------------------------
+
+namespace {
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char ch : s) {
+    if (ch == sep) {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += ch;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+std::string trim(const std::string& s) {
+  size_t b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
+  return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+}
+
+std::string range_text(const ParamSpec& p) {
+  std::ostringstream o;
+  o.precision(10);
+  if (p.type == ParamType::Int) o << "an integer in " << long(p.min) << ".." << long(p.max);
+  else o << "a number in [" << p.min << ", " << p.max << "]";
+  return o.str();
+}
+
+struct Parser {
+  const OperatorSpec& spec;
+  const Mesh& mesh;
+
+  [[noreturn]] void fail(const ParamSpec& p, const std::string& text, const std::string& why) const {
+    throw InvalidInput(spec.name + ": " + p.name + "=" + text + " is invalid: " + why);
+  }
+
+  double number(const ParamSpec& p, const std::string& text) const {
+    const std::string t = trim(text);
+    if (t.empty()) fail(p, text, "expected a number");
+    char* end = nullptr;
+    errno = 0;
+    double v = std::strtod(t.c_str(), &end);
+    if (*end != 0 || errno == ERANGE || !std::isfinite(v)) fail(p, text, "expected a number");
+    return v;
+  }
+
+  long integer(const ParamSpec& p, const std::string& text) const {
+    const std::string t = trim(text);
+    char* end = nullptr;
+    errno = 0;
+    long v = std::strtol(t.c_str(), &end, 10);
+    if (t.empty() || *end != 0 || errno == ERANGE) fail(p, text, "expected an integer");
+    return v;
+  }
+
+  uint32_t element_rank(const ParamSpec& p, const std::string& text, size_t count, const char* kind) const {
+    long r = integer(p, text);
+    if (r < 0 || size_t(r) >= count)
+      fail(p, text, std::string("there is no ") + kind + " " + std::to_string(r) + " (the mesh has " +
+                        std::to_string(count) + " " + kind + (count == 1 ? "" : "s") + ")");
+    return uint32_t(r);
+  }
+
+  // Live handles in storage order, to map ranks in one pass.
+  template <class Id, class Range>
+  static std::vector<Id> live(Range range) {
+    std::vector<Id> v;
+    for (Id x : range) v.push_back(x);
+    return v;
+  }
+
+  ParamValue parse(const ParamSpec& p, const std::string& text) const {
+    switch (p.type) {
+      case ParamType::Int: {
+        long v = integer(p, text);
+        if (double(v) < p.min || double(v) > p.max) fail(p, text, "expected " + range_text(p));
+        return v;
+      }
+      case ParamType::Double: {
+        double v = number(p, text);
+        if (v < p.min || v > p.max) fail(p, text, "expected " + range_text(p));
+        return v;
+      }
+      case ParamType::Bool: {
+        const std::string t = trim(text);
+        if (t == "1" || t == "true" || t == "yes" || t == "on") return true;
+        if (t == "0" || t == "false" || t == "no" || t == "off") return false;
+        fail(p, text, "expected true or false");
+      }
+      case ParamType::Choice: {
+        const std::string t = trim(text);
+        for (const auto& c : p.choices)
+          if (c == t) return t;
+        std::string all;
+        for (const auto& c : p.choices) all += (all.empty() ? "" : ", ") + c;
+        fail(p, text, "expected one of " + all);
+      }
+      case ParamType::String: return text;
+      case ParamType::Vec3: {
+        auto parts = split(text, ';');
+        if (parts.size() == 1 && p.scalar_ok) {
+          double s = number(p, parts[0]);
+          if (s < p.min || s > p.max) fail(p, text, "expected " + range_text(p));
+          return Vec3{s, s, s};
+        }
+        if (parts.size() != 3) fail(p, text, p.scalar_ok ? "expected x;y;z or one number" : "expected x;y;z");
+        Vec3 v{number(p, parts[0]), number(p, parts[1]), number(p, parts[2])};
+        for (int i = 0; i < 3; ++i)
+          if (v[i] < p.min || v[i] > p.max) fail(p, text, "each component must be " + range_text(p));
+        return v;
+      }
+      case ParamType::Face:
+      case ParamType::Faces: {
+        auto faces = live<FaceId>(mesh.faces());
+        std::vector<FaceId> out;
+        if (p.type == ParamType::Faces && trim(text) == "all") return faces;
+        auto parts = split(text, ';');
+        if (p.type == ParamType::Face && parts.size() != 1) fail(p, text, "expected one face number");
+        for (const auto& s : parts) out.push_back(faces[element_rank(p, s, faces.size(), "face")]);
+        for (size_t i = 0; i < out.size(); ++i)
+          for (size_t j = i + 1; j < out.size(); ++j)
+            if (out[i] == out[j]) fail(p, text, "face " + trim(parts[j]) + " is listed twice");
+        return out;
+      }
+      case ParamType::Edge:
+      case ParamType::Edges: {
+        auto edges = live<EdgeId>(mesh.edges());
+        std::vector<EdgeId> out;
+        if (p.type == ParamType::Edges && trim(text) == "all") return edges;
+        auto parts = split(text, ';');
+        if (p.type == ParamType::Edge && parts.size() != 1) fail(p, text, "expected one edge number");
+        for (const auto& s : parts) out.push_back(edges[element_rank(p, s, edges.size(), "edge")]);
+        return out;
+      }
+      case ParamType::Vertex:
+      case ParamType::Vertices: {
+        auto verts = live<VertexId>(mesh.vertices());
+        std::vector<VertexId> out;
+        if (p.type == ParamType::Vertices && trim(text) == "all") return verts;
+        auto parts = split(text, ';');
+        if (p.type == ParamType::Vertex && parts.size() != 1) fail(p, text, "expected one vertex number");
+        for (const auto& s : parts) out.push_back(verts[element_rank(p, s, verts.size(), "vertex")]);
+        return out;
+      }
+      case ParamType::Corner:
+      case ParamType::Corners: {
+        auto faces = live<FaceId>(mesh.faces());
+        std::vector<CornerPick> out;
+        for (const auto& s : split(text, ';')) {
+          auto fc = split(s, '.');
+          if (fc.size() != 2) fail(p, text, "expected face.corner");
+          out.push_back(corner(p, fc[0], fc[1], faces));
+        }
+        return out;
+      }
+    }
+    fail(p, text, "unknown parameter type");
+  }
+
+  CornerPick corner(const ParamSpec& p, const std::string& face_text, const std::string& corner_text,
+                    const std::vector<FaceId>& faces) const {
+    CornerPick pick;
+    pick.face = faces[element_rank(p, face_text, faces.size(), "face")];
+    long c = integer(p, corner_text);
+    const uint32_t deg = mesh.degree(pick.face);
+    if (c < 0 || uint32_t(c) >= deg)
+      fail(p, corner_text, "face " + trim(face_text) + " has " + std::to_string(deg) + " corner(s), numbered 0.." +
+                               std::to_string(deg - 1));
+    pick.index = uint32_t(c);
+    pick.corner = mesh.corner_at(pick.face, pick.index);
+    return pick;
+  }
+};
+
+}  // namespace
+
+ParamValues parse_params(const OperatorSpec& spec, const Mesh& mesh, const std::map<std::string, std::string>& raw) {
+  Parser parser{spec, mesh};
+  ParamValues values;
+  // Keys: the parameter names plus the face keys of corner parameters.
+  for (const auto& [key, text] : raw) {
+    bool known = false;
+    for (const auto& p : spec.params)
+      if (p.name == key || (p.type == ParamType::Corner && p.face_key == key)) known = true;
+    if (!known) {
+      std::string names;
+      for (const auto& p : spec.params) {
+        if (p.type == ParamType::Corner) names += (names.empty() ? "" : ", ") + p.face_key;
+        names += (names.empty() ? "" : ", ") + p.name;
+      }
+      throw InvalidInput(spec.name + ": unknown parameter '" + key + "'" +
+                         (names.empty() ? " (it takes none)" : " (it takes " + names + ")"));
+    }
+  }
+  for (const auto& p : spec.params) {
+    if (p.type == ParamType::Corner) {
+      auto fi = raw.find(p.face_key);
+      auto ci = raw.find(p.name);
+      if (fi == raw.end() || ci == raw.end()) {
+        if (p.required)
+          throw InvalidInput(spec.name + ": needs " + p.face_key + "= and " + p.name + "= (" + p.description + ")");
+        values.set(p.name, std::vector<CornerPick>{}, false);
+        continue;
+      }
+      std::vector<FaceId> faces;
+      for (FaceId f : mesh.faces()) faces.push_back(f);
+      values.set(p.name, std::vector<CornerPick>{parser.corner(p, fi->second, ci->second, faces)});
+      continue;
+    }
+    auto it = raw.find(p.name);
+    if (it != raw.end()) {
+      values.set(p.name, parser.parse(p, it->second));
+    } else if (p.required) {
+      throw InvalidInput(spec.name + ": needs " + p.name + "= (" + p.description + ")");
+    } else if (!p.default_value.empty()) {
+      values.set(p.name, parser.parse(p, p.default_value), false);
+    } else {
+      // Optional element lists default to empty.
+      switch (p.type) {
+        case ParamType::Face: case ParamType::Faces: values.set(p.name, std::vector<FaceId>{}, false); break;
+        case ParamType::Edge: case ParamType::Edges: values.set(p.name, std::vector<EdgeId>{}, false); break;
+        case ParamType::Vertex: case ParamType::Vertices: values.set(p.name, std::vector<VertexId>{}, false); break;
+        case ParamType::Corners: values.set(p.name, std::vector<CornerPick>{}, false); break;
+        case ParamType::String: values.set(p.name, std::string{}, false); break;
+        default: break;
+      }
+    }
+  }
+  return values;
+}
+
+std::pair<std::string, std::map<std::string, std::string>> split_op_argument(const std::string& arg) {
+  std::pair<std::string, std::map<std::string, std::string>> r;
+  size_t colon = arg.find(':');
+  r.first = trim(arg.substr(0, colon));
+  if (colon == std::string::npos) return r;
+  for (const auto& kv : split(arg.substr(colon + 1), ',')) {
+    if (trim(kv).empty()) continue;
+    size_t eq = kv.find('=');
+    if (eq == std::string::npos) throw InvalidInput(r.first + ": '" + kv + "' is not of the form key=value");
+    r.second[trim(kv.substr(0, eq))] = trim(kv.substr(eq + 1));
+  }
+  return r;
+}
+
+OperatorResult run_operator(const OperatorSpec& spec, Mesh& mesh, const ParamValues& values,
+                            const OperatorContext& ctx) {
+  Mesh backup = mesh;
+  try {
+    return spec.run(mesh, values, ctx);
+  } catch (...) {
+    mesh = std::move(backup);
+    throw;
+  }
+}
+
+// ---- description ----------------------------------------------------------------------------
+
+namespace {
+std::string json_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    if (c == '\n') { o += "\\n"; continue; }
+    o += c;
+  }
+  return o;
+}
+std::string num(double v) {
+  std::ostringstream o;
+  o.precision(12);
+  o << v;
+  return o.str();
+}
+bool has_range(const ParamSpec& p) {
+  return (p.type == ParamType::Int || p.type == ParamType::Double || p.type == ParamType::Vec3) && p.min > -1e299;
+}
+}  // namespace
+
+std::string describe_registry(const Registry& reg, bool json) {
+  std::ostringstream o;
+  if (json) {
+    o << "[";
+    bool first_op = true;
+    for (const auto& s : reg.all()) {
+      o << (first_op ? "\n" : ",\n") << "  {\"name\": \"" << s.name << "\", \"category\": \"" << json_escape(s.category)
+        << "\", \"group\": \"" << json_escape(s.group) << "\", \"description\": \"" << json_escape(s.description)
+        << "\", \"creates_mesh\": " << (s.creates_mesh ? "true" : "false") << ", \"aliases\": [";
+      for (size_t i = 0; i < s.aliases.size(); ++i) o << (i ? ", " : "") << "\"" << s.aliases[i] << "\"";
+      o << "], \"params\": [";
+      for (size_t i = 0; i < s.params.size(); ++i) {
+        const auto& p = s.params[i];
+        o << (i ? ", " : "") << "{\"name\": \"" << p.name << "\", \"type\": \"" << param_type_name(p.type)
+          << "\", \"default\": \"" << json_escape(p.default_value) << "\", \"required\": " << (p.required ? "true" : "false")
+          << ", \"description\": \"" << json_escape(p.description) << "\"";
+        if (has_range(p)) o << ", \"min\": " << num(p.min) << ", \"max\": " << num(p.max);
+        if (!p.choices.empty()) {
+          o << ", \"choices\": [";
+          for (size_t j = 0; j < p.choices.size(); ++j) o << (j ? ", " : "") << "\"" << p.choices[j] << "\"";
+          o << "]";
+        }
+        if (!p.face_key.empty()) o << ", \"face_key\": \"" << p.face_key << "\"";
+        o << "}";
+      }
+      o << "]}";
+      first_op = false;
+    }
+    o << "\n]\n";
+    return o.str();
+  }
+  std::string category;
+  for (const auto& s : reg.all()) {
+    if (s.category != category) {
+      category = s.category;
+      o << "\n[" << category << "]\n";
+    }
+    o << "  " << s.name;
+    if (!s.aliases.empty()) {
+      o << " (also";
+      for (const auto& a : s.aliases) o << " " << a;
+      o << ")";
+    }
+    o << ": " << s.description << "\n";
+    for (const auto& p : s.params) {
+      o << "      " << (p.type == ParamType::Corner ? p.face_key + "=,"  : "") << p.name << "= " << param_type_name(p.type);
+      if (!p.default_value.empty()) o << ", default " << p.default_value;
+      if (p.required) o << ", required";
+      if (has_range(p)) o << ", range " << (p.type == ParamType::Int ? std::to_string(long(p.min)) : num(p.min)) << ".."
+                          << (p.type == ParamType::Int ? std::to_string(long(p.max)) : num(p.max));
+      if (!p.choices.empty()) {
+        o << ", one of";
+        for (const auto& c : p.choices) o << " " << c;
+      }
+      o << ": " << p.description << "\n";
+    }
+  }
+  return o.str();
+}
+
+// ---- the core operators ------------------------------------------------------------------------
+
+void register_core_operators(Registry& reg) {
+  auto param = [](std::string name, ParamType t, std::string desc, std::string def = "", bool required = false) {
+    ParamSpec p;
+    p.name = std::move(name);
+    p.type = t;
+    p.description = std::move(desc);
+    p.default_value = std::move(def);
+    p.required = required;
+    return p;
+  };
+  {
+    OperatorSpec s;
+    s.name = "create-vertex";
+    s.category = "Core";
+    s.description = "Add an isolated vertex (a point-sphere) at x, y, z";
+    s.params = {param("x", ParamType::Double, "x coordinate", "0"), param("y", ParamType::Double, "y coordinate", "0"),
+                param("z", ParamType::Double, "z coordinate", "0")};
+    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+      auto r = m.create_vertex({v.get_double("x"), v.get_double("y"), v.get_double("z")});
+      OperatorResult res;
+      res.vertices = {r.vertex};
+      res.faces = {r.face};
+      return res;
+    };
+    reg.add(std::move(s));
+  }
+  {
+    OperatorSpec s;
+    s.name = "delete-vertex";
+    s.category = "Core";
+    s.description = "Delete an isolated vertex (a point-sphere)";
+    s.params = {param("v", ParamType::Vertex, "the vertex to delete", "", true)};
+    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+      m.delete_vertex(v.get_vertex("v"));
+      return OperatorResult{};
+    };
+    reg.add(std::move(s));
+  }
+  {
+    OperatorSpec s;
+    s.name = "insert-edge";
+    s.category = "Core";
+    s.description = "Insert an edge between two corners: splits a face or merges two (a handle or a join)";
+    ParamSpec c1 = param("c1", ParamType::Corner, "first corner: corner c1 of face f1", "", true);
+    c1.face_key = "f1";
+    ParamSpec c2 = param("c2", ParamType::Corner, "second corner: corner c2 of face f2", "", true);
+    c2.face_key = "f2";
+    s.params = {c1, c2};
+    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+      auto r = m.insert_edge(v.get_corner("c1").corner, v.get_corner("c2").corner);
+      OperatorResult res;
+      if (r.edge) {
+        res.edges = {r.edge};
+        res.faces = {r.face};
+        if (r.split) res.faces.push_back(r.other_face);
+      } else {
+        res.message = "the two corners are the same: nothing to do";
+      }
+      return res;
+    };
+    reg.add(std::move(s));
+  }
+  {
+    OperatorSpec s;
+    s.name = "delete-edge";
+    s.category = "Core";
+    s.description = "Delete an edge: merges its two faces or splits its face (the inverse of insert-edge)";
+    s.params = {param("e", ParamType::Edge, "the edge to delete", "", true),
+                param("cleanup", ParamType::Bool, "remove the isolated vertices the deletion leaves", "true")};
+    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+      auto r = m.delete_edge(v.get_edge("e"), v.get_bool("cleanup"));
+      OperatorResult res;
+      res.faces = {r.face};
+      if (r.split && m.is_alive(r.other_face)) res.faces.push_back(r.other_face);
+      return res;
+    };
+    reg.add(std::move(s));
+  }
+}
+
+}  // namespace topmod

@@ -1,0 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Assets the tests read live in the project's assets/ folder.
+set(TOPMOD_ASSETS_DIR ${PROJECT_SOURCE_DIR}/assets)
+
+# topmod_test(NAME SOURCES... LIBS libs...)
+function(topmod_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} topmod_test_support GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE TOPMOD_ASSETS_DIR="${TOPMOD_ASSETS_DIR}"
+                                             TOPMOD_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  topmod_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_library(topmod_test_support STATIC support/mesh_fixtures.cpp)
+target_link_libraries(topmod_test_support PUBLIC topmod_dlfl GTest::gtest)
+target_include_directories(topmod_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(topmod_test_support PRIVATE TOPMOD_ASSETS_DIR="${TOPMOD_ASSETS_DIR}")
+topmod_warnings(topmod_test_support)
+
+# One subfolder per layer, mirroring src/.
+foreach(layer dlfl io ops remesh highgenus texture render app cli gui)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
