@@ -1,0 +1,51 @@
+#pragma once
+// Reading and writing meshes, by file extension: .obj, .off, .dlfl (and the export
+// formats added by later layers). Every reader builds through the core's validating
+// builder and refuses a bad file with an IoError whose message starts "FILE:LINE: "
+// (or "FILE: " when no line applies); no partial mesh is ever returned. Every writer
+// writes a temporary file in the target's folder and renames it over the target.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dlfl/errors.h"
+#include "dlfl/mesh.h"
+
+namespace topmod {
+
+struct ReadOptions {
+  double weld_epsilon = 0;      // > 0: merge vertices closer than this before building
+  bool reorient = true;         // turn inconsistently wound faces to agree with the first face
+  bool close_boundaries = true;  // close each boundary loop with a face marked as a boundary face
+};
+
+struct ReadResult {
+  Mesh mesh;
+  std::vector<std::string> warnings;  // one line each: dropped vertices, reoriented faces, closed holes, ...
+};
+
+struct WriteOptions {
+  bool normals = true;    // write per-corner normals when the mesh has them (OBJ)
+  bool texcoords = true;  // write per-corner texture coordinates when the mesh has them (OBJ)
+};
+
+// Reads by extension (.obj, .off, .dlfl; case-insensitive). Throws IoError.
+ReadResult read_mesh(const std::string& path, const ReadOptions& options = {});
+// Writes by extension; returns warnings (e.g. what OBJ cannot carry exactly). Throws IoError.
+std::vector<std::string> write_mesh(const std::string& path, const Mesh& mesh, const WriteOptions& options = {});
+
+// The same, on text in memory; `name` stands in for the file name in messages.
+ReadResult read_obj_text(std::string_view text, const std::string& name, const ReadOptions& options = {});
+ReadResult read_off_text(std::string_view text, const std::string& name, const ReadOptions& options = {});
+ReadResult read_dlfl_text(std::string_view text, const std::string& name);
+std::string write_obj_text(const Mesh& mesh, const WriteOptions& options = {}, std::vector<std::string>* warnings = nullptr,
+                           const std::string& mtllib = "");
+std::string write_off_text(const Mesh& mesh, std::vector<std::string>* warnings = nullptr);
+std::string write_dlfl_text(const Mesh& mesh);
+
+// Writes `contents` to a temporary file beside `path`, then renames it over `path`.
+void write_file_atomically(const std::string& path, std::string_view contents);
+// Reads a whole file; IoError naming the file when it cannot.
+std::string read_file(const std::string& path);
+
+}  // namespace topmod
