@@ -3,6 +3,7 @@ add_library(topmod_dlfl STATIC
   builder.cpp
   validate.cpp
   stats.cpp
+  geometry.cpp
 )
 target_include_directories(topmod_dlfl PUBLIC ${PROJECT_SOURCE_DIR}/src)
 topmod_warnings(topmod_dlfl)
