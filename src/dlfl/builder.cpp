@@ -429,7 +429,10 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
   return mesh;
 }
 
-Mesh build_corner_mesh(CornerMeshInput in) {
+Mesh build_corner_mesh(CornerMeshInput in, bool check) {
+#ifndef NDEBUG
+  check = true;
+#endif
   const size_t NV = in.positions.size();
   const size_t NC = in.corner_vertex.size();
   if (in.face_offsets.empty() || in.face_offsets.front() != 0 || in.face_offsets.back() != NC)
@@ -446,8 +449,16 @@ Mesh build_corner_mesh(CornerMeshInput in) {
     faces[f] = {b, e - b};
     for (uint32_t c = b; c < e; ++c) {
       const uint32_t v = in.corner_vertex[c];
-      if (v >= NV) throw BuildError("corner " + std::to_string(c) + " uses vertex " + std::to_string(v) + ", out of range", f);
       uint32_t m = in.corner_mate[c];
+      if (!check) {
+        if (m != kNone && m > c) {
+          m |= Mesh::kPrimaryBit;
+          ++num_edges;
+        }
+        corners[c] = {v, f, c + 1 == e ? b : c + 1, c == b ? e - 1 : c - 1, m};
+        continue;
+      }
+      if (v >= NV) throw BuildError("corner " + std::to_string(c) + " uses vertex " + std::to_string(v) + ", out of range", f);
       if (m == kNone) {
         if (e - b != 1) throw BuildError("corner " + std::to_string(c) + " has no edge but its face is not a point-sphere", f);
       } else {
@@ -463,7 +474,7 @@ Mesh build_corner_mesh(CornerMeshInput in) {
     }
   }
   // Sides must face each other: c runs u->v, its mate v->u.
-  for (uint32_t c = 0; c < NC; ++c) {
+  for (uint32_t c = 0; check && c < NC; ++c) {
     if (corners[c].mate == kNone) continue;
     const uint32_t m = corners[c].mate & Mesh::kIndexMask;
     if (corners[m].vertex != corners[corners[c].next].vertex)
@@ -476,7 +487,7 @@ Mesh build_corner_mesh(CornerMeshInput in) {
   for (uint32_t v = 0; v < NV; ++v)
     if (vertex_corner[v] == kNone) throw BuildError("vertex " + std::to_string(v) + " is used by no corner");
   // One corner cycle per vertex.
-  {
+  if (check) {
     std::vector<uint8_t> visited(NC, 0), vertex_done(NV, 0);
     for (uint32_t c0 = 0; c0 < NC; ++c0) {
       if (visited[c0]) continue;

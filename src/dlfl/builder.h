@@ -80,6 +80,9 @@ struct CornerMeshInput {
 
 // Checks the input (indices in range, mates symmetric and facing each other, every
 // vertex used, one corner cycle per vertex) and throws BuildError when it is broken.
-Mesh build_corner_mesh(CornerMeshInput in);
+// check = false skips the whole-mesh checks for input that is correct by construction
+// (a remeshing scheme's output), so building runs at memory speed; debug builds check
+// anyway, and tests call validate() on the result.
+Mesh build_corner_mesh(CornerMeshInput in, bool check = true);
 
 }  // namespace topmod
