@@ -130,6 +130,9 @@ class Mesh {
   bool is_point_sphere(FaceId f) const {
     return faces_[f.idx].size == 1 && corners_[faces_[f.idx].first].mate == kNone;
   }
+  // Makes c the first corner of its face (no connectivity change: the cycle is the
+  // same, only where a walk starts; "reorder-face").
+  void set_first_corner(CornerId c) { faces_[corners_[c.idx].face].first = c.idx; }
   // The c-th corner walking the face from its first corner (O(c)).
   CornerId corner_at(FaceId f, uint32_t c) const;
 
