@@ -1,5 +1,6 @@
 add_library(topmod_ops STATIC
   registry.cpp
+  elementary.cpp
 )
 target_link_libraries(topmod_ops PUBLIC topmod_dlfl)
 topmod_warnings(topmod_ops)

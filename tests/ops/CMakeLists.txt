@@ -1,0 +1,5 @@
+# Tests of src/ops, one file per header.
+topmod_test(ops_tests
+  SOURCES
+    elementary_test.cpp
+  LIBS topmod_ops)
