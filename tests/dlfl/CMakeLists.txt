@@ -1,1 +1,6 @@
-topmod_test(dlfl_tests SOURCES mesh_test.cpp LIBS topmod_dlfl)
+topmod_test(dlfl_tests
+  SOURCES
+    mesh_test.cpp
+    random_sequence_test.cpp
+    paper_examples_test.cpp
+  LIBS topmod_dlfl)
