@@ -1,6 +1,7 @@
 add_library(topmod_ops STATIC
   registry.cpp
   elementary.cpp
+  primitives.cpp
 )
 target_link_libraries(topmod_ops PUBLIC topmod_dlfl)
 topmod_warnings(topmod_ops)

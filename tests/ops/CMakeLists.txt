@@ -2,4 +2,5 @@
 topmod_test(ops_tests
   SOURCES
     elementary_test.cpp
+    primitives_test.cpp
   LIBS topmod_ops)
