@@ -22,11 +22,19 @@ struct ReadOptions {
 struct ReadResult {
   Mesh mesh;
   std::vector<std::string> warnings;  // one line each: dropped vertices, reoriented faces, closed holes, ...
+  // What the reader repaired, as numbers (the warnings say the same in words).
+  size_t reoriented_faces = 0;  // faces turned round to agree with the first face of their component
+  size_t boundary_faces = 0;    // boundary loops closed by a boundary face
+  size_t dropped_vertices = 0;  // vertices no face uses
+  size_t welded_vertices = 0;   // vertices merged into an earlier one by ReadOptions::weld_epsilon
+  size_t dropped_faces = 0;     // faces that welding left with fewer than three corners
+  std::string mtllib;           // the material library the file names (OBJ `mtllib`, .dlfl `mtllib`), if any
 };
 
 struct WriteOptions {
   bool normals = true;    // write per-corner normals when the mesh has them (OBJ)
   bool texcoords = true;  // write per-corner texture coordinates when the mesh has them (OBJ)
+  std::string mtllib;     // written as the `mtllib` line (OBJ, .dlfl) when not empty; no .mtl file is written
 };
 
 // Reads by extension (.obj, .off, .dlfl; case-insensitive). Throws IoError.
@@ -41,7 +49,7 @@ ReadResult read_dlfl_text(std::string_view text, const std::string& name);
 std::string write_obj_text(const Mesh& mesh, const WriteOptions& options = {}, std::vector<std::string>* warnings = nullptr,
                            const std::string& mtllib = "");
 std::string write_off_text(const Mesh& mesh, std::vector<std::string>* warnings = nullptr);
-std::string write_dlfl_text(const Mesh& mesh);
+std::string write_dlfl_text(const Mesh& mesh, const std::string& mtllib = "");
 
 // Writes `contents` to a temporary file beside `path`, then renames it over `path`.
 void write_file_atomically(const std::string& path, std::string_view contents);

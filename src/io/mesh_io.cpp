@@ -1,0 +1,132 @@
+#include "io/mesh_io.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+
+namespace topmod {
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  const size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot);
+  for (char& c : ext) c = char(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return ext;
+}
+
+[[noreturn]] void unknown_type(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  throw IoError(path + ": " + (ext.empty() ? std::string("no file extension") : "unknown file type '" + ext + "'") +
+                " (known: .obj, .off, .dlfl)");
+}
+
+std::string errno_text(int e) { return std::strerror(e); }
+
+}  // namespace
+
+std::string read_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw IoError(path + ": cannot open: " + errno_text(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    const int e = errno;
+    ::close(fd);
+    throw IoError(path + ": cannot read: " + errno_text(e));
+  }
+  if (S_ISDIR(st.st_mode)) {
+    ::close(fd);
+    throw IoError(path + ": is a folder, not a file");
+  }
+  std::string data;
+  // One read of the whole file when its size is known; pipes and the like grow.
+  if (S_ISREG(st.st_mode) && st.st_size > 0) data.resize(size_t(st.st_size));
+  size_t len = 0;
+  while (true) {
+    if (len == data.size()) data.resize(std::max<size_t>(data.size() * 2, 1 << 16));
+    const ssize_t n = ::read(fd, data.data() + len, data.size() - len);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int e = errno;
+      ::close(fd);
+      throw IoError(path + ": cannot read: " + errno_text(e));
+    }
+    if (n == 0) break;
+    len += size_t(n);
+  }
+  ::close(fd);
+  data.resize(len);
+  return data;
+}
+
+void write_file_atomically(const std::string& path, std::string_view contents) {
+  if (path.empty()) throw IoError("cannot write: no file name given");
+  if (path.back() == '/') throw IoError(path + ": is a folder, not a file");
+  // The temporary file lives beside the target so that rename() replaces it in one step.
+  static std::atomic<unsigned> counter{0};
+  std::string tmp;
+  int fd = -1;
+  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
+    tmp = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0 && errno != EEXIST) throw IoError(path + ": cannot write: " + errno_text(errno));
+  }
+  if (fd < 0) throw IoError(path + ": cannot write: no free name for a temporary file");
+  // Keep the permissions of a file being replaced.
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode)) ::fchmod(fd, st.st_mode & 07777);
+  const char* p = contents.data();
+  size_t left = contents.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int e = errno;
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw IoError(path + ": cannot write: " + errno_text(e));
+    }
+    p += n;
+    left -= size_t(n);
+  }
+  if (::close(fd) != 0) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    throw IoError(path + ": cannot write: " + errno_text(e));
+  }
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    throw IoError(path + ": cannot replace the file: " + errno_text(e));
+  }
+}
+
+ReadResult read_mesh(const std::string& path, const ReadOptions& options) {
+  const std::string ext = lower_extension(path);
+  if (ext != ".obj" && ext != ".off" && ext != ".dlfl") unknown_type(path);
+  const std::string text = read_file(path);
+  if (ext == ".obj") return read_obj_text(text, path, options);
+  if (ext == ".off") return read_off_text(text, path, options);
+  return read_dlfl_text(text, path);
+}
+
+std::vector<std::string> write_mesh(const std::string& path, const Mesh& mesh, const WriteOptions& options) {
+  const std::string ext = lower_extension(path);
+  std::vector<std::string> warnings;
+  std::string text;
+  if (ext == ".obj") text = write_obj_text(mesh, options, &warnings, options.mtllib);
+  else if (ext == ".off") text = write_off_text(mesh, &warnings);
+  else if (ext == ".dlfl") text = write_dlfl_text(mesh, options.mtllib);
+  else unknown_type(path);
+  write_file_atomically(path, text);
+  for (std::string& w : warnings) w = path + ": " + w;
+  return warnings;
+}
+
+}  // namespace topmod

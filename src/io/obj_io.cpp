@@ -1,0 +1,350 @@
+// Wavefront OBJ: reading (v, vt, vn, f in all four corner forms, relative indices,
+// materials; o/g/s/l/p and the rest tolerated) and writing (per-corner vt/vn, usemtl,
+// shortest round-trip numbers).
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <unordered_map>
+
+#include "io/mesh_io.h"
+#include "io/polygon_source.h"
+#include "io/text_scan.h"
+#include "io/write_common.h"
+
+namespace topmod {
+
+using namespace io_detail;
+
+namespace {
+
+constexpr uint32_t kNone = Mesh::kNone;
+
+bool is_keyword_byte(char c) { return c > 0x20 && c < 0x7f; }
+
+// Resolves an OBJ index (1-based, or negative = relative to the end) against the
+// number of elements defined so far.
+uint32_t resolve_index(int64_t i, size_t count, const char* what, const char* plural, const std::string& name,
+                       uint64_t line) {
+  if (i > 0) {
+    if (uint64_t(i) > count)
+      fail(name, line,
+           std::string(what) + " index " + std::to_string(i) + " is out of range: only " + std::to_string(count) + " " +
+               (count == 1 ? what : plural) + (count == 1 ? " is" : " are") + " defined before this line");
+    return uint32_t(i - 1);
+  }
+  if (i == 0) fail(name, line, std::string(what) + " index 0 is not valid: OBJ indices start at 1");
+  if (uint64_t(-(i + 1)) >= count)
+    fail(name, line,
+         std::string("relative ") + what + " index " + std::to_string(i) + " points before the first " + what + " (only " +
+             std::to_string(count) + " defined before this line)");
+  return uint32_t(int64_t(count) + i);
+}
+
+void read_coords(Scanner& s, double* out, int needed, int optional, const char* what, const std::string& name,
+                 uint64_t line) {
+  for (int i = 0; i < needed + optional; ++i) {
+    s.skip_separators();
+    if (s.at_end_or_comment()) {
+      if (i >= needed) {
+        out[i] = 0;
+        continue;
+      }
+      fail(name, line, std::string(what) + " needs " + std::to_string(needed) + " numbers, found " + std::to_string(i));
+    }
+    const char* at = s.p;
+    if (!s.number(out[i]) || !s.at_boundary(',')) {
+      s.p = at;
+      fail(name, line, std::string(what) + ": " + quote(s.token_here(',')) + " is not a number");
+    }
+    if (!std::isfinite(out[i])) {
+      s.p = at;
+      fail(name, line, std::string(what) + ": coordinate " + quote(s.token_here(',')) + " is not a finite number (NaN or infinity)");
+    }
+  }
+}
+
+}  // namespace
+
+ReadResult read_obj_text(std::string_view text0, const std::string& name, const ReadOptions& options) {
+  const std::string_view text = checked_text(text0, name, "OBJ");
+  PolygonSource src;
+  PolygonMeshInput& in = src.input;
+  // A cheap guess that avoids most regrowth on large files.
+  in.positions.reserve(text.size() / 64);
+  in.face_vertices.reserve(text.size() / 16);
+  in.face_offsets.reserve(text.size() / 64);
+  src.face_line.reserve(text.size() / 64);
+
+  std::vector<Vec2> vts;
+  std::vector<Vec3> vns;
+  std::vector<uint32_t> corner_vt, corner_vn;  // filled once the first corner with vt / vn appears
+  bool any_vt = false, any_vn = false;
+  bool any_material = false;
+  uint32_t material = 0;
+  std::unordered_map<std::string, uint32_t> material_index{{"default", 0}};
+  in.material_names = {"default"};
+  size_t ignored_elements = 0, ignored_unknown = 0, freeform = 0;
+  uint64_t first_unknown_line = 0;
+  std::string first_unknown;
+
+  LineReader lines(text);
+  std::string_view line;
+  while (lines.next(line)) {
+    Scanner s(line);
+    s.skip_blanks();
+    if (s.at_end() || *s.p == '#') continue;
+    const uint64_t ln = lines.line_number();
+    const char* kw_begin = s.p;
+    while (s.p < s.end && is_keyword_byte(*s.p)) ++s.p;
+    if (s.p < s.end && !is_blank(*s.p))
+      fail(name, ln, "unexpected byte " + quote(std::string_view(s.p, 1)) + ": this is not OBJ text");
+    const std::string_view kw(kw_begin, size_t(s.p - kw_begin));
+
+    if (kw == "v") {
+      double p[3];
+      read_coords(s, p, 3, 0, "vertex", name, ln);
+      in.positions.push_back({p[0], p[1], p[2]});
+    } else if (kw == "f") {
+      const size_t start = in.face_vertices.size();
+      s.skip_blanks();
+      while (!s.at_end_or_comment()) {
+        const char* at = s.p;
+        auto bad = [&]() {
+          s.p = at;
+          fail(name, ln, "bad corner " + quote(s.token_here()) + ": expected v, v/t, v//n or v/t/n with integer indices");
+        };
+        int64_t vi = 0, ti = 0, ni = 0;
+        bool has_t = false, has_n = false;
+        if (!s.integer(vi)) bad();
+        if (s.p < s.end && *s.p == '/') {
+          ++s.p;
+          if (s.p < s.end && *s.p != '/' && !s.at_boundary()) {
+            if (!s.integer(ti)) bad();
+            has_t = true;
+          }
+          if (s.p < s.end && *s.p == '/') {
+            ++s.p;
+            if (!s.integer(ni)) bad();
+            has_n = true;
+          }
+        }
+        if (!s.at_boundary()) bad();
+        in.face_vertices.push_back(resolve_index(vi, in.positions.size(), "vertex", "vertices", name, ln));
+        if (has_t || any_vt) {
+          if (!any_vt) {
+            corner_vt.assign(in.face_vertices.size() - 1, kNone);
+            any_vt = true;
+          }
+          corner_vt.push_back(has_t ? resolve_index(ti, vts.size(), "texture coordinate", "texture coordinates", name, ln) : kNone);
+        }
+        if (has_n || any_vn) {
+          if (!any_vn) {
+            corner_vn.assign(in.face_vertices.size() - 1, kNone);
+            any_vn = true;
+          }
+          corner_vn.push_back(has_n ? resolve_index(ni, vns.size(), "normal", "normals", name, ln) : kNone);
+        }
+        s.skip_blanks();
+      }
+      if (in.face_vertices.size() == start) fail(name, ln, "empty face: 'f' with no vertex indices");
+      in.face_offsets.push_back(uint32_t(in.face_vertices.size()));
+      src.face_line.push_back(ln);
+      if (any_material) in.face_materials.push_back(material);
+    } else if (kw == "vt") {
+      double t[2];
+      read_coords(s, t, 1, 1, "texture coordinate", name, ln);
+      vts.push_back({t[0], t[1]});
+    } else if (kw == "vn") {
+      double n[3];
+      read_coords(s, n, 3, 0, "normal", name, ln);
+      vns.push_back({n[0], n[1], n[2]});
+    } else if (kw == "usemtl") {
+      std::string_view mat = s.rest_trimmed();
+      if (mat.empty()) mat = "default";
+      auto [it, added] = material_index.try_emplace(std::string(mat), uint32_t(in.material_names.size()));
+      if (added) in.material_names.emplace_back(mat);
+      material = it->second;
+      if (material != 0 && !any_material) {
+        in.face_materials.assign(in.num_faces(), 0);
+        any_material = true;
+      }
+    } else if (kw == "mtllib") {
+      if (src.mtllib.empty()) src.mtllib = std::string(s.rest_trimmed());
+    } else if (kw == "o" || kw == "g" || kw == "s" || kw == "mg" || kw == "lod" || kw == "usemap" || kw == "maplib" ||
+               kw == "shadow_obj" || kw == "trace_obj" || kw == "bevel" || kw == "c_interp" || kw == "d_interp") {
+      // Grouping and display statements: nothing in them changes the mesh.
+    } else if (kw == "l" || kw == "p") {
+      ++ignored_elements;
+    } else if (kw == "vp" || kw == "cstype" || kw == "deg" || kw == "bmat" || kw == "step" || kw == "curv" ||
+               kw == "curv2" || kw == "surf" || kw == "parm" || kw == "trim" || kw == "hole" || kw == "scrv" ||
+               kw == "sp" || kw == "end" || kw == "con" || kw == "ctech" || kw == "stech") {
+      ++freeform;
+    } else {
+      if (!ignored_unknown++) {
+        first_unknown = std::string(kw);
+        first_unknown_line = ln;
+      }
+    }
+  }
+
+  const size_t nc = in.face_vertices.size();
+  if (any_vt) {
+    in.texcoords.resize(nc);
+    for (size_t c = 0; c < nc; ++c) in.texcoords[c] = corner_vt[c] == kNone ? Vec2{} : vts[corner_vt[c]];
+  }
+  if (any_vn) {
+    in.normals.resize(nc);
+    for (size_t c = 0; c < nc; ++c) in.normals[c] = corner_vn[c] == kNone ? Vec3{} : vns[corner_vn[c]];
+  }
+  if (!any_material) in.material_names.resize(1);
+  if (ignored_elements)
+    src.warnings.push_back(located(name, 0, "ignored " + std::to_string(ignored_elements) +
+                                                " line and point elements (l, p): only faces make the mesh"));
+  if (freeform)
+    src.warnings.push_back(located(name, 0, "ignored " + std::to_string(freeform) +
+                                                " free-form curve and surface statements: only polygons are read"));
+  if (ignored_unknown)
+    src.warnings.push_back(located(name, first_unknown_line,
+                                   "ignored unknown statement " + quote(first_unknown) +
+                                       (ignored_unknown > 1 ? " (and " + std::to_string(ignored_unknown - 1) + " more)" : "")));
+  return build_from_polygons(std::move(src), name, options);
+}
+
+namespace {
+
+// Per-corner values (texture coordinates or normals) shared by equal value, numbered
+// in order of first use so the output is deterministic.
+template <int N>
+struct ValueTable {
+  struct Key {
+    uint64_t bits[N];
+    bool operator==(const Key&) const = default;
+  };
+  struct Hash {
+    size_t operator()(const Key& k) const {
+      uint64_t h = 0x243F6A8885A308D3ull;
+      for (int i = 0; i < N; ++i) h = (h ^ k.bits[i]) * 0x100000001B3ull + (h >> 29);
+      return size_t(h);
+    }
+  };
+  std::unordered_map<Key, uint32_t, Hash> index;
+  std::vector<std::array<double, N>> values;
+  uint32_t id(const std::array<double, N>& v) {
+    Key k;
+    std::array<double, N> norm = v;
+    for (int i = 0; i < N; ++i) {
+      if (norm[i] == 0) norm[i] = 0;  // -0 prints as 0: one entry for both
+      std::memcpy(&k.bits[i], &norm[i], 8);
+    }
+    auto [it, added] = index.try_emplace(k, uint32_t(values.size()));
+    if (added) values.push_back(norm);
+    return it->second;
+  }
+};
+
+}  // namespace
+
+std::string write_obj_text(const Mesh& mesh, const WriteOptions& options, std::vector<std::string>* warnings,
+                           const std::string& mtllib) {
+  if (warnings) add_exactness_warnings(mesh, "OBJ", *warnings);
+  const VertexNumbers vnum(mesh);
+  const bool tex = options.texcoords && mesh.has_texcoords();
+  const bool nrm = options.normals && mesh.has_normals();
+
+  auto written = [&](FaceId f) { return !mesh.is_boundary(f) && !mesh.is_point_sphere(f); };
+
+  // Numbers of the per-corner values, by corner slot.
+  ValueTable<2> vt_table;
+  ValueTable<3> vn_table;
+  std::vector<uint32_t> corner_vt, corner_vn;
+  if (tex || nrm) {
+    if (tex) corner_vt.assign(mesh.corner_capacity(), 0);
+    if (nrm) corner_vn.assign(mesh.corner_capacity(), 0);
+    for (FaceId f : mesh.faces()) {
+      if (!written(f)) continue;
+      for (CornerId c : mesh.face_corners(f)) {
+        if (tex) {
+          const Vec2 t = mesh.texcoord(c);
+          corner_vt[c.idx] = vt_table.id({t.u, t.v});
+        }
+        if (nrm) {
+          const Vec3 n = mesh.normal(c);
+          corner_vn[c.idx] = vn_table.id({n.x, n.y, n.z});
+        }
+      }
+    }
+  }
+
+  OutBuffer out(mesh.num_vertices() * 40 + mesh.num_corners() * 9 + mesh.num_faces() * 4 + 256);
+  if (!mtllib.empty()) {
+    out.append("mtllib ");
+    out.append(mtllib);
+    out.put_char('\n');
+  }
+  for (VertexId v : mesh.vertices()) {
+    const Vec3& p = mesh.position(v);
+    char* c = out.room(3 * 32 + 8);
+    *c++ = 'v';
+    *c++ = ' ';
+    c = format_double(c, p.x);
+    *c++ = ' ';
+    c = format_double(c, p.y);
+    *c++ = ' ';
+    c = format_double(c, p.z);
+    *c++ = '\n';
+    out.commit(c);
+  }
+  for (const auto& t : vt_table.values) {
+    char* c = out.room(2 * 32 + 8);
+    *c++ = 'v';
+    *c++ = 't';
+    *c++ = ' ';
+    c = format_double(c, t[0]);
+    *c++ = ' ';
+    c = format_double(c, t[1]);
+    *c++ = '\n';
+    out.commit(c);
+  }
+  for (const auto& n : vn_table.values) {
+    char* c = out.room(3 * 32 + 8);
+    *c++ = 'v';
+    *c++ = 'n';
+    *c++ = ' ';
+    c = format_double(c, n[0]);
+    *c++ = ' ';
+    c = format_double(c, n[1]);
+    *c++ = ' ';
+    c = format_double(c, n[2]);
+    *c++ = '\n';
+    out.commit(c);
+  }
+  uint32_t material = 0;
+  for (FaceId f : mesh.faces()) {
+    if (!written(f)) continue;
+    if (mesh.material(f) != material) {
+      material = mesh.material(f);
+      out.append("usemtl ");
+      out.append(mesh.material_names()[material]);
+      out.put_char('\n');
+    }
+    out.put_char('f');
+    for (CornerId k : mesh.face_corners(f)) {
+      char* c = out.room(3 * 24 + 4);
+      *c++ = ' ';
+      c = format_uint(c, uint64_t(vnum[mesh.vertex(k)]) + 1);
+      if (tex || nrm) {
+        *c++ = '/';
+        if (tex) c = format_uint(c, uint64_t(corner_vt[k.idx]) + 1);
+        if (nrm) {
+          *c++ = '/';
+          c = format_uint(c, uint64_t(corner_vn[k.idx]) + 1);
+        }
+      }
+      out.commit(c);
+    }
+    out.put_char('\n');
+  }
+  return out.take();
+}
+
+}  // namespace topmod

@@ -1,0 +1,166 @@
+#include "io/polygon_source.h"
+
+#include <cmath>
+#include <unordered_map>
+
+#include "io/text_scan.h"
+
+namespace topmod::io_detail {
+namespace {
+
+constexpr uint32_t kNone = Mesh::kNone;
+
+struct CellKey {
+  int64_t x, y, z;
+  bool operator==(const CellKey&) const = default;
+};
+struct CellHash {
+  size_t operator()(const CellKey& k) const {
+    uint64_t h = uint64_t(k.x) * 0x9E3779B97F4A7C15ull ^ uint64_t(k.y) * 0xC2B2AE3D27D4EB4Full ^
+                 uint64_t(k.z) * 0x165667B19E3779F9ull;
+    return size_t(h ^ (h >> 31));
+  }
+};
+
+int64_t cell_of(double v, double epsilon) {
+  // Far-away points share the clamped cells; the distance test keeps that correct.
+  const double q = std::floor(v / epsilon);
+  if (!(q > -4e18)) return int64_t(-4e18);
+  if (!(q < 4e18)) return int64_t(4e18);
+  return int64_t(q);
+}
+
+}  // namespace
+
+size_t weld_vertices(PolygonSource& src, double epsilon, size_t* dropped_faces) {
+  PolygonMeshInput& in = src.input;
+  const size_t n = in.positions.size();
+  std::vector<uint32_t> map(n);
+  std::vector<Vec3> kept;
+  kept.reserve(n);
+  std::vector<uint32_t> next_in_cell;  // per kept vertex: the next kept vertex in its cell
+  next_in_cell.reserve(n);
+  std::unordered_map<CellKey, uint32_t, CellHash> head;
+  head.reserve(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3& p = in.positions[i];
+    const CellKey c{cell_of(p.x, epsilon), cell_of(p.y, epsilon), cell_of(p.z, epsilon)};
+    // A point closer than epsilon lies in this cell or one of its 26 neighbours.
+    uint32_t found = kNone;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto it = head.find(CellKey{c.x + dx, c.y + dy, c.z + dz});
+          if (it == head.end()) continue;
+          for (uint32_t r = it->second; r != kNone; r = next_in_cell[r])
+            if (r < found && distance(p, kept[r]) < epsilon) found = r;
+        }
+    if (found != kNone) {
+      map[i] = found;
+      continue;
+    }
+    const uint32_t r = uint32_t(kept.size());
+    kept.push_back(p);
+    auto [it, inserted] = head.try_emplace(c, r);
+    next_in_cell.push_back(inserted ? kNone : it->second);
+    it->second = r;
+    map[i] = r;
+  }
+  const size_t merged = n - kept.size();
+  in.positions = std::move(kept);
+
+  // Rewrite the faces; welding can make neighbouring corners equal.
+  const bool tex = !in.texcoords.empty(), nrm = !in.normals.empty(), mat = !in.face_materials.empty();
+  std::vector<uint32_t> offsets{0}, verts;
+  std::vector<Vec2> texcoords;
+  std::vector<Vec3> normals;
+  std::vector<uint32_t> materials;
+  std::vector<uint64_t> lines;
+  verts.reserve(in.face_vertices.size());
+  size_t dropped = 0;
+  for (size_t f = 0; f < in.num_faces(); ++f) {
+    const size_t start = verts.size();
+    for (uint32_t c = in.face_offsets[f]; c < in.face_offsets[f + 1]; ++c) {
+      const uint32_t v = map[in.face_vertices[c]];
+      if (verts.size() > start && verts.back() == v) continue;
+      verts.push_back(v);
+      if (tex) texcoords.push_back(in.texcoords[c]);
+      if (nrm) normals.push_back(in.normals[c]);
+    }
+    while (verts.size() > start + 1 && verts.back() == verts[start]) {
+      verts.pop_back();
+      if (tex) texcoords.pop_back();
+      if (nrm) normals.pop_back();
+    }
+    if (verts.size() - start < 3) {
+      verts.resize(start);
+      if (tex) texcoords.resize(start);
+      if (nrm) normals.resize(start);
+      ++dropped;
+      continue;
+    }
+    offsets.push_back(uint32_t(verts.size()));
+    if (mat) materials.push_back(in.face_materials[f]);
+    lines.push_back(src.face_line[f]);
+  }
+  in.face_offsets = std::move(offsets);
+  in.face_vertices = std::move(verts);
+  in.texcoords = std::move(texcoords);
+  in.normals = std::move(normals);
+  in.face_materials = std::move(materials);
+  src.face_line = std::move(lines);
+  if (dropped_faces) *dropped_faces = dropped;
+  return merged;
+}
+
+ReadResult build_from_polygons(PolygonSource&& src, const std::string& name, const ReadOptions& options) {
+  ReadResult r;
+  r.warnings = std::move(src.warnings);
+  r.mtllib = std::move(src.mtllib);
+  if (!(options.weld_epsilon >= 0) || !std::isfinite(options.weld_epsilon))
+    throw InvalidInput("weld epsilon must be a finite number >= 0 (got " + std::to_string(options.weld_epsilon) + ")");
+  if (src.input.num_faces() == 0) {
+    const size_t nv = src.input.positions.size();
+    fail(name, 0,
+         nv == 0 ? std::string("the file holds no faces and no vertices: there is no mesh to read")
+                 : "the file holds no faces (only " + std::to_string(nv) + " vertices): a mesh needs at least one face");
+  }
+  if (options.weld_epsilon > 0) {
+    r.welded_vertices = weld_vertices(src, options.weld_epsilon, &r.dropped_faces);
+    if (r.welded_vertices) {
+      char eps[32];
+      *format_double(eps, options.weld_epsilon) = 0;
+      r.warnings.push_back(located(name, 0, "welded " + std::to_string(r.welded_vertices) +
+                                                " vertices into earlier ones closer than " + eps));
+    }
+    if (r.dropped_faces)
+      r.warnings.push_back(located(name, 0, "dropped " + std::to_string(r.dropped_faces) +
+                                                " faces that welding left with fewer than three corners"));
+    if (src.input.num_faces() == 0) fail(name, 0, "welding left no face with three or more corners");
+  }
+  BuildOptions bo;
+  bo.reorient = options.reorient;
+  bo.close_boundaries = options.close_boundaries;
+  bo.drop_unused_vertices = true;
+  BuildReport rep;
+  try {
+    r.mesh = build_polygon_mesh(src.input, bo, &rep);
+  } catch (const BuildError& e) {
+    const uint64_t line = e.face >= 0 && size_t(e.face) < src.face_line.size() ? src.face_line[size_t(e.face)] : 0;
+    fail(name, line, e.what());
+  }
+  r.dropped_vertices = rep.dropped_vertices;
+  r.reoriented_faces = rep.reoriented_faces;
+  r.boundary_faces = rep.boundary_faces;
+  if (rep.dropped_vertices)
+    r.warnings.push_back(located(name, 0, "dropped " + std::to_string(rep.dropped_vertices) + " vertices that no face uses"));
+  if (rep.reoriented_faces)
+    r.warnings.push_back(located(name, 0, "turned " + std::to_string(rep.reoriented_faces) +
+                                              " faces round to agree with the first face (they were wound inconsistently)"));
+  if (rep.boundary_faces)
+    r.warnings.push_back(located(name, 0, "the mesh is open: closed " + std::to_string(rep.boundary_faces) +
+                                              " boundary loops with boundary faces (left out again when saved as OBJ or OFF)"));
+  return r;
+}
+
+}  // namespace topmod::io_detail

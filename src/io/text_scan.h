@@ -1,0 +1,168 @@
+#pragma once
+// Internal to src/io: the pieces every text reader shares. A file is read whole into
+// memory and scanned in place: lines are views into that buffer and numbers are
+// parsed with std::from_chars, so reading allocates nothing per line.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <string_view>
+
+#include "dlfl/errors.h"
+
+namespace topmod::io_detail {
+
+// "NAME:LINE: what" (or "NAME: what" for line 0).
+[[noreturn]] void fail(const std::string& name, uint64_t line, const std::string& what);
+std::string located(const std::string& name, uint64_t line, const std::string& what);
+
+// A token for an error message: quoted, cut to 40 characters, unprintable bytes as \xNN.
+std::string quote(std::string_view token);
+
+// Checks that `text` is 8-bit text (ASCII or UTF-8) and returns it without a UTF-8
+// byte order mark. UTF-16/UTF-32 and binary data (NUL bytes) are refused naming the file.
+std::string_view checked_text(std::string_view text, const std::string& name, const char* format);
+
+// Splits text into lines. The terminator is "\n" (a "\r" before it is dropped);
+// a file with no "\n" but with "\r" (old Mac text) is split at "\r". The last line
+// needs no terminator.
+class LineReader {
+ public:
+  explicit LineReader(std::string_view text)
+      : p_(text.data()), end_(text.data() + text.size()),
+        sep_(std::memchr(text.data(), '\n', text.size()) == nullptr ? '\r' : '\n') {}
+  bool next(std::string_view& line) {
+    if (p_ >= end_) return false;
+    const char* eol = static_cast<const char*>(std::memchr(p_, sep_, size_t(end_ - p_)));
+    const char* stop = eol ? eol : end_;
+    const char* last = stop;
+    if (last > p_ && last[-1] == '\r') --last;
+    line = std::string_view(p_, size_t(last - p_));
+    p_ = eol ? eol + 1 : end_;
+    ++line_;
+    return true;
+  }
+  uint64_t line_number() const { return line_; }  // of the line last returned, from 1
+  // The bytes not yet returned.
+  size_t remaining() const { return size_t(end_ - p_); }
+
+ private:
+  const char* p_;
+  const char* end_;
+  char sep_;
+  uint64_t line_ = 0;
+};
+
+inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+// A cursor over one line.
+struct Scanner {
+  const char* p;
+  const char* end;
+  explicit Scanner(std::string_view s) : p(s.data()), end(s.data() + s.size()) {}
+
+  void skip_blanks() {
+    while (p < end && is_blank(*p)) ++p;
+  }
+  // Blanks and commas (TopMod's own OBJ files separate coordinates with commas).
+  void skip_separators() {
+    while (p < end && (is_blank(*p) || *p == ',')) ++p;
+  }
+  bool at_end() const { return p >= end; }
+  // At the end, or at a comment that runs to the end of the line.
+  bool at_end_or_comment() const { return p >= end || *p == '#'; }
+  std::string_view word() {
+    const char* b = p;
+    while (p < end && !is_blank(*p)) ++p;
+    return std::string_view(b, size_t(p - b));
+  }
+  std::string_view rest_trimmed() {
+    skip_blanks();
+    const char* e = end;
+    while (e > p && is_blank(e[-1])) --e;
+    return std::string_view(p, size_t(e - p));
+  }
+  // The text of the token at the cursor (for messages).
+  std::string_view token_here(char extra_sep = ' ') const {
+    const char* e = p;
+    while (e < end && !is_blank(*e) && *e != extra_sep) ++e;
+    return std::string_view(p, size_t(e - p));
+  }
+
+  // A decimal floating-point number (an optional '+' is allowed). False when the
+  // text at the cursor is not a number; the cursor then stays put.
+  bool number(double& out) {
+    const char* b = p;
+    if (b < end && *b == '+') ++b;
+    auto r = std::from_chars(b, end, out, std::chars_format::general);
+    if (r.ec == std::errc::result_out_of_range) {
+      // from_chars leaves `out` unset: a value too small to represent is zero, one
+      // too large is infinite (which readers refuse as a non-finite coordinate).
+      const bool negative = *b == '-';
+      bool tiny = false;
+      for (const char* q = b; q < r.ptr; ++q)
+        if ((*q == 'e' || *q == 'E') && q + 1 < r.ptr) tiny = q[1] == '-';
+      out = tiny ? (negative ? -0.0 : 0.0) : (negative ? -HUGE_VAL : HUGE_VAL);
+    } else if (r.ec != std::errc()) {
+      return false;
+    }
+    p = r.ptr;
+    return true;
+  }
+  // A decimal integer with an optional sign.
+  bool integer(int64_t& out) {
+    const char* b = p;
+    if (b < end && *b == '+') ++b;
+    auto r = std::from_chars(b, end, out);
+    if (r.ec != std::errc()) return false;
+    p = r.ptr;
+    return true;
+  }
+  // True when the cursor is at a token boundary (end, blank, or `extra` if given).
+  bool at_boundary(char extra = 0, char extra2 = 0) const {
+    return p >= end || is_blank(*p) || (extra && *p == extra) || (extra2 && *p == extra2) || *p == '#';
+  }
+};
+
+// Shortest text that parses back to exactly the same double (C locale).
+inline char* format_double(char* out, double v) {
+  if (v == 0) v = 0;  // "-0" and "0" are the same point; keep files free of "-0"
+  return std::to_chars(out, out + 32, v).ptr;
+}
+inline char* format_uint(char* out, uint64_t v) { return std::to_chars(out, out + 24, v).ptr; }
+
+// A growing output buffer written through a raw cursor (no per-item allocation).
+class OutBuffer {
+ public:
+  explicit OutBuffer(size_t reserve = 1 << 16) { buf_.resize(reserve); }
+  // Room for n more bytes; returns the cursor.
+  char* room(size_t n) {
+    if (len_ + n > buf_.size()) buf_.resize(std::max(buf_.size() * 2, len_ + n));
+    return buf_.data() + len_;
+  }
+  void commit(char* cursor) { len_ = size_t(cursor - buf_.data()); }
+  void append(std::string_view s) {
+    char* c = room(s.size());
+    std::memcpy(c, s.data(), s.size());
+    len_ += s.size();
+  }
+  void put_uint(uint64_t v) { commit(format_uint(room(24), v)); }
+  void put_double(double v) { commit(format_double(room(32), v)); }
+  void put_char(char ch) {
+    char* c = room(1);
+    *c = ch;
+    ++len_;
+  }
+  std::string take() {
+    buf_.resize(len_);
+    return std::move(buf_);
+  }
+
+ private:
+  std::string buf_;
+  size_t len_ = 0;
+};
+
+}  // namespace topmod::io_detail
