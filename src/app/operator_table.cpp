@@ -1,0 +1,26 @@
+#include "app/operator_table.h"
+
+#include "ops/primitives.h"
+
+namespace topmod {
+
+namespace {
+
+Registry build_registry() {
+  Registry reg;
+  register_core_operators(reg);
+  register_primitive_operators(reg);
+  // Each operator family adds its one line here (and its header above), in the
+  // order its category should appear in --list-ops and the GUI's menus:
+  //   register_<family>_operators(reg);
+  return reg;
+}
+
+}  // namespace
+
+const Registry& operator_registry() {
+  static const Registry reg = build_registry();
+  return reg;
+}
+
+}  // namespace topmod

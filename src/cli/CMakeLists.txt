@@ -1,0 +1,6 @@
+# topmod-cli: the registry's operators, headless. Built into the top of the build tree
+# (build/topmod-cli), where docs/cli.md and the tests expect it.
+add_executable(topmod-cli main.cpp)
+target_link_libraries(topmod-cli PRIVATE topmod_app)
+set_target_properties(topmod-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+topmod_warnings(topmod-cli)

@@ -1,0 +1,380 @@
+// topmod-cli: the operators of the registry, headless and scriptable.
+//
+//   topmod-cli [INPUT | --primitive NAME[:k=v,...]] [--weld EPS] [--op NAME[:k=v,...]]...
+//              [-o OUTPUT] [--stats] [--time] [--list-ops [--json]]
+//
+// Exit status: 0 done; 1 an operator refused its input (the mesh is left as it was
+// before that operator, nothing is written); 2 a bad file or bad usage. Errors go to
+// stderr as one line starting "topmod-cli: error: ". docs/cli.md has the details.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "app/operator_table.h"
+#include "dlfl/errors.h"
+#include "dlfl/stats.h"
+#include "dlfl/validate.h"
+#include "io/mesh_io.h"
+
+namespace topmod {
+namespace {
+
+constexpr int kExitDone = 0;
+constexpr int kExitRefused = 1;
+constexpr int kExitUsage = 2;
+
+const char* const kUsage =
+    "usage: topmod-cli [INPUT | --primitive NAME[:k=v,...]] [--weld EPS] [--op NAME[:k=v,...]]...\n"
+    "                  [-o OUTPUT] [--stats] [--time] [--list-ops [--json]]\n"
+    "\n"
+    "  INPUT                 a mesh file: .obj, .off or .dlfl (without INPUT or --primitive: an empty mesh)\n"
+    "  --primitive NAME:...  start from a primitive (see the Primitives of --list-ops)\n"
+    "  --weld EPS            when reading INPUT, merge vertices closer than EPS\n"
+    "  --op NAME:k=v,...     apply an operator; repeat to apply several, in order\n"
+    "  -o, --output OUTPUT   write the result (.obj, .off, .dlfl)\n"
+    "  --stats               print the result's statistics as one JSON object\n"
+    "  --time                add the time of each step (milliseconds) to that object\n"
+    "  --list-ops            list every operator with its parameters; --json for JSON\n"
+    "  -h, --help            this text\n"
+    "\n"
+    "Elements are numbered by rank among the live ones (face=3, edge=7, vertex=4);\n"
+    "a corner is f1=FACE,c1=K: the K-th corner walking FACE from its first corner.\n"
+    "Exit status: 0 done, 1 an operator refused its input, 2 a bad file or bad usage.\n";
+
+// Bad usage or a bad file: exit 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  std::string input;
+  std::string primitive;
+  std::optional<double> weld;
+  std::vector<std::string> ops;
+  std::string output;
+  bool stats = false, time = false, list_ops = false, json = false, help = false;
+};
+
+// One entry per flag: a new flag (say --render) is one more entry here and one more
+// step in run() below.
+struct Flag {
+  std::vector<std::string> names;
+  const char* value;  // the value's name in messages; nullptr when the flag takes none
+  std::function<void(Options&, const std::string&)> set;
+};
+
+double parse_weld(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != 0 || !(v >= 0) || v > 1e300)
+    throw UsageError("--weld " + text + " is invalid: expected a distance >= 0");
+  return v;
+}
+
+const std::vector<Flag>& flags() {
+  static const std::vector<Flag> table{
+      {{"--primitive"}, "NAME[:k=v,...]", [](Options& o, const std::string& v) {
+         if (!o.primitive.empty()) throw UsageError("--primitive is given twice");
+         o.primitive = v;
+       }},
+      {{"--weld"}, "EPS", [](Options& o, const std::string& v) { o.weld = parse_weld(v); }},
+      {{"--op"}, "NAME[:k=v,...]", [](Options& o, const std::string& v) { o.ops.push_back(v); }},
+      {{"-o", "--output"}, "OUTPUT", [](Options& o, const std::string& v) {
+         if (!o.output.empty()) throw UsageError("-o is given twice");
+         o.output = v;
+       }},
+      {{"--stats"}, nullptr, [](Options& o, const std::string&) { o.stats = true; }},
+      {{"--time"}, nullptr, [](Options& o, const std::string&) { o.time = true; }},
+      {{"--list-ops"}, nullptr, [](Options& o, const std::string&) { o.list_ops = true; }},
+      {{"--json"}, nullptr, [](Options& o, const std::string&) { o.json = true; }},
+      {{"-h", "--help"}, nullptr, [](Options& o, const std::string&) { o.help = true; }},
+  };
+  return table;
+}
+
+Options parse_arguments(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (arg.size() > 1 && arg[0] == '-') {
+      // "--flag=value" and "--flag value" both work.
+      std::string name = arg, value;
+      bool inline_value = false;
+      if (size_t eq = arg.find('='); arg.rfind("--", 0) == 0 && eq != std::string::npos) {
+        name = arg.substr(0, eq);
+        value = arg.substr(eq + 1);
+        inline_value = true;
+      }
+      const Flag* flag = nullptr;
+      for (const auto& f : flags())
+        for (const auto& n : f.names)
+          if (n == name) flag = &f;
+      if (!flag) throw UsageError("unknown option '" + name + "' (see --help)");
+      if (flag->value && !inline_value) {
+        if (i + 1 >= argc) throw UsageError(name + " needs a value: " + name + " " + flag->value);
+        value = argv[++i];
+      } else if (!flag->value && inline_value) {
+        throw UsageError(name + " takes no value");
+      }
+      flag->set(o, value);
+      continue;
+    }
+    if (!o.input.empty()) throw UsageError("more than one input file: '" + o.input + "' and '" + arg + "'");
+    o.input = arg;
+  }
+  if (!o.input.empty() && !o.primitive.empty())
+    throw UsageError("give an input file or --primitive, not both");
+  if (o.weld && o.input.empty()) throw UsageError("--weld applies to reading an input file, and none is given");
+  if (o.json && !o.list_ops) throw UsageError("--json goes with --list-ops (--stats always prints JSON)");
+  return o;
+}
+
+// One operator call, resolved before any work so that a misspelt name late in the
+// list is reported at once.
+struct OpCall {
+  std::string text;  // as given
+  const OperatorSpec* spec = nullptr;
+  std::map<std::string, std::string> raw;
+};
+
+OpCall resolve(const Registry& reg, const std::string& text, bool primitive) {
+  OpCall call;
+  call.text = text;
+  std::string name;
+  try {
+    std::tie(name, call.raw) = split_op_argument(text);
+  } catch (const InvalidInput& e) {
+    throw UsageError(e.what());
+  }
+  if (name.empty()) throw UsageError("'" + text + "' names no operator");
+  call.spec = reg.find(name);
+  if (!call.spec)
+    throw UsageError("unknown " + std::string(primitive ? "primitive" : "operator") + " '" + name +
+                     "' (--list-ops lists them)");
+  if (primitive && !call.spec->creates_mesh)
+    throw UsageError("'" + name + "' is not a primitive (it changes a mesh; use --op " + name + ")");
+  return call;
+}
+
+// A refusal by an operator: exit 1.
+struct Refusal {
+  std::string message;
+};
+
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
+// Parses the call's parameters against the current mesh and runs it; the registry
+// restores the mesh if the operator throws.
+OperatorResult apply(const OpCall& call, Mesh& mesh) {
+  const std::string& name = call.spec->name;
+  auto named = [&](const std::string& what) {
+    return what.rfind(name + ":", 0) == 0 ? what : name + ": " + what;
+  };
+  try {
+    ParamValues values = parse_params(*call.spec, mesh, call.raw);
+    return run_operator(*call.spec, mesh, values);
+  } catch (const InvalidInput& e) {
+    throw Refusal{named(e.what())};
+  } catch (const PreconditionError& e) {
+    throw Refusal{named(e.what())};
+  } catch (const Cancelled& e) {
+    throw Refusal{named(e.what())};
+  }
+}
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+struct Timings {
+  double read = 0, write = 0;
+  std::vector<double> ops;
+};
+
+std::string json_string(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"': o += "\\\""; break;
+      case '\\': o += "\\\\"; break;
+      case '\n': o += "\\n"; break;
+      case '\t': o += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", c);
+          o += buf;
+        } else {
+          o += c;
+        }
+    }
+  }
+  return o + "\"";
+}
+
+std::string json_histogram(const std::map<uint32_t, size_t>& h) {
+  std::ostringstream o;
+  o << "{";
+  bool first = true;
+  for (const auto& [k, n] : h) {
+    o << (first ? "" : ", ") << "\"" << k << "\": " << n;
+    first = false;
+  }
+  o << "}";
+  return o.str();
+}
+
+std::string json_ms(double v) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(3);
+  o << v;
+  return o.str();
+}
+
+std::string timings_json(const Timings& t) {
+  std::ostringstream o;
+  o << "{\"read\": " << json_ms(t.read) << ", \"ops\": [";
+  for (size_t i = 0; i < t.ops.size(); ++i) o << (i ? ", " : "") << json_ms(t.ops[i]);
+  o << "], \"write\": " << json_ms(t.write) << "}";
+  return o.str();
+}
+
+// The --stats object. `refused` names the operator that stopped the run, if any.
+std::string stats_json(const Mesh& mesh, const Timings* timings, const std::string& refused, size_t refused_index) {
+  const MeshStats s = compute_stats(mesh);
+  const ValidationReport report = validate(mesh);
+  std::ostringstream o;
+  o << "{\n";
+  o << "  \"vertices\": " << s.vertices << ",\n";
+  o << "  \"edges\": " << s.edges << ",\n";
+  o << "  \"faces\": " << s.faces << ",\n";
+  o << "  \"corners\": " << s.corners << ",\n";
+  o << "  \"components\": " << s.components << ",\n";
+  o << "  \"genus\": " << s.genus << ",\n";
+  o << "  \"component_genus\": [";
+  for (size_t i = 0; i < s.component_genus.size(); ++i) o << (i ? ", " : "") << s.component_genus[i];
+  o << "],\n";
+  o << "  \"euler\": " << s.euler << ",\n";
+  o << "  \"point_spheres\": " << s.point_spheres << ",\n";
+  o << "  \"boundary_faces\": " << s.boundary_faces << ",\n";
+  o << "  \"face_degrees\": " << json_histogram(s.face_degrees) << ",\n";
+  o << "  \"valences\": " << json_histogram(s.valences) << ",\n";
+  o << "  \"valid\": " << (report.ok() ? "true" : "false");
+  if (!report.ok()) {
+    o << ",\n  \"problems\": [";
+    for (size_t i = 0; i < report.problems.size(); ++i) o << (i ? ", " : "") << json_string(report.problems[i]);
+    o << "]";
+  }
+  if (!refused.empty())
+    o << ",\n  \"refused_op\": {\"index\": " << refused_index << ", \"name\": " << json_string(refused) << "}";
+  if (timings) o << ",\n  \"timings_ms\": " << timings_json(*timings);
+  o << "\n}\n";
+  return o.str();
+}
+
+void warn(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::cerr << "topmod-cli: warning: " << one_line(w) << "\n";
+}
+
+int run(int argc, char** argv) {
+  const Options opt = parse_arguments(argc, argv);
+  if (opt.help) {
+    std::cout << kUsage;
+    return kExitDone;
+  }
+  const Registry& reg = operator_registry();
+  if (opt.list_ops) {
+    std::cout << describe_registry(reg, opt.json);
+    return kExitDone;
+  }
+
+  std::optional<OpCall> primitive;
+  if (!opt.primitive.empty()) primitive = resolve(reg, opt.primitive, true);
+  std::vector<OpCall> calls;
+  for (const auto& text : opt.ops) calls.push_back(resolve(reg, text, false));
+
+  Timings timings;
+  Mesh mesh;
+
+  // The source: a file, a primitive or nothing (an empty mesh).
+  auto t0 = Clock::now();
+  if (!opt.input.empty()) {
+    ReadOptions ro;
+    if (opt.weld) ro.weld_epsilon = *opt.weld;
+    try {
+      ReadResult r = read_mesh(opt.input, ro);
+      warn(r.warnings);
+      mesh = std::move(r.mesh);
+    } catch (const Error& e) {
+      // IoError, or anything else a reader lets through: the file is bad.
+      throw UsageError(e.what());
+    }
+  } else if (primitive) {
+    try {
+      apply(*primitive, mesh);
+    } catch (const Refusal& r) {
+      std::cerr << "topmod-cli: error: " << one_line(r.message) << "\n";
+      return kExitRefused;
+    }
+  }
+  timings.read = ms_since(t0);
+
+  // The operators, in order. The first refusal stops the run: nothing is written, and
+  // --stats describes the mesh as it was before the refused operator.
+  for (size_t i = 0; i < calls.size(); ++i) {
+    t0 = Clock::now();
+    try {
+      OperatorResult r = apply(calls[i], mesh);
+      if (!r.message.empty()) std::cerr << "topmod-cli: " << calls[i].spec->name << ": " << one_line(r.message) << "\n";
+    } catch (const Refusal& r) {
+      std::cerr << "topmod-cli: error: " << one_line(r.message) << "\n";
+      if (opt.stats) std::cout << stats_json(mesh, nullptr, calls[i].spec->name, i);
+      return kExitRefused;
+    }
+    timings.ops.push_back(ms_since(t0));
+  }
+
+  if (!opt.output.empty()) {
+    t0 = Clock::now();
+    try {
+      warn(write_mesh(opt.output, mesh));
+    } catch (const Error& e) {
+      throw UsageError(e.what());
+    }
+    timings.write = ms_since(t0);
+  }
+
+  if (opt.stats) std::cout << stats_json(mesh, opt.time ? &timings : nullptr, "", 0);
+  else if (opt.time) std::cout << "{\"timings_ms\": " << timings_json(timings) << "}\n";
+  return kExitDone;
+}
+
+}  // namespace
+}  // namespace topmod
+
+int main(int argc, char** argv) {
+  try {
+    return topmod::run(argc, argv);
+  } catch (const topmod::UsageError& e) {
+    std::cerr << "topmod-cli: error: " << topmod::one_line(e.what()) << "\n";
+    return topmod::kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "topmod-cli: error: internal error: " << topmod::one_line(e.what()) << "\n";
+    return topmod::kExitRefused;
+  }
+}
