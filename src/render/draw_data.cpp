@@ -1,0 +1,331 @@
+#include "render/draw_data.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace topmod {
+
+uint32_t pack_normal(const Vec3& n) {
+  auto q = [](double x) { return uint32_t(int32_t(std::lround(std::clamp(x, -1.0, 1.0) * 511.0)) & 0x3ff); };
+  return q(n.x) | (q(n.y) << 10) | (q(n.z) << 20);
+}
+
+size_t SlotRanges::slots() const {
+  size_t s = 0;
+  for (auto [a, b] : ranges) s += b - a;
+  return s;
+}
+
+void SlotRanges::assign(std::vector<uint32_t>& slots, uint32_t gap) {
+  ranges.clear();
+  std::sort(slots.begin(), slots.end());
+  for (uint32_t s : slots) {
+    if (!ranges.empty() && s <= ranges.back().second + gap) ranges.back().second = std::max(ranges.back().second, s + 1);
+    else ranges.push_back({s, s + 1});
+  }
+}
+
+size_t MeshDrawData::Changes::bytes() const {
+  return corners.slots() * (sizeof(DrawVertex) + 5 * sizeof(uint32_t)) + vertices.slots() * sizeof(uint32_t) +
+         face_states.slots() + edge_states.slots() + vertex_states.slots();
+}
+
+namespace {
+
+// Newell's normal: area-weighted, so summing it over a vertex's faces weights big faces more.
+Vec3 newell_normal(const Mesh& m, FaceId f) {
+  Vec3 n;
+  for (CornerId c : m.face_corners(f)) {
+    const Vec3& a = m.position(m.vertex(c));
+    const Vec3& b = m.position(m.vertex(m.next(c)));
+    n.x += (a.y - b.y) * (a.z + b.z);
+    n.y += (a.z - b.z) * (a.x + b.x);
+    n.z += (a.x - b.x) * (a.y + b.y);
+  }
+  return n;
+}
+
+}  // namespace
+
+void MeshDrawData::reset() {
+  built_ = false;
+  vertices_.clear();
+  triangles_.clear();
+  lines_.clear();
+  points_.clear();
+  face_states_.clear();
+  edge_states_.clear();
+  vertex_states_.clear();
+  highlight_ = {};
+}
+
+void MeshDrawData::set_state(std::vector<uint8_t>& states, std::vector<uint32_t>& dirty, uint32_t slot, uint8_t value) {
+  if (slot >= states.size() || states[slot] == value) return;
+  states[slot] = value;
+  if (!full_) dirty.push_back(slot);
+}
+
+void MeshDrawData::write_face(const Mesh& m, FaceId f) {
+  const CornerId c0 = m.first_corner(f);
+  const uint32_t n = m.degree(f);
+  uint32_t i = 0;
+  for (CornerId c : m.face_corners(f)) {
+    uint32_t* t = &triangles_[3 * size_t(c.idx)];
+    if (i >= 1 && i + 1 < n) {
+      t[0] = c0.idx;
+      t[1] = c.idx;
+      t[2] = m.next(c).idx;
+    } else {
+      t[0] = t[1] = t[2] = 0;
+    }
+    vertices_[c.idx].face = f.idx;
+    write_corner_line(m, c.idx);
+    if (!full_) dirty_corners_.push_back(c.idx);
+    ++i;
+  }
+  const uint8_t st = face_states_[f.idx] & ~kStateHidden;
+  set_state(face_states_, dirty_face_states_, f.idx, st);
+}
+
+void MeshDrawData::write_corner_line(const Mesh& m, uint32_t c) {
+  const CornerId k(c);
+  const bool live_edge = m.is_alive(k) && m.is_primary(k);
+  lines_[2 * size_t(c)] = live_edge ? c : 0;
+  lines_[2 * size_t(c) + 1] = live_edge ? m.next(k).idx : 0;
+  const uint8_t st = live_edge ? (edge_states_[c] & ~kStateHidden) : uint8_t(kStateHidden);
+  set_state(edge_states_, dirty_edge_states_, c, st);
+}
+
+void MeshDrawData::write_vertex(const Mesh& m, uint32_t vi) {
+  const VertexId v(vi);
+  if (!m.is_alive(v)) {
+    points_[vi] = 0;
+    set_state(vertex_states_, dirty_vertex_states_, vi, kStateHidden);
+    if (!full_) dirty_vertices_.push_back(vi);
+    return;
+  }
+  Vec3 n;
+  if (!m.is_point_sphere(v))
+    for (CornerId c : m.vertex_corners(v)) n += newell_normal(m, m.face(c));
+  n = unit(n);
+  if (n == Vec3{}) n = {0, 0, 1};
+  const uint32_t packed = pack_normal(n);
+  const Vec3& p = m.position(v);
+  for (CornerId c : m.vertex_corners(v)) {
+    DrawVertex& d = vertices_[c.idx];
+    d.position[0] = float(p.x);
+    d.position[1] = float(p.y);
+    d.position[2] = float(p.z);
+    d.normal = packed;
+    if (has_texcoords_) {
+      const Vec2 t = m.texcoord(c);
+      d.uv[0] = float(t.u);
+      d.uv[1] = float(t.v);
+    }
+    if (!full_) dirty_corners_.push_back(c.idx);
+  }
+  points_[vi] = m.corner(v).idx;
+  set_state(vertex_states_, dirty_vertex_states_, vi, vertex_states_[vi] & ~kStateHidden);
+  if (!full_) dirty_vertices_.push_back(vi);
+}
+
+void MeshDrawData::full_rebuild(const Mesh& m) {
+  full_ = true;
+  has_texcoords_ = m.has_texcoords();
+  const size_t nc = m.corner_capacity(), nf = m.face_capacity(), nv = m.vertex_capacity();
+  vertices_.assign(nc, DrawVertex{});
+  triangles_.assign(3 * nc, 0);
+  lines_.assign(2 * nc, 0);
+  points_.assign(nv, 0);
+  face_states_.assign(nf, kStateHidden);
+  edge_states_.assign(nc, kStateHidden);
+  vertex_states_.assign(nv, kStateHidden);
+  for (FaceId f : m.faces()) write_face(m, f);
+  for (uint32_t v = 0; v < nv; ++v) write_vertex(m, v);
+  shadow_corners_ = m.corner_records();
+  shadow_faces_ = m.face_records();
+  shadow_vertex_corner_ = m.vertex_corner_records();
+  shadow_positions_ = m.positions();
+  shadow_texcoords_ = m.texcoord_records();
+  built_ = true;
+  // Selections made on the previous mesh are re-applied to this one where they exist.
+  Highlight h = highlight_;
+  highlight_ = {};
+  set_highlight(m, h);
+}
+
+DrawUpdateStats MeshDrawData::update(const Mesh& m) {
+  DrawUpdateStats stats;
+  const size_t oc = shadow_corners_.size(), of = shadow_faces_.size(), ov = shadow_positions_.size();
+  const size_t nc = m.corner_capacity(), nf = m.face_capacity(), nv = m.vertex_capacity();
+  if (!built_ || nc < oc || nf < of || nv < ov || m.has_texcoords() != has_texcoords_) {
+    full_rebuild(m);
+    stats.full = true;
+    stats.corner_slots = nc;
+    stats.vertex_slots = nv;
+    return stats;
+  }
+  vertices_.resize(nc, DrawVertex{});
+  triangles_.resize(3 * nc, 0);
+  lines_.resize(2 * nc, 0);
+  points_.resize(nv, 0);
+  face_states_.resize(nf, kStateHidden);
+  edge_states_.resize(nc, kStateHidden);
+  vertex_states_.resize(nv, kStateHidden);
+  const size_t dirty_corners_before = dirty_corners_.size(), dirty_vertices_before = dirty_vertices_.size();
+
+  const auto& corners = m.corner_records();
+  const auto& faces = m.face_records();
+  const auto& vcorner = m.vertex_corner_records();
+  const auto& pos = m.positions();
+  const auto& tex = m.texcoord_records();
+  std::vector<uint32_t> dirty_faces, normal_vertices, dead_corners;
+
+  // Compare in blocks first: an unchanged block (the common case) costs one memcmp.
+  auto changed_slots = [](const auto& now, const auto& before, size_t common, auto&& on_changed) {
+    constexpr size_t kBlock = 256;
+    for (size_t b = 0; b < common; b += kBlock) {
+      const size_t e = std::min(common, b + kBlock);
+      if (std::memcmp(&now[b], &before[b], (e - b) * sizeof(now[0])) == 0) continue;
+      for (size_t i = b; i < e; ++i)
+        if (!(now[i] == before[i])) on_changed(uint32_t(i));
+    }
+  };
+  auto corner_changed = [&](uint32_t c) {
+    if (c < oc) {
+      const auto& old = shadow_corners_[c];
+      if (old.face != Mesh::kNone && old.face < nf) dirty_faces.push_back(old.face);
+      if (old.vertex != Mesh::kNone && old.vertex < nv) normal_vertices.push_back(old.vertex);
+      shadow_corners_[c] = corners[c];
+    }
+    if (corners[c].face != Mesh::kNone) {
+      dirty_faces.push_back(corners[c].face);
+      normal_vertices.push_back(corners[c].vertex);
+    } else {
+      dead_corners.push_back(c);
+    }
+  };
+  changed_slots(corners, shadow_corners_, oc, corner_changed);
+  shadow_corners_.resize(nc);
+  for (uint32_t c = uint32_t(oc); c < nc; ++c) {
+    shadow_corners_[c] = corners[c];
+    corner_changed(c);
+  }
+  if (has_texcoords_) {
+    changed_slots(tex, shadow_texcoords_, std::min(oc, tex.size()), [&](uint32_t c) {
+      shadow_texcoords_[c] = tex[c];
+      if (corners[c].face != Mesh::kNone) normal_vertices.push_back(corners[c].vertex);
+    });
+    shadow_texcoords_.resize(tex.size());
+    for (size_t c = oc; c < tex.size(); ++c) shadow_texcoords_[c] = tex[c];
+  }
+  changed_slots(faces, shadow_faces_, of, [&](uint32_t f) {
+    shadow_faces_[f] = faces[f];
+    dirty_faces.push_back(f);
+  });
+  shadow_faces_.resize(nf);
+  for (uint32_t f = uint32_t(of); f < nf; ++f) {
+    shadow_faces_[f] = faces[f];
+    dirty_faces.push_back(f);
+  }
+  // A moved vertex changes the normals of every vertex of the faces around it.
+  std::vector<uint32_t> moved;
+  changed_slots(pos, shadow_positions_, ov, [&](uint32_t v) {
+    shadow_positions_[v] = pos[v];
+    moved.push_back(v);
+  });
+  changed_slots(vcorner, shadow_vertex_corner_, ov, [&](uint32_t v) {
+    shadow_vertex_corner_[v] = vcorner[v];
+    moved.push_back(v);
+  });
+  shadow_positions_.resize(nv);
+  shadow_vertex_corner_.resize(nv);
+  for (uint32_t v = uint32_t(ov); v < nv; ++v) {
+    shadow_positions_[v] = pos[v];
+    shadow_vertex_corner_[v] = vcorner[v];
+    moved.push_back(v);
+  }
+  for (uint32_t v : moved) {
+    normal_vertices.push_back(v);
+    if (!m.is_alive(VertexId(v)) || m.is_point_sphere(VertexId(v))) continue;
+    for (CornerId c : m.vertex_corners(VertexId(v)))
+      for (CornerId k : m.face_corners(m.face(c))) normal_vertices.push_back(m.vertex(k).idx);
+  }
+
+  std::sort(dirty_faces.begin(), dirty_faces.end());
+  dirty_faces.erase(std::unique(dirty_faces.begin(), dirty_faces.end()), dirty_faces.end());
+  for (uint32_t f : dirty_faces) {
+    if (m.is_alive(FaceId(f))) {
+      write_face(m, FaceId(f));
+      // The face's shape changes the smooth normals at all of its vertices.
+      for (CornerId c : m.face_corners(FaceId(f))) normal_vertices.push_back(m.vertex(c).idx);
+    } else {
+      set_state(face_states_, dirty_face_states_, f, kStateHidden);
+    }
+  }
+  for (uint32_t c : dead_corners) {
+    triangles_[3 * size_t(c)] = triangles_[3 * size_t(c) + 1] = triangles_[3 * size_t(c) + 2] = 0;
+    vertices_[c] = DrawVertex{};
+    write_corner_line(m, c);
+    dirty_corners_.push_back(c);
+  }
+  std::sort(normal_vertices.begin(), normal_vertices.end());
+  normal_vertices.erase(std::unique(normal_vertices.begin(), normal_vertices.end()), normal_vertices.end());
+  for (uint32_t v : normal_vertices) write_vertex(m, v);
+
+  stats.corner_slots = dirty_corners_.size() - dirty_corners_before;
+  stats.vertex_slots = dirty_vertices_.size() - dirty_vertices_before;
+  return stats;
+}
+
+void MeshDrawData::set_highlight(const Mesh& m, const Highlight& h) {
+  auto apply = [&](const Highlight& hl, bool on) {
+    auto mark = [&](std::vector<uint8_t>& states, std::vector<uint32_t>& dirty, uint32_t slot, uint8_t bit) {
+      if (slot >= states.size()) return;
+      set_state(states, dirty, slot, on ? uint8_t(states[slot] | bit) : uint8_t(states[slot] & ~bit));
+    };
+    for (FaceId f : hl.faces)
+      if (m.is_alive(f) || !on) mark(face_states_, dirty_face_states_, f.idx, kStateSelected);
+    for (EdgeId e : hl.edges)
+      if (m.is_alive(e) || !on) mark(edge_states_, dirty_edge_states_, e.idx, kStateSelected);
+    for (VertexId v : hl.vertices)
+      if (m.is_alive(v) || !on) mark(vertex_states_, dirty_vertex_states_, v.idx, kStateSelected);
+    if (hl.hover_face.valid() && (m.is_alive(hl.hover_face) || !on))
+      mark(face_states_, dirty_face_states_, hl.hover_face.idx, kStateHover);
+    if (hl.hover_edge.valid() && (m.is_alive(hl.hover_edge) || !on))
+      mark(edge_states_, dirty_edge_states_, hl.hover_edge.idx, kStateHover);
+    if (hl.hover_vertex.valid() && (m.is_alive(hl.hover_vertex) || !on))
+      mark(vertex_states_, dirty_vertex_states_, hl.hover_vertex.idx, kStateHover);
+  };
+  apply(highlight_, false);
+  highlight_ = h;
+  apply(highlight_, true);
+}
+
+MeshDrawData::Changes MeshDrawData::take_changes() {
+  Changes ch;
+  if (full_) {
+    for (SlotRanges* r : {&ch.corners, &ch.vertices, &ch.face_states, &ch.edge_states, &ch.vertex_states}) r->full = true;
+    ch.corners.ranges = {{0, uint32_t(vertices_.size())}};
+    ch.vertices.ranges = {{0, uint32_t(points_.size())}};
+    ch.face_states.ranges = {{0, uint32_t(face_states_.size())}};
+    ch.edge_states.ranges = {{0, uint32_t(edge_states_.size())}};
+    ch.vertex_states.ranges = {{0, uint32_t(vertex_states_.size())}};
+  } else {
+    ch.corners.assign(dirty_corners_);
+    ch.vertices.assign(dirty_vertices_);
+    ch.face_states.assign(dirty_face_states_, 64);
+    ch.edge_states.assign(dirty_edge_states_, 64);
+    ch.vertex_states.assign(dirty_vertex_states_, 64);
+  }
+  full_ = false;
+  dirty_corners_.clear();
+  dirty_vertices_.clear();
+  dirty_face_states_.clear();
+  dirty_edge_states_.clear();
+  dirty_vertex_states_.clear();
+  return ch;
+}
+
+}  // namespace topmod

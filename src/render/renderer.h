@@ -1,0 +1,111 @@
+#pragma once
+// The OpenGL 3.3 core renderer: reads a const Mesh&, keeps its vertex buffers in step
+// with it by uploading only the slots that changed (see draw_data.h), and draws faces
+// (smooth, flat or textured), edges, vertices, the highlight of the selection and of
+// the element under the cursor, and optional overlays (normals, face centroids, axes,
+// grid). The same code draws in the modeler's window and off screen (offscreen.h).
+//
+// Every call needs the GL context it was initialised in to be current.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "dlfl/mesh.h"
+#include "render/camera.h"
+#include "render/draw_data.h"
+
+namespace topmod {
+
+enum class ShadeMode { Smooth, Flat, Wire, Textured };
+// "smooth", "flat", "wire" (or "wireframe"), "textured"; false when unknown.
+bool parse_shade_mode(const std::string& name, ShadeMode* out);
+
+struct RenderStyle {
+  ShadeMode mode = ShadeMode::Flat;
+  bool show_edges = true;      // edges over the shaded faces (always drawn in Wire mode)
+  bool show_vertices = false;  // all vertices as points (selected/hovered ones always show)
+  bool show_normals = false;   // face normals as short lines from the centroids
+  bool show_centroids = false;
+  bool show_axes = false;
+  bool show_grid = false;
+  float point_size = 7.0f;
+  glm::vec3 background{0.20f, 0.21f, 0.24f};
+  glm::vec3 face_color{0.74f, 0.77f, 0.82f};
+  glm::vec3 back_color{0.62f, 0.36f, 0.36f};  // the inside of a face (seen through a hole)
+  glm::vec3 edge_color{0.06f, 0.06f, 0.08f};
+  glm::vec3 vertex_color{0.10f, 0.10f, 0.55f};
+  glm::vec3 selected_color{1.00f, 0.55f, 0.10f};
+  glm::vec3 hover_color{0.25f, 0.85f, 1.00f};
+  glm::vec3 corner_color{0.95f, 0.15f, 0.60f};
+};
+
+struct UploadStats {
+  bool full = false;     // every buffer was (re)allocated and filled
+  size_t bytes = 0;      // bytes handed to glBufferSubData / glBufferData
+  size_t calls = 0;      // number of those calls
+  size_t corner_slots = 0, vertex_slots = 0;
+};
+
+class Renderer {
+ public:
+  Renderer() = default;
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Compiles the shaders; false (with the log in *error) when the context cannot.
+  bool init(std::string* error);
+  bool initialized() const { return program_faces_ != 0; }
+  // Frees the GL objects (with the context current).
+  void release();
+
+  // Brings the GPU buffers in line with the mesh, uploading only what changed.
+  UploadStats sync(const Mesh& mesh);
+  // Forgets what was uploaded: the next sync uploads everything (a new mesh).
+  void invalidate() { data_.reset(); }
+  void set_highlight(const Mesh& mesh, const Highlight& h);
+  // Overlays that depend on the mesh (normals, centroids) are rebuilt by sync() while
+  // the style asks for them.
+  void set_style(const RenderStyle& s) { style_ = s; overlay_dirty_ = true; }
+  const RenderStyle& style() const { return style_; }
+
+  // Draws into the current framebuffer, of size cam.width x cam.height.
+  void draw(const Camera& cam);
+
+  const MeshDrawData& data() const { return data_; }
+  const UploadStats& last_upload() const { return last_upload_; }
+
+  // The current framebuffer's pixels as RGBA, top row first.
+  static std::vector<uint8_t> read_pixels(int width, int height);
+
+ private:
+  struct Buffer {
+    unsigned id = 0;
+    size_t capacity = 0;  // bytes allocated
+  };
+  void upload(Buffer& b, unsigned target, const void* data, size_t bytes, size_t stride,
+              const SlotRanges& ranges, UploadStats& st);
+  void rebuild_overlays(const Mesh& mesh);
+  void rebuild_corner_points(const Mesh& mesh);
+
+  MeshDrawData data_;
+  RenderStyle style_;
+  UploadStats last_upload_;
+
+  unsigned program_faces_ = 0, program_edges_ = 0, program_points_ = 0, program_lines_ = 0;
+  unsigned vao_faces_ = 0, vao_edges_ = 0, vao_points_ = 0, vao_overlay_ = 0;
+  Buffer vbo_, ebo_triangles_, ebo_lines_, ebo_points_;
+  Buffer face_states_, edge_states_, vertex_states_;
+  unsigned tex_face_states_ = 0, tex_edge_states_ = 0, tex_vertex_states_ = 0;
+  unsigned vbo_overlay_ = 0;
+  size_t draw_corners_ = 0, draw_vertices_ = 0;
+
+  // Overlay lines and points: position + colour, 6 floats a vertex.
+  std::vector<float> overlay_lines_, overlay_points_, corner_points_;
+  bool overlay_dirty_ = true;
+  Bounds bounds_;
+};
+
+}  // namespace topmod
