@@ -269,7 +269,10 @@ struct Parser {
   CornerPick corner(const ParamSpec& p, const std::string& face_text, const std::string& corner_text,
                     const std::vector<FaceId>& faces) const {
     CornerPick pick;
-    pick.face = faces[element_rank(p, face_text, faces.size(), "face")];
+    // A bad face number is reported under the face's own key (f1=, not c1=).
+    ParamSpec face_param = p;
+    if (!p.face_key.empty()) face_param.name = p.face_key;
+    pick.face = faces[element_rank(face_param, face_text, faces.size(), "face")];
     long c = integer(p, corner_text);
     const uint32_t deg = mesh.degree(pick.face);
     if (c < 0 || uint32_t(c) >= deg)
@@ -481,7 +484,12 @@ void register_core_operators(Registry& reg) {
     s.description = "Delete an isolated vertex (a point-sphere)";
     s.params = {param("v", ParamType::Vertex, "the vertex to delete", "", true)};
     s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-      m.delete_vertex(v.get_vertex("v"));
+      const VertexId vx = v.get_vertex("v");
+      // Refused here so that the message names the vertex by the number the user gave.
+      if (!m.is_point_sphere(vx))
+        throw InvalidInput("delete-vertex: v=" + std::to_string(rank_of(m, vx)) + " still has " +
+                           std::to_string(m.valence(vx)) + " edge(s); only an isolated vertex can be deleted");
+      m.delete_vertex(vx);
       return OperatorResult{};
     };
     reg.add(std::move(s));
