@@ -1,0 +1,689 @@
+#include "ops/extrude.h"
+
+#include <cmath>
+
+#include "dlfl/geometry.h"
+#include "ops/elementary.h"
+#include "ops/local_common.h"
+
+namespace topmod {
+
+using local::check_int_range;
+using local::check_range;
+using local::name_of;
+using local::refuse;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// Checks a selection for any extrusion: each face alive, listed once, extrudable.
+void require_extrudable(const Mesh& m, const std::vector<FaceId>& faces, const std::string& op) {
+  local::require_faces(m, faces, op);
+  for (FaceId f : faces) {
+    const std::string why = why_not_extrude(m, f);
+    if (!why.empty()) refuse(op, why);
+  }
+}
+
+bool negligible_scale(double s) { return std::fabs(s) < 1e-9 || std::fabs(std::fabs(s) - 1) < 1e-9; }
+
+void scale_about_mean(std::vector<Vec3>& q, double s) {
+  if (negligible_scale(s)) return;
+  Vec3 c;
+  for (const Vec3& x : q) c += x;
+  c /= double(q.size());
+  for (Vec3& x : q) x = c + (x - c) * std::fabs(s);
+}
+
+void rotate_about(std::vector<Vec3>& q, const Vec3& c, const Vec3& axis, double radians) {
+  if (radians == 0) return;
+  for (Vec3& x : q) x = c + rotate(x - c, axis, radians);
+}
+
+struct StepResult {
+  FaceId cap;
+  std::vector<CornerId> cap_corners;  // corner of q_i in the cap
+  std::vector<VertexId> vertices;
+  std::vector<FaceId> sides;          // the bridge's faces in ring order
+};
+
+// extrude-step(f, Q): sheet S(Q), bridge (or bridge-tri) of f's first corner with the
+// back face's first corner, so that corner i of f meets q_i.
+StepResult extrude_step(Mesh& m, FaceId f, const std::vector<Vec3>& q, bool triangulate) {
+  auto sheet = make_sheet(m, q);
+  auto b = bridge(m, m.first_corner(f), sheet.back_corners[0], triangulate);
+  StepResult r;
+  r.cap = sheet.front;
+  r.cap_corners = sheet.front_corners;
+  r.vertices = sheet.vertices;
+  r.sides = b.faces;
+  m.set_first_corner(sheet.front_corners[0]);
+  return r;
+}
+
+std::vector<EdgeId> face_edges(const Mesh& m, FaceId f) {
+  std::vector<EdgeId> e;
+  for (CornerId c : m.face_corners(f)) e.push_back(m.edge(c));
+  return e;
+}
+
+// Deletes the given edges (cleanup) and returns the faces that kept their ids.
+std::vector<FaceId> delete_edges(Mesh& m, const std::vector<EdgeId>& edges) {
+  std::vector<FaceId> kept;
+  for (EdgeId e : edges) kept.push_back(m.delete_edge(e, true).face);
+  return kept;
+}
+
+void check_scherk(const ScherkCollinsParams& sc, const std::string& op) {
+  check_range(op, "pinch", sc.pinch, -1, 10);
+  check_range(op, "pinch-center", sc.pinch_center, 0.1, 1);
+  check_range(op, "pinch-width", sc.pinch_width, 0.001, 10);
+  check_int_range(op, "hole-segments", sc.hole_segments, 1, 100);
+  check_int_range(op, "init-skip", sc.init_skip, 0, 100);
+  check_int_range(op, "skip", sc.skip, 0, 100);
+  check_int_range(op, "hole-twist", sc.hole_twist, 0, 100);
+}
+
+// sigma(t) of operators.md 5.2: 1 at the ends, `pinch` at t = kappa.
+double pinch_scale(double t, const ScherkCollinsParams& sc) {
+  double pinch = sc.pinch;
+  if (std::fabs(pinch) < 1e-4 && std::fabs(sc.pinch_center - 0.5) < 1e-12) pinch = 1e-4;
+  const double k = sc.pinch_center, beta = sc.pinch_width;
+  const double u = t <= k ? std::pow(t / k, 1.0 / beta) : std::pow(1.0 - (t - k) / (1.0 - k), 1.0 / beta);
+  const double w = (1 - u) * (1 - u);
+  return w + (1 - w) * pinch;
+}
+
+// A linear handle (operators.md 5.2) between faces A and B of equal degree, corners
+// matched by their closest pair: rings at t = i/s interpolate A (forward from a0) and
+// B (backward from b0), each scaled by sigma(t) about its centroid, made sheets and
+// bridged in sequence. Returns the new faces.
+//
+//    A ====[ring 1]====[ring 2]==== ... ====B      V += n(s-1), E += n(2s-1), F += ns-2
+void linear_handle(Mesh& m, FaceId fa, FaceId fb, const ScherkCollinsParams& sc, std::vector<FaceId>& made,
+                   std::vector<VertexId>& made_v) {
+  CornerId a0, b0;
+  double best = -1;
+  for (CornerId a : m.face_corners(fa))
+    for (CornerId b : m.face_corners(fb)) {
+      const double d = distance(m.position(m.vertex(a)), m.position(m.vertex(b)));
+      if (best < 0 || d < best) {
+        best = d;
+        a0 = a;
+        b0 = b;
+      }
+    }
+  const uint32_t n = m.degree(fa);
+  std::vector<Vec3> P(n), Q(n);
+  CornerId a = a0, b = b0;
+  for (uint32_t k = 0; k < n; ++k) {
+    P[k] = m.position(m.vertex(a));
+    Q[k] = m.position(m.vertex(b));
+    a = m.next(a);
+    b = m.prev(b);
+  }
+  const int s = sc.hole_segments;
+  CornerId cur = a0;
+  for (int i = 1; i < s; ++i) {
+    const double t = double(i) / s;
+    std::vector<Vec3> ring(n);
+    for (uint32_t k = 0; k < n; ++k) ring[k] = lerp(P[k], Q[k], t);
+    scale_about_mean(ring, pinch_scale(t, sc));
+    auto sheet = make_sheet(m, ring);
+    auto br = bridge(m, cur, sheet.back_corners[0]);
+    made.insert(made.end(), br.faces.begin(), br.faces.end());
+    made_v.insert(made_v.end(), sheet.vertices.begin(), sheet.vertices.end());
+    cur = sheet.front_corners[0];
+  }
+  auto br = bridge(m, cur, b0);
+  made.insert(made.end(), br.faces.begin(), br.faces.end());
+}
+
+// operators.md 2.9 on one band of quads H_0..H_(n-1) (n even).
+int scherk_collins_band(Mesh& m, const std::vector<FaceId>& band, int twist, const ScherkCollinsParams& sc,
+                        ExtrudeResult& out) {
+  const int n = int(band.size());
+  int handles = 0;
+  for (int i = sc.init_skip; i < n / 2; i += sc.skip + 1) {
+    const FaceId h1 = band[((i + twist) % n + n) % n];
+    const FaceId h2 = band[((n - 1 - i + sc.init_skip + twist) % n + n) % n];
+    if (h1 == h2 || !m.is_alive(h1) || !m.is_alive(h2)) continue;
+    linear_handle(m, h1, h2, sc, out.side_faces, out.vertices);
+    ++handles;
+  }
+  return handles;
+}
+
+// Positions of the current face and its frame.
+struct Frame {
+  std::vector<Vec3> p;
+  Vec3 c, n;
+  double mean_edge = 0;
+};
+Frame frame_of(const Mesh& m, FaceId f) {
+  Frame fr;
+  fr.p = face_positions(m, f);
+  fr.c = centroid(m, f);
+  fr.n = face_normal(m, f);
+  const size_t k = fr.p.size();
+  for (size_t i = 0; i < k; ++i) fr.mean_edge += distance(fr.p[i], fr.p[(i + 1) % k]);
+  fr.mean_edge /= double(k);
+  return fr;
+}
+
+}  // namespace
+
+std::string why_not_extrude(const Mesh& m, FaceId f) {
+  if (!m.is_alive(f)) return "there is no face #" + std::to_string(f.idx);
+  if (m.is_point_sphere(f)) return name_of(m, f) + " is a point-sphere, not a polygon";
+  if (m.degree(f) < 3) return name_of(m, f) + " has " + std::to_string(m.degree(f)) + " corner(s); at least 3 needed";
+  if (length(face_normal(m, f)) < 0.5) return name_of(m, f) + " is degenerate (it has no normal)";
+  return "";
+}
+
+bool can_extrude(const Mesh& m, FaceId f) { return why_not_extrude(m, f).empty(); }
+
+// ---- 2.1 cubical ---------------------------------------------------------------------------------
+
+std::vector<ExtrudeResult> extrude_cubical(Mesh& m, const std::vector<FaceId>& faces, const CubicalExtrudeParams& p) {
+  const std::string op = "extrude-cubical";
+  check_range(op, "length", p.length, -100, 100);
+  check_range(op, "rotation", p.rotation_degrees, 0, 360);
+  check_range(op, "scale", p.scale, 0, 10);
+  check_int_range(op, "segments", p.segments, 1, 50);
+  if (p.scherk_collins) {
+    check_scherk(p.sc, op);
+    if (p.triangulate) refuse(op, "scherk-collins and triangulate exclude each other");
+  }
+  require_extrudable(m, faces, op);
+  if (p.scherk_collins)
+    for (FaceId f : faces)
+      if (m.degree(f) % 2) refuse(op, "scherk-collins needs faces of even degree; " + name_of(m, f) + " has " +
+                                          std::to_string(m.degree(f)) + " corners");
+  std::vector<ExtrudeResult> out;
+  for (FaceId f0 : faces) {
+    ExtrudeResult r;
+    FaceId f = f0;
+    for (int k = 0; k < p.segments; ++k) {
+      Frame fr = frame_of(m, f);
+      std::vector<Vec3> q = fr.p;
+      scale_about_mean(q, p.scale);
+      rotate_about(q, fr.c, fr.n, p.rotation_degrees * kDeg);
+      for (Vec3& x : q) x += fr.n * p.length;
+      auto st = extrude_step(m, f, q, p.triangulate);
+      r.side_faces.insert(r.side_faces.end(), st.sides.begin(), st.sides.end());
+      r.vertices.insert(r.vertices.end(), st.vertices.begin(), st.vertices.end());
+      if (p.scherk_collins) r.handles += scherk_collins_band(m, st.sides, k * p.sc.hole_twist, p.sc, r);
+      f = st.cap;
+    }
+    r.top_face = f;
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// ---- 2.2 Doo-Sabin ---------------------------------------------------------------------------------
+
+namespace {
+
+std::vector<Vec3> doo_sabin_points(const Frame& fr, double length, double twist, double scale) {
+  const size_t n = fr.p.size();
+  std::vector<Vec3> q(n), r(n);
+  for (size_t i = 0; i < n; ++i) q[i] = fr.p[i] * (1 - twist) + fr.p[(i + 1) % n] * twist + fr.n * length;
+  for (size_t i = 0; i < n; ++i) {
+    Vec3 s;
+    for (size_t j = 0; j < n; ++j) {
+      const double w = i == j ? 0.25 + 5.0 / (4.0 * n)
+                              : (3 + 2 * std::cos(2 * M_PI * (double(i) - double(j)) / n)) / (4.0 * n);
+      s += q[j] * w;
+    }
+    r[i] = s;
+  }
+  scale_about_mean(r, scale);
+  return r;
+}
+
+}  // namespace
+
+std::vector<ExtrudeResult> extrude_doo_sabin(Mesh& m, const std::vector<FaceId>& faces,
+                                             const DooSabinExtrudeParams& p) {
+  const std::string op = "extrude-doo-sabin";
+  check_range(op, "length", p.length, -100, 100);
+  check_range(op, "twist", p.twist, -5, 5);
+  check_range(op, "scale", p.scale, 0, 10);
+  check_int_range(op, "segments", p.segments, 1, 50);
+  require_extrudable(m, faces, op);
+  std::vector<ExtrudeResult> out;
+  for (FaceId f0 : faces) {
+    ExtrudeResult r;
+    FaceId f = f0;
+    for (int k = 0; k < p.segments; ++k) {
+      auto st = extrude_step(m, f, doo_sabin_points(frame_of(m, f), p.length, p.twist, p.scale), false);
+      r.side_faces.insert(r.side_faces.end(), st.sides.begin(), st.sides.end());
+      r.vertices.insert(r.vertices.end(), st.vertices.begin(), st.vertices.end());
+      f = st.cap;
+    }
+    r.top_face = f;
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// ---- 2.3 octahedral -----------------------------------------------------------------------------------
+
+namespace {
+
+// One dual-extrusion step: points over the edge midpoints, a band of triangles.
+StepResult octahedral_step(Mesh& m, FaceId f, double length, double scale, double rotation) {
+  Frame fr = frame_of(m, f);
+  const size_t n = fr.p.size();
+  std::vector<Vec3> q(n);
+  for (size_t i = 0; i < n; ++i) q[i] = (fr.p[i] + fr.p[(i + 1) % n]) * 0.5 + fr.n * length;
+  scale_about_mean(q, scale);
+  rotate_about(q, fr.c + fr.n * length, fr.n, rotation);
+  return extrude_step(m, f, q, true);
+}
+
+}  // namespace
+
+std::vector<ExtrudeResult> extrude_octahedral(Mesh& m, const std::vector<FaceId>& faces,
+                                              const OctahedralExtrudeParams& p) {
+  const std::string op = "extrude-octahedral";
+  check_range(op, "length", p.length, -100, 100);
+  check_range(op, "rotation", p.rotation_degrees, 0, 360);
+  check_range(op, "scale", p.scale, 0, 10);
+  check_int_range(op, "segments", p.segments, 1, 50);
+  require_extrudable(m, faces, op);
+  std::vector<ExtrudeResult> out;
+  for (FaceId f0 : faces) {
+    ExtrudeResult r;
+    FaceId f = f0;
+    for (int k = 0; k < p.segments; ++k) {
+      const std::vector<EdgeId> flat = face_edges(m, f);
+      auto st = octahedral_step(m, f, p.length, p.scale, p.rotation_degrees * kDeg);
+      r.vertices.insert(r.vertices.end(), st.vertices.begin(), st.vertices.end());
+      if (p.mesh_flat_edges) {
+        // Each edge triangle (p_i p_i+1 q_i) merges with the face beyond the old edge;
+        // the vertex triangles (q_i-1 p_i q_i) stay.
+        delete_edges(m, flat);
+        for (size_t i = 1; i < st.sides.size(); i += 2) r.side_faces.push_back(st.sides[i]);
+      } else {
+        r.side_faces.insert(r.side_faces.end(), st.sides.begin(), st.sides.end());
+      }
+      f = st.cap;
+    }
+    r.top_face = f;
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// ---- 2.4 / 2.5 stellations --------------------------------------------------------------------------
+
+std::vector<ExtrudeResult> stellate_faces(Mesh& m, const std::vector<FaceId>& faces, const StellateFaceParams& p) {
+  const std::string op = "stellate-face";
+  check_range(op, "length", p.length, -100, 100);
+  require_extrudable(m, faces, op);
+  std::vector<ExtrudeResult> out;
+  for (FaceId f : faces) {
+    const Vec3 apex = centroid(m, f) + face_normal(m, f) * p.length;
+    auto fr = fan(m, f, apex);
+    out.push_back({FaceId(), fr.faces, {fr.apex}, 0});
+  }
+  return out;
+}
+
+std::vector<ExtrudeResult> double_stellate_faces(Mesh& m, const std::vector<FaceId>& faces,
+                                                 const StellateFaceParams& p) {
+  const std::string op = "double-stellate-face";
+  check_range(op, "length", p.length, -100, 100);
+  require_extrudable(m, faces, op);
+  std::vector<ExtrudeResult> out;
+  for (FaceId f : faces) {
+    const Vec3 n = face_normal(m, f);
+    auto first = fan(m, f, centroid(m, f));
+    ExtrudeResult r;
+    r.vertices.push_back(first.apex);
+    for (FaceId t : first.faces) {
+      auto second = fan(m, t, centroid(m, t));
+      r.vertices.push_back(second.apex);
+      r.side_faces.insert(r.side_faces.end(), second.faces.begin(), second.faces.end());
+    }
+    m.set_position(first.apex, m.position(first.apex) + n * p.length);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// ---- 2.6 dodecahedral -----------------------------------------------------------------------------------
+
+namespace {
+
+// unit(cos a * unit(axis_in_plane) + sin a * up): a plane normal tilted by angle a.
+Vec3 tilt(const Vec3& in_plane, const Vec3& up, double a) {
+  return unit(unit(in_plane) * std::cos(a) + up * std::sin(a));
+}
+
+struct DodecaRings {
+  std::vector<Vec3> r1, r2, r3;
+};
+
+DodecaRings dodecahedral_points(const Frame& fr, const DodecahedralExtrudeParams& p) {
+  const size_t n = fr.p.size();
+  const auto& b = fr.p;
+  const Vec3 N = fr.n;
+  const double L = fr.mean_edge, alpha = -p.angle_degrees * kDeg;
+  auto at = [&](size_t i, long d) { return b[(i + n + size_t(d + long(n))) % n]; };
+  // Tilted outward normal of edge i (b_i -> b_i+1).
+  std::vector<Vec3> fe(n);
+  for (size_t i = 0; i < n; ++i) fe[i] = tilt(cross(unit(at(i, 1) - b[i]), N), N, alpha);
+  DodecaRings r;
+  r.r1.resize(n);
+  r.r2.resize(n);
+  r.r3.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3 ep = unit(at(i, -1) - b[i]), en = unit(at(i, 1) - b[i]);
+    const Vec3 fn = tilt(cross(en, N), N, alpha), fp = tilt(cross(N, ep), N, alpha);
+    r.r1[i] = b[i] + unit(cross(fp, fn)) * (p.length1 * L);
+  }
+  const double cos54 = std::cos(54 * kDeg);
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3 u = unit(at(i, 1) - b[i]);
+    r.r2[i] = (r.r1[i] + r.r1[(i + 1) % n]) * 0.5 + unit(cross(fe[i], u)) * (p.length2 * L * cos54);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    // The original squares length3; kept so that its files' parameters give its shapes.
+    const double h = (distance(at(i, -1), b[i]) + distance(at(i, 1), b[i])) / 2 * p.length3 * p.length3;
+    const size_t ip = (i + n - 1) % n, in = (i + 1) % n;
+    const Vec3 A = unit(cross(unit(r.r2[i] - r.r1[i]), unit(r.r2[ip] - r.r1[i])));
+    const Vec3 B = unit(cross(unit(r.r2[in] - r.r1[in]), unit(r.r2[i] - r.r1[in])));
+    r.r3[i] = r.r2[i] + unit(cross(A, B)) * h;
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<ExtrudeResult> extrude_dodecahedral(Mesh& m, const std::vector<FaceId>& faces,
+                                                const DodecahedralExtrudeParams& p) {
+  const std::string op = "extrude-dodecahedral";
+  check_range(op, "angle", p.angle_degrees, 0, 180);
+  check_range(op, "length1", p.length1, 0, 100);
+  check_range(op, "length2", p.length2, 0, 100);
+  check_range(op, "length3", p.length3, 0, 100);
+  check_int_range(op, "segments", p.segments, 1, 50);
+  require_extrudable(m, faces, op);
+  std::vector<ExtrudeResult> out;
+  for (FaceId f0 : faces) {
+    ExtrudeResult r;
+    FaceId f = f0;
+    for (int k = 0; k < p.segments; ++k) {
+      const std::vector<EdgeId> previous_cap = face_edges(m, f);
+      const DodecaRings rings = dodecahedral_points(frame_of(m, f), p);
+      auto s1 = extrude_step(m, f, rings.r1, false);
+      const std::vector<EdgeId> poly1 = face_edges(m, s1.cap);
+      auto s2 = extrude_step(m, s1.cap, rings.r2, true);
+      const std::vector<EdgeId> poly2 = face_edges(m, s2.cap);
+      auto s3 = extrude_step(m, s2.cap, rings.r3, false);
+      // Quad + triangle over each R1 edge: a lower pentagon; triangle + quad over
+      // each R2 edge: an upper pentagon.
+      for (FaceId x : delete_edges(m, poly1)) r.side_faces.push_back(x);
+      for (FaceId x : delete_edges(m, poly2)) r.side_faces.push_back(x);
+      if (p.hexagonalize && k > 0) delete_edges(m, previous_cap);
+      for (auto* s : {&s1, &s2, &s3}) r.vertices.insert(r.vertices.end(), s->vertices.begin(), s->vertices.end());
+      f = s3.cap;
+    }
+    // Faces merged away by hexagonalize are no longer alive.
+    std::vector<FaceId> alive;
+    for (FaceId x : r.side_faces)
+      if (m.is_alive(x)) alive.push_back(x);
+    r.side_faces = alive;
+    r.top_face = f;
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// ---- 2.7 icosahedral ------------------------------------------------------------------------------------
+
+namespace {
+
+struct IcosaRings {
+  std::vector<Vec3> m, s, t;  // s[i]: apex of the pentagon that contains b_(i+1)
+};
+
+IcosaRings icosahedral_points(const Frame& fr, const IcosahedralExtrudeParams& p) {
+  const size_t n = fr.p.size();
+  const auto& b = fr.p;
+  const Vec3 N = fr.n;
+  const double L = fr.mean_edge, alpha = -p.angle_degrees * kDeg;
+  const double ca = std::cos(alpha), sa = std::sin(alpha);
+  auto at = [&](size_t i, long d) { return b[(i + n + size_t(d + long(n))) % n]; };
+  IcosaRings r;
+  r.m.resize(n);
+  r.s.resize(n);
+  r.t.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3 u = unit(at(i, 1) - b[i]);
+    const Vec3 fn = tilt(cross(u, N), N, alpha);
+    r.m[i] = b[i] + (at(i, 1) - b[i]) * 0.5 + unit(cross(fn, u)) * (p.length1 * L * std::sqrt(3.0) / 2);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const size_t ip = (i + n - 1) % n;
+    const Vec3 ep = unit(at(i, -1) - b[i]), en = unit(at(i, 1) - b[i]);
+    const Vec3 fn = -tilt(cross(en, N), N, alpha), fp = -tilt(cross(N, ep), N, alpha);
+    const Vec3 F2 = unit(unit(cross(r.m[i] - b[i], fn)) * ca + fn * sa);
+    const Vec3 P2 = unit(unit(cross(fp, r.m[ip] - b[i])) * ca + fp * sa);
+    r.s[ip] = b[i] + unit(cross(P2, F2)) * (p.length2 * L);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const size_t ip = (i + n - 1) % n;
+    const Vec3 a = unit(r.s[ip] - r.m[i]), c = unit(r.s[i] - r.m[i]);
+    const Vec3 x = unit(at(i, 1) - r.m[i]), y = unit(b[i] - r.m[i]);
+    const Vec3 fp = -unit(cross(a, y)), fn = -unit(cross(x, c));
+    const Vec3 F2 = unit(unit(cross(x, fn)) * ca + fn * sa);
+    const Vec3 P2 = unit(unit(cross(fp, y)) * ca + fp * sa);
+    r.t[i] = r.m[i] + unit(cross(P2, F2)) * (p.length3 * L);
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<ExtrudeResult> extrude_icosahedral(Mesh& m, const std::vector<FaceId>& faces,
+                                               const IcosahedralExtrudeParams& p) {
+  const std::string op = "extrude-icosahedral";
+  check_range(op, "angle", p.angle_degrees, 0, 180);
+  check_range(op, "length1", p.length1, 0, 100);
+  check_range(op, "length2", p.length2, 0, 100);
+  check_range(op, "length3", p.length3, 0, 100);
+  check_int_range(op, "segments", p.segments, 1, 50);
+  require_extrudable(m, faces, op);
+  std::vector<ExtrudeResult> out;
+  for (FaceId f0 : faces) {
+    ExtrudeResult r;
+    FaceId f = f0;
+    for (int k = 0; k < p.segments; ++k) {
+      const IcosaRings rings = icosahedral_points(frame_of(m, f), p);
+      auto s1 = extrude_step(m, f, rings.m, true);
+      // Triangles (b_i b_i+1 m_i) stay; the triangles (m_i-1 b_i m_i) become pentagons.
+      for (size_t i = 0; i < s1.sides.size(); i += 2) r.side_faces.push_back(s1.sides[i]);
+      const std::vector<EdgeId> poly = face_edges(m, s1.cap);
+      auto s2 = extrude_step(m, s1.cap, rings.t, false);
+      // Edge m_i - m_i+1 separates (m_i b_i+1 m_i+1) from the quad (m_i m_i+1 t_i+1 t_i):
+      // their union is the pentagon whose apex is s_i.
+      const std::vector<FaceId> pentagons = delete_edges(m, poly);
+      for (size_t i = 0; i < pentagons.size(); ++i) {
+        auto fr = fan(m, pentagons[i], rings.s[i]);
+        r.side_faces.insert(r.side_faces.end(), fr.faces.begin(), fr.faces.end());
+        r.vertices.push_back(fr.apex);
+      }
+      r.vertices.insert(r.vertices.end(), s1.vertices.begin(), s1.vertices.end());
+      r.vertices.insert(r.vertices.end(), s2.vertices.begin(), s2.vertices.end());
+      f = s2.cap;
+    }
+    r.top_face = f;
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// ---- 2.8 dome ------------------------------------------------------------------------------------------
+
+std::vector<ExtrudeResult> extrude_dome(Mesh& m, const std::vector<FaceId>& faces, const DomeExtrudeParams& p) {
+  const std::string op = "extrude-dome";
+  check_range(op, "height", p.height, -10, 100);
+  check_range(op, "twist", p.twist, -1, 1);
+  check_range(op, "scale", p.scale, 0, 10);
+  require_extrudable(m, faces, op);
+  static const double kLength[5] = {0.3, 0.18, 0.10, 0.05, 0.025};
+  static const double kScale[5] = {1.7, 1.6, 1.4, 1.2, 1.1};
+  std::vector<ExtrudeResult> out;
+  for (FaceId f0 : faces) {
+    ExtrudeResult r;
+    FaceId f = f0;
+    for (int k = 0; k < 5; ++k) {
+      auto q = doo_sabin_points(frame_of(m, f), kLength[k] * p.height, p.twist / 5, kScale[k] * p.scale);
+      auto st = extrude_step(m, f, q, false);
+      r.side_faces.insert(r.side_faces.end(), st.sides.begin(), st.sides.end());
+      r.vertices.insert(r.vertices.end(), st.vertices.begin(), st.vertices.end());
+      f = st.cap;
+    }
+    auto fr = fan(m, f, centroid(m, f) + face_normal(m, f) * (0.01 * p.height));
+    r.side_faces.insert(r.side_faces.end(), fr.faces.begin(), fr.faces.end());
+    r.vertices.push_back(fr.apex);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// ---- registry --------------------------------------------------------------------------------------------
+
+namespace {
+
+OperatorResult collect(const std::vector<ExtrudeResult>& rs) {
+  OperatorResult res;
+  int handles = 0;
+  for (const auto& r : rs) {
+    if (r.top_face.valid()) res.faces.push_back(r.top_face);
+    res.vertices.insert(res.vertices.end(), r.vertices.begin(), r.vertices.end());
+    handles += r.handles;
+  }
+  if (handles) res.message = std::to_string(handles) + " Scherk-Collins hole(s) added";
+  return res;
+}
+
+}  // namespace
+
+void register_extrusion_operators(Registry& reg) {
+  using local::param;
+  using local::ranged;
+  auto add = [&](std::string name, std::string desc, std::vector<ParamSpec> params,
+                 std::function<OperatorResult(Mesh&, const ParamValues&, const OperatorContext&)> run) {
+    OperatorSpec s;
+    s.name = std::move(name);
+    s.category = "Extrusion";
+    s.description = std::move(desc);
+    s.params = {param("faces", ParamType::Faces, "the faces to extrude (or all)", "", true)};
+    s.params.insert(s.params.end(), params.begin(), params.end());
+    s.run = std::move(run);
+    reg.add(std::move(s));
+  };
+  const ParamSpec length = ranged("length", ParamType::Double, "distance along the face normal", "2", -100, 100);
+  const ParamSpec rotation = ranged("rotation", ParamType::Double, "rotation about the normal, degrees", "0", 0, 360);
+  const ParamSpec scale = ranged("scale", ParamType::Double, "scale of the new cap", "1", 0, 10);
+  const ParamSpec segments = ranged("segments", ParamType::Int, "number of repeated steps", "1", 1, 50);
+
+  add("extrude-cubical", "Extrude faces into prisms (optionally triangulated, or with Scherk-Collins holes)",
+      {length, rotation, scale, segments,
+       param("triangulate-new-faces", ParamType::Bool, "split each side quad into two triangles", "false"),
+       param("scherk-collins", ParamType::Bool, "join opposite side quads by saddle holes (even degree)", "false"),
+       ranged("pinch", ParamType::Double, "Scherk-Collins: hole scale at the pinch centre", "1", -1, 10),
+       ranged("pinch-center", ParamType::Double, "Scherk-Collins: where along a hole the pinch is", "0.5", 0.1, 1),
+       ranged("pinch-width", ParamType::Double, "Scherk-Collins: pinch exponent", "1", 0.001, 10)},
+      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        CubicalExtrudeParams p;
+        p.length = v.get_double("length");
+        p.rotation_degrees = v.get_double("rotation");
+        p.scale = v.get_double("scale");
+        p.segments = int(v.get_int("segments"));
+        p.triangulate = v.get_bool("triangulate-new-faces");
+        p.scherk_collins = v.get_bool("scherk-collins");
+        p.sc.pinch = v.get_double("pinch");
+        p.sc.pinch_center = v.get_double("pinch-center");
+        p.sc.pinch_width = v.get_double("pinch-width");
+        return collect(extrude_cubical(m, v.get_faces("faces"), p));
+      });
+  add("extrude-doo-sabin", "Extrude faces with the Doo-Sabin mask (rounded, optionally twisted)",
+      {length, ranged("twist", ParamType::Double, "twist toward the next corner", "0", -5, 5), scale, segments},
+      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        DooSabinExtrudeParams p;
+        p.length = v.get_double("length");
+        p.twist = v.get_double("twist");
+        p.scale = v.get_double("scale");
+        p.segments = int(v.get_int("segments"));
+        return collect(extrude_doo_sabin(m, v.get_faces("faces"), p));
+      });
+  add("extrude-octahedral", "Dual extrusion: a band of triangles to points over the edge midpoints",
+      {length, rotation, scale, segments,
+       param("mesh-flat-edges", ParamType::Bool, "merge each edge triangle with the face beyond", "false")},
+      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        OctahedralExtrudeParams p;
+        p.length = v.get_double("length");
+        p.rotation_degrees = v.get_double("rotation");
+        p.scale = v.get_double("scale");
+        p.segments = int(v.get_int("segments"));
+        p.mesh_flat_edges = v.get_bool("mesh-flat-edges");
+        return collect(extrude_octahedral(m, v.get_faces("faces"), p));
+      });
+  add("stellate-face", "Fan faces to an apex above their centroids", {length},
+      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        return collect(stellate_faces(m, v.get_faces("faces"), {v.get_double("length")}));
+      });
+  add("double-stellate-face", "Stellate faces, stellate the triangles again, lift the first apex", {length},
+      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        return collect(double_stellate_faces(m, v.get_faces("faces"), {v.get_double("length")}));
+      });
+  const ParamSpec l1 = ranged("length1", ParamType::Double, "first length (relative to the mean edge)", "0.5", 0, 100);
+  add("extrude-dodecahedral", "Grow a dodecahedron's worth of pentagons on faces",
+      {ranged("angle", ParamType::Double, "tilt angle, degrees", "40", 0, 180), l1,
+       ranged("length2", ParamType::Double, "second length", "1", 0, 100),
+       ranged("length3", ParamType::Double, "third length (used squared)", "1", 0, 100), segments,
+       param("hexagonalize", ParamType::Bool, "merge consecutive rings (segments >= 2)", "false")},
+      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        DodecahedralExtrudeParams p;
+        p.angle_degrees = v.get_double("angle");
+        p.length1 = v.get_double("length1");
+        p.length2 = v.get_double("length2");
+        p.length3 = v.get_double("length3");
+        p.segments = int(v.get_int("segments"));
+        p.hexagonalize = v.get_bool("hexagonalize");
+        return collect(extrude_dodecahedral(m, v.get_faces("faces"), p));
+      });
+  add("extrude-icosahedral", "Grow an icosahedron's worth of triangles on faces",
+      {ranged("angle", ParamType::Double, "tilt angle, degrees", "50", 0, 180), l1,
+       ranged("length2", ParamType::Double, "second length", "0.7", 0, 100),
+       ranged("length3", ParamType::Double, "third length", "0.8", 0, 100), segments},
+      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        IcosahedralExtrudeParams p;
+        p.angle_degrees = v.get_double("angle");
+        p.length1 = v.get_double("length1");
+        p.length2 = v.get_double("length2");
+        p.length3 = v.get_double("length3");
+        p.segments = int(v.get_int("segments"));
+        return collect(extrude_icosahedral(m, v.get_faces("faces"), p));
+      });
+  add("extrude-dome", "Five Doo-Sabin steps and a low apex: a dome on faces",
+      {ranged("height", ParamType::Double, "dome height", "1", -10, 100),
+       ranged("twist", ParamType::Double, "total twist", "0", -1, 1), scale},
+      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        DomeExtrudeParams p;
+        p.height = v.get_double("height");
+        p.twist = v.get_double("twist");
+        p.scale = v.get_double("scale");
+        return collect(extrude_dome(m, v.get_faces("faces"), p));
+      });
+}
+
+}  // namespace topmod

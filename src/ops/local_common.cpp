@@ -1,0 +1,99 @@
+#include "ops/local_common.h"
+
+#include <sstream>
+#include <unordered_set>
+
+namespace topmod::local {
+
+void refuse(const std::string& op, const std::string& why) { throw InvalidInput(op + ": " + why); }
+
+// Ranks cost a pass over the arrays; they are only computed for messages.
+std::string name_of(const Mesh& m, FaceId f) {
+  if (!m.is_alive(f)) return "face #" + std::to_string(f.idx) + " (no such face)";
+  return "face " + std::to_string(rank_of(m, f));
+}
+std::string name_of(const Mesh& m, EdgeId e) {
+  if (!m.is_alive(e)) return "edge #" + std::to_string(e.idx) + " (no such edge)";
+  return "edge " + std::to_string(rank_of(m, e));
+}
+std::string name_of(const Mesh& m, VertexId v) {
+  if (!m.is_alive(v)) return "vertex #" + std::to_string(v.idx) + " (no such vertex)";
+  return "vertex " + std::to_string(rank_of(m, v));
+}
+
+void require_alive(const Mesh& m, FaceId f, const std::string& op) {
+  if (!m.is_alive(f)) refuse(op, "there is no face #" + std::to_string(f.idx));
+}
+void require_alive(const Mesh& m, EdgeId e, const std::string& op) {
+  if (!m.is_alive(e)) refuse(op, "there is no edge #" + std::to_string(e.idx));
+}
+void require_alive(const Mesh& m, VertexId v, const std::string& op) {
+  if (!m.is_alive(v)) refuse(op, "there is no vertex #" + std::to_string(v.idx));
+}
+void require_alive(const Mesh& m, CornerId c, const std::string& op) {
+  if (!m.is_alive(c)) refuse(op, "there is no corner #" + std::to_string(c.idx));
+}
+
+void require_faces(const Mesh& m, const std::vector<FaceId>& faces, const std::string& op) {
+  if (faces.empty()) refuse(op, "no face selected");
+  std::unordered_set<FaceId> seen;
+  for (FaceId f : faces) {
+    require_alive(m, f, op);
+    if (!seen.insert(f).second) refuse(op, name_of(m, f) + " is selected twice");
+    if (m.is_point_sphere(f)) refuse(op, name_of(m, f) + " is a point-sphere (an isolated vertex), not a polygon");
+  }
+}
+void require_edges(const Mesh& m, const std::vector<EdgeId>& edges, const std::string& op) {
+  if (edges.empty()) refuse(op, "no edge selected");
+  std::unordered_set<EdgeId> seen;
+  for (EdgeId e : edges) {
+    require_alive(m, e, op);
+    if (!seen.insert(e).second) refuse(op, name_of(m, e) + " is selected twice");
+  }
+}
+void require_vertices(const Mesh& m, const std::vector<VertexId>& vs, const std::string& op) {
+  if (vs.empty()) refuse(op, "no vertex selected");
+  std::unordered_set<VertexId> seen;
+  for (VertexId v : vs) {
+    require_alive(m, v, op);
+    if (!seen.insert(v).second) refuse(op, name_of(m, v) + " is selected twice");
+  }
+}
+
+void check_range(const std::string& op, const std::string& param, double value, double lo, double hi) {
+  if (!(value >= lo && value <= hi)) {
+    std::ostringstream o;
+    o.precision(10);
+    o << param << "=" << value << " is out of range: expected a number in [" << lo << ", " << hi << "]";
+    refuse(op, o.str());
+  }
+}
+void check_int_range(const std::string& op, const std::string& param, long value, long lo, long hi) {
+  if (value < lo || value > hi)
+    refuse(op, param + "=" + std::to_string(value) + " is out of range: expected an integer in " + std::to_string(lo) +
+                   ".." + std::to_string(hi));
+}
+
+ParamSpec param(const std::string& name, ParamType t, const std::string& desc, const std::string& def, bool required) {
+  ParamSpec p;
+  p.name = name;
+  p.type = t;
+  p.description = desc;
+  p.default_value = def;
+  p.required = required;
+  return p;
+}
+ParamSpec ranged(const std::string& name, ParamType t, const std::string& desc, const std::string& def, double lo,
+                 double hi) {
+  ParamSpec p = param(name, t, desc, def);
+  p.min = lo;
+  p.max = hi;
+  return p;
+}
+ParamSpec corner_param(const std::string& name, const std::string& face_key, const std::string& desc) {
+  ParamSpec p = param(name, ParamType::Corner, desc, "", true);
+  p.face_key = face_key;
+  return p;
+}
+
+}  // namespace topmod::local
