@@ -204,6 +204,92 @@ void reorient_faces(Corners& k, std::vector<uint8_t>& flipped, size_t* count) {
   *count = size_t(std::count(flipped.begin(), flipped.end(), 1));
 }
 
+// The common case in one pass: a closed, consistently wound 2-manifold that uses every
+// vertex. Returns false as soon as the input is anything else (a side without its
+// opposite, a side used twice, a vertex whose faces form more than one fan); the
+// general path then builds or refuses it, so every repair and every message comes
+// from one place. Where it succeeds it gives exactly what the general path gives.
+struct ClosedBuild {
+  std::vector<Mesh::CornerRecord> corners;
+  std::vector<Mesh::FaceRecord> faces;
+  std::vector<uint32_t> vertex_corner;
+};
+
+bool build_closed_manifold(const PolygonMeshInput& in, size_t num_vertices, ClosedBuild& out) {
+  const std::vector<uint32_t>& offsets = in.face_offsets;
+  const std::vector<uint32_t>& fv = in.face_vertices;
+  const uint32_t F = uint32_t(in.num_faces());
+  const uint32_t n = uint32_t(fv.size());
+
+  // The sides leaving each vertex (compressed rows, in corner order): for slot i in
+  // start[u]..start[u+1], side_corner[i] starts at u and runs to side_target[i].
+  // Keeping the target beside the corner lets the pairing below read one short row
+  // per side instead of chasing corner records.
+  std::vector<uint32_t> start(num_vertices + 1, 0);
+  for (uint32_t v : fv) ++start[v + 1];
+  for (size_t v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
+  std::vector<uint32_t> side_corner(n), side_target(n);
+  std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+
+  // Corner records (mates still unset; corner c is entry c of the input) and the rows.
+  std::vector<Mesh::CornerRecord>& corners = out.corners;
+  corners.reserve(n);
+  out.faces.reserve(F);
+  for (uint32_t f = 0; f < F; ++f) {
+    const uint32_t b = offsets[f], e = offsets[f + 1];
+    out.faces.push_back({b, e - b});
+    for (uint32_t c = b; c < e; ++c) {
+      const uint32_t next = c + 1 == e ? b : c + 1;
+      corners.push_back({fv[c], f, next, c == b ? e - 1 : c - 1, kNone});
+      const uint32_t slot = fill[fv[c]]++;
+      side_corner[slot] = c;
+      side_target[slot] = fv[next];
+    }
+  }
+
+  // Pair each side u->v with the one side v->u; the lower corner is the edge's primary.
+  for (uint32_t u = 0; u < num_vertices; ++u) {
+    const uint32_t b = start[u], e = start[u + 1];
+    for (uint32_t i = b; i < e; ++i) {
+      const uint32_t v = side_target[i];
+      for (uint32_t j = i + 1; j < e; ++j)
+        if (side_target[j] == v) return false;  // u->v used twice
+      uint32_t d = kNone;
+      for (uint32_t j = start[v]; j < start[v + 1]; ++j)
+        if (side_target[j] == u) {
+          d = side_corner[j];
+          break;  // a second v->u is found when row v is checked
+        }
+      if (d == kNone) return false;  // no face on the other side
+      const uint32_t c = side_corner[i];
+      corners[c].mate = d < c ? d : (d | Mesh::kPrimaryBit);
+    }
+  }
+
+  // Each vertex's corner is its lowest, the first of its row. The disk condition: the
+  // rotation from it visits all of the vertex's corners (one fan, not several).
+  out.vertex_corner.resize(num_vertices);
+  for (uint32_t u = 0; u < num_vertices; ++u) {
+    const uint32_t c0 = side_corner[start[u]];
+    const uint32_t valence = start[u + 1] - start[u];
+    out.vertex_corner[u] = c0;
+    uint32_t steps = 0, c = c0;
+    do {
+      ++steps;
+      c = corners[corners[c].prev].mate & Mesh::kIndexMask;
+    } while (c != c0 && steps <= valence);
+    if (steps != valence) return false;
+  }
+  return true;
+}
+
+void attach_materials(Mesh& mesh, const PolygonMeshInput& in, size_t num_faces) {
+  if (in.face_materials.empty() && in.material_names.empty()) return;
+  std::vector<uint32_t> mats(num_faces, 0);
+  for (size_t f = 0; f < in.num_faces() && f < in.face_materials.size(); ++f) mats[f] = in.face_materials[f];
+  MeshBuilderAccess::set_materials(mesh, std::move(mats), in.material_names);
+}
+
 }  // namespace
 
 Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options, BuildReport* report) {
@@ -253,6 +339,21 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
       if (!used[v]) throw BuildError("vertex " + std::to_string(v) + " is used by no face");
   }
 
+  if (rep.dropped_vertices == 0) {
+    ClosedBuild closed;
+    if (build_closed_manifold(in, nv, closed)) {
+      const size_t num_edges = closed.corners.size() / 2;
+      Mesh mesh;
+      MeshBuilderAccess::assign(mesh, std::move(closed.corners), std::move(closed.faces), std::move(closed.vertex_corner),
+                                in.positions, num_edges);
+      if (!in.texcoords.empty()) MeshBuilderAccess::set_texcoords(mesh, in.texcoords);
+      if (!in.normals.empty()) MeshBuilderAccess::set_normals(mesh, in.normals);
+      attach_materials(mesh, in, F);
+      return mesh;
+    }
+  }
+
+  // The general path: unused vertices, open meshes, faces to turn round, refusals.
   Corners k = make_corners(in.face_offsets, in.face_vertices, rep.vertex_map);
   std::vector<uint32_t> corner_src(k.size());  // input entry of each corner (changes when faces are turned round)
   std::iota(corner_src.begin(), corner_src.end(), 0u);
@@ -416,11 +517,7 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
     for (uint32_t c = 0; c < n_real; ++c) t[c] = in.normals[corner_src[c]];
     MeshBuilderAccess::set_normals(mesh, std::move(t));
   }
-  if (!in.face_materials.empty() || !in.material_names.empty()) {
-    std::vector<uint32_t> mats(FT, 0);
-    for (uint32_t f = 0; f < F && f < in.face_materials.size(); ++f) mats[f] = in.face_materials[f];
-    MeshBuilderAccess::set_materials(mesh, std::move(mats), in.material_names);
-  }
+  attach_materials(mesh, in, FT);
   if (!boundary_start.empty()) {
     std::vector<uint8_t> b(FT, 0);
     for (uint32_t f = uint32_t(F); f < FT; ++f) b[f] = 1;
