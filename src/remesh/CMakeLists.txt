@@ -3,6 +3,11 @@
 add_library(topmod_remesh STATIC
   remesh_common.cpp
   dual.cpp
+  conversion_kit.cpp
+  conversion.cpp
+  preservation.cpp
+  misc_schemes.cpp
+  conversion_registry.cpp
 )
 target_link_libraries(topmod_remesh PUBLIC topmod_ops)
 topmod_warnings(topmod_remesh)

@@ -4,3 +4,13 @@ topmod_test(remesh_tests
     dual_test.cpp
   LIBS topmod_remesh
 )
+
+# Conversion, preservation and miscellaneous stellation schemes.
+topmod_test(remesh_conversion_tests
+  SOURCES
+    conversion_kit_test.cpp
+    conversion_test.cpp
+    preservation_test.cpp
+    misc_schemes_test.cpp
+  LIBS topmod_remesh
+)

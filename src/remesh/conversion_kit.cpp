@@ -1,0 +1,301 @@
+#include "remesh/conversion_kit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "dlfl/errors.h"
+
+namespace topmod::conversion_kit {
+
+namespace {
+constexpr uint32_t kNone = Mesh::kNone;
+}
+
+Vec3 DenseMesh::centroid(uint32_t f) const {
+  Vec3 s;
+  for (uint32_t x = face_begin[f]; x < face_begin[f + 1]; ++x) s += pos[vt[x]];
+  return s / double(degree(f));
+}
+
+Vec2 DenseMesh::tex_centroid(uint32_t f) const {
+  if (!has_tex) return {};
+  Vec2 s;
+  for (uint32_t x = face_begin[f]; x < face_begin[f + 1]; ++x) s += tex[x];
+  return s / double(degree(f));
+}
+
+DenseMesh dense_view(const Mesh& m) {
+  DenseMesh d;
+  const auto& cr = m.corner_records();
+  const auto& fr = m.face_records();
+  std::vector<uint32_t> corner_map(m.corner_capacity(), kNone);
+  std::vector<uint32_t> vertex_map(m.vertex_capacity(), kNone);
+
+  // Vertices in slot order, point-spheres set aside.
+  for (VertexId v : m.vertices()) {
+    if (m.is_point_sphere(v)) continue;
+    vertex_map[v.idx] = d.nv++;
+    d.pos.push_back(m.position(v));
+  }
+  d.has_tex = m.has_texcoords();
+  d.material_names = m.material_names();
+  const bool mats = m.has_materials();
+
+  d.face_begin.reserve(m.num_faces() + 1);
+  d.face_begin.push_back(0);
+  const size_t nc = m.num_corners();
+  d.vt.reserve(nc);
+  d.fc.reserve(nc);
+  d.orig_corner.reserve(nc);
+  if (d.has_tex) d.tex.reserve(nc);
+  for (FaceId f : m.faces()) {
+    if (m.is_point_sphere(f)) {
+      const CornerId c = m.first_corner(f);
+      d.ps_pos.push_back(m.position(m.vertex(c)));
+      d.ps_tex.push_back(m.texcoord(c));
+      d.ps_material.push_back(m.material(f));
+      continue;
+    }
+    const uint32_t df = d.nf++;
+    d.orig_face.push_back(f);
+    if (mats) d.material.push_back(m.material(f));
+    uint32_t c = fr[f.idx].first;
+    for (uint32_t k = 0; k < fr[f.idx].size; ++k) {
+      corner_map[c] = uint32_t(d.vt.size());
+      d.vt.push_back(vertex_map[cr[c].vertex]);
+      d.fc.push_back(df);
+      d.orig_corner.push_back(CornerId(c));
+      if (d.has_tex) d.tex.push_back(m.texcoord(CornerId(c)));
+      c = cr[c].next;
+    }
+    d.face_begin.push_back(uint32_t(d.vt.size()));
+  }
+  d.nc = uint32_t(d.vt.size());
+
+  d.mt.resize(d.nc);
+  d.ed.resize(d.nc);
+  d.nx.resize(d.nc);
+  d.pv.resize(d.nc);
+  d.primary.resize(d.nc);
+  d.vertex_corner.assign(d.nv, kNone);
+  for (uint32_t f = 0; f < d.nf; ++f) {
+    const uint32_t b = d.face_begin[f], e = d.face_begin[f + 1];
+    for (uint32_t x = b; x < e; ++x) {
+      d.nx[x] = x + 1 == e ? b : x + 1;
+      d.pv[x] = x == b ? e - 1 : x - 1;
+    }
+  }
+  for (uint32_t x = 0; x < d.nc; ++x) {
+    const uint32_t oc = d.orig_corner[x].idx;
+    d.mt[x] = corner_map[cr[oc].mate & Mesh::kIndexMask];
+    d.primary[x] = (cr[oc].mate & Mesh::kPrimaryBit) ? 1 : 0;
+    if (d.primary[x]) d.ed[x] = d.ne++;
+    if (d.vertex_corner[d.vt[x]] == kNone) d.vertex_corner[d.vt[x]] = x;
+  }
+  for (uint32_t x = 0; x < d.nc; ++x)
+    if (!d.primary[x]) d.ed[x] = d.ed[d.mt[x]];
+  return d;
+}
+
+Output::Output(const DenseMesh& d, size_t nv, size_t nf, size_t nc) {
+  tex = d.has_tex;
+  mat = !d.material.empty();
+  const size_t nps = d.ps_pos.size();
+  in.positions.resize(nv);
+  in.positions.reserve(nv + nps);
+  in.face_offsets.resize(nf + 1);
+  in.face_offsets.reserve(nf + nps + 1);
+  in.corner_vertex.resize(nc);
+  in.corner_vertex.reserve(nc + nps);
+  in.corner_mate.resize(nc);
+  in.corner_mate.reserve(nc + nps);
+  if (tex) in.texcoords.resize(nc);
+  if (mat) in.face_materials.resize(nf);
+}
+
+void Output::uniform_faces(uint32_t f0, uint32_t count, uint32_t degree, uint32_t c0) {
+  for (uint32_t i = 0; i <= count; ++i) in.face_offsets[f0 + i] = c0 + i * degree;
+}
+
+void Output::input_faces(const DenseMesh& d, uint32_t f0, uint32_t c0) {
+  for (uint32_t f = 0; f <= d.nf; ++f) in.face_offsets[f0 + f] = c0 + d.face_begin[f];
+}
+
+Mesh finish_scheme(Output&& out, const DenseMesh& d) {
+  CornerMeshInput& in = out.in;
+  const bool any_ps_material = !d.ps_material.empty() && std::any_of(d.ps_material.begin(), d.ps_material.end(),
+                                                                     [](uint32_t m) { return m != 0; });
+  if (any_ps_material && !out.mat) {
+    in.face_materials.assign(in.face_offsets.size() - 1, 0);
+    out.mat = true;
+  }
+  for (size_t i = 0; i < d.ps_pos.size(); ++i) {
+    const uint32_t v = uint32_t(in.positions.size());
+    in.positions.push_back(d.ps_pos[i]);
+    in.corner_vertex.push_back(v);
+    in.corner_mate.push_back(kNone);
+    in.face_offsets.push_back(uint32_t(in.corner_vertex.size()));
+    if (out.tex) in.texcoords.push_back(d.ps_tex[i]);
+    if (out.mat) in.face_materials.push_back(d.ps_material[i]);
+  }
+  if (out.mat) in.material_names = d.material_names;
+  return build_corner_mesh(std::move(in), /*check=*/false);
+}
+
+namespace {
+
+// Even-odd test of q against the polygon projected on the axis plane most
+// orthogonal to n (docs/operators.md 0.3).
+bool inside_polygon(const std::vector<Vec3>& poly, const Vec3& q, const Vec3& n) {
+  int drop = 0;
+  if (std::fabs(n.y) > std::fabs(n[drop])) drop = 1;
+  if (std::fabs(n.z) > std::fabs(n[drop])) drop = 2;
+  const int i0 = drop == 0 ? 1 : 0, i1 = drop == 2 ? 1 : 2;
+  bool in = false;
+  const size_t k = poly.size();
+  for (size_t i = 0, j = k - 1; i < k; j = i++) {
+    const double xi = poly[i][i0], yi = poly[i][i1], xj = poly[j][i0], yj = poly[j][i1];
+    if ((yi > q[i1]) != (yj > q[i1]) && q[i0] < (xj - xi) * (q[i1] - yi) / (yj - yi) + xi) in = !in;
+  }
+  return in;
+}
+
+Vec3 newell(const std::vector<Vec3>& p) {
+  Vec3 n;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Vec3& a = p[i];
+    const Vec3& b = p[(i + 1) % p.size()];
+    n.x += (a.y - b.y) * (a.z + b.z);
+    n.y += (a.z - b.z) * (a.x + b.x);
+    n.z += (a.x - b.x) * (a.y + b.y);
+  }
+  return n;
+}
+
+bool is_winged_at(const Vec3& p, const Vec3& a, const Vec3& b) { return length(unit(a - p) + unit(b - p)) < 1e-5; }
+
+}  // namespace
+
+void FaceCornerGeometry::compute(const DenseMesh& d, uint32_t f) {
+  const uint32_t b = d.face_begin[f], n = d.degree(f);
+  normal.assign(n, Vec3{});
+  concave.assign(n, 0);
+  winged.assign(n, 0);
+  if (n < 3) return;
+  poly.resize(n);
+  for (uint32_t k = 0; k < n; ++k) poly[k] = d.pos[d.vt[b + k]];
+  const Vec3 nw = n >= 4 ? newell(poly) : Vec3{};
+  bool any_winged = false;
+  for (uint32_t k = 0; k < n; ++k) {
+    const Vec3& p = poly[k];
+    const Vec3& a = poly[k + 1 == n ? 0 : k + 1];
+    const Vec3& bb = poly[k == 0 ? n - 1 : k - 1];
+    if (n >= 4 && is_winged_at(p, a, bb)) {
+      winged[k] = 1;
+      any_winged = true;
+      continue;
+    }
+    Vec3 u = unit(cross(a - p, bb - p));
+    if (n >= 4) {
+      const Vec3 dir = unit(a - p) + unit(bb - p);
+      double scale = 0;
+      for (const Vec3& q : poly) scale = std::max(scale, distance(q, p));
+      const Vec3 probe = p + unit(dir) * (scale * 1e-4);
+      if (!inside_polygon(poly, probe, nw)) {
+        u = -u;
+        concave[k] = 1;
+      }
+    }
+    normal[k] = u;
+  }
+  if (!any_winged) return;
+  // Nearest non-winged corner, forward first, then backward, alternately.
+  for (uint32_t k = 0; k < n; ++k) {
+    if (!winged[k]) continue;
+    uint32_t fwd = k, bwd = k;
+    for (uint32_t i = 0; i < n / 2 + 1; ++i) {
+      fwd = fwd + 1 == n ? 0 : fwd + 1;
+      if (!winged[fwd]) {
+        normal[k] = normal[fwd];
+        break;
+      }
+      bwd = bwd == 0 ? n - 1 : bwd - 1;
+      if (!winged[bwd]) {
+        normal[k] = normal[bwd];
+        break;
+      }
+    }
+  }
+}
+
+Vec3 FaceCornerGeometry::mean_normal() const {
+  Vec3 s;
+  for (const Vec3& u : normal) s += u;
+  return normal.empty() ? s : s / double(normal.size());
+}
+
+Mesh around_point_spheres(const Mesh& m, const std::function<Mesh(const Mesh&)>& scheme) {
+  std::vector<VertexId> spheres;
+  for (VertexId v : m.vertices())
+    if (m.is_point_sphere(v)) spheres.push_back(v);
+  if (spheres.empty()) return scheme(m);
+  Mesh rest = m;
+  std::vector<Vec3> pos;
+  std::vector<Vec2> tex;
+  std::vector<uint32_t> mat;
+  for (VertexId v : spheres) {
+    const CornerId c = m.corner(v);
+    pos.push_back(m.position(v));
+    tex.push_back(m.texcoord(c));
+    mat.push_back(m.material(m.face(c)));
+    rest.delete_vertex(v);
+  }
+  Mesh out = scheme(rest);
+  for (size_t i = 0; i < pos.size(); ++i) {
+    const CreateVertexResult r = out.create_vertex(pos[i]);
+    if (out.has_texcoords()) out.set_texcoord(r.corner, tex[i]);
+    if (mat[i] != 0) {
+      const uint32_t k = out.add_material(m.material_names()[mat[i]]);
+      out.set_material(r.face, k);
+    }
+  }
+  return out;
+}
+
+template <class T>
+void honeycomb_mask(const std::vector<T>& m, std::vector<T>& q) {
+  const size_t n = m.size();
+  q.resize(n);
+  if (n == 1) {
+    q[0] = m[0];
+    return;
+  }
+  const double a = 1.0 / std::sqrt(2.0) - 0.25 + 5.0 / (4.0 * double(n));
+  const double k = (1.0 - a) / (3.0 * double(n) - 5.0);
+  T s{}, ca{}, sb{};
+  for (size_t j = 0; j < n; ++j) {
+    const double th = 2.0 * M_PI * double(j) / double(n);
+    s += m[j];
+    ca += m[j] * std::cos(th);
+    sb += m[j] * std::sin(th);
+  }
+  // sum_(j != i) (3 + 2cos(th_i - th_j)) m_j = 3S + 2(cos th_i A + sin th_i B) - 5 m_i.
+  for (size_t i = 0; i < n; ++i) {
+    const double th = 2.0 * M_PI * double(i) / double(n);
+    q[i] = m[i] * a + (s * 3.0 + ca * (2.0 * std::cos(th)) + sb * (2.0 * std::sin(th)) + m[i] * -5.0) * k;
+  }
+}
+
+template void honeycomb_mask<Vec3>(const std::vector<Vec3>&, std::vector<Vec3>&);
+template void honeycomb_mask<Vec2>(const std::vector<Vec2>&, std::vector<Vec2>&);
+
+void check_range(const char* scheme, const char* param, double value, double lo, double hi) {
+  if (!(value >= lo && value <= hi)) {
+    std::ostringstream o;
+    o << scheme << ": parameter '" << param << "' = " << value << " is outside its range [" << lo << ", " << hi << "]";
+    throw InvalidInput(o.str());
+  }
+}
+
+}  // namespace topmod::conversion_kit

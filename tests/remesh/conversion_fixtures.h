@@ -1,0 +1,266 @@
+#pragma once
+// Meshes and expected-shape arithmetic shared by the conversion, preservation and
+// miscellaneous scheme tests.
+//
+// A Shape is what a scheme's specification (docs/operators.md section 4) predicts
+// about its output: V, E, F, components, genus, and the face-degree and valence
+// histograms, written as functions of the input's Shape. The tests compute the
+// expectation from the input's measured statistics and compare it with the output's.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "dlfl/builder.h"
+#include "dlfl/mesh.h"
+#include "dlfl/stats.h"
+#include "support/mesh_fixtures.h"
+
+namespace topmod::testing {
+
+using Histogram = std::map<uint32_t, size_t>;
+
+struct Shape {
+  long V = 0, E = 0, F = 0, components = 0, genus = 0;
+  Histogram degrees, valences;
+  bool operator==(const Shape&) const = default;
+};
+
+inline std::ostream& operator<<(std::ostream& o, const Histogram& h) {
+  o << "{";
+  for (auto [k, n] : h) o << " " << k << ":" << n;
+  return o << " }";
+}
+inline std::ostream& operator<<(std::ostream& o, const Shape& s) {
+  return o << "V=" << s.V << " E=" << s.E << " F=" << s.F << " components=" << s.components << " genus=" << s.genus
+           << " degrees=" << s.degrees << " valences=" << s.valences;
+}
+
+inline Shape shape_of(const Mesh& m) {
+  const MeshStats st = compute_stats(m);
+  Shape s;
+  s.V = long(st.vertices);
+  s.E = long(st.edges);
+  s.F = long(st.faces);
+  s.components = long(st.components);
+  s.genus = st.genus;
+  s.degrees = st.face_degrees;
+  s.valences = st.valences;
+  return s;
+}
+
+// h with every key k replaced by f(k) (counts of equal images add up).
+inline Histogram remap(const Histogram& h, const std::function<uint32_t(uint32_t)>& f) {
+  Histogram out;
+  for (auto [k, n] : h) out[f(k)] += n;
+  return out;
+}
+inline Histogram operator+(Histogram a, const Histogram& b) {
+  for (auto [k, n] : b) a[k] += n;
+  return a;
+}
+inline Histogram single(uint32_t key, long count) {
+  Histogram h;
+  if (count > 0) h[key] = size_t(count);
+  return h;
+}
+
+// The dual (docs/operators.md 0.5): V' = F, E' = E, F' = V, degrees and valences swap.
+inline Shape dual_shape(const Shape& s) {
+  Shape d = s;
+  d.V = s.F;
+  d.F = s.V;
+  d.degrees = s.valences;
+  d.valences = s.degrees;
+  return d;
+}
+
+// ---- meshes ---------------------------------------------------------------------
+
+// The surface of a set of unit voxels, given as a grid of characters ('#' = voxel)
+// in one layer: each exposed voxel side is one quad.
+inline Mesh voxel_plate(const std::vector<std::string>& rows) {
+  const int ny = int(rows.size()), nx = int(rows[0].size());
+  auto id = [&](int x, int y, int z) { return uint32_t((z * (ny + 1) + y) * (nx + 1) + x); };
+  auto full = [&](int x, int y, int z) {
+    return z == 0 && y >= 0 && y < ny && x >= 0 && x < nx && rows[size_t(y)][size_t(x)] == '#';
+  };
+  PolygonMeshInput in;
+  for (int z = 0; z <= 1; ++z)
+    for (int y = 0; y <= ny; ++y)
+      for (int x = 0; x <= nx; ++x) in.positions.push_back({double(x), double(y), double(z)});
+  for (int y = 0; y < ny; ++y)
+    for (int x = 0; x < nx; ++x) {
+      if (!full(x, y, 0)) continue;
+      const int z = 0;
+      if (!full(x + 1, y, z))
+        in.add_face({id(x + 1, y, z), id(x + 1, y + 1, z), id(x + 1, y + 1, z + 1), id(x + 1, y, z + 1)});
+      if (!full(x - 1, y, z)) in.add_face({id(x, y, z), id(x, y, z + 1), id(x, y + 1, z + 1), id(x, y + 1, z)});
+      if (!full(x, y + 1, z))
+        in.add_face({id(x, y + 1, z), id(x, y + 1, z + 1), id(x + 1, y + 1, z + 1), id(x + 1, y + 1, z)});
+      if (!full(x, y - 1, z)) in.add_face({id(x, y, z), id(x + 1, y, z), id(x + 1, y, z + 1), id(x, y, z + 1)});
+      in.add_face({id(x, y, z + 1), id(x + 1, y, z + 1), id(x + 1, y + 1, z + 1), id(x, y + 1, z + 1)});
+      in.add_face({id(x, y, z), id(x, y + 1, z), id(x + 1, y + 1, z), id(x + 1, y, z)});
+    }
+  return build_polygon_mesh(in);
+}
+
+// A plate with three holes: genus 3, valences 3 to 6.
+inline Mesh three_hole_plate() { return voxel_plate({"#######", "#.#.#.#", "#######"}); }
+
+// A prism over an n-gon: two n-gons and n quads.
+inline Mesh prism_mesh(int n) {
+  std::vector<Vec3> pos;
+  std::vector<std::vector<uint32_t>> faces;
+  for (int z = 0; z < 2; ++z)
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * M_PI * i / n;
+      pos.push_back({std::cos(a), std::sin(a), z ? 1.0 : -1.0});
+    }
+  std::vector<uint32_t> bottom, top;
+  for (int i = n - 1; i >= 0; --i) bottom.push_back(uint32_t(i));
+  for (int i = 0; i < n; ++i) top.push_back(uint32_t(n + i));
+  faces.push_back(bottom);
+  faces.push_back(top);
+  for (int i = 0; i < n; ++i) {
+    const uint32_t a = uint32_t(i), b = uint32_t((i + 1) % n);
+    faces.push_back({a, b, b + uint32_t(n), a + uint32_t(n)});
+  }
+  return make_mesh(pos, faces);
+}
+
+// Two n-gons glued along their boundary: valence-2 vertices.
+inline Mesh sheet_mesh(int n) {
+  std::vector<Vec3> pos;
+  std::vector<uint32_t> front, back;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    pos.push_back({std::cos(a), std::sin(a), 0.0});
+    front.push_back(uint32_t(i));
+    back.push_back(uint32_t((n - i) % n));
+  }
+  return make_mesh(pos, {front, back});
+}
+
+// A cube whose first face has an extra edge parallel to its first side: a 2-gon and
+// a doubled edge.
+inline Mesh cube_with_digon() {
+  Mesh m = cube_mesh();
+  const FaceId f = face_by_rank(m, 0);
+  const CornerId c = m.first_corner(f);
+  m.insert_edge(c, m.next(c));
+  return m;
+}
+
+// The one-vertex torus: one square face whose sides are glued a b a^-1 b^-1, so
+// both edges are self-loops and the face visits its vertex four times.
+inline Mesh one_vertex_torus() {
+  CornerMeshInput in;
+  in.positions = {{0, 0, 0}};
+  in.face_offsets = {0, 4};
+  in.corner_vertex = {0, 0, 0, 0};
+  in.corner_mate = {2, 3, 0, 1};
+  return build_corner_mesh(in);
+}
+
+// A cube and a tetrahedron in one mesh (two components).
+inline Mesh two_components() {
+  return make_mesh({{1, 1, 1},
+                    {1, 1, -1},
+                    {-1, 1, -1},
+                    {-1, 1, 1},
+                    {1, -1, 1},
+                    {1, -1, -1},
+                    {-1, -1, -1},
+                    {-1, -1, 1},
+                    {4, 1, 1},
+                    {4, -1, -1},
+                    {2, 1, -1},
+                    {2, -1, 1}},
+                   {{0, 1, 2, 3},
+                    {4, 5, 1, 0},
+                    {5, 6, 2, 1},
+                    {6, 7, 3, 2},
+                    {7, 4, 0, 3},
+                    {7, 6, 5, 4},
+                    {8, 9, 10},
+                    {8, 10, 11},
+                    {8, 11, 9},
+                    {9, 11, 10}});
+}
+
+struct NamedMesh {
+  std::string name;
+  Mesh mesh;
+};
+
+// Every mesh a scheme is tried on.
+inline std::vector<NamedMesh> scheme_fixture() {
+  return {{"cube", cube_mesh()},
+          {"tetrahedron", tetrahedron_mesh()},
+          {"torus", torus_mesh(4, 4)},
+          {"genus3", three_hole_plate()},
+          {"heptagonal-prism", prism_mesh(7)},
+          {"hexagon-sheet", sheet_mesh(6)},
+          {"cube-with-digon", cube_with_digon()},
+          {"one-vertex-torus", one_vertex_torus()},
+          {"two-components", two_components()}};
+}
+
+// A scheme under test: how to run it and what its specification predicts.
+struct SchemeCase {
+  std::string name;
+  std::function<Mesh(const Mesh&)> run;
+  std::function<Shape(const Shape&)> expect;
+};
+
+// The common checks: valid, exact shape, genus and components unchanged.
+inline void expect_scheme_shape(const SchemeCase& sc, const NamedMesh& in) {
+  SCOPED_TRACE(sc.name + " on " + in.name);
+  const Shape before = shape_of(in.mesh);
+  const Mesh out = sc.run(in.mesh);
+  ASSERT_VALID(out);
+  const Shape after = shape_of(out);
+  const Shape want = sc.expect(before);
+  EXPECT_EQ(after, want);
+  EXPECT_EQ(after.genus, before.genus);
+  EXPECT_EQ(after.components, before.components);
+}
+
+// Applies the scheme level after level from `start` until the mesh has more than
+// `face_limit` faces (at least two levels), checking every level.
+inline void expect_scheme_iterates(const SchemeCase& sc, const std::string& start_name, Mesh mesh,
+                                   long face_limit = 100000) {
+  int level = 0;
+  Shape before = shape_of(mesh);
+  while (level < 2 || before.F <= face_limit) {
+    SCOPED_TRACE(sc.name + " from " + start_name + ", level " + std::to_string(level + 1));
+    mesh = sc.run(mesh);
+    ASSERT_VALID(mesh);
+    const Shape after = shape_of(mesh);
+    ASSERT_EQ(after, sc.expect(before));
+    ASSERT_EQ(after.genus, before.genus);
+    before = after;
+    ++level;
+  }
+}
+
+// Whether some vertex of m lies within 1e-9 of p.
+inline bool has_vertex_at(const Mesh& m, const Vec3& p, double tol = 1e-9) {
+  for (VertexId v : m.vertices())
+    if (distance(m.position(v), p) < tol) return true;
+  return false;
+}
+
+// The valence of the vertex at p (0 when there is none).
+inline uint32_t valence_at(const Mesh& m, const Vec3& p, double tol = 1e-9) {
+  for (VertexId v : m.vertices())
+    if (distance(m.position(v), p) < tol) return m.valence(v);
+  return 0;
+}
+
+}  // namespace topmod::testing

@@ -1,0 +1,300 @@
+// Preservation schemes (remesh/preservation.h): exact counts and histograms from
+// docs/operators.md 4.21, 4.23-4.28 on every fixture mesh, levels until 100k faces,
+// what each scheme preserves, geometry and parameters.
+#include "remesh/preservation.h"
+
+#include <gtest/gtest.h>
+
+#include "dlfl/errors.h"
+#include "remesh/conversion_fixtures.h"
+
+namespace topmod::testing {
+namespace {
+
+Shape with_counts(const Shape& in, long V, long E, long F, Histogram degrees, Histogram valences) {
+  Shape s = in;
+  s.V = V;
+  s.E = E;
+  s.F = F;
+  s.degrees = std::move(degrees);
+  s.valences = std::move(valences);
+  return s;
+}
+
+// 4.21 (and 4.22 loop): F central n-gons and 2E corner triangles; old vertices keep
+// their valence, the E midpoints have valence 6.
+Shape loop_style_shape(const Shape& s) {
+  return with_counts(s, s.V + s.E, 4 * s.E, s.F + 2 * s.E, s.degrees + single(3, 2 * s.E), s.valences + single(6, s.E));
+}
+
+// 4.23: face copies (n) and one hexagon per old edge; old vertices keep d, the 2E
+// new vertices have valence 3.
+Shape root4_shape(const Shape& s) {
+  return with_counts(s, s.V + 2 * s.E, 4 * s.E, s.F + s.E, s.degrees + single(6, s.E), s.valences + single(3, 2 * s.E));
+}
+
+// 4.25: F inset faces, 4E quads; old vertices keep d, the 4E new vertices valence 4.
+Shape checkerboard_shape(const Shape& s) {
+  return with_counts(s, s.V + 4 * s.E, 9 * s.E, s.F + 4 * s.E, s.degrees + single(4, 4 * s.E),
+                     s.valences + single(4, 4 * s.E));
+}
+
+// 4.27: inner n-gons and 2E pentagons; midpoints valence 4, inner points valence 3.
+Shape pentagon_preserving_shape(const Shape& s) {
+  return with_counts(s, s.V + 3 * s.E, 6 * s.E, s.F + 2 * s.E, s.degrees + single(5, 2 * s.E),
+                     s.valences + single(4, s.E) + single(3, 2 * s.E));
+}
+
+std::vector<SchemeCase> preservation_cases() {
+  return {
+      {"loop-style", [](const Mesh& m) { return loop_style(m); }, loop_style_shape},
+      {"loop-style length 0.5", [](const Mesh& m) { return loop_style(m, {0.5}); }, loop_style_shape},
+      {"dual-loop-style", [](const Mesh& m) { return dual_loop_style(m); }, root4_shape},
+      {"dual-loop-style twist 0.3 weight 0.5",
+       [](const Mesh& m) {
+         return dual_loop_style(m, {0.3, 0.5});
+       },
+       root4_shape},
+      // 4.24: dual of loop of the dual, the combinatorics of root4.
+      {"dual-loop", [](const Mesh& m) { return dual_loop(m); },
+       [](const Shape& s) {
+         Shape r = dual_shape(loop_style_shape(dual_shape(s)));
+         EXPECT_EQ(r, root4_shape(s));
+         return r;
+       }},
+      // 4.23: dual of root4 of the dual, the combinatorics of loop-style.
+      {"dual-hexagon-preserving", [](const Mesh& m) { return dual_hexagon_preserving(m); },
+       [](const Shape& s) {
+         Shape r = dual_shape(root4_shape(dual_shape(s)));
+         EXPECT_EQ(r, loop_style_shape(s));
+         return r;
+       }},
+      {"checkerboard", [](const Mesh& m) { return checkerboard(m); }, checkerboard_shape},
+      {"checkerboard thickness 0.1", [](const Mesh& m) { return checkerboard(m, {0.1}); }, checkerboard_shape},
+      // 4.26: the same counts and histograms as checkerboard.
+      {"dual-checkerboard", [](const Mesh& m) { return dual_checkerboard(m); },
+       [](const Shape& s) {
+         Shape r = dual_shape(checkerboard_shape(dual_shape(s)));
+         EXPECT_EQ(r, checkerboard_shape(s));
+         return r;
+       }},
+      {"pentagon-preserving", [](const Mesh& m) { return pentagon_preserving(m); }, pentagon_preserving_shape},
+      // 4.28: an n_f-gon per old face, a quad per edge, 2E triangles; new vertices valence 5.
+      {"dual-pentagon-preserving", [](const Mesh& m) { return dual_pentagon_preserving(m); },
+       [](const Shape& s) {
+         Shape r = dual_shape(pentagon_preserving_shape(dual_shape(s)));
+         EXPECT_EQ(r.V, s.V + 2 * s.E);
+         EXPECT_EQ(r.E, 6 * s.E);
+         EXPECT_EQ(r.F, s.F + 3 * s.E);
+         EXPECT_EQ(r.degrees, s.degrees + single(4, s.E) + single(3, 2 * s.E));
+         EXPECT_EQ(r.valences, s.valences + single(5, 2 * s.E));
+         return r;
+       }},
+  };
+}
+
+TEST(Preservation, ExactShapeOnEveryFixtureMesh) {
+  const auto meshes = scheme_fixture();
+  for (const SchemeCase& sc : preservation_cases())
+    for (const NamedMesh& nm : meshes) expect_scheme_shape(sc, nm);
+}
+
+TEST(Preservation, IteratesFromCubeAndGenus3PastOneHundredThousandFaces) {
+  for (const SchemeCase& sc : preservation_cases()) {
+    if (sc.name.find(' ') != std::string::npos) continue;
+    expect_scheme_iterates(sc, "cube", cube_mesh());
+    expect_scheme_iterates(sc, "genus3", three_hole_plate());
+  }
+}
+
+TEST(Preservation, CubeExamples) {
+  const Mesh cube = cube_mesh();
+  EXPECT_EQ(counts(loop_style(cube)), (Counts{20, 48, 30, 1, 0}));
+  EXPECT_EQ(counts(dual_loop_style(cube)), (Counts{32, 48, 18, 1, 0}));
+  EXPECT_EQ(counts(dual_loop(cube)), (Counts{32, 48, 18, 1, 0}));
+  EXPECT_EQ(counts(dual_hexagon_preserving(cube)), (Counts{20, 48, 30, 1, 0}));
+  EXPECT_EQ(counts(checkerboard(cube)), (Counts{56, 108, 54, 1, 0}));
+  EXPECT_EQ(counts(dual_checkerboard(cube)), (Counts{56, 108, 54, 1, 0}));
+  EXPECT_EQ(counts(pentagon_preserving(cube)), (Counts{44, 72, 30, 1, 0}));
+  EXPECT_EQ(counts(dual_pentagon_preserving(cube)), (Counts{32, 72, 42, 1, 0}));
+}
+
+// What the schemes preserve, level after level.
+TEST(Preservation, PreservedDegreesAndValences) {
+  // loop-style keeps a triangle mesh all triangles.
+  Mesh m = tetrahedron_mesh();
+  for (int i = 0; i < 3; ++i) {
+    m = loop_style(m);
+    EXPECT_EQ(compute_stats(m).face_degrees, single(3, long(m.num_faces())));
+  }
+  // dual-loop-style keeps every old face's degree and adds only hexagons.
+  m = dual_loop_style(cube_mesh());
+  EXPECT_EQ(compute_stats(m).face_degrees, single(4, 6) + single(6, 12));
+  m = dual_loop_style(m);
+  EXPECT_EQ(compute_stats(m).face_degrees, single(4, 6) + single(6, long(m.num_faces()) - 6));
+  // pentagon-preserving: the cube's 6 quads survive as inner faces, every other face
+  // is a pentagon, level after level.
+  m = cube_mesh();
+  for (int i = 0; i < 3; ++i) {
+    m = pentagon_preserving(m);
+    EXPECT_EQ(compute_stats(m).face_degrees, single(4, 6) + single(5, long(m.num_faces()) - 6));
+  }
+  // dual-pentagon-preserving keeps an all-valence-3 mesh's old vertices at 3 and
+  // gives every new vertex valence 5.
+  m = dual_pentagon_preserving(cube_mesh());
+  EXPECT_EQ(compute_stats(m).valences, single(3, 8) + single(5, long(m.num_vertices()) - 8));
+  // checkerboard keeps a valence-4 mesh (the torus) all valence 4.
+  m = checkerboard(torus_mesh(4, 4));
+  EXPECT_EQ(compute_stats(m).valences, single(4, long(m.num_vertices())));
+  m = checkerboard(m);
+  EXPECT_EQ(compute_stats(m).valences, single(4, long(m.num_vertices())));
+}
+
+// ---- geometry ----------------------------------------------------------------------
+
+TEST(LoopStyle, OldVerticesBlendTowardTheirMidpoints) {
+  const Mesh out = loop_style(cube_mesh(), {0.5});
+  // (1,1,1): midpoints (1,1,0), (1,0,1), (0,1,1), mean (2/3,2/3,2/3); half way: 5/6.
+  EXPECT_EQ(valence_at(out, {5.0 / 6, 5.0 / 6, 5.0 / 6}), 3u);
+  EXPECT_EQ(valence_at(out, {1, 1, 0}), 6u);
+  const Mesh kept = loop_style(cube_mesh());
+  EXPECT_EQ(valence_at(kept, {1, 1, 1}), 3u);
+}
+
+// The honeycomb mask of 4.8 written out term by term, O(n^2).
+std::vector<Vec3> honeycomb_direct(const std::vector<Vec3>& m) {
+  const size_t n = m.size();
+  const double a = 1 / std::sqrt(2.0) - 0.25 + 5.0 / (4.0 * double(n));
+  std::vector<Vec3> q(n);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) {
+      const double w =
+          i == j ? a
+                 : (1 - a) * (3 + 2 * std::cos(2 * M_PI * (double(i) - double(j)) / double(n))) / (3 * double(n) - 5);
+      q[i] += m[j] * w;
+    }
+  return q;
+}
+
+TEST(DualLoopStyle, InnerPointsAreTheHoneycombMaskOfTheTwistedPoints) {
+  const double tw = 0.3, a = 0.4;
+  const Mesh cube = cube_mesh();
+  const Mesh out = dual_loop_style(cube, {tw, a});
+  // Face 0 of the cube: (1,1,1) (1,1,-1) (-1,1,-1) (-1,1,1).
+  const std::vector<Vec3> p = {{1, 1, 1}, {1, 1, -1}, {-1, 1, -1}, {-1, 1, 1}};
+  std::vector<Vec3> m(4);
+  for (int i = 0; i < 4; ++i) m[size_t(i)] = p[size_t(i)] * (1 - tw) + p[size_t((i + 1) % 4)] * tw;
+  const std::vector<Vec3> q = honeycomb_direct(m);
+  for (const Vec3& x : q) EXPECT_EQ(valence_at(out, x), 3u) << x.x << " " << x.y << " " << x.z;
+  // Old vertex (1,1,1) moves to a * mean(its three q points) + (1-a) p; its q points
+  // are those of its corners in its three faces. Check that some vertex of valence 3
+  // lies on the segment from (1,1,1) toward the cube centre (by symmetry of the
+  // twisted points around the diagonal it stays on the diagonal).
+  bool found = false;
+  for (VertexId v : out.vertices()) {
+    const Vec3 x = out.position(v);
+    if (std::fabs(x.x - x.y) < 1e-12 && std::fabs(x.y - x.z) < 1e-12 && x.x > 0.5 && x.x < 1.0) found = true;
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(Checkerboard, InsetAndSplitPoints) {
+  const double t = 0.33;
+  const Mesh out = checkerboard(cube_mesh(), {t});
+  // Corner (1,1,1) of face y = 1, neighbours (1,1,-1) and (-1,1,1):
+  // (1,1,1) + t((1,1,-1)-(1,1,1)) + t((-1,1,1)-(1,1,1)) = (1-2t, 1, 1-2t).
+  EXPECT_EQ(valence_at(out, {1 - 2 * t, 1, 1 - 2 * t}), 4u);
+  // Split points at t|e| from each end of the edge (1,1,1)-(1,1,-1).
+  EXPECT_EQ(valence_at(out, {1, 1, 1 - 2 * t}), 4u);
+  EXPECT_EQ(valence_at(out, {1, 1, -1 + 2 * t}), 4u);
+  EXPECT_EQ(valence_at(out, {1, 1, 1}), 3u);
+}
+
+TEST(Checkerboard, ConcaveCornerInsetsInward) {
+  // An L-shaped prism: the reflex corner (1,1) of the L must be inset toward the
+  // inside of the L, i.e. by -t((b-p) + (a-p)).
+  const std::vector<Vec3> l = {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}};
+  std::vector<Vec3> pos = l;
+  for (const Vec3& p : l) pos.push_back(p + Vec3{0, 0, 1});
+  std::vector<std::vector<uint32_t>> faces = {{5, 4, 3, 2, 1, 0}, {6, 7, 8, 9, 10, 11}};
+  for (uint32_t i = 0; i < 6; ++i) faces.push_back({i, (i + 1) % 6, (i + 1) % 6 + 6, i + 6});
+  const Mesh prism = make_mesh(pos, faces);
+  const double t = 0.25;
+  const Mesh out = checkerboard(prism, {t});
+  ASSERT_VALID(out);
+  // Top face (z = 1) corner (1,1,1): neighbours (2,1,1) before and (1,2,1) after.
+  // Plain rule: (1,1) + t(1,0) + t(0,1) = (1.25, 1.25), outside the L; flipped:
+  // (0.75, 0.75), inside.
+  EXPECT_TRUE(has_vertex_at(out, {0.75, 0.75, 1}));
+  EXPECT_FALSE(has_vertex_at(out, {1.25, 1.25, 1}));
+  // A convex corner of the same face, (0,0,1), neighbours (0,2,1) and (2,0,1): (0.5, 0.5, 1).
+  EXPECT_TRUE(has_vertex_at(out, {0.5, 0.5, 1}));
+}
+
+TEST(PentagonPreserving, InnerFacesAreScaledMidpoints) {
+  const Mesh out = pentagon_preserving(cube_mesh(), {0.75});
+  // Face y = 1, midpoint (1,1,0) scaled by 0.75 about (0,1,0).
+  EXPECT_EQ(valence_at(out, {0.75, 1, 0}), 3u);
+  EXPECT_EQ(valence_at(out, {1, 1, 0}), 4u);
+  EXPECT_EQ(valence_at(out, {1, 1, 1}), 3u);
+}
+
+// ---- parameters, attributes ----------------------------------------------------------
+
+TEST(Preservation, ParametersOutOfRangeAreRefused) {
+  const Mesh cube = cube_mesh();
+  auto expect_refusal = [](auto&& f, const std::string& what) {
+    try {
+      f();
+      ADD_FAILURE() << "expected an InvalidInput naming " << what;
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  expect_refusal([&] { loop_style(cube, {1.5}); }, "'length'");
+  expect_refusal([&] { dual_loop_style(cube, {-0.5, 0}); }, "'twist'");
+  expect_refusal([&] { dual_loop_style(cube, {0, 2}); }, "'weight'");
+  expect_refusal([&] { dual_hexagon_preserving(cube, {0, 2}); }, "'weight'");
+  expect_refusal([&] { checkerboard(cube, {0.6}); }, "[0, 0.5]");
+  expect_refusal([&] { dual_checkerboard(cube, {-0.1}); }, "'thickness'");
+  expect_refusal([&] { pentagon_preserving(cube, {1.1}); }, "'scale'");
+  expect_refusal([&] { dual_pentagon_preserving(cube, {-1}); }, "'scale'");
+}
+
+TEST(Preservation, TextureCoordinatesAreInterpolated) {
+  Mesh m = cube_mesh();
+  m.enable_texcoords();
+  for (CornerId c : m.corners()) {
+    const Vec3 p = m.position(m.vertex(c));
+    m.set_texcoord(c, {p.x, p.z});
+  }
+  for (const Mesh& out : {loop_style(m), dual_loop_style(m), checkerboard(m), pentagon_preserving(m)}) {
+    ASSERT_TRUE(out.has_texcoords());
+    int checked = 0;
+    for (FaceId f : out.faces()) {
+      bool on_top = true;
+      for (CornerId c : out.face_corners(f)) on_top &= std::fabs(out.position(out.vertex(c)).y - 1) < 1e-12;
+      if (!on_top) continue;
+      for (CornerId c : out.face_corners(f)) {
+        const Vec3 p = out.position(out.vertex(c));
+        EXPECT_NEAR(out.texcoord(c).u, p.x, 1e-12);
+        EXPECT_NEAR(out.texcoord(c).v, p.z, 1e-12);
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 0);
+  }
+}
+
+TEST(Preservation, CompositesKeepPointSpheres) {
+  Mesh m = cube_mesh();
+  m.create_vertex({5, 6, 7});
+  for (const Mesh& out : {dual_loop(m), dual_checkerboard(m), loop_style(m)}) {
+    ASSERT_VALID(out);
+    EXPECT_EQ(compute_stats(out).point_spheres, 1u);
+    EXPECT_TRUE(has_vertex_at(out, {5, 6, 7}));
+  }
+}
+
+}  // namespace
+}  // namespace topmod::testing
