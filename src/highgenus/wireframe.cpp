@@ -1,0 +1,250 @@
+#include "highgenus/wireframe.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "dlfl/builder.h"
+#include "dlfl/errors.h"
+#include "dlfl/geometry.h"
+#include "highgenus/detail.h"
+#include "highgenus/rind.h"
+
+namespace topmod {
+
+using highgenus_detail::check_range;
+using highgenus_detail::CornerMeshWriter;
+
+namespace {
+
+void check_closed_polygons(const char* tool, const Mesh& m) {
+  if (m.empty()) throw InvalidInput(std::string(tool) + ": the mesh is empty");
+  for (FaceId f : m.faces()) {
+    if (m.is_point_sphere(f)) throw InvalidInput(std::string(tool) + ": the mesh has an isolated vertex (face " + std::to_string(rank_of(m, f)) + ")");
+    if (m.degree(f) < 3)
+      throw InvalidInput(std::string(tool) + ": face " + std::to_string(rank_of(m, f)) + " has " + std::to_string(m.degree(f)) +
+                         " corners; this tool needs faces of at least 3");
+  }
+}
+
+// The point of corner c at distance w/2 from both of its edges, inside the face (4.16).
+Vec3 inset_point(const Mesh& m, CornerId c, double w) {
+  const Vec3 p = m.position(m.vertex(c));
+  const Vec3 prev = m.position(m.vertex(m.prev(c)));
+  Vec3 next = m.position(m.vertex(m.next(c)));
+  if (distance(prev, next) < 0.001) next = m.position(m.vertex(m.next(m.next(c))));
+  const Vec3 u1 = unit(prev - p), u2 = unit(next - p);
+  const double cs = dot(u1, u2);
+  if (cs <= -1 + 1e-12) return p + unit(centroid(m, m.face(c)) - p) * (w / 2);
+  const double x = (w / 2) / std::sqrt(std::max(1e-300, 1 - cs * cs));
+  return p + (u1 + u2) * x;
+}
+
+}  // namespace
+
+// Face-copy construction built in one pass (every new face and its edge pairing is known
+// by construction): one point per old corner; a face face per old face, a quad per old
+// edge, a vertex face per old vertex.
+FaceCopyResult modified_corner_cutting_tagged(const Mesh& m, double width) {
+  CornerMeshWriter w;
+  std::vector<uint32_t> q(m.corner_capacity(), Mesh::kNone);
+  for (CornerId c : m.corners()) q[c.idx] = w.add_vertex(inset_point(m, c, width));
+  const uint32_t cap = uint32_t(m.corner_capacity());
+  const uint32_t base = w.new_edges(2 * cap);
+  auto fe = [&](CornerId c) { return base + c.idx; };         // face face side q(c) -> q(next c)
+  auto conn = [&](CornerId c) { return base + cap + c.idx; };  // vertex face side q(c) -> q(next around c)
+  FaceCopyResult r;
+  for (FaceId f : m.faces()) {
+    std::vector<std::pair<uint32_t, uint32_t>> cs;
+    for (CornerId c : m.face_corners(f)) cs.push_back({q[c.idx], fe(c)});
+    r.face_faces.push_back(FaceId(w.add_face(cs, m.material(f))));
+  }
+  for (EdgeId e : m.edges()) {
+    const CornerId c = m.side(e, 0), mm = m.side(e, 1);
+    w.add_face({{q[m.next(c).idx], fe(c)}, {q[c.idx], conn(m.next(mm))}, {q[m.next(mm).idx], fe(mm)}, {q[mm.idx], conn(m.next(c))}},
+               m.material(m.face(c)));
+  }
+  for (VertexId v : m.vertices()) {
+    std::vector<std::pair<uint32_t, uint32_t>> cs;
+    for (CornerId c : m.vertex_corners(v)) cs.push_back({q[c.idx], conn(c)});
+    w.add_face(cs, m.material(m.face(m.corner(v))));
+  }
+  w.set_material_names(m.material_names());
+  r.mesh = w.build();
+  return r;
+}
+
+namespace {
+
+WireframeResult wireframe_impl(Mesh& m, double width, double depth) {
+  WireframeResult res{m.num_edges(), m.num_vertices()};
+  FaceCopyResult fc = modified_corner_cutting_tagged(m, width);
+  const Mesh& a = fc.mesh;
+  ShellResult sh = make_shell(a);  // a is compact: its handles are the shell's original half
+  // Each copy goes to depth t along the line where the two beam sides through it meet.
+  for (FaceId h : fc.face_faces) {
+    for (CornerId c : a.face_corners(h)) {
+      const Vec3 v0 = a.position(a.vertex(c));
+      const Vec3 v1 = a.position(a.vertex(a.next(c))), v2 = a.position(a.vertex(a.prev(c)));
+      const Vec3 v3 = a.position(a.vertex(a.next(a.next(a.mate(c)))));
+      const Vec3 v4 = a.position(a.vertex(a.prev(a.mate(a.prev(c)))));
+      const Vec3 n1 = unit(cross(v1 - v0, v3 - v0)), k2 = unit(cross(n1, v1 - v0));
+      const Vec3 n3 = unit(cross(v2 - v0, v4 - v0)), k4 = unit(cross(v2 - v0, n3));
+      Vec3 d = unit(cross(k2, k4));
+      if (length(d) == 0) d = face_normal(a, h);
+      sh.mesh.set_position(sh.copy_vertex[a.vertex(c).idx], v0 - d * depth);
+    }
+  }
+  for (FaceId h : fc.face_faces) punch_tunnel(sh.mesh, h, sh.copy_face[h.idx], true);
+  m = std::move(sh.mesh);
+  return res;
+}
+
+}  // namespace
+
+WireframeResult wireframe(Mesh& m, const WireframeParams& p) {
+  check_range("wireframe", "thickness", p.thickness, 0, 1);
+  check_closed_polygons("wireframe", m);
+  // The face-copy mesh built here has no valence-2 vertex (every point has valence 4), so
+  // the split step of 5.7 has nothing to do; the flag is kept for the interface.
+  return wireframe_impl(m, p.thickness, p.thickness);
+}
+
+WireframeResult wireframe2(Mesh& m, const Wireframe2Params& p) {
+  check_range("wireframe2", "thickness", p.thickness, 0, 1);
+  check_range("wireframe2", "width", p.width, 0, 1);
+  check_closed_polygons("wireframe2", m);
+  return wireframe_impl(m, p.width, p.thickness);
+}
+
+// ---- columns ----------------------------------------------------------------------
+
+namespace {
+
+// Quads (and, where the two sides differ in length, triangles) between two chains of
+// points, a_0 = the first of A next to b_0: faces (a_i, a_i+1, b_j+1, b_j).
+void strip(PolygonMeshInput& out, const std::vector<uint32_t>& A, const std::vector<uint32_t>& B) {
+  size_t i = 0, j = 0;
+  const size_t na = A.size() - 1, nb = B.size() - 1;
+  while (i < na || j < nb) {
+    // Advance the chain that is behind (by fraction of its length); both when level.
+    const double fa = na ? double(i + 1) / na : 2, fb = nb ? double(j + 1) / nb : 2;
+    if (i < na && j < nb && std::fabs(fa - fb) < 1e-12) {
+      out.add_face({A[i], A[i + 1], B[j + 1], B[j]});
+      ++i, ++j;
+    } else if (j >= nb || (i < na && fa < fb)) {
+      out.add_face({A[i], A[i + 1], B[j]});
+      ++i;
+    } else {
+      out.add_face({A[i], B[j + 1], B[j]});
+      ++j;
+    }
+  }
+}
+
+}  // namespace
+
+// The node at each vertex is made directly as a sphere with one hole per incident edge:
+// the rings' points facing each neighbouring ring are joined by a strip of quads, the top
+// points (toward the surface normal) and the bottom points by two d-gon caps. This is the
+// shape 5.9's convex hull yields in the ideal case; building it directly cannot fail.
+//
+//      top cap  R1(0) -- R2(0) -- .. -- Rd(0)
+//                 |  strip  |
+//      bottom   R1(h) -- R2(h) -- ..            h = m/2 (rounded down)
+ColumnsResult columns(Mesh& m, const ColumnsParams& p) {
+  const char* tool = "columns";
+  check_range(tool, "thickness", p.thickness, 0, 1);
+  check_range(tool, "segments", p.segments, 3, 100);
+  if (p.thickness <= 0) throw InvalidInput("columns: thickness must be greater than 0 (range (0, 1])");
+  if (m.empty()) throw InvalidInput("columns: the mesh is empty");
+  for (FaceId f : m.faces())
+    if (m.is_point_sphere(f)) throw InvalidInput("columns: the mesh has an isolated vertex (face " + std::to_string(rank_of(m, f)) + ")");
+  for (EdgeId e : m.edges()) {
+    if (m.is_self_loop(e)) throw InvalidInput("columns: edge " + std::to_string(rank_of(m, e)) + " is a self-loop; a strut needs two ends");
+    if (distance(m.position(m.edge_vertex(e, 0)), m.position(m.edge_vertex(e, 1))) <= 0)
+      throw InvalidInput("columns: edge " + std::to_string(rank_of(m, e)) + " has zero length");
+  }
+  const double r = p.thickness;
+  const int sm = p.segments;
+  PolygonMeshInput out;
+  std::vector<uint32_t> ring_base(m.corner_capacity(), Mesh::kNone);
+  auto dir = [&](CornerId c) { return unit(m.position(m.vertex(m.next(c))) - m.position(m.vertex(c))); };
+  for (VertexId v : m.vertices()) {
+    std::vector<CornerId> cs;
+    for (CornerId c : m.vertex_corners(v)) cs.push_back(c);
+    const size_t d = cs.size();
+    double L = 0;
+    for (size_t i = 0; i < d; ++i)
+      for (size_t j = i + 1; j < d; ++j) {
+        const double cphi = std::clamp(dot(dir(cs[i]), dir(cs[j])), -1.0, 1.0), phi = std::acos(cphi);
+        if (phi < 1e-6)
+          throw InvalidInput("columns: two edges at vertex " + std::to_string(rank_of(m, v)) + " run in the same direction");
+        L = std::max(L, r / std::tan(phi / 2) + std::fabs(cphi) * r + 0.001 * r);
+      }
+    L += 1e-4;
+    const Vec3 P = m.position(v);
+    for (size_t j = 0; j < d; ++j) {
+      const CornerId c = cs[j];
+      const Vec3 u = dir(c);
+      Vec3 w;
+      if (d == 1)
+        w = std::fabs(u.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+      else if (d == 2)
+        w = face_normal(m, m.face(c)) + face_normal(m, m.face(m.mate(c)));
+      else
+        w = corner_normal(m, c) + corner_normal(m, m.next(m.mate(c)));
+      Vec3 wp = w - u * dot(w, u);
+      if (length(wp) < 1e-9) {
+        w = std::fabs(u.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+        wp = w - u * dot(w, u);
+      }
+      wp = unit(wp);
+      ring_base[c.idx] = uint32_t(out.positions.size());
+      for (int k = 0; k < sm; ++k) out.positions.push_back(P + u * L + rotate(wp * r, u, 2 * M_PI * k / sm));
+    }
+    auto R = [&](size_t j, int k) { return ring_base[cs[j % d].idx] + uint32_t(((k % sm) + sm) % sm); };
+    const int h = sm / 2;
+    if (d == 1) {
+      std::vector<uint32_t> cap;
+      for (int k = sm - 1; k >= 0; --k) cap.push_back(R(0, k));
+      out.add_face(cap.begin(), cap.end());
+      continue;
+    }
+    for (size_t j = 0; j < d; ++j) {
+      std::vector<uint32_t> A, B;
+      for (int k = sm; k >= h; --k) A.push_back(R(j, k));  // ring j, the side facing ring j+1
+      for (int k = 0; k <= h; ++k) B.push_back(R(j + 1, k));
+      strip(out, A, B);
+    }
+    if (d >= 3) {
+      std::vector<uint32_t> top, bottom;
+      for (size_t j = 0; j < d; ++j) top.push_back(R(j, 0));
+      for (size_t j = d; j-- > 0;) bottom.push_back(R(j, h));
+      out.add_face(top.begin(), top.end());
+      out.add_face(bottom.begin(), bottom.end());
+    }
+  }
+  // Each strut: the two rings of an edge joined by m quads, point k of one end meeting the
+  // point of the other end that makes the rings line up best.
+  for (EdgeId e : m.edges()) {
+    const uint32_t a = ring_base[m.side(e, 0).idx], b = ring_base[m.side(e, 1).idx];
+    int best = 0;
+    double best_d = 1e300;
+    for (int s = 0; s < sm; ++s) {
+      double sum = 0;
+      for (int k = 0; k < sm; ++k) {
+        const Vec3 d = out.positions[a + uint32_t(k)] - out.positions[b + uint32_t(((s - k) % sm + sm) % sm)];
+        sum += dot(d, d);
+      }
+      if (sum < best_d) best_d = sum, best = s;
+    }
+    auto B = [&](int k) { return b + uint32_t(((best - k) % sm + sm) % sm); };
+    for (int k = 0; k < sm; ++k) out.add_face({a + uint32_t(k), a + uint32_t((k + 1) % sm), B(k + 1), B(k)});
+  }
+  ColumnsResult res{m.num_edges(), m.num_vertices()};
+  m = build_polygon_mesh(out);
+  return res;
+}
+
+}  // namespace topmod

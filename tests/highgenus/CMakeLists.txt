@@ -1,0 +1,17 @@
+# Tests of src/highgenus, one file per header.
+set(HG_LIBS topmod_highgenus topmod_io)
+if(TARGET topmod_remesh)
+  list(APPEND HG_LIBS topmod_remesh)
+endif()
+topmod_test(highgenus_tests
+  SOURCES
+    hg_support.cpp
+    handles_test.cpp
+    torus_test.cpp
+    rind_test.cpp
+    wireframe_test.cpp
+    sierpinski_test.cpp
+    menger_test.cpp
+    register_test.cpp
+  LIBS ${HG_LIBS})
+target_compile_definitions(highgenus_tests PRIVATE TOPMOD_SHARED_ASSETS="${PROJECT_SOURCE_DIR}/../shared/assets-topmod")
