@@ -221,14 +221,16 @@ bool build_closed_manifold(const PolygonMeshInput& in, size_t num_vertices, Clos
   const uint32_t F = uint32_t(in.num_faces());
   const uint32_t n = uint32_t(fv.size());
 
-  // The sides leaving each vertex (compressed rows, in corner order): for slot i in
-  // start[u]..start[u+1], side_corner[i] starts at u and runs to side_target[i].
-  // Keeping the target beside the corner lets the pairing below read one short row
-  // per side instead of chasing corner records.
+  // The sides leaving each vertex (compressed rows, in corner order): slots
+  // start[u]..start[u+1] hold the sides that start at u, each with the vertex it runs
+  // to, so the pairing below reads one short row per side instead of chasing corners.
+  struct Side {
+    uint32_t target, corner;
+  };
   std::vector<uint32_t> start(num_vertices + 1, 0);
   for (uint32_t v : fv) ++start[v + 1];
   for (size_t v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
-  std::vector<uint32_t> side_corner(n), side_target(n);
+  std::vector<Side> sides(n);
   std::vector<uint32_t> fill(start.begin(), start.end() - 1);
 
   // Corner records (mates still unset; corner c is entry c of the input) and the rows.
@@ -241,9 +243,7 @@ bool build_closed_manifold(const PolygonMeshInput& in, size_t num_vertices, Clos
     for (uint32_t c = b; c < e; ++c) {
       const uint32_t next = c + 1 == e ? b : c + 1;
       corners.push_back({fv[c], f, next, c == b ? e - 1 : c - 1, kNone});
-      const uint32_t slot = fill[fv[c]]++;
-      side_corner[slot] = c;
-      side_target[slot] = fv[next];
+      sides[fill[fv[c]]++] = {fv[next], c};
     }
   }
 
@@ -251,17 +251,17 @@ bool build_closed_manifold(const PolygonMeshInput& in, size_t num_vertices, Clos
   for (uint32_t u = 0; u < num_vertices; ++u) {
     const uint32_t b = start[u], e = start[u + 1];
     for (uint32_t i = b; i < e; ++i) {
-      const uint32_t v = side_target[i];
+      const uint32_t v = sides[i].target;
       for (uint32_t j = i + 1; j < e; ++j)
-        if (side_target[j] == v) return false;  // u->v used twice
+        if (sides[j].target == v) return false;  // u->v used twice
       uint32_t d = kNone;
       for (uint32_t j = start[v]; j < start[v + 1]; ++j)
-        if (side_target[j] == u) {
-          d = side_corner[j];
+        if (sides[j].target == u) {
+          d = sides[j].corner;
           break;  // a second v->u is found when row v is checked
         }
       if (d == kNone) return false;  // no face on the other side
-      const uint32_t c = side_corner[i];
+      const uint32_t c = sides[i].corner;
       corners[c].mate = d < c ? d : (d | Mesh::kPrimaryBit);
     }
   }
@@ -270,7 +270,7 @@ bool build_closed_manifold(const PolygonMeshInput& in, size_t num_vertices, Clos
   // rotation from it visits all of the vertex's corners (one fan, not several).
   out.vertex_corner.resize(num_vertices);
   for (uint32_t u = 0; u < num_vertices; ++u) {
-    const uint32_t c0 = side_corner[start[u]];
+    const uint32_t c0 = sides[start[u]].corner;
     const uint32_t valence = start[u + 1] - start[u];
     out.vertex_corner[u] = c0;
     uint32_t steps = 0, c = c0;
