@@ -118,11 +118,6 @@ MengerResult menger_sponge(Mesh& m, const MengerParams& p) {
   //    of the side they copy) and the outer inset of every face.
   std::vector<CornerId> inner_side(m.corner_capacity());
   std::vector<FaceId> outer_face, inner_face;
-  std::vector<uint8_t> inner_vertex;
-  auto mark_inner = [&](VertexId v) {
-    if (inner_vertex.size() <= v.idx) inner_vertex.resize(v.idx + 1, 0);
-    inner_vertex[v.idx] = 1;
-  };
   for (FaceId f : faces) {
     const Vec3 n = face_normal(m, f);
     const double depth = p.fractional ? t * mean_edge_length(m, f) : t;
@@ -133,7 +128,6 @@ MengerResult menger_sponge(Mesh& m, const MengerParams& p) {
     for (size_t i = 0; i < k; ++i) outer[i] = inset(m, cs[i], t, p.fractional, n);
     for (size_t i = 0; i < k; ++i) inner_rev[i] = outer[(k - i) % k] - n * depth;
     SheetResult in = make_sheet(m, inner_rev);
-    for (VertexId v : in.vertices) mark_inner(v);
     for (size_t i = 0; i < k; ++i) inner_side[cs[i].idx] = in.back_corners[(k - i) % k];
     SheetResult out = make_sheet(m, outer);
     bridge(m, cs[0], out.back_corners[0]);
@@ -166,7 +160,12 @@ MengerResult menger_sponge(Mesh& m, const MengerParams& p) {
       if (m.is_alive(e)) m.delete_edge(e, false);
   }
   // 3. Close the inner shell across every old edge.
-  for (auto [c, mm] : edge_sides) connect_sides(m, inner_side[c.idx], inner_side[mm.idx]);
+  std::vector<EdgeId> closing;  // the edges step 4 may contract
+  for (auto [c, mm] : edge_sides) {
+    auto cs = connect_sides(m, inner_side[c.idx], inner_side[mm.idx]);
+    closing.push_back(cs.first);
+    closing.push_back(cs.second);
+  }
   // 5. A tunnel from every outer inset face to its inner face (done before the contraction
   //    of step 4, which does not touch these faces, so the handles stay valid).
   MengerResult r;
@@ -174,13 +173,14 @@ MengerResult menger_sponge(Mesh& m, const MengerParams& p) {
     bridge(m, m.first_corner(outer_face[i]), m.first_corner(inner_face[i]));
     ++r.tunnels;
   }
-  // 4. Contract the inner shell's edges that came out too short.
+  // 4. Contract the edges step 3 made that came out too short (where the inner faces of
+  //    neighbouring old faces meet, at or near one point).
   const double thr = (p.collapse_threshold <= 0.001 ? 0.01 : p.collapse_threshold * t) * (p.fractional ? mesh_edge : 1.0);
   std::vector<EdgeId> shorts;
-  for (EdgeId e : m.edges()) {
+  for (EdgeId e : closing) {
+    if (!e.valid() || !m.is_alive(e)) continue;
     const VertexId a = m.edge_vertex(e, 0), b = m.edge_vertex(e, 1);
-    const bool inner = a.idx < inner_vertex.size() && inner_vertex[a.idx] && b.idx < inner_vertex.size() && inner_vertex[b.idx];
-    if (inner && distance(m.position(a), m.position(b)) < thr) shorts.push_back(e);
+    if (distance(m.position(a), m.position(b)) < thr) shorts.push_back(e);
   }
   if (!shorts.empty()) {
     m = contract_edges(m, shorts);

@@ -22,6 +22,15 @@ FaceId face_toward(const Mesh& m, const Vec3& n) {
   return best;
 }
 
+// The corner of face b straight below corner a (same x and z).
+CornerId below(const Mesh& m, CornerId a, FaceId b) {
+  for (CornerId c : m.face_corners(b)) {
+    const Vec3 p = m.position(m.vertex(c)), q = m.position(m.vertex(a));
+    if (p.x == q.x && p.z == q.z) return c;
+  }
+  return {};
+}
+
 Vec3 ring_centroid(const Mesh& m, const std::vector<VertexId>& ring) { return centroid(m, ring); }
 
 // Counts of a handle with s segments between two n-gons: V + n(s-1), E + n(2s-1), F + ns - 2.
@@ -40,7 +49,7 @@ Counts after_handle(Counts c, long n, long s, bool same_component) {
 TEST(AddHandle, OppositeCubeFacesMatchTheOriginalsFile) {
   Mesh m = make_cube();
   const FaceId top = face_toward(m, {0, 1, 0}), bottom = face_toward(m, {0, -1, 0});
-  auto r = add_handle(m, m.first_corner(top), m.first_corner(bottom));
+  auto r = add_handle(m, m.first_corner(top), below(m, m.first_corner(top), bottom));
   EXPECT_TRUE(valid_and_subdivides(m));
   EXPECT_EQ(counts(m), (Counts{44, 88, 44, 1, 1}));
   const FileCounts orig = dlfl_counts(std::string(TOPMOD_SHARED_ASSETS) + "/dlfl/cube-connect_faces.dlfl");
@@ -131,7 +140,7 @@ TEST(AddHandle, PinchScalesTheMiddleRing) {
   const FaceId top = face_toward(m, {0, 1, 0}), bottom = face_toward(m, {0, -1, 0});
   HandleParams p;
   p.pinch = 0.25;
-  auto r = add_handle(m, m.first_corner(top), m.first_corner(bottom), p);
+  auto r = add_handle(m, m.first_corner(top), below(m, m.first_corner(top), bottom), p);
   ASSERT_VALID(m);
   for (size_t i = 0; i < r.rings.size(); ++i) {
     const double t = double(i + 1) / 10;

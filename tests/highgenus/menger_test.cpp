@@ -25,8 +25,10 @@ TEST(Menger, CubeWithTheDefaultsMatchesTheOriginalsFile) {
   EXPECT_EQ(long(m.num_faces()), orig.F);
 }
 
+// (On a cube the three inner faces at a corner always meet in one point, since inset and
+// depth are equal and the faces are perpendicular, so the cube is not among these.)
 TEST(Menger, WithoutCollapse) {
-  for (Mesh base : {make_tetrahedron(), make_cube(), make_octahedron(), make_dodecahedron()}) {
+  for (Mesh base : {make_tetrahedron(), make_octahedron(), make_dodecahedron(), make_icosahedron()}) {
     const long V = long(base.num_vertices()), E = long(base.num_edges());
     Mesh m = base;
     auto r = menger_sponge(m, {0.2, 0, false});
@@ -39,11 +41,15 @@ TEST(Menger, WithoutCollapse) {
 // Iterated with fractional thickness; each level has genus E - V + 1 of the mesh it is
 // applied to (contractions do not change the genus).
 TEST(Menger, LevelsOneToThreeWithFractionalThickness) {
-  for (Mesh base : {make_tetrahedron(), make_cube(), make_octahedron()}) {
+  struct Case {
+    Mesh mesh;
+    double t;
+  };
+  for (auto& [base, t] : std::vector<Case>{{make_tetrahedron(), 0.25}, {make_cube(), 1.0 / 3.0}, {make_octahedron(), 0.25}}) {
     Mesh m = base;
     for (int level = 1; level <= 3; ++level) {
       const long want = long(m.num_edges()) - long(m.num_vertices()) + 1;
-      menger_sponge(m, {1.0 / 3.0, 0, true});
+      menger_sponge(m, {t, 0, true});
       EXPECT_TRUE(valid_and_subdivides(m)) << "level " << level;
       EXPECT_EQ(counts(m).components, 1);
       EXPECT_EQ(counts(m).genus, want) << "level " << level;
