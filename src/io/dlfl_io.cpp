@@ -51,7 +51,8 @@ const char* section_name(int s) {
   return names[s];
 }
 
-uint32_t read_index(Scanner& s, size_t bound, const char* what, const std::string& name, uint64_t line) {
+uint32_t read_index(Scanner& s, size_t bound, const char* what, const char* plural, const std::string& name,
+                    uint64_t line) {
   s.skip_blanks();
   const char* at = s.p;
   int64_t v = 0;
@@ -61,8 +62,8 @@ uint32_t read_index(Scanner& s, size_t bound, const char* what, const std::strin
   }
   if (v < 0 || uint64_t(v) >= bound)
     fail(name, line,
-         std::string(what) + " " + std::to_string(v) + " is out of range: there are " + std::to_string(bound) + " " + what +
-             "s (numbered from 0)");
+         std::string(what) + " " + std::to_string(v) + " is out of range: there " + (bound == 1 ? "is " : "are ") +
+             std::to_string(bound) + " " + (bound == 1 ? what : plural) + " (numbered from 0)");
   return uint32_t(v);
 }
 
@@ -70,7 +71,8 @@ void read_numbers(Scanner& s, double* out, int n, const char* what, const std::s
   for (int i = 0; i < n; ++i) {
     s.skip_blanks();
     const char* at = s.p;
-    if (s.at_end()) fail(name, line, std::string(what) + " needs " + std::to_string(n) + " numbers, found " + std::to_string(i));
+    if (s.at_end() || *s.p == ']')
+      fail(name, line, std::string(what) + " needs " + std::to_string(n) + " numbers, found " + std::to_string(i));
     if (!s.number(out[i]) || !s.at_boundary(']', '[')) {
       s.p = at;
       fail(name, line, std::string(what) + ": " + quote(s.token_here(']')) + " is not a number");
@@ -160,7 +162,7 @@ ReadResult read_dlfl_text(std::string_view text0, const std::string& name) {
       }
       case kCorners: {
         if (kw != "fv") unexpected("'fv VERTEX [nx ny nz] [u v]'");
-        fv_vertex.push_back(read_index(s, positions.size(), "vertex", name, ln));
+        fv_vertex.push_back(read_index(s, positions.size(), "vertex", "vertices", name, ln));
         double n[3] = {0, 0, 0}, t[2] = {0, 0};
         if (read_bracket(s, n, 3, "corner normal", name, ln)) read_bracket(s, t, 2, "corner texture coordinate", name, ln);
         s.skip_blanks();
@@ -174,8 +176,8 @@ ReadResult read_dlfl_text(std::string_view text0, const std::string& name) {
       }
       case kEdges: {
         if (kw != "e") unexpected("'e CORNER CORNER'");
-        const uint32_t a = read_index(s, fv_vertex.size(), "corner", name, ln);
-        const uint32_t b = read_index(s, fv_vertex.size(), "corner", name, ln);
+        const uint32_t a = read_index(s, fv_vertex.size(), "corner", "corners", name, ln);
+        const uint32_t b = read_index(s, fv_vertex.size(), "corner", "corners", name, ln);
         edges.push_back({a, b});
         edge_line.push_back(ln);
         break;
@@ -188,7 +190,7 @@ ReadResult read_dlfl_text(std::string_view text0, const std::string& name) {
           const size_t start = face_corners.size();
           s.skip_blanks();
           while (!s.at_end()) {
-            face_corners.push_back(read_index(s, fv_vertex.size(), "corner", name, ln));
+            face_corners.push_back(read_index(s, fv_vertex.size(), "corner", "corners", name, ln));
             s.skip_blanks();
           }
           if (face_corners.size() == start) fail(name, ln, "empty face: 'f' with no corners");

@@ -1,6 +1,7 @@
 #include "io/mesh_io.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -28,6 +29,37 @@ std::string lower_extension(const std::string& path) {
 }
 
 std::string errno_text(int e) { return std::strerror(e); }
+
+// A regular file mapped read-only: the readers scan the page cache in place, without
+// the copy (and the zero-fill) of reading into a buffer.
+class MappedFile {
+ public:
+  explicit MappedFile(const std::string& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return;
+    struct stat st {};
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+      void* p = ::mmap(nullptr, size_t(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+      if (p != MAP_FAILED) {
+        data_ = p;
+        size_ = size_t(st.st_size);
+        ::madvise(p, size_, MADV_SEQUENTIAL);
+      }
+    }
+    ::close(fd);
+  }
+  ~MappedFile() {
+    if (data_) ::munmap(data_, size_);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  bool ok() const { return data_ != nullptr; }
+  std::string_view text() const { return {static_cast<const char*>(data_), size_}; }
+
+ private:
+  void* data_ = nullptr;
+  size_t size_ = 0;
+};
 
 }  // namespace
 
@@ -110,7 +142,17 @@ void write_file_atomically(const std::string& path, std::string_view contents) {
 ReadResult read_mesh(const std::string& path, const ReadOptions& options) {
   const std::string ext = lower_extension(path);
   if (ext != ".obj" && ext != ".off" && ext != ".dlfl") unknown_type(path);
-  const std::string text = read_file(path);
+  // A file that cannot be mapped (empty, a pipe, ...) is read the ordinary way, which
+  // also words the error when it cannot be opened at all.
+  const MappedFile mapped(path);
+  std::string buffer;
+  std::string_view text;
+  if (mapped.ok()) {
+    text = mapped.text();
+  } else {
+    buffer = read_file(path);
+    text = buffer;
+  }
   if (ext == ".obj") return read_obj_text(text, path, options);
   if (ext == ".off") return read_off_text(text, path, options);
   return read_dlfl_text(text, path);

@@ -70,10 +70,11 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
   PolygonSource src;
   PolygonMeshInput& in = src.input;
   // A cheap guess that avoids most regrowth on large files.
-  in.positions.reserve(text.size() / 64);
-  in.face_vertices.reserve(text.size() / 16);
-  in.face_offsets.reserve(text.size() / 64);
-  src.face_line.reserve(text.size() / 64);
+  // Generous guesses: capacity that is never written costs address space only.
+  in.positions.reserve(text.size() / 20);
+  in.face_vertices.reserve(text.size() / 5);
+  in.face_offsets.reserve(text.size() / 10);
+  src.face_line.reserve(text.size() / 10);
 
   std::vector<Vec2> vts;
   std::vector<Vec3> vns;
@@ -90,6 +91,49 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
   LineReader lines(text);
   std::string_view line;
   while (lines.next(line)) {
+    // Fast paths for the two statements that make up nearly all of a large file:
+    // "v x y z" with short decimals, and "f" with plain positive vertex indices.
+    // Anything unusual falls through to the general code below, which also words
+    // the errors.
+    if (line.size() >= 2 && is_blank(line[1])) {
+      const char* q = line.data() + 2;
+      const char* e = line.data() + line.size();
+      if (line[0] == 'v') {
+        double p[3];
+        int k = 0;
+        for (; k < 3; ++k) {
+          while (q < e && (is_blank(*q) || *q == ',')) ++q;
+          if (!Scanner::fast_decimal(q, e, p[k]) || (q < e && !is_blank(*q) && *q != ',')) break;
+        }
+        if (k == 3) {
+          in.positions.push_back({p[0], p[1], p[2]});
+          continue;
+        }
+      } else if (line[0] == 'f' && !any_vt && !any_vn) {
+        const size_t start = in.face_vertices.size();
+        const uint64_t nv = in.positions.size();
+        bool plain = true;
+        while (true) {
+          while (q < e && is_blank(*q)) ++q;
+          if (q >= e) break;
+          uint64_t v = 0;
+          const char* d = q;
+          while (q < e && is_digit(*q) && q - d < 12) v = v * 10 + unsigned(*q++ - '0');
+          if (q == d || (q < e && !is_blank(*q)) || v == 0 || v > nv) {
+            plain = false;
+            break;
+          }
+          in.face_vertices.push_back(uint32_t(v - 1));
+        }
+        if (plain && in.face_vertices.size() > start) {
+          in.face_offsets.push_back(uint32_t(in.face_vertices.size()));
+          src.face_line.push_back(lines.line_number());
+          if (any_material) in.face_materials.push_back(material);
+          continue;
+        }
+        in.face_vertices.resize(start);  // read again, in full, below
+      }
+    }
     Scanner s(line);
     s.skip_blanks();
     if (s.at_end() || *s.p == '#') continue;

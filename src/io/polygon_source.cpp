@@ -1,5 +1,6 @@
 #include "io/polygon_source.h"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -28,6 +29,41 @@ int64_t cell_of(double v, double epsilon) {
   if (!(q > -4e18)) return int64_t(-4e18);
   if (!(q < 4e18)) return int64_t(4e18);
   return int64_t(q);
+}
+
+// When a polygon list fails to build, whether the cause may be a pairing the list
+// cannot express: an edge used an even number (four or more) of times, which a mesh
+// with a multi-edge gives, or a face running along one edge twice in the same
+// direction. Only looked at on the error path.
+bool pairing_is_ambiguous(const PolygonMeshInput& in) {
+  struct Use {
+    uint64_t key;
+    uint32_t face;
+    bool forward;
+  };
+  std::vector<Use> uses;
+  uses.reserve(in.face_vertices.size());
+  for (uint32_t f = 0; f + 1 < in.face_offsets.size(); ++f) {
+    const uint32_t b = in.face_offsets[f], e = in.face_offsets[f + 1];
+    for (uint32_t c = b; c < e; ++c) {
+      uint64_t u = in.face_vertices[c], v = in.face_vertices[c + 1 == e ? b : c + 1];
+      const bool forward = u < v;
+      if (!forward) std::swap(u, v);
+      uses.push_back({(u << 32) | v, f, forward});
+    }
+  }
+  std::sort(uses.begin(), uses.end(), [](const Use& a, const Use& b) {
+    return a.key != b.key ? a.key < b.key : (a.face != b.face ? a.face < b.face : a.forward < b.forward);
+  });
+  for (size_t i = 0; i < uses.size();) {
+    size_t j = i;
+    while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+    if (j - i >= 4 && (j - i) % 2 == 0) return true;
+    for (size_t k = i + 1; k < j; ++k)
+      if (uses[k].face == uses[k - 1].face && uses[k].forward == uses[k - 1].forward) return true;
+    i = j;
+  }
+  return false;
 }
 
 }  // namespace
@@ -147,7 +183,11 @@ ReadResult build_from_polygons(PolygonSource&& src, const std::string& name, con
     r.mesh = build_polygon_mesh(src.input, bo, &rep);
   } catch (const BuildError& e) {
     const uint64_t line = e.face >= 0 && size_t(e.face) < src.face_line.size() ? src.face_line[size_t(e.face)] : 0;
-    fail(name, line, e.what());
+    std::string what = e.what();
+    if (what.find(".dlfl") == std::string::npos && pairing_is_ambiguous(src.input))
+      what += "; if the file means a multi-edge (two edges between the same vertices) or a face running along one "
+              "edge twice, a polygon list cannot say which sides pair: only the .dlfl format keeps such meshes";
+    fail(name, line, what);
   }
   r.dropped_vertices = rep.dropped_vertices;
   r.reoriented_faces = rep.reoriented_faces;

@@ -55,6 +55,11 @@ class LineReader {
   uint64_t line_ = 0;
 };
 
+inline constexpr double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+inline bool is_digit(char c) { return unsigned(c - '0') <= 9; }
+
 inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
 // A cursor over one line.
@@ -94,43 +99,77 @@ struct Scanner {
   // A decimal floating-point number (an optional '+' is allowed). False when the
   // text at the cursor is not a number; the cursor then stays put.
   bool number(double& out) {
-    const char* b = p;
-    if (b < end && *b == '+') ++b;
-    auto r = std::from_chars(b, end, out, std::chars_format::general);
-    if (r.ec == std::errc::result_out_of_range) {
-      // from_chars leaves `out` unset: a value too small to represent is zero, one
-      // too large is infinite (which readers refuse as a non-finite coordinate).
-      const bool negative = *b == '-';
-      bool tiny = false;
-      for (const char* q = b; q < r.ptr; ++q)
-        if ((*q == 'e' || *q == 'E') && q + 1 < r.ptr) tiny = q[1] == '-';
-      out = tiny ? (negative ? -0.0 : 0.0) : (negative ? -HUGE_VAL : HUGE_VAL);
-    } else if (r.ec != std::errc()) {
-      return false;
+    const char* q = p;
+    if (fast_decimal(q, end, out)) {
+      p = q;
+      return true;
     }
-    p = r.ptr;
-    return true;
+    return slow_number(out);
   }
-  // A decimal integer with an optional sign.
+  // A decimal integer with an optional sign. A value too large for int64 becomes
+  // INT64_MAX / INT64_MIN, so that range checks report it.
   bool integer(int64_t& out) {
-    const char* b = p;
-    if (b < end && *b == '+') ++b;
-    auto r = std::from_chars(b, end, out);
-    if (r.ec != std::errc()) return false;
-    p = r.ptr;
+    const char* q = p;
+    bool negative = false;
+    if (q < end && (*q == '-' || *q == '+')) negative = *q++ == '-';
+    if (q >= end || unsigned(*q - '0') > 9) return false;
+    uint64_t v = 0;
+    bool overflow = false;
+    for (; q < end && unsigned(*q - '0') <= 9; ++q) {
+      if (v > (uint64_t(INT64_MAX) - 9) / 10) overflow = true;
+      else v = v * 10 + unsigned(*q - '0');
+    }
+    out = overflow ? (negative ? INT64_MIN : INT64_MAX) : (negative ? -int64_t(v) : int64_t(v));
+    p = q;
     return true;
   }
+  bool slow_number(double& out);
+  // The common short decimals ("-0.25", "1.5e3") at memory speed: up to 19 digits
+  // with a power of ten within 1e+-22 is exact as one IEEE multiply or divide of two
+  // exactly representable numbers (Clinger 1990). Anything else: false.
+  static inline bool fast_decimal(const char*& cursor, const char* end, double& out);
   // True when the cursor is at a token boundary (end, blank, or `extra` if given).
   bool at_boundary(char extra = 0, char extra2 = 0) const {
     return p >= end || is_blank(*p) || (extra && *p == extra) || (extra2 && *p == extra2) || *p == '#';
   }
 };
 
-// Shortest text that parses back to exactly the same double (C locale).
-inline char* format_double(char* out, double v) {
-  if (v == 0) v = 0;  // "-0" and "0" are the same point; keep files free of "-0"
-  return std::to_chars(out, out + 32, v).ptr;
+inline bool Scanner::fast_decimal(const char*& cursor, const char* end, double& out) {
+  const char* q = cursor;
+  bool negative = false;
+  if (q < end && (*q == '-' || *q == '+')) negative = *q++ == '-';
+  uint64_t m = 0;
+  int digits = 0, fraction = 0;
+  for (; q < end && is_digit(*q); ++q, ++digits) m = m * 10 + unsigned(*q - '0');
+  if (q < end && *q == '.') {
+    for (++q; q < end && is_digit(*q); ++q, ++digits, ++fraction) m = m * 10 + unsigned(*q - '0');
+  }
+  if (digits == 0 || digits > 19) return false;
+  int exponent = 0;
+  if (q < end && (*q == 'e' || *q == 'E')) {
+    const char* r = q + 1;
+    bool eneg = false;
+    if (r < end && (*r == '-' || *r == '+')) eneg = *r++ == '-';
+    if (r >= end || !is_digit(*r)) return false;
+    for (; r < end && is_digit(*r); ++r)
+      if (exponent < 10000) exponent = exponent * 10 + (*r - '0');
+    if (eneg) exponent = -exponent;
+    q = r;
+  }
+  const int e10 = exponent - fraction;
+  if (m > (uint64_t(1) << 53) || e10 < -22 || e10 > 22) return false;
+  double v = double(m);
+  v = e10 < 0 ? v / kPow10[-e10] : v * kPow10[e10];
+  out = negative ? -v : v;
+  cursor = q;
+  return true;
 }
+
+
+// The shortest text that parses back to exactly the same double, in the notation
+// std::to_chars picks (C locale): the same characters as std::to_chars, faster for
+// the common numbers of up to 15 significant digits. -0 is written as 0. Needs 32 bytes.
+char* format_double(char* out, double v);
 inline char* format_uint(char* out, uint64_t v) { return std::to_chars(out, out + 24, v).ptr; }
 
 // A growing output buffer written through a raw cursor (no per-item allocation).
