@@ -477,13 +477,19 @@ IcosaRings icosahedral_points(const Frame& fr, const IcosahedralExtrudeParams& p
     const Vec3 P2 = unit(unit(cross(fp, r.m[ip] - b[i])) * ca + fp * sa);
     r.s[ip] = b[i] + unit(cross(P2, F2)) * (p.length2 * L);
   }
+  // t_i: the faces (s_i, t_i, m_i) and (s_i-1, m_i, t_i) leave the known faces
+  // (s_i, m_i, b_i+1) (normal fn) and (s_i-1, b_i, m_i) (normal fp) at the same angle,
+  // hinged on their shared edges m_i-s_i (c) and m_i-s_i-1 (a). operators.md 2.7 writes
+  // the hinges as x and y (the edges to b_i+1 and b_i), which tilts the faces about the
+  // wrong lines: the cap then misses the regular icosahedron by a few per cent of an
+  // edge. The hinges c and a give it exactly.
   for (size_t i = 0; i < n; ++i) {
     const size_t ip = (i + n - 1) % n;
     const Vec3 a = unit(r.s[ip] - r.m[i]), c = unit(r.s[i] - r.m[i]);
     const Vec3 x = unit(at(i, 1) - r.m[i]), y = unit(b[i] - r.m[i]);
     const Vec3 fp = -unit(cross(a, y)), fn = -unit(cross(x, c));
-    const Vec3 F2 = unit(unit(cross(x, fn)) * ca + fn * sa);
-    const Vec3 P2 = unit(unit(cross(fp, y)) * ca + fp * sa);
+    const Vec3 F2 = unit(unit(cross(c, fn)) * ca + fn * sa);
+    const Vec3 P2 = unit(unit(cross(fp, a)) * ca + fp * sa);
     r.t[i] = r.m[i] + unit(cross(P2, F2)) * (p.length3 * L);
   }
   return r;

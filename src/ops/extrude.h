@@ -60,7 +60,7 @@ struct CubicalExtrudeParams {
   int segments = 1;               // k, 1..50
   bool triangulate = false;       // bridge-tri: two triangles per side quad
   bool scherk_collins = false;    // needs an even face degree and no triangulation
-  ScherkCollinsParams sc;
+  ScherkCollinsParams sc{};
 };
 std::vector<ExtrudeResult> extrude_cubical(Mesh& m, const std::vector<FaceId>& faces,
                                            const CubicalExtrudeParams& p = {});
@@ -124,6 +124,8 @@ struct IcosahedralExtrudeParams {
 };
 // Per step: n triangles on the base edges, 5n triangles, the cap n-gon: V+3n, E+9n, F+6n.
 // With theta = asin(sqrt 5 / 3) and lengths 1 a regular triangle grows into a regular icosahedron.
+// Deviation: the top ring t_i is tilted about the edges m_i-s_i (see extrude.cpp), not
+// about m_i-b_i as operators.md 2.7 writes, which would miss the icosahedron.
 std::vector<ExtrudeResult> extrude_icosahedral(Mesh& m, const std::vector<FaceId>& faces,
                                                const IcosahedralExtrudeParams& p = {});
 

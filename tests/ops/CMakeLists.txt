@@ -3,4 +3,7 @@ topmod_test(ops_tests
   SOURCES
     elementary_test.cpp
     primitives_test.cpp
+    basics_test.cpp
+    extrude_test.cpp
+    conical_test.cpp
   LIBS topmod_ops)
