@@ -1,6 +1,7 @@
 #include "app/operator_table.h"
 
 #include "highgenus/register.h"
+#include "ops/local_operators.h"
 #include "ops/primitives.h"
 
 namespace topmod {
@@ -14,6 +15,7 @@ Registry build_registry() {
   // Each operator family adds its one line here (and its header above), in the
   // order its category should appear in --list-ops and the GUI's menus:
   //   register_<family>_operators(reg);
+  register_local_operators(reg);
   register_highgenus_operators(reg);
   return reg;
 }
