@@ -181,6 +181,23 @@ TEST_F(Cli, TimeAddsTimings) {
   Json only = r.json();
   EXPECT_FALSE(only.has("vertices"));
   EXPECT_EQ(only["timings_ms"]["ops"].items.size(), 0u);
+  EXPECT_EQ(only["timings_ms"]["write"].number, 0.0);
+}
+
+TEST_F(Cli, ReadWarningsAndOperatorMessages) {
+  // An open quad: the reader closes the hole with a boundary face and says so.
+  std::ofstream(path("quad.obj")) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+  Result r = run("'" + path("quad.obj") + "' --stats");
+  ASSERT_EQ(r.code, 0);
+  auto lines = r.err_lines();
+  ASSERT_EQ(lines.size(), 1u) << r.err;
+  EXPECT_EQ(lines[0].rfind("topmod-cli: warning: ", 0), 0u) << lines[0];
+  EXPECT_EQ(r.json()["boundary_faces"].integer(), 1);
+  // An operator's own message: insert-edge between a corner and itself does nothing.
+  Result same = run(cube() + " --op insert-edge:f1=0,c1=1,f2=0,c2=1 --stats");
+  ASSERT_EQ(same.code, 0);
+  EXPECT_EQ(same.err, "topmod-cli: insert-edge: the two corners are the same: nothing to do\n");
+  expect_counts(same.json(), 8, 12, 6, 0);
 }
 
 TEST_F(Cli, NoInputStartsFromAnEmptyMesh) {
@@ -240,6 +257,9 @@ TEST_F(Cli, CreateVertexTakesTheNextNumbers) {
   EXPECT_EQ(j["point_spheres"].integer(), 1);
   EXPECT_EQ(j["components"].integer(), 2);
   EXPECT_EQ(j["component_genus"].int_list(), (std::vector<long>{0, 0}));
+  // Point-spheres are in neither histogram.
+  EXPECT_EQ(j["face_degrees"].int_map(), (std::map<std::string, long>{{"4", 6}}));
+  EXPECT_EQ(j["valences"].int_map(), (std::map<std::string, long>{{"3", 8}}));
   // The point-sphere is vertex 8 and face 6: the end, as the cube has no free slots.
   DlflMesh m = dlfl_after(cube() + " --op create-vertex:x=1,y=2,z=3");
   ASSERT_EQ(m.positions.size(), 9u);
@@ -346,6 +366,22 @@ TEST_F(Cli, InsertEdgeToAPointSphereAndDeleteEdgeCleanup) {
   Json kept = stats(cube() + dangle + " --op delete-edge:e=12,cleanup=false");
   expect_counts(kept, 9, 12, 7, 0);
   EXPECT_EQ(kept["point_spheres"].integer(), 1);
+}
+
+// Edges of a file are numbered by first appearance: edges 0..3 are the sides of face 0
+// from its corner 0, so deleting edge k merges into face 0 the face across its k-th side
+// (faces 1, 2, 3, 4 of cube.obj), and the later faces move down by one.
+TEST_F(Cli, EdgesOfAFileFollowTheFirstFace) {
+  for (int k = 0; k < 4; ++k) {
+    SCOPED_TRACE(k);
+    DlflMesh m = dlfl_after(cube() + " --op delete-edge:e=" + std::to_string(k));
+    Faces rest;
+    for (int f = 1; f < 6; ++f)
+      if (f != k + 1) rest.push_back(kCubeFaces[size_t(f)]);
+    ASSERT_EQ(m.faces.size(), 5u);
+    EXPECT_EQ(m.faces[0].size(), 6u);
+    EXPECT_EQ(Faces(m.faces.begin() + 1, m.faces.end()), rest);
+  }
 }
 
 TEST_F(Cli, DeleteEdgeMergeAndItsInverse) {

@@ -120,8 +120,9 @@ TEST(Primitives, CubeHasTheSampleOrder) {
 
 // A cross-check against the project's copy of the sample file, when it is there.
 TEST(Primitives, CubeMatchesAssetsCubeObj) {
-  std::ifstream in(asset("cube.obj"));
-  if (!in) GTEST_SKIP() << "assets/cube.obj is not there";
+  std::ifstream in(asset("topmod/cube.obj"));
+  if (!in) in.open(asset("cube.obj"));
+  if (!in) GTEST_SKIP() << "assets/topmod/cube.obj is not there";
   std::vector<Vec3> pos;
   std::vector<std::vector<uint32_t>> faces;
   std::string line;
