@@ -59,6 +59,8 @@ SplitEdgeResult split_edge(Mesh& m, EdgeId e, const Vec3& p) {
   r.first = j2.edge;   // w-u
   r.second = j1.edge;  // v-w
   const CornerId w_in_f1 = w.corner, u_in_f1 = j2.c2_copy, w_in_f2 = j2.c1_copy;
+  r.first_side = u_in_f1;
+  r.second_side = j1.c1_copy;  // b*, at v in F2
   if (m.has_texcoords()) {
     m.set_texcoord(u_in_f1, ta);
     m.set_texcoord(w_in_f1, (ta + tna) * 0.5);
@@ -72,7 +74,7 @@ SplitEdgeResult split_edge(Mesh& m, EdgeId e, const Vec3& p) {
   return r;
 }
 
-bool equalize_degrees(Mesh& m, CornerId a, CornerId b) {
+bool equalize_degrees(Mesh& m, CornerId& a, CornerId& b) {
   FaceId fa = m.face(a), fb = m.face(b);
   if (fa == fb) return false;
   while (m.degree(fa) != m.degree(fb)) {
@@ -96,13 +98,21 @@ bool equalize_degrees(Mesh& m, CornerId a, CornerId b) {
     } while (c != start);
     if (!best.valid()) return false;
     const EdgeId e = m.edge(best);
-    split_edge(m, e, (m.position(m.vertex(best)) + m.position(m.vertex(m.next(best)))) * 0.5);
+    const CornerId s0 = m.side(e, 0), s1 = m.side(e, 1);
+    auto r = split_edge(m, e, (m.position(m.vertex(best)) + m.position(m.vertex(m.next(best)))) * 0.5);
+    for (CornerId* x : {&a, &b}) {
+      if (*x == s0) *x = r.first_side;
+      else if (*x == s1) *x = r.second_side;
+    }
+    fa = m.face(a);
+    fb = m.face(b);
     (void)small;
   }
   return true;
 }
 
 BridgeResult bridge(Mesh& m, CornerId a0, CornerId b0, bool triangulate) {
+  if (!m.is_alive(a0) || !m.is_alive(b0)) throw InvalidInput("bridge: a corner does not exist");
   if (m.face(a0) == m.face(b0)) throw InvalidInput("bridge: both corners lie in the same face " + std::to_string(m.face(a0).idx));
   if (m.is_point_sphere(m.face(a0)) || m.is_point_sphere(m.face(b0)))
     throw InvalidInput("bridge: a point-sphere has no face to bridge");

@@ -27,9 +27,13 @@ SheetResult make_sheet(Mesh& m, const std::vector<Vec3>& points);
 //     u ---------- v     ->     u ---- w ---- v
 //
 // New corners take the average of the attributes of the corners they stand between.
+// The corners that started e's two sides are freed (a corner's side is fixed for its
+// life, and e is gone): first_side / second_side are the corners that now stand in
+// their places (at u in the first side's face, at v in the second side's face).
 struct SplitEdgeResult {
   VertexId vertex;
   EdgeId first, second;  // u-w and w-v, u = edge_vertex(e, 0) of the old edge
+  CornerId first_side, second_side;
 };
 SplitEdgeResult split_edge(Mesh& m, EdgeId e, const Vec3& p);
 
@@ -53,8 +57,9 @@ BridgeResult bridge(Mesh& m, CornerId a0, CornerId b0, bool triangulate = false)
 
 // Makes the degrees of the faces of a and b equal by splitting, at its midpoint, the
 // longest edge of the smaller face not shared with the other (ties: the first met
-// walking from the face's given corner). Returns false when it cannot.
-bool equalize_degrees(Mesh& m, CornerId a, CornerId b);
+// walking from the face's given corner). Returns false when it cannot. `a` and `b` are
+// updated when the edge they start is split (see split_edge).
+bool equalize_degrees(Mesh& m, CornerId& a, CornerId& b);
 
 // connect-sides: join(c1, next(c2)) then join(next(c1), c2). With `check`, a join whose
 // corners are already adjacent in their face is skipped.

@@ -109,6 +109,24 @@ TEST(Bridge, EqualisesDifferentDegrees) {
   EXPECT_EQ(r.faces.size(), 4u);
 }
 
+TEST(Bridge, PickedCornerOnTheSplitEdgeIsFollowed) {
+  Mesh m = cube_mesh();
+  FaceId top = face_by_rank(m, 0);
+  auto d = m.insert_edge(m.corner_at(top, 0), m.corner_at(top, 2));
+  // d.c1_copy starts the triangle's diagonal, its longest edge: equalising splits it.
+  CornerId a0 = d.c1_copy;
+  const VertexId picked = m.vertex(a0);
+  CornerId b0 = m.first_corner(face_by_rank(m, 5));
+  ASSERT_TRUE(equalize_degrees(m, a0, b0));
+  ASSERT_VALID(m);
+  ASSERT_TRUE(m.is_alive(a0));
+  EXPECT_EQ(m.vertex(a0), picked);
+  EXPECT_EQ(m.degree(m.face(a0)), 4u);
+  bridge(m, a0, b0);
+  ASSERT_VALID(m);
+  EXPECT_EQ(counts(m), (Counts{9, 18, 9, 1, 1}));
+}
+
 TEST(Bridge, TwoComponentsFuse) {
   Mesh a = cube_mesh();
   PolygonMeshInput in;
