@@ -3,6 +3,7 @@
 #include "highgenus/register.h"
 #include "ops/local_operators.h"
 #include "ops/primitives.h"
+#include "remesh/conversion.h"
 
 namespace topmod {
 
@@ -16,6 +17,7 @@ Registry build_registry() {
   // order its category should appear in --list-ops and the GUI's menus:
   //   register_<family>_operators(reg);
   register_local_operators(reg);
+  register_remesh_conversion_operators(reg);
   register_highgenus_operators(reg);
   return reg;
 }

@@ -29,72 +29,80 @@ DenseMesh dense_view(const Mesh& m) {
   DenseMesh d;
   const auto& cr = m.corner_records();
   const auto& fr = m.face_records();
+  const auto& vc = m.vertex_corner_records();
+  const auto& positions = m.positions();
   std::vector<uint32_t> corner_map(m.corner_capacity(), kNone);
   std::vector<uint32_t> vertex_map(m.vertex_capacity(), kNone);
-
-  // Vertices in slot order, point-spheres set aside.
-  for (VertexId v : m.vertices()) {
-    if (m.is_point_sphere(v)) continue;
-    vertex_map[v.idx] = d.nv++;
-    d.pos.push_back(m.position(v));
-  }
   d.has_tex = m.has_texcoords();
   d.material_names = m.material_names();
   const bool mats = m.has_materials();
 
+  // Vertices in slot order, point-spheres set aside (they are met again as faces).
+  d.pos.reserve(m.num_vertices());
+  for (uint32_t v = 0; v < vc.size(); ++v) {
+    if (vc[v] == kNone || cr[vc[v]].mate == kNone) continue;
+    vertex_map[v] = d.nv++;
+    d.pos.push_back(positions[v]);
+  }
+
+  // Faces in slot order; corners face by face from each face's first corner.
+  const size_t nc = m.num_corners();
   d.face_begin.reserve(m.num_faces() + 1);
   d.face_begin.push_back(0);
-  const size_t nc = m.num_corners();
-  d.vt.reserve(nc);
-  d.fc.reserve(nc);
-  d.orig_corner.reserve(nc);
-  if (d.has_tex) d.tex.reserve(nc);
-  for (FaceId f : m.faces()) {
-    if (m.is_point_sphere(f)) {
-      const CornerId c = m.first_corner(f);
-      d.ps_pos.push_back(m.position(m.vertex(c)));
-      d.ps_tex.push_back(m.texcoord(c));
-      d.ps_material.push_back(m.material(f));
+  d.orig_face.reserve(m.num_faces());
+  d.vt.resize(nc);
+  d.fc.resize(nc);
+  d.nx.resize(nc);
+  d.pv.resize(nc);
+  d.orig_corner.resize(nc);
+  if (d.has_tex) d.tex.resize(nc);
+  uint32_t x = 0;
+  for (uint32_t f = 0; f < fr.size(); ++f) {
+    const uint32_t first = fr[f].first, n = fr[f].size;
+    if (first == kNone) continue;
+    if (n == 1 && cr[first].mate == kNone) {
+      d.ps_pos.push_back(positions[cr[first].vertex]);
+      d.ps_tex.push_back(m.texcoord(CornerId(first)));
+      d.ps_material.push_back(m.material(FaceId(f)));
       continue;
     }
     const uint32_t df = d.nf++;
-    d.orig_face.push_back(f);
-    if (mats) d.material.push_back(m.material(f));
-    uint32_t c = fr[f.idx].first;
-    for (uint32_t k = 0; k < fr[f.idx].size; ++k) {
-      corner_map[c] = uint32_t(d.vt.size());
-      d.vt.push_back(vertex_map[cr[c].vertex]);
-      d.fc.push_back(df);
-      d.orig_corner.push_back(CornerId(c));
-      if (d.has_tex) d.tex.push_back(m.texcoord(CornerId(c)));
+    d.orig_face.push_back(FaceId(f));
+    if (mats) d.material.push_back(m.material(FaceId(f)));
+    const uint32_t b = x;
+    uint32_t c = first;
+    for (uint32_t k = 0; k < n; ++k, ++x) {
+      corner_map[c] = x;
+      d.vt[x] = vertex_map[cr[c].vertex];
+      d.fc[x] = df;
+      d.nx[x] = x + 1;
+      d.pv[x] = x - 1;
+      d.orig_corner[x] = CornerId(c);
+      if (d.has_tex) d.tex[x] = m.texcoord(CornerId(c));
       c = cr[c].next;
     }
-    d.face_begin.push_back(uint32_t(d.vt.size()));
+    d.nx[x - 1] = b;
+    d.pv[b] = x - 1;
+    d.face_begin.push_back(x);
   }
-  d.nc = uint32_t(d.vt.size());
+  d.nc = x;
+  d.vt.resize(x), d.fc.resize(x), d.nx.resize(x), d.pv.resize(x), d.orig_corner.resize(x);
+  if (d.has_tex) d.tex.resize(x);
 
-  d.mt.resize(d.nc);
-  d.ed.resize(d.nc);
-  d.nx.resize(d.nc);
-  d.pv.resize(d.nc);
-  d.primary.resize(d.nc);
+  // Mates and edges: an edge is numbered at its primary side, in dense corner order.
+  d.mt.resize(x);
+  d.ed.resize(x);
+  d.primary.resize(x);
   d.vertex_corner.assign(d.nv, kNone);
-  for (uint32_t f = 0; f < d.nf; ++f) {
-    const uint32_t b = d.face_begin[f], e = d.face_begin[f + 1];
-    for (uint32_t x = b; x < e; ++x) {
-      d.nx[x] = x + 1 == e ? b : x + 1;
-      d.pv[x] = x == b ? e - 1 : x - 1;
-    }
+  for (uint32_t y = 0; y < x; ++y) {
+    const uint32_t mate = cr[d.orig_corner[y].idx].mate;
+    d.mt[y] = corner_map[mate & Mesh::kIndexMask];
+    d.primary[y] = (mate & Mesh::kPrimaryBit) ? 1 : 0;
+    if (d.primary[y]) d.ed[y] = d.ne++;
+    if (d.vertex_corner[d.vt[y]] == kNone) d.vertex_corner[d.vt[y]] = y;
   }
-  for (uint32_t x = 0; x < d.nc; ++x) {
-    const uint32_t oc = d.orig_corner[x].idx;
-    d.mt[x] = corner_map[cr[oc].mate & Mesh::kIndexMask];
-    d.primary[x] = (cr[oc].mate & Mesh::kPrimaryBit) ? 1 : 0;
-    if (d.primary[x]) d.ed[x] = d.ne++;
-    if (d.vertex_corner[d.vt[x]] == kNone) d.vertex_corner[d.vt[x]] = x;
-  }
-  for (uint32_t x = 0; x < d.nc; ++x)
-    if (!d.primary[x]) d.ed[x] = d.ed[d.mt[x]];
+  for (uint32_t y = 0; y < x; ++y)
+    if (!d.primary[y]) d.ed[y] = d.ed[d.mt[y]];
   return d;
 }
 
@@ -187,6 +195,20 @@ void FaceCornerGeometry::compute(const DenseMesh& d, uint32_t f) {
   for (uint32_t k = 0; k < n; ++k) poly[k] = d.pos[d.vt[b + k]];
   const Vec3 nw = n >= 4 ? newell(poly) : Vec3{};
   bool any_winged = false;
+  // A quad whose four turns, seen in the axis plane the concavity test projects on,
+  // all agree with the Newell normal is convex there: every probe of the test lies
+  // inside, so the ray casts can be skipped.
+  bool convex_quad = false;
+  if (n == 4) {
+    int drop = 0;
+    if (std::fabs(nw.y) > std::fabs(nw[drop])) drop = 1;
+    if (std::fabs(nw.z) > std::fabs(nw[drop])) drop = 2;
+    convex_quad = true;
+    for (uint32_t k = 0; k < 4 && convex_quad; ++k) {
+      const Vec3& p = poly[k];
+      convex_quad = cross(poly[(k + 1) % 4] - p, poly[(k + 3) % 4] - p)[drop] * nw[drop] > 0;
+    }
+  }
   for (uint32_t k = 0; k < n; ++k) {
     const Vec3& p = poly[k];
     const Vec3& a = poly[k + 1 == n ? 0 : k + 1];
@@ -197,7 +219,7 @@ void FaceCornerGeometry::compute(const DenseMesh& d, uint32_t f) {
       continue;
     }
     Vec3 u = unit(cross(a - p, bb - p));
-    if (n >= 4) {
+    if (n >= 4 && !convex_quad) {
       const Vec3 dir = unit(a - p) + unit(bb - p);
       double scale = 0;
       for (const Vec3& q : poly) scale = std::max(scale, distance(q, p));
@@ -263,32 +285,42 @@ Mesh around_point_spheres(const Mesh& m, const std::function<Mesh(const Mesh&)>&
   return out;
 }
 
+void HoneycombMask::prepare(size_t n) {
+  if (n == n_) return;
+  n_ = n;
+  cos_.resize(n);
+  sin_.resize(n);
+  for (size_t j = 0; j < n; ++j) {
+    const double th = 2.0 * M_PI * double(j) / double(n);
+    cos_[j] = std::cos(th);
+    sin_[j] = std::sin(th);
+  }
+}
+
 template <class T>
-void honeycomb_mask(const std::vector<T>& m, std::vector<T>& q) {
+void HoneycombMask::apply(const std::vector<T>& m, std::vector<T>& q) {
   const size_t n = m.size();
   q.resize(n);
   if (n == 1) {
     q[0] = m[0];
     return;
   }
+  prepare(n);
   const double a = 1.0 / std::sqrt(2.0) - 0.25 + 5.0 / (4.0 * double(n));
   const double k = (1.0 - a) / (3.0 * double(n) - 5.0);
   T s{}, ca{}, sb{};
   for (size_t j = 0; j < n; ++j) {
-    const double th = 2.0 * M_PI * double(j) / double(n);
     s += m[j];
-    ca += m[j] * std::cos(th);
-    sb += m[j] * std::sin(th);
+    ca += m[j] * cos_[j];
+    sb += m[j] * sin_[j];
   }
   // sum_(j != i) (3 + 2cos(th_i - th_j)) m_j = 3S + 2(cos th_i A + sin th_i B) - 5 m_i.
-  for (size_t i = 0; i < n; ++i) {
-    const double th = 2.0 * M_PI * double(i) / double(n);
-    q[i] = m[i] * a + (s * 3.0 + ca * (2.0 * std::cos(th)) + sb * (2.0 * std::sin(th)) + m[i] * -5.0) * k;
-  }
+  for (size_t i = 0; i < n; ++i)
+    q[i] = m[i] * a + (s * 3.0 + ca * (2.0 * cos_[i]) + sb * (2.0 * sin_[i]) + m[i] * -5.0) * k;
 }
 
-template void honeycomb_mask<Vec3>(const std::vector<Vec3>&, std::vector<Vec3>&);
-template void honeycomb_mask<Vec2>(const std::vector<Vec2>&, std::vector<Vec2>&);
+template void HoneycombMask::apply<Vec3>(const std::vector<Vec3>&, std::vector<Vec3>&);
+template void HoneycombMask::apply<Vec2>(const std::vector<Vec2>&, std::vector<Vec2>&);
 
 void check_range(const char* scheme, const char* param, double value, double lo, double hi) {
   if (!(value >= lo && value <= hi)) {

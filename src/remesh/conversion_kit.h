@@ -104,9 +104,18 @@ struct FaceCornerGeometry {
 // Honeycomb / corner-cutting mask applied to points m_0..m_(n-1) of one face:
 // q_i = a m_i + sum_(j != i) (1-a)(3 + 2cos(2pi(i-j)/n))/(3n-5) m_j with
 // a = 1/sqrt(2) - 1/4 + 5/(4n) (docs/operators.md 4.8). Evaluated in O(n) through
-// the two discrete Fourier sums of m; n = 1 gives q_0 = m_0.
-template <class T>
-void honeycomb_mask(const std::vector<T>& m, std::vector<T>& q);
+// the two discrete Fourier sums of m, with the cosines and sines of the last degree
+// kept for the next face; n = 1 gives q_0 = m_0.
+class HoneycombMask {
+ public:
+  template <class T>
+  void apply(const std::vector<T>& m, std::vector<T>& q);
+
+ private:
+  void prepare(size_t n);
+  size_t n_ = 0;
+  std::vector<double> cos_, sin_;
+};
 
 // Runs a composite scheme (one built from dual() and other schemes, which refuse
 // point-spheres) on the mesh without its point-spheres, then puts them back

@@ -73,15 +73,16 @@ Mesh dual_loop_style(const Mesh& m, const DualLoopStyleParams& p) {
   std::vector<Vec3> mpos, qpos;
   std::vector<Vec2> mtex, qtex;
   std::vector<Vec2> corner_qtex(d.has_tex ? C : 0);
+  conversion_kit::HoneycombMask mask;
   for (uint32_t f = 0; f < F; ++f) {
     const uint32_t b = d.face_begin[f], n = d.degree(f);
     mpos.resize(n);
     for (uint32_t k = 0; k < n; ++k) mpos[k] = d.p(b + k) * (1.0 - tw) + d.p(d.nx[b + k]) * tw;
-    conversion_kit::honeycomb_mask(mpos, qpos);
+    mask.apply(mpos, qpos);
     if (d.has_tex) {
       mtex.resize(n);
       for (uint32_t k = 0; k < n; ++k) mtex[k] = d.t(b + k) * (1.0 - tw) + d.t(d.nx[b + k]) * tw;
-      conversion_kit::honeycomb_mask(mtex, qtex);
+      mask.apply(mtex, qtex);
       for (uint32_t k = 0; k < n; ++k) corner_qtex[b + k] = qtex[k];
     }
     for (uint32_t k = 0; k < n; ++k) out.in.positions[V + b + k] = qpos[k];

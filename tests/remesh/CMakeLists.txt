@@ -12,5 +12,6 @@ topmod_test(remesh_conversion_tests
     conversion_test.cpp
     preservation_test.cpp
     misc_schemes_test.cpp
+    conversion_registry_test.cpp
   LIBS topmod_remesh
 )

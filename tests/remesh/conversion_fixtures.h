@@ -8,6 +8,7 @@
 // expectation from the input's measured statistics and compare it with the output's.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -247,6 +248,13 @@ inline void expect_scheme_iterates(const SchemeCase& sc, const std::string& star
     before = after;
     ++level;
   }
+}
+
+// A scheme's name as a test name: "dual-1264" -> "dual_1264".
+inline std::string scheme_test_name(const ::testing::TestParamInfo<std::string>& p) {
+  std::string n;
+  for (char c : p.param) n += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return n;
 }
 
 // Whether some vertex of m lies within 1e-9 of p.

@@ -82,12 +82,13 @@ TEST(FaceCornerGeometry, AgreesWithCornerNormal) {
 }
 
 TEST(HoneycombMask, EqualsTheDirectSumForEveryDegree) {
-  for (size_t n = 1; n <= 9; ++n) {
+  conversion_kit::HoneycombMask mask;  // one mask for all degrees: its tables must follow n
+  for (size_t n : {1, 2, 3, 4, 4, 5, 9, 3, 6, 7, 8, 2}) {
     std::vector<Vec3> m(n);
     for (size_t i = 0; i < n; ++i)
       m[i] = {std::cos(double(i) * 1.3) + 0.1 * double(i), std::sin(double(i)), 0.5 * double(i * i)};
     std::vector<Vec3> q;
-    conversion_kit::honeycomb_mask(m, q);
+    mask.apply(m, q);
     ASSERT_EQ(q.size(), n);
     for (size_t i = 0; i < n; ++i) {
       Vec3 want;

@@ -90,13 +90,28 @@ TEST(Conversion, ExactShapeOnEveryFixtureMesh) {
     for (const NamedMesh& nm : meshes) expect_scheme_shape(sc, nm);
 }
 
-TEST(Conversion, IteratesFromCubeAndGenus3PastOneHundredThousandFaces) {
-  for (const SchemeCase& sc : conversion_cases()) {
-    if (sc.name.find(' ') != std::string::npos) continue;  // parameter variants: once is enough
-    expect_scheme_iterates(sc, "cube", cube_mesh());
-    expect_scheme_iterates(sc, "genus3", three_hole_plate());
-  }
+// One test per scheme (parameter variants left out), so that they can run in parallel.
+class ConversionLevels : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ConversionLevels, IterateFromCubeAndGenus3PastOneHundredThousandFaces) {
+  for (const SchemeCase& sc : conversion_cases())
+    if (sc.name == GetParam()) {
+      expect_scheme_iterates(sc, "cube", cube_mesh());
+      expect_scheme_iterates(sc, "genus3", three_hole_plate());
+      return;
+    }
+  FAIL() << "no scheme " << GetParam();
 }
+
+std::vector<std::string> conversion_cases_without_variants() {
+  std::vector<std::string> names;
+  for (const SchemeCase& sc : conversion_cases())
+    if (sc.name.find(' ') == std::string::npos) names.push_back(sc.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryScheme, ConversionLevels, ::testing::ValuesIn(conversion_cases_without_variants()),
+                         scheme_test_name);
 
 // The cube examples of docs/operators.md.
 TEST(Conversion, CubeExamples) {
@@ -231,8 +246,7 @@ TEST(Conversion, TextureCoordinatesAreInterpolated) {
     const Vec3 p = m.position(m.vertex(c));
     m.set_texcoord(c, {p.x, p.z});
   }
-  for (const Mesh& out :
-       {pentagonalization(m), double_stellate(m), dual_twelve_six_four(m)}) {
+  for (const Mesh& out : {pentagonalization(m), double_stellate(m), dual_twelve_six_four(m)}) {
     ASSERT_TRUE(out.has_texcoords());
     int checked = 0;
     for (FaceId f : out.faces()) {

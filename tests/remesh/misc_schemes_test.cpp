@@ -54,13 +54,28 @@ TEST(MiscSchemes, ExactShapeOnEveryFixtureMesh) {
     for (const NamedMesh& nm : meshes) expect_scheme_shape(sc, nm);
 }
 
-TEST(MiscSchemes, IteratesFromCubeAndGenus3PastOneHundredThousandFaces) {
-  for (const SchemeCase& sc : misc_cases()) {
-    if (sc.name.find(' ') != std::string::npos) continue;
-    expect_scheme_iterates(sc, "cube", cube_mesh());
-    expect_scheme_iterates(sc, "genus3", three_hole_plate());
-  }
+// One test per scheme (parameter variants left out), so that they can run in parallel.
+class MiscSchemesLevels : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(MiscSchemesLevels, IterateFromCubeAndGenus3PastOneHundredThousandFaces) {
+  for (const SchemeCase& sc : misc_cases())
+    if (sc.name == GetParam()) {
+      expect_scheme_iterates(sc, "cube", cube_mesh());
+      expect_scheme_iterates(sc, "genus3", three_hole_plate());
+      return;
+    }
+  FAIL() << "no scheme " << GetParam();
 }
+
+std::vector<std::string> misc_cases_without_variants() {
+  std::vector<std::string> names;
+  for (const SchemeCase& sc : misc_cases())
+    if (sc.name.find(' ') == std::string::npos) names.push_back(sc.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryScheme, MiscSchemesLevels, ::testing::ValuesIn(misc_cases_without_variants()),
+                         scheme_test_name);
 
 TEST(MiscSchemes, CubeExamples) {
   EXPECT_EQ(counts(double_stellate_misc(cube_mesh())), (Counts{38, 72, 36, 1, 0}));

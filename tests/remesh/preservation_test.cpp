@@ -99,13 +99,28 @@ TEST(Preservation, ExactShapeOnEveryFixtureMesh) {
     for (const NamedMesh& nm : meshes) expect_scheme_shape(sc, nm);
 }
 
-TEST(Preservation, IteratesFromCubeAndGenus3PastOneHundredThousandFaces) {
-  for (const SchemeCase& sc : preservation_cases()) {
-    if (sc.name.find(' ') != std::string::npos) continue;
-    expect_scheme_iterates(sc, "cube", cube_mesh());
-    expect_scheme_iterates(sc, "genus3", three_hole_plate());
-  }
+// One test per scheme (parameter variants left out), so that they can run in parallel.
+class PreservationLevels : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PreservationLevels, IterateFromCubeAndGenus3PastOneHundredThousandFaces) {
+  for (const SchemeCase& sc : preservation_cases())
+    if (sc.name == GetParam()) {
+      expect_scheme_iterates(sc, "cube", cube_mesh());
+      expect_scheme_iterates(sc, "genus3", three_hole_plate());
+      return;
+    }
+  FAIL() << "no scheme " << GetParam();
 }
+
+std::vector<std::string> preservation_cases_without_variants() {
+  std::vector<std::string> names;
+  for (const SchemeCase& sc : preservation_cases())
+    if (sc.name.find(' ') == std::string::npos) names.push_back(sc.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryScheme, PreservationLevels, ::testing::ValuesIn(preservation_cases_without_variants()),
+                         scheme_test_name);
 
 TEST(Preservation, CubeExamples) {
   const Mesh cube = cube_mesh();
