@@ -87,6 +87,46 @@ TEST(CollapseEdge, RepeatedCollapsesStayValid) {
   }
 }
 
+TEST(CollapseEdge, AParallelEdgeIn2gonIsMergedIntoTheCollapse) {
+  // The cube with edge 0-1 doubled: face 0 splits off the 2-gon (v0 v1).
+  Mesh m = cube_mesh();
+  FaceId top = face_by_rank(m, 0);
+  auto d = m.insert_edge(m.corner_at(top, 0), m.corner_at(top, 1));
+  ASSERT_EQ(counts(m), (Counts{8, 13, 7, 1, 0}));
+  collapse_edge(m, d.edge);
+  ASSERT_VALID(m);
+  // As collapsing the single edge: the 2-gon goes with its parallel edge.
+  EXPECT_EQ(counts(m), (Counts{7, 11, 6, 1, 0}));
+  EXPECT_EQ(degrees(m), (std::map<uint32_t, size_t>{{3, 2}, {4, 4}}));
+}
+
+TEST(CollapseEdge, RefusesAnEndWithASelfLoop) {
+  Mesh m = cube_mesh();
+  const VertexId v0 = VertexId(0);
+  // A loop at v0 through faces 0 and 1 (a handle).
+  m.insert_edge(m.corner_at(face_by_rank(m, 0), 0), m.corner_at(face_by_rank(m, 1), 3));
+  ASSERT_VALID(m);
+  EdgeId e;
+  for (CornerId c : m.vertex_corners(v0))
+    if (m.vertex(m.next(c)) != v0) e = m.edge(c);
+  ASSERT_TRUE(e.valid());
+  // Orient the pick so that v0 is the end to re-hang.
+  CornerId s = m.side(e, 0);
+  if (m.vertex(s) == v0) {
+    // edge_vertex(e, 1) must be v0: the other end's side is the primary one; find an edge
+    // whose primary side ends at v0.
+    for (CornerId c : m.vertex_corners(v0)) {
+      CornerId mt = m.mate(c);
+      if (m.vertex(m.next(c)) != v0 && m.is_primary(mt)) e = m.edge(mt);
+    }
+  }
+  ASSERT_EQ(m.edge_vertex(e, 1), v0);
+  EXPECT_FALSE(can_collapse_edge(m, e));
+  const Mesh before = m;
+  EXPECT_THROW(collapse_edge(m, e), InvalidInput);
+  EXPECT_TRUE(m == before);
+}
+
 TEST(CollapseEdge, RefusesADeadEdgeAndLeavesTheMeshAlone) {
   Mesh m = cube_mesh();
   const Mesh before = m;
@@ -189,6 +229,16 @@ TEST(SpliceCorners, TwoComponentsFuse) {
   splice_corners(m, m.corner_at(face_by_rank(m, 0), 0), m.corner_at(face_by_rank(m, 7), 0));
   ASSERT_VALID(m);
   EXPECT_EQ(counts(m), (Counts{17, 27, 12, 1, 0}));
+}
+
+TEST(SpliceCorners, NeighbouringVerticesLeaveTheirEdgeAsALoop) {
+  Mesh m = cube_mesh();
+  // Vertex 0 in face 0 and vertex 1 in face 2 (5 6 2 1): the edge 0-1 becomes a loop.
+  FaceId f2 = face_by_rank(m, 2);
+  ASSERT_EQ(m.vertex(m.corner_at(f2, 3)), VertexId(1));
+  splice_corners(m, m.corner_at(face_by_rank(m, 0), 0), m.corner_at(f2, 3));
+  ASSERT_VALID(m);
+  EXPECT_EQ(counts(m), (Counts{7, 12, 5, 1, 1}));
 }
 
 TEST(SpliceCorners, RefusesWhatItCannotIdentify) {
