@@ -29,3 +29,16 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+
+# The Khronos glTF validator (npm, a test tool), pinned by tests/tools/package*.json,
+# installed into tests/tools/node_modules only when that version is not there yet.
+repo="$(cd "$(dirname "$0")/.." && pwd)"
+validator_version="2.0.0-dev.3.10"
+installed=""
+if [ -f "$repo/tests/tools/node_modules/gltf-validator/package.json" ]; then
+  installed="$(sed -n 's/^ *"version": *"\([^"]*\)".*/\1/p' "$repo/tests/tools/node_modules/gltf-validator/package.json" | head -n1)"
+fi
+if [ "$installed" != "$validator_version" ]; then
+  echo "setup: installing gltf-validator@$validator_version into tests/tools"
+  npm install --prefix "$repo/tests/tools" --save-exact --no-audit --no-fund "gltf-validator@$validator_version"
+fi
