@@ -233,7 +233,8 @@ SubdivideFaceResult subdivide_faces(Mesh& m, const std::vector<FaceId>& faces, c
   const std::string op = p.use_quads ? "subdivide-face" : "triangulate-face";
   local::require_faces(m, faces, op);
   for (FaceId f : faces)
-    if (m.degree(f) < 3) refuse(op, name_of(m, f) + " has " + std::to_string(m.degree(f)) + " corner(s); at least 3 needed");
+    if (m.degree(f) < 3)
+      refuse(op, name_of(m, f) + " has " + std::to_string(m.degree(f)) + " corner(s); at least 3 needed");
 
   struct Center {
     Vec3 p;

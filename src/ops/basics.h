@@ -28,7 +28,7 @@ namespace topmod {
 //
 // V-1, E-1 (plus E-1, F-1 per removed 2-gon). A self-loop is simply deleted.
 struct CollapseEdgeResult {
-  VertexId vertex;          // the surviving vertex (edge_vertex(e, 0)), now at the midpoint
+  VertexId vertex;  // the surviving vertex (edge_vertex(e, 0)), now at the midpoint
   int removed_2gons = 0;
 };
 // Why the edge cannot be collapsed, or empty when it can.
@@ -140,9 +140,9 @@ void spheralize(Mesh& m, const SpheralizeParams& p = {});
 void smooth(Mesh& m);
 
 struct TransformParams {
-  Vec3 translate{0, 0, 0};        // each component in [-1e6, 1e6]
-  Vec3 rotate_degrees{0, 0, 0};   // about x, then y, then z, through the centroid; [-360, 360]
-  Vec3 scale{1, 1, 1};            // about the centroid, each in [0.001, 1000]
+  Vec3 translate{0, 0, 0};       // each component in [-1e6, 1e6]
+  Vec3 rotate_degrees{0, 0, 0};  // about x, then y, then z, through the centroid; [-360, 360]
+  Vec3 scale{1, 1, 1};           // about the centroid, each in [0.001, 1000]
 };
 // Moves the selection (the given vertices plus the vertices of the given faces; the
 // whole mesh when both are empty): p <- c + R(S(p - c)) + t, c the selection's centroid.

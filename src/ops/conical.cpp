@@ -27,9 +27,7 @@ struct Plane {
   double delta(const Vec3& p) const { return dot(n, p - p0); }
 };
 
-Plane make_plane(const Vec3& normal, const Vec3& point) {
-  return {unit(normal), point, 1e-9 * (1 + length(point))};
-}
+Plane make_plane(const Vec3& normal, const Vec3& point) { return {unit(normal), point, 1e-9 * (1 + length(point))}; }
 
 // The cut itself. `region`: the positive vertices to cut off (the whole positive side
 // when global); `edges`: every edge touching them.
@@ -188,7 +186,8 @@ void check_cut_params(const std::string& op, const CutParams& p) { check_range(o
 void require_seed(const std::string& op, const Mesh& m, const PlannedCut& c, const std::string& what) {
   if (length(c.plane.n) < 0.5) refuse(op, what + " has no normal (degenerate)");
   if (!(c.plane.delta(m.position(c.seed)) > c.plane.eps))
-    refuse(op, "the cutting plane of " + what + " cuts nothing off (the offset is too small or the element is concave)");
+    refuse(op,
+           "the cutting plane of " + what + " cuts nothing off (the offset is too small or the element is concave)");
 }
 
 }  // namespace
@@ -444,8 +443,7 @@ std::vector<Vec3> vertex_positions(const Mesh& m) {
 
 Mesh box_mesh(const Vec3& c, double h) {
   PolygonMeshInput in;
-  for (int i = 0; i < 8; ++i)
-    in.positions.push_back(c + Vec3{(i & 1) ? h : -h, (i & 2) ? h : -h, (i & 4) ? h : -h});
+  for (int i = 0; i < 8; ++i) in.positions.push_back(c + Vec3{(i & 1) ? h : -h, (i & 2) ? h : -h, (i & 4) ? h : -h});
   // Counter-clockwise from outside.
   in.add_face({0, 2, 3, 1});  // z-
   in.add_face({4, 5, 7, 6});  // z+
@@ -461,7 +459,8 @@ void convex_hull(Mesh& m) { m = convex_hull_mesh(vertex_positions(m)); }
 
 void dual_convex_hull(Mesh& m) {
   const std::vector<Vec3> pts = vertex_positions(m);
-  if (pts.size() < 4) refuse("dual-convex-hull", "needs at least 4 points (the mesh has " + std::to_string(pts.size()) + ")");
+  if (pts.size() < 4)
+    refuse("dual-convex-hull", "needs at least 4 points (the mesh has " + std::to_string(pts.size()) + ")");
   const Mesh hull = convex_hull_mesh(pts);
   std::vector<std::pair<Vec3, Vec3>> planes;  // normal, point
   for (VertexId w : hull.vertices()) planes.push_back({vertex_normal(hull, w), hull.position(w)});
@@ -504,15 +503,18 @@ void register_conical_operators(Registry& reg) {
     s.run = std::move(run);
     reg.add(std::move(s));
   };
-  const ParamSpec offset = ranged("offset", ParamType::Double, "fraction along the edges where the plane passes", "0.25", 0, 2);
-  const ParamSpec global = param("global", ParamType::Bool, "cut the whole mesh by each plane, not only the element's region", "false");
+  const ParamSpec offset =
+      ranged("offset", ParamType::Double, "fraction along the edges where the plane passes", "0.25", 0, 2);
+  const ParamSpec global =
+      param("global", ParamType::Bool, "cut the whole mesh by each plane, not only the element's region", "false");
   auto result = [](const CutResult& r) {
     OperatorResult res;
     res.faces = r.caps;
     res.message = std::to_string(r.cuts) + " cut(s)" + (r.skipped ? ", " + std::to_string(r.skipped) + " skipped" : "");
     return res;
   };
-  add("cut-edges", "Chamfer edges by planes", {param("edges", ParamType::Edges, "the edges (or all)", "", true), offset, global},
+  add("cut-edges", "Chamfer edges by planes",
+      {param("edges", ParamType::Edges, "the edges (or all)", "", true), offset, global},
       [result](Mesh& m, const ParamValues& v, const OperatorContext&) {
         return result(cut_edges(m, v.get_edges("edges"), {v.get_double("offset"), v.get_bool("global")}));
       });

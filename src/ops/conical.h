@@ -23,8 +23,8 @@
 namespace topmod {
 
 struct PlaneCutResult {
-  std::vector<FaceId> caps;           // faces all of whose corners lie on the plane
-  std::vector<VertexId> cut_vertices; // new vertices on the plane
+  std::vector<FaceId> caps;            // faces all of whose corners lie on the plane
+  std::vector<VertexId> cut_vertices;  // new vertices on the plane
   size_t removed_vertices = 0;
 };
 

@@ -45,7 +45,7 @@ struct StepResult {
   FaceId cap;
   std::vector<CornerId> cap_corners;  // corner of q_i in the cap
   std::vector<VertexId> vertices;
-  std::vector<FaceId> sides;          // the bridge's faces in ring order
+  std::vector<FaceId> sides;  // the bridge's faces in ring order
 };
 
 // extrude-step(f, Q): sheet S(Q), bridge (or bridge-tri) of f's first corner with the
@@ -199,8 +199,9 @@ std::vector<ExtrudeResult> extrude_cubical(Mesh& m, const std::vector<FaceId>& f
   require_extrudable(m, faces, op);
   if (p.scherk_collins)
     for (FaceId f : faces)
-      if (m.degree(f) % 2) refuse(op, "scherk-collins needs faces of even degree; " + name_of(m, f) + " has " +
-                                          std::to_string(m.degree(f)) + " corners");
+      if (m.degree(f) % 2)
+        refuse(op, "scherk-collins needs faces of even degree; " + name_of(m, f) + " has " +
+                       std::to_string(m.degree(f)) + " corners");
   std::vector<ExtrudeResult> out;
   for (FaceId f0 : faces) {
     ExtrudeResult r;
@@ -234,8 +235,8 @@ std::vector<Vec3> doo_sabin_points(const Frame& fr, double length, double twist,
   for (size_t i = 0; i < n; ++i) {
     Vec3 s;
     for (size_t j = 0; j < n; ++j) {
-      const double w = i == j ? 0.25 + 5.0 / (4.0 * n)
-                              : (3 + 2 * std::cos(2 * M_PI * (double(i) - double(j)) / n)) / (4.0 * n);
+      const double w =
+          i == j ? 0.25 + 5.0 / (4.0 * n) : (3 + 2 * std::cos(2 * M_PI * (double(i) - double(j)) / n)) / (4.0 * n);
       s += q[j] * w;
     }
     r[i] = s;

@@ -29,10 +29,10 @@
 namespace topmod {
 
 struct ExtrudeResult {
-  FaceId top_face;                // the final cap (invalid for stellations, which have none)
-  std::vector<FaceId> side_faces; // every other new face, step by step
-  std::vector<VertexId> vertices; // the new vertices
-  int handles = 0;                // Scherk-Collins holes added
+  FaceId top_face;                 // the final cap (invalid for stellations, which have none)
+  std::vector<FaceId> side_faces;  // every other new face, step by step
+  std::vector<VertexId> vertices;  // the new vertices
+  int handles = 0;                 // Scherk-Collins holes added
 };
 
 // Why face f cannot be extruded (dead, a point-sphere, fewer than 3 corners, no
@@ -94,8 +94,7 @@ struct StellateFaceParams {
 //    |        |        | \   / |
 //    |        |   ->   |  a    |     apex a = C + length N:  V+1, E+n, F+n-1
 //    p0 ---- p1        p0 ---- p1
-std::vector<ExtrudeResult> stellate_faces(Mesh& m, const std::vector<FaceId>& faces,
-                                          const StellateFaceParams& p = {});
+std::vector<ExtrudeResult> stellate_faces(Mesh& m, const std::vector<FaceId>& faces, const StellateFaceParams& p = {});
 // Stellate at the centroid, stellate each of the n triangles at its centroid, lift the
 // first apex by length N: 3n triangles, V+1+n, E+4n, F+3n-1.
 std::vector<ExtrudeResult> double_stellate_faces(Mesh& m, const std::vector<FaceId>& faces,

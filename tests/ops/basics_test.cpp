@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "dlfl/geometry.h"
-#include "ops/local_operators.h"
 #include "ops/local_meshes.h"
+#include "ops/local_operators.h"
 
 namespace topmod::testing {
 namespace {
@@ -134,8 +134,8 @@ TEST(CollapseEdge, RefusesADeadEdgeAndLeavesTheMeshAlone) {
   EXPECT_TRUE(m == before);
   EXPECT_REFUSED(op("collapse-edge"), m, "edge=12");  // the cube has edges 0..11
   EXPECT_REFUSED(op("collapse-edge"), m, "edge=x");
-  EXPECT_REFUSED(op("collapse-edge"), m, "face=1");   // wrong element kind
-  EXPECT_REFUSED(op("collapse-edge"), m, "");         // edge= is required
+  EXPECT_REFUSED(op("collapse-edge"), m, "face=1");  // wrong element kind
+  EXPECT_REFUSED(op("collapse-edge"), m, "");        // edge= is required
 }
 
 // ---- subdivide-edge -----------------------------------------------------------------------------
@@ -309,11 +309,13 @@ TEST(RemoveValence2, UndoesEdgeSubdivision) {
   for (auto& [name, m0] : fixture_meshes()) {
     SCOPED_TRACE(name);
     Mesh m = m0;
-    subdivide_edges(m, [&] {
-      std::vector<EdgeId> es;
-      for (EdgeId e : m.edges()) es.push_back(e);
-      return es;
-    }(), {3});
+    subdivide_edges(m,
+                    [&] {
+                      std::vector<EdgeId> es;
+                      for (EdgeId e : m.edges()) es.push_back(e);
+                      return es;
+                    }(),
+                    {3});
     EXPECT_EQ(remove_valence2_vertices(m), 2 * m0.num_edges());
     ASSERT_VALID(m);
     EXPECT_EQ(counts(m), counts(m0));
@@ -556,7 +558,8 @@ TEST(Transform, RotatesXThenYAboutTheCentroid) {
     EXPECT_NEAR_VEC(m.position(v), c + ry, 1e-12);
   }
   // Vertices outside the selection stay.
-  for (CornerId x : before.face_corners(face_by_rank(before, 5))) EXPECT_EQ(m.position(before.vertex(x)), before.position(before.vertex(x)));
+  for (CornerId x : before.face_corners(face_by_rank(before, 5)))
+    EXPECT_EQ(m.position(before.vertex(x)), before.position(before.vertex(x)));
 }
 
 TEST(Transform, ScalesAndTranslatesTheWholeMeshByDefault) {
@@ -590,9 +593,8 @@ TEST(Transform, Refusals) {
 
 TEST(Registry, BasicsAreRegisteredOnce) {
   for (const char* name : {"collapse-edge", "subdivide-edge", "splice-corners", "connect-edges", "cleanup-2gons",
-                           "remove-valence2-vertices", "split-valence2-vertices", "subdivide-face",
-                           "triangulate-face", "reorder-face", "reverse-orientation", "planarize", "spheralize",
-                           "smooth", "transform"}) {
+                           "remove-valence2-vertices", "split-valence2-vertices", "subdivide-face", "triangulate-face",
+                           "reorder-face", "reverse-orientation", "planarize", "spheralize", "smooth", "transform"}) {
     const OperatorSpec* s = registry().find(name);
     ASSERT_NE(s, nullptr) << name;
     EXPECT_EQ(s->category, "Basics");

@@ -1,14 +1,14 @@
 // Conical operators (operators.md section 3): plane cuts of edges, vertices and faces,
 // the convex hull and its dual; counts, positions, validate() and refusals.
 #include "ops/conical.h"
-#include "ops/basics.h"
-#include "ops/extrude.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "dlfl/geometry.h"
+#include "ops/basics.h"
+#include "ops/extrude.h"
 #include "ops/local_meshes.h"
 #include "ops/local_operators.h"
 

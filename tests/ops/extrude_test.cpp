@@ -73,8 +73,8 @@ TEST(Extrusions, CountsOnEveryFixtureMesh) {
                             {"segments=2", [](const Counts& c, long n) { return plus(c, 6 * n, 10 * n, 4 * n); }});
   // hexagonalize: the cap edges between the two steps go (E-n, F-n).
   expect_counts_on_fixtures("extrude-dodecahedral", {"segments=2,hexagonalize=true", [](const Counts& c, long n) {
-                              return plus(c, 6 * n, 9 * n, 3 * n);
-                            }});
+                                                       return plus(c, 6 * n, 9 * n, 3 * n);
+                                                     }});
   expect_counts_on_fixtures("extrude-icosahedral",
                             {"", [](const Counts& c, long n) { return plus(c, 3 * n, 9 * n, 6 * n); }});
   expect_counts_on_fixtures("extrude-dome",
@@ -83,10 +83,10 @@ TEST(Extrusions, CountsOnEveryFixtureMesh) {
 
 TEST(Extrusions, CubeExamplesOfTheSpecification) {
   const std::vector<std::pair<std::string, Counts>> cases = {
-      {"extrude-cubical:faces=0", {12, 20, 10, 1, 0}},       {"extrude-doo-sabin:faces=0", {12, 20, 10, 1, 0}},
-      {"extrude-octahedral:faces=0", {12, 24, 14, 1, 0}},    {"stellate-face:faces=0", {9, 16, 9, 1, 0}},
-      {"double-stellate-face:faces=0", {13, 28, 17, 1, 0}},  {"extrude-dodecahedral:faces=0", {20, 32, 14, 1, 0}},
-      {"extrude-icosahedral:faces=0", {20, 48, 30, 1, 0}},   {"extrude-dome:faces=0", {29, 56, 29, 1, 0}},
+      {"extrude-cubical:faces=0", {12, 20, 10, 1, 0}},      {"extrude-doo-sabin:faces=0", {12, 20, 10, 1, 0}},
+      {"extrude-octahedral:faces=0", {12, 24, 14, 1, 0}},   {"stellate-face:faces=0", {9, 16, 9, 1, 0}},
+      {"double-stellate-face:faces=0", {13, 28, 17, 1, 0}}, {"extrude-dodecahedral:faces=0", {20, 32, 14, 1, 0}},
+      {"extrude-icosahedral:faces=0", {20, 48, 30, 1, 0}},  {"extrude-dome:faces=0", {29, 56, 29, 1, 0}},
       {"extrude-cubical:faces=all", {32, 60, 30, 1, 0}},
   };
   for (const auto& [arg, expect] : cases) {
@@ -368,8 +368,7 @@ TEST(Extrusions, RefusalsLeaveTheMeshUnchanged) {
   Mesh h = prism_mesh(7);
   EXPECT_REFUSED(op("extrude-cubical"), h, "faces=1,scherk-collins=true");
   // A degenerate face (all corners on a line) has no normal to extrude along.
-  Mesh d = make_mesh({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}},
-                     {{0, 1, 2}, {0, 2, 3}, {2, 1, 3}, {1, 0, 3}});
+  Mesh d = make_mesh({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 3}, {2, 1, 3}, {1, 0, 3}});
   EXPECT_FALSE(can_extrude(d, face_by_rank(d, 0)));
   EXPECT_REFUSED(op("extrude-cubical"), d, "faces=0");
   EXPECT_REFUSED(op("extrude-dodecahedral"), d, "faces=1;0");

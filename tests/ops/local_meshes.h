@@ -90,11 +90,13 @@ struct NamedMesh {
   Mesh mesh;
 };
 inline std::vector<NamedMesh> fixture_meshes() {
-  return {{"cube", cube_mesh()},         {"tetrahedron", tetrahedron_mesh()}, {"torus", torus_mesh()},
-          {"genus3", plate3_mesh()},     {"heptagon-prism", prism_mesh(7)},  {"octahedron", octahedron_mesh()}};
+  return {{"cube", cube_mesh()},     {"tetrahedron", tetrahedron_mesh()}, {"torus", torus_mesh()},
+          {"genus3", plate3_mesh()}, {"heptagon-prism", prism_mesh(7)},   {"octahedron", octahedron_mesh()}};
 }
 
-inline std::map<std::string, std::string> kv(const std::string& op_arg) { return split_op_argument("x:" + op_arg).second; }
+inline std::map<std::string, std::string> kv(const std::string& op_arg) {
+  return split_op_argument("x:" + op_arg).second;
+}
 
 // Runs a registry operator from its CLI text ("k=v,k=v").
 inline OperatorResult run_text(const OperatorSpec& spec, Mesh& m, const std::string& args) {
@@ -102,18 +104,18 @@ inline OperatorResult run_text(const OperatorSpec& spec, Mesh& m, const std::str
 }
 
 // The refusal contract: InvalidInput (from parsing or running) and the mesh unchanged.
-#define EXPECT_REFUSED(spec, mesh, args)                                                  \
-  do {                                                                                    \
-    const ::topmod::Mesh topmod_before_ = (mesh);                                         \
+#define EXPECT_REFUSED(spec, mesh, args)                                                      \
+  do {                                                                                        \
+    const ::topmod::Mesh topmod_before_ = (mesh);                                             \
     EXPECT_THROW(::topmod::testing::run_text((spec), (mesh), (args)), ::topmod::InvalidInput) \
-        << (spec).name << ":" << (args);                                                  \
-    EXPECT_TRUE((mesh) == topmod_before_) << (spec).name << ":" << (args);                \
+        << (spec).name << ":" << (args);                                                      \
+    EXPECT_TRUE((mesh) == topmod_before_) << (spec).name << ":" << (args);                    \
   } while (0)
 
-#define EXPECT_NEAR_VEC(a, b, tol)        \
-  do {                                    \
-    const ::topmod::Vec3 topmod_a_ = (a); \
-    const ::topmod::Vec3 topmod_b_ = (b); \
+#define EXPECT_NEAR_VEC(a, b, tol)              \
+  do {                                          \
+    const ::topmod::Vec3 topmod_a_ = (a);       \
+    const ::topmod::Vec3 topmod_b_ = (b);       \
     EXPECT_NEAR(topmod_a_.x, topmod_b_.x, tol); \
     EXPECT_NEAR(topmod_a_.y, topmod_b_.y, tol); \
     EXPECT_NEAR(topmod_a_.z, topmod_b_.z, tol); \
