@@ -1,6 +1,8 @@
 #include "remesh/remesh_common.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <sstream>
 
 namespace topmod {
@@ -253,5 +255,96 @@ void collapse_digons(CornerMeshInput& out, const std::vector<uint8_t>& remove_in
   }
   out = std::move(r);
 }
+
+}  // namespace topmod
+
+namespace topmod {
+
+namespace {
+bool winged(const Vec3& p, const Vec3& a, const Vec3& b) { return length(unit(a - p) + unit(b - p)) < 1e-5; }
+
+bool inside(const std::vector<Vec3>& poly, const Vec3& q, const Vec3& n) {
+  int drop = 0;
+  if (std::fabs(n.y) > std::fabs(n[drop])) drop = 1;
+  if (std::fabs(n.z) > std::fabs(n[drop])) drop = 2;
+  const int i0 = drop == 0 ? 1 : 0, i1 = drop == 2 ? 1 : 2;
+  bool in = false;
+  const size_t k = poly.size();
+  for (size_t i = 0, j = k - 1; i < k; j = i++) {
+    const double xi = poly[i][i0], yi = poly[i][i1], xj = poly[j][i0], yj = poly[j][i1];
+    if ((yi > q[i1]) != (yj > q[i1]) && q[i0] < (xj - xi) * (q[i1] - yi) / (yj - yi) + xi) in = !in;
+  }
+  return in;
+}
+
+Vec3 newell_normal(const std::vector<Vec3>& p) {
+  Vec3 n;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Vec3& a = p[i];
+    const Vec3& b = p[(i + 1) % p.size()];
+    n.x += (a.y - b.y) * (a.z + b.z);
+    n.y += (a.z - b.z) * (a.x + b.x);
+    n.z += (a.x - b.x) * (a.y + b.y);
+  }
+  return n;
+}
+}  // namespace
+
+Vec3 polygon_normal(const std::vector<Vec3>& poly) {
+  const size_t n = poly.size();
+  if (n < 3) return {};
+  auto at = [&](size_t i) -> const Vec3& { return poly[i % n]; };
+  auto is_winged = [&](size_t i) { return n >= 4 && winged(at(i), at(i + 1), at(i + n - 1)); };
+  auto plain = [&](size_t i) {
+    const Vec3 &p = at(i), &a = at(i + 1), &b = at(i + n - 1);
+    Vec3 u = unit(cross(a - p, b - p));
+    if (n >= 4) {
+      const Vec3 dir = unit(a - p) + unit(b - p);
+      double scale = 0;
+      for (const Vec3& q : poly) scale = std::max(scale, distance(q, p));
+      if (!inside(poly, p + unit(dir) * (scale * 1e-4), newell_normal(poly))) u = -u;
+    }
+    return u;
+  };
+  Vec3 s;
+  for (size_t i = 0; i < n; ++i) {
+    if (!is_winged(i)) {
+      s += plain(i);
+      continue;
+    }
+    for (size_t step = 1; step < n / 2 + 2; ++step) {
+      if (!is_winged(i + step)) {
+        s += plain(i + step);
+        break;
+      }
+      if (!is_winged(i + n * step - step)) {
+        s += plain(i + n * step - step);
+        break;
+      }
+    }
+  }
+  return unit(s);
+}
+
+double doo_sabin_weight(uint32_t n, uint32_t k) {
+  if (k == 0) return 0.25 + 5.0 / (4.0 * n);
+  return (3.0 + 2.0 * std::cos(2.0 * std::numbers::pi * k / n)) / (4.0 * n);
+}
+
+template <class T>
+void doo_sabin_mask(const std::vector<T>& in, std::vector<T>& out) {
+  const uint32_t n = uint32_t(in.size());
+  out.assign(n, T{});
+  thread_local std::vector<double> w;
+  w.resize(n);
+  for (uint32_t k = 0; k < n; ++k) w[k] = doo_sabin_weight(n, k);
+  for (uint32_t i = 0; i < n; ++i) {
+    T s{};
+    for (uint32_t j = 0; j < n; ++j) s += in[j] * w[(j + n - i) % n];
+    out[i] = s;
+  }
+}
+template void doo_sabin_mask<Vec3>(const std::vector<Vec3>&, std::vector<Vec3>&);
+template void doo_sabin_mask<Vec2>(const std::vector<Vec2>&, std::vector<Vec2>&);
 
 }  // namespace topmod

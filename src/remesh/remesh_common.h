@@ -100,3 +100,21 @@ Mesh split_all_edges(const Mesh& mesh, uint32_t pieces);
 void collapse_digons(CornerMeshInput& out, const std::vector<uint8_t>& remove);
 
 }  // namespace topmod
+
+namespace topmod {
+
+// The face normal of operators.md 0.3 for a polygon given by its points: the normalised
+// mean of its corner normals (concave corners flipped, winged corners taking their
+// nearest non-winged neighbour's normal), as face_normal() computes it for a face.
+Vec3 polygon_normal(const std::vector<Vec3>& poly);
+
+// Weights of the Doo-Sabin mask for an n-gon: w(n, 0) = 1/4 + 5/(4n),
+// w(n, k) = (3 + 2cos(2 pi k/n))/(4n) for the corner k steps away.
+double doo_sabin_weight(uint32_t n, uint32_t k);
+
+// Applies the Doo-Sabin mask to a polygon (positions or texture coordinates):
+// out_i = sum_j w(n, (j-i) mod n) in_j.
+template <class T>
+void doo_sabin_mask(const std::vector<T>& in, std::vector<T>& out);
+
+}  // namespace topmod

@@ -36,6 +36,57 @@ Mesh torus_mesh(int n, int m, double R, double r) {
   return make_mesh(pos, faces);
 }
 
+Mesh genus3_mesh() {
+  // A 3 x 7 grid of unit cells on two layers; cells (1,1), (1,3), (1,5) are holes.
+  const int nx = 3, ny = 7;
+  auto hole = [](int i, int j) { return i == 1 && (j == 1 || j == 3 || j == 5); };
+  auto id = [&](int i, int j, int layer) { return uint32_t(layer * (nx + 1) * (ny + 1) + i * (ny + 1) + j); };
+  std::vector<Vec3> pos;
+  for (int layer = 0; layer < 2; ++layer)
+    for (int i = 0; i <= nx; ++i)
+      for (int j = 0; j <= ny; ++j) pos.push_back({double(i), double(j), double(layer)});
+  PolygonMeshInput in;
+  in.positions = pos;
+  auto solid = [&](int i, int j) { return i >= 0 && i < nx && j >= 0 && j < ny && !hole(i, j); };
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j) {
+      if (!solid(i, j)) continue;
+      in.add_face({id(i, j, 1), id(i + 1, j, 1), id(i + 1, j + 1, 1), id(i, j + 1, 1)});  // top, CCW from +z
+      in.add_face({id(i, j, 0), id(i, j + 1, 0), id(i + 1, j + 1, 0), id(i + 1, j, 0)});  // bottom
+      // A wall on every side of a solid cell that borders a hole or the outside, wound
+      // so that its edge along the top runs opposite to the top face's.
+      const int di[4] = {0, 1, 0, -1}, dj[4] = {-1, 0, 1, 0};
+      const uint32_t a[4][2] = {{id(i, j, 1), id(i + 1, j, 1)},
+                                {id(i + 1, j, 1), id(i + 1, j + 1, 1)},
+                                {id(i + 1, j + 1, 1), id(i, j + 1, 1)},
+                                {id(i, j + 1, 1), id(i, j, 1)}};
+      for (int s = 0; s < 4; ++s) {
+        if (solid(i + di[s], j + dj[s])) continue;
+        const uint32_t u = a[s][0], w = a[s][1];
+        const uint32_t off = uint32_t((nx + 1) * (ny + 1));
+        in.add_face({w, u, u - off, w - off});
+      }
+    }
+  return build_polygon_mesh(in);
+}
+
+Mesh hexagonal_prism_mesh() {
+  std::vector<Vec3> pos;
+  for (int layer = 0; layer < 2; ++layer)
+    for (int i = 0; i < 6; ++i) pos.push_back({std::cos(M_PI * i / 3), std::sin(M_PI * i / 3), layer ? 1.0 : -1.0});
+  std::vector<std::vector<uint32_t>> faces = {{6, 7, 8, 9, 10, 11}, {5, 4, 3, 2, 1, 0}};
+  for (uint32_t i = 0; i < 6; ++i) faces.push_back({i, (i + 1) % 6, 6 + (i + 1) % 6, 6 + i});
+  return make_mesh(pos, faces);
+}
+
+Mesh digon_cube_mesh() {
+  Mesh m = cube_mesh();
+  const FaceId f = face_by_rank(m, 0);
+  const CornerId c = m.first_corner(f);
+  m.insert_edge(c, m.next(c));
+  return m;
+}
+
 Counts counts(const Mesh& m) {
   MeshStats s = compute_stats(m);
   return {long(s.vertices), long(s.edges), long(s.faces), long(s.components), s.genus};

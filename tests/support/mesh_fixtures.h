@@ -32,6 +32,14 @@ Mesh tetrahedron_mesh();
 // A torus of n x m quads (genus 1).
 Mesh torus_mesh(int n = 4, int m = 4, double R = 2.0, double r = 0.75);
 
+// A slab with three square holes in a row (genus 3): 64 vertices, 136 edges, 68 faces.
+Mesh genus3_mesh();
+// A hexagonal prism: two hexagons and six quads (12 vertices, 18 edges, 8 faces).
+Mesh hexagonal_prism_mesh();
+// The cube with one edge doubled: face 0 split off a 2-gon along its first edge, so
+// the mesh holds a 2-gon and a multi-edge (8 vertices, 13 edges, 7 faces).
+Mesh digon_cube_mesh();
+
 struct Counts {
   long V, E, F, components, genus;
   bool operator==(const Counts&) const = default;

@@ -1,0 +1,25 @@
+#pragma once
+// Vertex truncations (operators.md 4.9, 4.17). Each returns a new mesh.
+//
+//   vertex-truncation (t):          simplest (t = 1/2, "rectification"):
+//        \   |   /                        \   |   /
+//         a--b--c        every vertex      m--*--m
+//         |  v  |   ->   becomes a        / \   / \        edge midpoints only;
+//         d--e--f        d_v-gon          ...
+//        /   |   \ .
+// vertex-truncation: two points per edge at t from each end, every vertex cut off:
+// V' = 2E, E' = 3E, F' = F+V (old faces 2n_f-gons, vertex faces d_v-gons, valence 3).
+// simplest: V' = E, E' = 2E, F' = F+V (face faces n_f-gons, vertex faces d_v-gons,
+// valence 4).
+#include "dlfl/mesh.h"
+
+namespace topmod {
+
+struct VertexTruncationParams {
+  double offset = 0.25;  // range [0, 0.5]; 0 returns the mesh unchanged, 0.5 is simplest()
+};
+Mesh vertex_truncation(const Mesh& mesh, const VertexTruncationParams& params = {});
+
+Mesh simplest(const Mesh& mesh);
+
+}  // namespace topmod
