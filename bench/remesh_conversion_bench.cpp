@@ -2,7 +2,9 @@
 // "Remeshing: conversion schemes"). Each benchmark applies one scheme once to a
 // procedural mesh built beforehand (untimed) and reports
 //   out_faces        faces of the result
-//   ns_per_out_face  time of one application / out_faces
+//   ns_per_out_face      wall time of one application / out_faces
+//   cpu_ns_per_out_face  the same with the thread's CPU time (what a loaded machine
+//                        does not distort)
 // as mean, median, stddev, min and max over the repetitions.
 //
 //   cube:130   101,400 quads  (V 101,402, E 202,800)
@@ -11,6 +13,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <functional>
 #include <map>
 #include <string>
@@ -33,6 +36,13 @@ double now_ns() {
   return double(duration_cast<nanoseconds>(steady_clock::now().time_since_epoch()).count());
 }
 
+// CPU time of this thread: on a shared, loaded machine the honest cost of the work.
+double cpu_ns() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e9 + double(t.tv_nsec);
+}
+
 const Mesh& input(const std::string& spec) {
   static std::map<std::string, Mesh> cache;
   auto it = cache.find(spec);
@@ -42,17 +52,19 @@ const Mesh& input(const std::string& spec) {
 
 void run_scheme(benchmark::State& state, const std::string& spec, const std::function<Mesh(const Mesh&)>& scheme) {
   const Mesh& in = input(spec);
-  double ns = 0, faces = 0;
+  double ns = 0, cpu = 0, faces = 0;
   for (auto _ : state) {
-    const double t0 = now_ns();
+    const double t0 = now_ns(), c0 = cpu_ns();
     Mesh out = scheme(in);
-    const double t1 = now_ns();
+    const double t1 = now_ns(), c1 = cpu_ns();
     benchmark::DoNotOptimize(out.num_faces());
     ns += t1 - t0;
+    cpu += c1 - c0;
     faces += double(out.num_faces());
   }
   state.counters["out_faces"] = faces / double(state.iterations());
   state.counters["ns_per_out_face"] = ns / faces;
+  state.counters["cpu_ns_per_out_face"] = cpu / faces;
 }
 
 double vector_min(const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); }
