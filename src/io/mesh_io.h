@@ -4,6 +4,15 @@
 // builder and refuses a bad file with an IoError whose message starts "FILE:LINE: "
 // (or "FILE: " when no line applies); no partial mesh is ever returned. Every writer
 // writes a temporary file in the target's folder and renames it over the target.
+//
+// OBJ and OFF are polygon lists: a reader pairs each directed edge u->v with its
+// v->u. Open meshes get a boundary face per hole (left out again by the writers, so
+// an open mesh round-trips unchanged); inconsistently wound faces are turned round;
+// unused vertices are dropped. What a polygon list cannot express (point-spheres,
+// 2-gons, self-loops, multi-edges) makes the writers warn, naming .dlfl, which keeps
+// the rotation system exactly (its layout and our additions: io/dlfl_io.cpp).
+// Writers number live elements by rank (storage order) and never change the mesh;
+// numbers are written in their shortest exact form, independent of the locale.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,7 +23,10 @@
 namespace topmod {
 
 struct ReadOptions {
-  double weld_epsilon = 0;      // > 0: merge vertices closer than this before building
+  // > 0: merge every vertex into the first earlier one closer than this before building
+  // (OBJ, OFF); corners made equal to their neighbour go, and faces left with fewer
+  // than three corners are dropped.
+  double weld_epsilon = 0;
   bool reorient = true;         // turn inconsistently wound faces to agree with the first face
   bool close_boundaries = true;  // close each boundary loop with a face marked as a boundary face
 };
