@@ -1,9 +1,10 @@
 #pragma once
 // Conversion schemes (docs/operators.md section 4): whole-mesh remeshings that turn
 // any closed mesh into one whose faces (or vertices) all have one degree.
-//   3-conversion: double-stellate, 1264 (12.6.4), dual-1264
+//   3-conversion: double-stellate, 1264 (12.6.4); dual 3-conversion: dual-1264
 //   4-conversion: stellate-edge-removal
-//   5-conversion: pentagonalization, cubic-pentagonalization, dual-pentagonalization
+//   5-conversion: pentagonalization, cubic-pentagonalization;
+//   dual 5-conversion: dual-pentagonalization
 // After Akleman, Srinivasan & Mandal, "Remeshing schemes for semi-regular
 // tilings" (SMI 2005), and Akleman & Srinivasan, "Honeycomb subdivision" (2002).
 //

@@ -1,11 +1,10 @@
 #pragma once
 // Preservation schemes (docs/operators.md section 4): remeshings that keep the face
 // degrees (or vertex valences) of a mesh and refine around them.
-//   3-preservation: loop-style
-//   4-preservation: checkerboard, dual-checkerboard
-//   5-preservation: pentagon-preserving, dual-pentagon-preserving
-//   6-preservation: dual-loop-style (root4, hexagon-preserving), dual-loop,
-//                   dual-hexagon-preserving
+//   3-preserving: loop-style, dual-hexagon-preserving
+//   dual 3-preserving: dual-loop-style (root4, hexagon-preserving), dual-loop
+//   4-preserving: checkerboard; dual 4-preserving: dual-checkerboard
+//   5-preserving: pentagon-preserving; dual 5-preserving: dual-pentagon-preserving
 // After Akleman, Srinivasan & Mandal, "Remeshing schemes for semi-regular tilings"
 // (SMI 2005) and Loop, "Smooth subdivision surfaces based on triangles" (1987).
 //

@@ -209,7 +209,11 @@ inline std::vector<NamedMesh> scheme_fixture() {
           {"hexagon-sheet", sheet_mesh(6)},
           {"cube-with-digon", cube_with_digon()},
           {"one-vertex-torus", one_vertex_torus()},
-          {"two-components", two_components()}};
+          {"two-components", two_components()},
+          // The shared fixture's meshes of the same kinds.
+          {"fixture-genus3", genus3_mesh()},
+          {"fixture-hexagonal-prism", hexagonal_prism_mesh()},
+          {"fixture-digon-cube", digon_cube_mesh()}};
 }
 
 // A scheme under test: how to run it and what its specification predicts.
