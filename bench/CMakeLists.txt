@@ -18,6 +18,7 @@ endfunction()
 
 topmod_bench(core_bench SOURCES core_bench.cpp LIBS topmod_dlfl)
 topmod_bench(io_bench SOURCES io_bench.cpp LIBS topmod_io)
+topmod_bench(remesh_bench SOURCES remesh_bench.cpp LIBS topmod_remesh)
 topmod_bench(remesh_conversion_bench SOURCES remesh_conversion_bench.cpp LIBS topmod_remesh)
 
 add_executable(topmod-meshgen meshgen.cpp)

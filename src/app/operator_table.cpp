@@ -4,6 +4,7 @@
 #include "ops/local_operators.h"
 #include "ops/primitives.h"
 #include "remesh/conversion.h"
+#include "remesh/remesh_operators.h"
 
 namespace topmod {
 
@@ -17,6 +18,7 @@ Registry build_registry() {
   // order its category should appear in --list-ops and the GUI's menus:
   //   register_<family>_operators(reg);
   register_local_operators(reg);
+  register_remesh_subdivision_operators(reg);
   register_remesh_conversion_operators(reg);
   register_highgenus_operators(reg);
   return reg;
