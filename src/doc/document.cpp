@@ -1,0 +1,286 @@
+#include "doc/document.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "io/mesh_io.h"
+
+namespace topmod {
+
+Document::Document() = default;
+
+Document::Document(Mesh mesh, std::string file_name) : mesh_(std::move(mesh)), file_name_(std::move(file_name)) {}
+
+void Document::set_selection(Selection s) {
+  s.prune(mesh_);
+  selection_ = std::move(s);
+}
+
+void Document::set_selection_mode(SelectionMode m) {
+  if (selection_.mode == m) return;
+  selection_ = Selection{};
+  selection_.mode = m;
+}
+
+void Document::push_undo(const std::string& label) {
+  undo_.push_back({label, mesh_, selection_, selection_, revision_, 0});
+  undo_.back().bytes = undo_.back().mesh.memory_bytes();  // the copy's own size (no slack)
+  history_bytes_ += undo_.back().bytes;
+  for (const Step& s : redo_) history_bytes_ -= s.bytes;
+  redo_.clear();
+  revision_ = next_revision_++;
+  enforce_limits();
+}
+
+void Document::enforce_limits() {
+  // The newest undo step stays even when it alone is over the byte budget.
+  while (undo_.size() > 1 && (undo_.size() > limits_.max_steps || history_bytes_ > limits_.max_bytes)) {
+    history_bytes_ -= undo_.front().bytes;
+    undo_.pop_front();
+  }
+  while (!redo_.empty() && history_bytes_ > limits_.max_bytes) {
+    history_bytes_ -= redo_.front().bytes;
+    redo_.pop_front();
+  }
+  if (limits_.max_steps == 0) clear_history();
+}
+
+void Document::set_history_limits(const HistoryLimits& l) {
+  limits_ = l;
+  enforce_limits();
+}
+
+void Document::clear_history() {
+  undo_.clear();
+  redo_.clear();
+  history_bytes_ = 0;
+}
+
+Selection selection_from_result(const Mesh& m, const OperatorResult& r, SelectionMode mode) {
+  Selection s;
+  s.mode = mode;
+  // The result's elements of the current mode become the selection; a result without
+  // any of that kind leaves the selection empty.
+  switch (mode) {
+    case SelectionMode::Faces: s.faces = r.faces; break;
+    case SelectionMode::Edges: s.edges = r.edges; break;
+    case SelectionMode::Vertices: s.vertices = r.vertices; break;
+    case SelectionMode::Corners: s.corners = r.corners; break;
+  }
+  s.prune(m);
+  return s;
+}
+
+OperatorResult Document::apply(const OperatorSpec& spec, const ParamValues& values, const OperatorContext& ctx) {
+  Mesh work = mesh_;
+  OperatorResult r = run_operator(spec, work, values, ctx);  // throws: nothing changed
+  Selection sel = selection_from_result(work, r, selection_.mode);
+  commit(spec.name, std::move(work), std::move(sel));
+  return r;
+}
+
+OperatorResult Document::apply(const OperatorSpec& spec, const std::map<std::string, std::string>& raw,
+                               const OperatorContext& ctx) {
+  std::map<std::string, std::string> args = selection_arguments(spec, mesh_, selection_);
+  for (const auto& [k, v] : raw) args[k] = v;
+  return apply(spec, parse_params(spec, mesh_, args), ctx);
+}
+
+void Document::commit(const std::string& label, Mesh result, Selection selection) {
+  push_undo(label);
+  mesh_ = std::move(result);
+  selection.prune(mesh_);
+  selection_ = std::move(selection);
+  undo_.back().after = selection_;
+}
+
+void Document::move_vertices(const std::string& label, const std::vector<VertexId>& vs,
+                             const std::vector<Vec3>& positions) {
+  if (vs.size() != positions.size()) throw InvalidInput(label + ": as many positions as vertices are needed");
+  for (VertexId v : vs)
+    if (!mesh_.is_alive(v)) throw InvalidInput(label + ": vertex slot " + std::to_string(v.idx) + " does not exist");
+  push_undo(label);
+  for (size_t i = 0; i < vs.size(); ++i) mesh_.set_position(vs[i], positions[i]);
+  undo_.back().after = selection_;
+}
+
+bool Document::undo() {
+  if (undo_.empty()) return false;
+  Step s = std::move(undo_.back());
+  undo_.pop_back();
+  // The present becomes a redo step; both lists share the byte budget.
+  const size_t bytes = mesh_.memory_bytes();
+  redo_.push_back({s.label, std::move(mesh_), s.before, s.after, revision_, bytes});
+  history_bytes_ += bytes;
+  history_bytes_ -= s.bytes;
+  mesh_ = std::move(s.mesh);
+  selection_ = std::move(s.before);
+  revision_ = s.revision;
+  return true;
+}
+
+bool Document::redo() {
+  if (redo_.empty()) return false;
+  Step s = std::move(redo_.back());
+  redo_.pop_back();
+  const size_t bytes = mesh_.memory_bytes();
+  undo_.push_back({s.label, std::move(mesh_), s.before, s.after, revision_, bytes});
+  history_bytes_ += bytes;
+  history_bytes_ -= s.bytes;
+  mesh_ = std::move(s.mesh);
+  selection_ = std::move(s.after);
+  revision_ = s.revision;
+  return true;
+}
+
+std::vector<std::string> Document::open(const std::string& path) {
+  ReadResult r = read_mesh(path);  // throws IoError: nothing changed
+  reset(std::move(r.mesh), path);
+  return r.warnings;
+}
+
+void Document::reset(Mesh mesh, const std::string& file_name) {
+  mesh_ = std::move(mesh);
+  Selection s;
+  s.mode = selection_.mode;
+  selection_ = s;
+  file_name_ = file_name;
+  clear_history();
+  revision_ = next_revision_++;
+  saved_revision_ = revision_;
+}
+
+std::vector<std::string> Document::save(const std::string& path) {
+  const std::string target = path.empty() ? file_name_ : path;
+  if (target.empty()) throw IoError("the document has no file name yet: choose one (Save As)");
+  auto warnings = write_mesh(target, mesh_);  // atomic: temporary file, then rename
+  file_name_ = target;
+  saved_revision_ = revision_;
+  return warnings;
+}
+
+void Document::write_recovery(const std::string& path) const {
+  write_file_atomically(path, write_dlfl_text(mesh_));
+  write_file_atomically(path + ".source", file_name_ + "\n");
+}
+
+std::pair<Mesh, std::string> Document::read_recovery(const std::string& path) {
+  ReadResult r = read_mesh(path);
+  std::string source;
+  std::ifstream in(path + ".source");
+  if (in) std::getline(in, source);
+  return {std::move(r.mesh), source};
+}
+
+void Document::remove_recovery(const std::string& path) {
+  std::remove(path.c_str());
+  std::remove((path + ".source").c_str());
+}
+
+void Document::restore_recovery(const std::string& path) {
+  auto [mesh, source] = read_recovery(path);
+  reset(std::move(mesh), source);
+  saved_revision_ = ~uint64_t(0);  // not saved: the restored work still needs a save
+}
+
+// ---- selection -> parameters -------------------------------------------------------------
+
+namespace {
+template <class Id, class Range>
+std::vector<uint32_t> rank_table(size_t capacity, Range range) {
+  std::vector<uint32_t> t(capacity, Mesh::kNone);
+  uint32_t r = 0;
+  for (Id x : range) t[x.idx] = r++;
+  return t;
+}
+template <class Id>
+std::string rank_list(const std::vector<Id>& ids, const std::vector<uint32_t>& ranks) {
+  std::string s;
+  for (Id x : ids) {
+    if (x.idx >= ranks.size() || ranks[x.idx] == Mesh::kNone) continue;
+    if (!s.empty()) s += ';';
+    s += std::to_string(ranks[x.idx]);
+  }
+  return s;
+}
+uint32_t index_in_face(const Mesh& m, CornerId c) {
+  uint32_t i = 0;
+  for (CornerId k : m.face_corners(m.face(c))) {
+    if (k == c) return i;
+    ++i;
+  }
+  return 0;
+}
+}  // namespace
+
+std::map<std::string, std::string> selection_arguments(const OperatorSpec& spec, const Mesh& m, const Selection& sel) {
+  std::map<std::string, std::string> out;
+  const auto face_ranks = rank_table<FaceId>(m.face_capacity(), m.faces());
+  std::vector<uint32_t> edge_ranks, vertex_ranks;
+  size_t next_corner = 0;
+  for (const ParamSpec& p : spec.params) {
+    std::string text;
+    switch (p.type) {
+      case ParamType::Face:
+        if (!sel.faces.empty()) text = rank_list(std::vector<FaceId>{sel.faces.front()}, face_ranks);
+        break;
+      case ParamType::Faces: text = rank_list(sel.faces, face_ranks); break;
+      case ParamType::Edge:
+      case ParamType::Edges:
+        if (edge_ranks.empty()) edge_ranks = rank_table<EdgeId>(m.edge_capacity(), m.edges());
+        text = p.type == ParamType::Edges ? rank_list(sel.edges, edge_ranks)
+               : sel.edges.empty()        ? ""
+                                          : rank_list(std::vector<EdgeId>{sel.edges.front()}, edge_ranks);
+        break;
+      case ParamType::Vertex:
+      case ParamType::Vertices:
+        if (vertex_ranks.empty()) vertex_ranks = rank_table<VertexId>(m.vertex_capacity(), m.vertices());
+        text = p.type == ParamType::Vertices ? rank_list(sel.vertices, vertex_ranks)
+               : sel.vertices.empty()        ? ""
+                                             : rank_list(std::vector<VertexId>{sel.vertices.front()}, vertex_ranks);
+        break;
+      case ParamType::Corner:
+        if (next_corner < sel.corners.size()) {
+          const CornerId c = sel.corners[next_corner++];
+          if (m.is_alive(c)) {
+            out[p.face_key] = std::to_string(face_ranks[m.face(c).idx]);
+            out[p.name] = std::to_string(index_in_face(m, c));
+          }
+        }
+        continue;
+      case ParamType::Corners:
+        for (CornerId c : sel.corners)
+          if (m.is_alive(c)) {
+            if (!text.empty()) text += ';';
+            text += std::to_string(face_ranks[m.face(c).idx]);
+            text += '.';
+            text += std::to_string(index_in_face(m, c));
+          }
+        break;
+      default: continue;
+    }
+    if (!text.empty()) out[p.name] = text;
+  }
+  return out;
+}
+
+ToolPicks tool_picks(const OperatorSpec& spec) {
+  ToolPicks t;
+  for (const ParamSpec& p : spec.params) {
+    switch (p.type) {
+      case ParamType::Corner: t.mode = SelectionMode::Corners; ++t.count; break;
+      case ParamType::Corners: t.mode = SelectionMode::Corners; t.uses_selection = true; break;
+      case ParamType::Face: t.mode = SelectionMode::Faces; ++t.count; break;
+      case ParamType::Faces: t.mode = SelectionMode::Faces; t.uses_selection = true; break;
+      case ParamType::Edge: t.mode = SelectionMode::Edges; ++t.count; break;
+      case ParamType::Edges: t.mode = SelectionMode::Edges; t.uses_selection = true; break;
+      case ParamType::Vertex: t.mode = SelectionMode::Vertices; ++t.count; break;
+      case ParamType::Vertices: t.mode = SelectionMode::Vertices; t.uses_selection = true; break;
+      default: break;
+    }
+  }
+  return t;
+}
+
+}  // namespace topmod

@@ -1,0 +1,130 @@
+#pragma once
+// The document the modeler edits: the mesh, the selection, the undo history, the file
+// name and the dirty flag. GUI-free, so every behaviour here is unit-tested.
+//
+// Undo keeps, per step, a copy of the mesh and the selection as they were (a mesh copy
+// is a few memcpy's of its arrays): undo and redo restore them exactly, slot for slot.
+// The history holds at most `max_steps` steps and `max_bytes` bytes of copies; the
+// oldest steps go first (the most recent step always stays undoable).
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <string>
+
+#include "dlfl/mesh.h"
+#include "doc/selection.h"
+#include "ops/registry.h"
+
+namespace topmod {
+
+struct HistoryLimits {
+  size_t max_steps = 128;               // at least 64 is what a user can expect
+  size_t max_bytes = size_t(2) << 30;   // 2 GiB of mesh copies across undo and redo
+};
+
+class Document {
+ public:
+  Document();
+  explicit Document(Mesh mesh, std::string file_name = "");
+
+  const Mesh& mesh() const { return mesh_; }
+  const Selection& selection() const { return selection_; }
+  // Selection changes are not undo steps (as in the original); operations record them.
+  void set_selection(Selection s);
+  void set_selection_mode(SelectionMode m);
+
+  // ---- editing: each call is one undo step ------------------------------------------
+  // Runs a registry operator on the mesh (a primitive replaces it). On refusal (an
+  // exception) nothing changes and the exception propagates. The result's elements
+  // become the selection.
+  OperatorResult apply(const OperatorSpec& spec, const ParamValues& values, const OperatorContext& ctx = {});
+  // The same with CLI-style texts; element parameters not given come from the selection
+  // (see selection_arguments).
+  OperatorResult apply(const OperatorSpec& spec, const std::map<std::string, std::string>& raw,
+                       const OperatorContext& ctx = {});
+  // Commits a mesh computed elsewhere (a previewed result) as one step named `label`.
+  void commit(const std::string& label, Mesh result, Selection selection);
+  // Moves vertices (the geometry tool, dragging): one step.
+  void move_vertices(const std::string& label, const std::vector<VertexId>& vs, const std::vector<Vec3>& positions);
+
+  // ---- undo / redo ----------------------------------------------------------------------
+  bool can_undo() const { return !undo_.empty(); }
+  bool can_redo() const { return !redo_.empty(); }
+  std::string undo_label() const { return undo_.empty() ? "" : undo_.back().label; }
+  std::string redo_label() const { return redo_.empty() ? "" : redo_.back().label; }
+  bool undo();
+  bool redo();
+  size_t undo_steps() const { return undo_.size(); }
+  size_t redo_steps() const { return redo_.size(); }
+  size_t history_bytes() const { return history_bytes_; }
+  void set_history_limits(const HistoryLimits& l);
+  const HistoryLimits& history_limits() const { return limits_; }
+  void clear_history();
+
+  // ---- files ----------------------------------------------------------------------------
+  // Replaces the document by a file's mesh (.obj/.off/.dlfl); history cleared, clean.
+  // Throws IoError with the reader's message; the document is unchanged then.
+  std::vector<std::string> open(const std::string& path);
+  // Replaces the document by a new mesh (File > New); history cleared, clean, no file.
+  void reset(Mesh mesh, const std::string& file_name = "");
+  // Saves atomically to `path` (or the document's file when empty); clean afterwards.
+  std::vector<std::string> save(const std::string& path = "");
+  const std::string& file_name() const { return file_name_; }
+  bool dirty() const { return revision_ != saved_revision_; }
+  // Increases on every change of the mesh (also by undo and redo): views compare it.
+  uint64_t revision() const { return revision_; }
+
+  // ---- autosave -------------------------------------------------------------------------
+  // Writes the mesh to `path` (.dlfl, atomically) and the document's file name to
+  // `path` + ".source", so a restored session knows where it came from.
+  void write_recovery(const std::string& path) const;
+  // Reads a recovery file: the mesh and the file name it was recorded for. Throws IoError.
+  static std::pair<Mesh, std::string> read_recovery(const std::string& path);
+  // Removes a recovery file and its ".source" (after a clean exit or a save).
+  static void remove_recovery(const std::string& path);
+  // Restores a recovery file: the mesh replaces the document's, which stays dirty.
+  void restore_recovery(const std::string& path);
+
+ private:
+  // An undo step holds the mesh before the change, a redo step the mesh after it; both
+  // know the selection before (the picks it used) and after (what it selected).
+  struct Step {
+    std::string label;
+    Mesh mesh;
+    Selection before, after;
+    uint64_t revision;
+    size_t bytes;
+  };
+  void push_undo(const std::string& label);
+  void enforce_limits();
+
+  Mesh mesh_;
+  Selection selection_;
+  std::string file_name_;
+  std::deque<Step> undo_, redo_;
+  size_t history_bytes_ = 0;
+  HistoryLimits limits_;
+  uint64_t revision_ = 0, saved_revision_ = 0, next_revision_ = 1;
+};
+
+// Texts for the element parameters of `spec` taken from the selection, in selection
+// order: Face/Faces from the selected faces, Edge(s), Vertex/Vertices likewise, Corner
+// parameters from the selected corners one by one (c1 from the first, c2 from the
+// second, ...), Corners from all of them. Parameters the selection cannot fill are left
+// out, so parse_params names what is missing.
+std::map<std::string, std::string> selection_arguments(const OperatorSpec& spec, const Mesh& mesh,
+                                                       const Selection& sel);
+
+// The selection an operator's result gives: its elements of the given mode.
+Selection selection_from_result(const Mesh& mesh, const OperatorResult& r, SelectionMode mode);
+
+// What a tool needs picked before it can run: the mode and how many picks (0: it uses
+// whatever is selected, or needs nothing).
+struct ToolPicks {
+  SelectionMode mode = SelectionMode::Faces;
+  int count = 0;
+  bool uses_selection = false;  // takes a list (faces=, edges=, ...) from the selection
+};
+ToolPicks tool_picks(const OperatorSpec& spec);
+
+}  // namespace topmod

@@ -1,0 +1,6 @@
+# Tests of src/doc: document, undo history, selection operations.
+topmod_test(doc_tests
+  SOURCES
+    document_test.cpp
+    selection_test.cpp
+  LIBS topmod_doc)

@@ -1,0 +1,139 @@
+// Selection operations, with counts derived from the meshes' structure.
+#include <gtest/gtest.h>
+
+#include "doc/selection.h"
+#include "support/mesh_fixtures.h"
+
+namespace topmod::testing {
+namespace {
+
+Selection faces(std::vector<uint32_t> ids) {
+  Selection s;
+  for (uint32_t i : ids) s.faces.push_back(FaceId(i));
+  return s;
+}
+std::vector<uint32_t> ids(const std::vector<FaceId>& fs) {
+  std::vector<uint32_t> v;
+  for (FaceId f : fs) v.push_back(f.idx);
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+// The cube: face 0 on top (y = 1), face 5 at the bottom, faces 1..4 around.
+TEST(Selection, AllNoneInverse) {
+  Mesh m = cube_mesh();
+  EXPECT_EQ(select_all(m, Selection{}).faces.size(), 6u);
+  Selection v;
+  v.mode = SelectionMode::Vertices;
+  EXPECT_EQ(select_all(m, v).vertices.size(), 8u);
+  EXPECT_TRUE(select_none(faces({0, 1})).empty());
+  EXPECT_EQ(ids(select_inverse(m, faces({0, 5})).faces), (std::vector<uint32_t>{1, 2, 3, 4}));
+}
+
+TEST(Selection, GrowAndShrinkOnTheCube) {
+  Mesh m = cube_mesh();
+  // The top face's neighbours across edges are the four side faces.
+  EXPECT_EQ(ids(select_grow(m, faces({0})).faces), (std::vector<uint32_t>{0, 1, 2, 3, 4}));
+  // Shrinking that drops the sides (each touches the unselected bottom).
+  EXPECT_EQ(ids(select_shrink(m, faces({0, 1, 2, 3, 4})).faces), (std::vector<uint32_t>{0}));
+  // A closed mesh's full selection does not shrink.
+  EXPECT_EQ(select_shrink(m, faces({0, 1, 2, 3, 4, 5})).faces.size(), 6u);
+  // Order of picking is kept, growth follows.
+  EXPECT_EQ(select_grow(m, faces({3})).faces.front(), FaceId(3));
+  // Vertices: vertex 0 has valence 3.
+  Selection v;
+  v.mode = SelectionMode::Vertices;
+  v.vertices = {VertexId(0)};
+  EXPECT_EQ(select_grow(m, v).vertices.size(), 4u);
+  EXPECT_TRUE(select_shrink(m, select_grow(m, v)).vertices.empty() ||
+              select_shrink(m, select_grow(m, v)).vertices.size() < 4u);
+  // Edges: an edge touches 2 + 2 others at its ends (valence 3).
+  Selection e;
+  e.mode = SelectionMode::Edges;
+  e.edges = {EdgeId(0)};
+  EXPECT_EQ(select_grow(m, e).edges.size(), 5u);
+}
+
+TEST(Selection, ConnectedSelectsWholeComponents) {
+  Mesh m = cube_mesh();
+  m.create_vertex({5, 5, 5});  // a second component: a point-sphere
+  EXPECT_EQ(select_connected(m, faces({2})).faces.size(), 6u);
+  Selection s = faces({6});  // the point-sphere's face
+  EXPECT_EQ(ids(select_connected(m, s).faces), (std::vector<uint32_t>{6}));
+}
+
+TEST(Selection, EdgeLoopsAndRingsOnATorusGrid) {
+  // A 6 x 4 torus of quads, all vertices of valence 4: every loop closes after 6 or 4
+  // edges, and the ring through an edge runs the other way round.
+  const int n = 6, k = 4;
+  Mesh m = torus_mesh(n, k);
+  for (EdgeId e : m.edges()) {
+    const auto loop = edge_loop(m, e), ring = edge_ring(m, e);
+    EXPECT_EQ(loop.size() * ring.size(), size_t(n * k)) << e.idx;
+    EXPECT_EQ(loop.size() + ring.size(), size_t(n + k)) << e.idx;
+    EXPECT_EQ(loop.front().idx <= m.edge_capacity(), true);
+    // Consecutive loop edges share a vertex; ring edges share none.
+    for (size_t i = 0; i + 1 < loop.size(); ++i) {
+      const VertexId a0 = m.edge_vertex(loop[i], 0), a1 = m.edge_vertex(loop[i], 1);
+      const VertexId b0 = m.edge_vertex(loop[i + 1], 0), b1 = m.edge_vertex(loop[i + 1], 1);
+      EXPECT_TRUE(a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1);
+    }
+    Selection s;
+    s.mode = SelectionMode::Edges;
+    s.edges = {e};
+    EXPECT_EQ(select_face_loop(m, s).faces.size(), ring.size());
+  }
+}
+
+TEST(Selection, EdgeLoopStopsAtOtherValences) {
+  // On the cube every vertex has valence 3: the loop is the edge alone.
+  Mesh m = cube_mesh();
+  EXPECT_EQ(edge_loop(m, EdgeId(0)).size(), 1u);
+  // The ring goes round the cube: 4 parallel edges.
+  EXPECT_EQ(edge_ring(m, EdgeId(0)).size(), 4u);
+}
+
+TEST(Selection, CheckerboardOnATorusGrid) {
+  Mesh m = torus_mesh(6, 4);  // even sizes: a proper two-colouring exists
+  Selection s = select_checkerboard(m, Selection{});
+  EXPECT_EQ(s.faces.size(), 12u);
+  std::vector<char> in(m.face_capacity(), 0);
+  for (FaceId f : s.faces) in[f.idx] = 1;
+  for (EdgeId e : m.edges()) {
+    const FaceId a = m.face(m.side(e, 0)), b = m.face(m.side(e, 1));
+    EXPECT_NE(in[a.idx], in[b.idx]) << "edge " << e.idx << " joins two faces of one colour";
+  }
+}
+
+TEST(Selection, SimilarFindsFacesOfTheSameDegree) {
+  Mesh m = cube_mesh();
+  m.insert_edge(m.corner_at(FaceId(0), 0), m.corner_at(FaceId(0), 2));  // face 0 -> two triangles
+  FaceId tri;
+  for (FaceId f : m.faces())
+    if (m.degree(f) == 3) tri = f;
+  Selection s;
+  s.faces = {tri};
+  const Selection r = select_similar(m, s);
+  EXPECT_EQ(r.faces.size(), 2u);
+  for (FaceId f : r.faces) EXPECT_EQ(m.degree(f), 3u);
+  Selection v;
+  v.mode = SelectionMode::Vertices;
+  v.vertices = {m.vertex(m.corner_at(FaceId(0), 0))};  // valence 4 now
+  EXPECT_EQ(select_similar(m, v).vertices.size(), 2u);
+}
+
+TEST(Selection, ToggleAndPrune) {
+  Mesh m = cube_mesh();
+  Selection s;
+  EXPECT_TRUE(s.toggle(FaceId(2)));
+  EXPECT_TRUE(s.toggle(FaceId(4)));
+  EXPECT_FALSE(s.toggle(FaceId(2)));
+  EXPECT_EQ(s.faces, (std::vector<FaceId>{FaceId(4)}));
+  s.faces.push_back(FaceId(1));
+  m.delete_edge(EdgeId(0));  // frees face 1
+  s.prune(m);
+  EXPECT_EQ(s.faces, (std::vector<FaceId>{FaceId(4)}));
+}
+
+}  // namespace
+}  // namespace topmod::testing
