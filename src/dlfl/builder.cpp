@@ -46,7 +46,16 @@ namespace {
 
 constexpr uint32_t kNone = Mesh::kNone;
 
-std::string edge_text(uint32_t u, uint32_t v) { return std::to_string(u) + "-" + std::to_string(v); }
+// Names vertices in messages by their number in the input (and in the base a file
+// format counts from), even after unused vertices were dropped.
+struct VertexNames {
+  std::vector<uint32_t> input_of;  // internal vertex -> input index
+  uint32_t base = 0;
+  std::string operator()(uint32_t v) const {
+    return std::to_string((v < input_of.size() ? input_of[v] : v) + base);
+  }
+  std::string edge(uint32_t u, uint32_t v) const { return (*this)(u) + "-" + (*this)(v); }
+};
 
 // Outgoing half-edges grouped by source vertex (compressed rows).
 struct OutgoingTable {
@@ -129,7 +138,7 @@ std::vector<uint32_t> pair_half_edges(const Corners& k, size_t num_vertices, uin
 
 // Faces around each undirected edge, used to find orientation conflicts and
 // non-manifold edges before the strict pairing.
-void reorient_faces(Corners& k, std::vector<uint8_t>& flipped, size_t* count) {
+void reorient_faces(Corners& k, std::vector<uint8_t>& flipped, size_t* count, const VertexNames& name) {
   const uint32_t n = k.size();
   struct Key {
     uint64_t key;
@@ -153,7 +162,7 @@ void reorient_faces(Corners& k, std::vector<uint8_t>& flipped, size_t* count) {
       const uint32_t u = uint32_t(keys[i].key >> 32), v = uint32_t(keys[i].key & 0xffffffffu);
       std::string faces;
       for (uint32_t x = i; x < j && x < i + 4; ++x) faces += (x > i ? ", " : "") + std::to_string(k.face[keys[x].corner]);
-      throw BuildError("non-manifold edge " + edge_text(u, v) + ": used by " + std::to_string(j - i) +
+      throw BuildError("non-manifold edge " + name.edge(u, v) + ": used by " + std::to_string(j - i) +
                            " faces (faces " + faces + (j - i > 4 ? ", ..." : "") + ")",
                        k.face[keys[i].corner]);
     }
@@ -184,7 +193,7 @@ void reorient_faces(Corners& k, std::vector<uint8_t>& flipped, size_t* count) {
         if (g == f) {
           if (want != flipped[f])
             throw BuildError("non-orientable surface: face " + std::to_string(f) + " uses edge " +
-                                 edge_text(k.vertex[c], k.target(c)) + " twice in the same direction",
+                                 name.edge(k.vertex[c], k.target(c)) + " twice in the same direction",
                              f);
           continue;
         }
@@ -193,7 +202,7 @@ void reorient_faces(Corners& k, std::vector<uint8_t>& flipped, size_t* count) {
           flipped[g] = want;
           queue.push_back(g);
         } else if (flipped[g] != want) {
-          throw BuildError("non-orientable surface: the faces around edge " + edge_text(k.vertex[c], k.target(c)) +
+          throw BuildError("non-orientable surface: the faces around edge " + name.edge(k.vertex[c], k.target(c)) +
                                " cannot be wound consistently (faces " + std::to_string(f) + " and " +
                                std::to_string(g) + ")",
                            g);
@@ -314,12 +323,12 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
     for (uint32_t c = b; c < e; ++c) {
       const uint32_t v = in.face_vertices[c];
       if (v >= NV)
-        throw BuildError("face " + std::to_string(f) + " uses vertex " + std::to_string(v) + ", but there are only " +
+        throw BuildError("face " + std::to_string(f) + " uses vertex " + std::to_string(v + options.vertex_number_base) + ", but there are only " +
                              std::to_string(NV) + " vertices",
                          f);
       const uint32_t w = in.face_vertices[c + 1 == e ? b : c + 1];
       if (v == w)
-        throw BuildError("face " + std::to_string(f) + " repeats vertex " + std::to_string(v) +
+        throw BuildError("face " + std::to_string(f) + " repeats vertex " + std::to_string(v + options.vertex_number_base) +
                              " consecutively (a self-loop): this is ambiguous in a polygon list; use the .dlfl format",
                          f);
       used[v] = 1;
@@ -336,7 +345,7 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
   rep.dropped_vertices = NV - nv;
   if (rep.dropped_vertices && !options.drop_unused_vertices) {
     for (uint32_t v = 0; v < NV; ++v)
-      if (!used[v]) throw BuildError("vertex " + std::to_string(v) + " is used by no face");
+      if (!used[v]) throw BuildError("vertex " + std::to_string(v + options.vertex_number_base) + " is used by no face");
   }
 
   if (rep.dropped_vertices == 0) {
@@ -355,6 +364,11 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
 
   // The general path: unused vertices, open meshes, faces to turn round, refusals.
   Corners k = make_corners(in.face_offsets, in.face_vertices, rep.vertex_map);
+  VertexNames names;
+  names.base = options.vertex_number_base;
+  names.input_of.resize(nv);
+  for (uint32_t v = 0; v < NV; ++v)
+    if (rep.vertex_map[v] != kNone) names.input_of[rep.vertex_map[v]] = v;
   std::vector<uint32_t> corner_src(k.size());  // input entry of each corner (changes when faces are turned round)
   std::iota(corner_src.begin(), corner_src.end(), 0u);
 
@@ -364,7 +378,7 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
 
   if (needs_repair && options.reorient) {
     std::vector<uint8_t> flipped;
-    reorient_faces(k, flipped, &rep.reoriented_faces);
+    reorient_faces(k, flipped, &rep.reoriented_faces, names);
     if (rep.reoriented_faces) {
       // Turn a face round by reversing its corner entries.
       for (uint32_t f = 0; f < F; ++f) {
@@ -379,7 +393,7 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
     const uint32_t f = k.face[duplicate];
     const uint32_t u = k.vertex[duplicate], v = k.target(duplicate);
     // Tell apart a face wound backwards from a true multi-edge.
-    throw BuildError("edge " + edge_text(u, v) + " is used twice in the same direction (face " + std::to_string(f) +
+    throw BuildError("edge " + names.edge(u, v) + " is used twice in the same direction (face " + std::to_string(f) +
                          "): either a face is wound inconsistently or an edge is used by three or more faces or doubled; "
                          "multi-edges can only be stored in the .dlfl format",
                      f);
@@ -394,7 +408,7 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
   if (!unmatched.empty()) {
     if (!options.close_boundaries) {
       const uint32_t c = unmatched.front();
-      throw BuildError("open mesh: edge " + edge_text(k.vertex[c], k.target(c)) + " of face " +
+      throw BuildError("open mesh: edge " + names.edge(k.vertex[c], k.target(c)) + " of face " +
                            std::to_string(k.face[c]) + " has no face on its other side",
                        k.face[c]);
     }
@@ -424,12 +438,12 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
       size_t guard = 0;
       while (mate[x] != kNone && mate[x] < n_real) {
         x = prev[mate[x]];
-        if (++guard > n_real) throw BuildError("could not trace the boundary at vertex " + std::to_string(k.vertex[h]));
+        if (++guard > n_real) throw BuildError("could not trace the boundary at vertex " + names(k.vertex[h]));
       }
       // x = (y -> u) is unmatched: its boundary corner starts at u and follows bc.
       const uint32_t nb = bcorner[x];
       if (nb == kNone || bprev[nb] != kNone)
-        throw BuildError("non-manifold vertex " + std::to_string(k.vertex[h]) + " on the boundary");
+        throw BuildError("non-manifold vertex " + names(k.vertex[h]) + " on the boundary");
       k.next[bc] = nb;
       bprev[nb] = bc;
     }
@@ -490,7 +504,7 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
       if (visited[c0]) continue;
       const uint32_t v = corners[c0].vertex;
       if (vertex_done[v]) {
-        throw BuildError("non-manifold vertex " + std::to_string(v) +
+        throw BuildError("non-manifold vertex " + names(v) +
                              ": its faces form more than one fan (the surface touches itself there)",
                          c0 < n_real ? int64_t(k.face[c0]) : -1);
       }

@@ -52,6 +52,8 @@ struct BuildOptions {
   bool reorient = false;          // turn faces round to agree with the first face of their component
   bool close_boundaries = false;  // close each boundary loop with a face marked as a boundary face
   bool drop_unused_vertices = true;  // otherwise a vertex no face uses is an error
+  // Messages name vertices by their input index plus this (1 for OBJ, whose files count from 1).
+  uint32_t vertex_number_base = 0;
 };
 
 struct BuildReport {

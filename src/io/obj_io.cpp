@@ -68,6 +68,7 @@ void read_coords(Scanner& s, double* out, int needed, int optional, const char* 
 ReadResult read_obj_text(std::string_view text0, const std::string& name, const ReadOptions& options) {
   const std::string_view text = checked_text(text0, name, "OBJ");
   PolygonSource src;
+  src.vertex_number_base = 1;
   PolygonMeshInput& in = src.input;
   // A cheap guess that avoids most regrowth on large files.
   // Generous guesses: capacity that is never written costs address space only.

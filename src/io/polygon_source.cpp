@@ -178,6 +178,7 @@ ReadResult build_from_polygons(PolygonSource&& src, const std::string& name, con
   bo.reorient = options.reorient;
   bo.close_boundaries = options.close_boundaries;
   bo.drop_unused_vertices = true;
+  bo.vertex_number_base = src.vertex_number_base;
   BuildReport rep;
   try {
     r.mesh = build_polygon_mesh(src.input, bo, &rep);

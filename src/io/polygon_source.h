@@ -16,6 +16,7 @@ struct PolygonSource {
   std::vector<uint64_t> face_line;  // per face: its line in the file
   std::vector<std::string> warnings;
   std::string mtllib;
+  uint32_t vertex_number_base = 0;  // how the format numbers vertices (OBJ counts from 1)
 };
 
 // Merges every vertex into the first earlier vertex closer than `epsilon` (a uniform
