@@ -2,6 +2,8 @@
 topmod_test(remesh_tests
   SOURCES
     dual_test.cpp
+    schemes_test.cpp
+    subdivision_test.cpp
   LIBS topmod_remesh
 )
 
