@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "dlfl/builder.h"
+#include "dlfl/geometry.h"
 #include "dlfl/mesh.h"
 #include "dlfl/stats.h"
 #include "support/mesh_fixtures.h"
@@ -234,6 +235,17 @@ inline void expect_scheme_shape(const SchemeCase& sc, const NamedMesh& in) {
   EXPECT_EQ(after, want);
   EXPECT_EQ(after.genus, before.genus);
   EXPECT_EQ(after.components, before.components);
+}
+
+// Outward orientation survives: on meshes that enclose a positive volume, so does
+// the result (a scheme that turned its faces round would give a negative volume).
+inline void expect_scheme_keeps_orientation(const SchemeCase& sc) {
+  for (const NamedMesh& in : {NamedMesh{"cube", cube_mesh()}, NamedMesh{"genus3", three_hole_plate()},
+                              NamedMesh{"torus", torus_mesh(6, 5)}, NamedMesh{"prism", prism_mesh(7)}}) {
+    SCOPED_TRACE(sc.name + " on " + in.name);
+    ASSERT_GT(signed_volume(in.mesh), 0.0);
+    EXPECT_GT(signed_volume(sc.run(in.mesh)), 0.0);
+  }
 }
 
 // Applies the scheme level after level from `start` until the mesh has more than

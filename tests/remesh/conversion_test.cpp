@@ -90,6 +90,10 @@ TEST(Conversion, ExactShapeOnEveryFixtureMesh) {
     for (const NamedMesh& nm : meshes) expect_scheme_shape(sc, nm);
 }
 
+TEST(Conversion, KeepsOutwardOrientation) {
+  for (const SchemeCase& sc : conversion_cases()) expect_scheme_keeps_orientation(sc);
+}
+
 // One test per scheme (parameter variants left out), so that they can run in parallel.
 class ConversionLevels : public ::testing::TestWithParam<std::string> {};
 
@@ -295,6 +299,10 @@ TEST(Conversion, EmptyMeshStaysEmpty) {
   EXPECT_TRUE(pentagonalization(empty).empty());
   EXPECT_TRUE(double_stellate(empty).empty());
   EXPECT_TRUE(stellate_edge_removal(empty).empty());
+  EXPECT_TRUE(dual_twelve_six_four(empty).empty());
+  EXPECT_TRUE(twelve_six_four(empty).empty());
+  EXPECT_TRUE(cubic_pentagonalization(empty).empty());
+  EXPECT_TRUE(dual_pentagonalization(empty).empty());
 }
 
 }  // namespace

@@ -54,6 +54,10 @@ TEST(MiscSchemes, ExactShapeOnEveryFixtureMesh) {
     for (const NamedMesh& nm : meshes) expect_scheme_shape(sc, nm);
 }
 
+TEST(MiscSchemes, KeepsOutwardOrientation) {
+  for (const SchemeCase& sc : misc_cases()) expect_scheme_keeps_orientation(sc);
+}
+
 // One test per scheme (parameter variants left out), so that they can run in parallel.
 class MiscSchemesLevels : public ::testing::TestWithParam<std::string> {};
 

@@ -99,6 +99,10 @@ TEST(Preservation, ExactShapeOnEveryFixtureMesh) {
     for (const NamedMesh& nm : meshes) expect_scheme_shape(sc, nm);
 }
 
+TEST(Preservation, KeepsOutwardOrientation) {
+  for (const SchemeCase& sc : preservation_cases()) expect_scheme_keeps_orientation(sc);
+}
+
 // One test per scheme (parameter variants left out), so that they can run in parallel.
 class PreservationLevels : public ::testing::TestWithParam<std::string> {};
 
@@ -201,16 +205,19 @@ TEST(DualLoopStyle, InnerPointsAreTheHoneycombMaskOfTheTwistedPoints) {
   for (int i = 0; i < 4; ++i) m[size_t(i)] = p[size_t(i)] * (1 - tw) + p[size_t((i + 1) % 4)] * tw;
   const std::vector<Vec3> q = honeycomb_direct(m);
   for (const Vec3& x : q) EXPECT_EQ(valence_at(out, x), 3u) << x.x << " " << x.y << " " << x.z;
-  // Old vertex (1,1,1) moves to a * mean(its three q points) + (1-a) p; its q points
-  // are those of its corners in its three faces. Check that some vertex of valence 3
-  // lies on the segment from (1,1,1) toward the cube centre (by symmetry of the
-  // twisted points around the diagonal it stays on the diagonal).
-  bool found = false;
-  for (VertexId v : out.vertices()) {
-    const Vec3 x = out.position(v);
-    if (std::fabs(x.x - x.y) < 1e-12 && std::fabs(x.y - x.z) < 1e-12 && x.x > 0.5 && x.x < 1.0) found = true;
+  // Old vertex (1,1,1) (vertex 0) moves to a * mean(its three q points) + (1-a) p; it
+  // is corner 0 of face (0 1 2 3), corner 3 of (4 5 1 0) and corner 2 of (7 4 0 3).
+  const std::vector<Vec3> v = {{1, 1, 1},  {1, 1, -1},  {-1, 1, -1},  {-1, 1, 1},
+                               {1, -1, 1}, {1, -1, -1}, {-1, -1, -1}, {-1, -1, 1}};
+  const std::vector<std::pair<std::vector<int>, int>> faces = {{{0, 1, 2, 3}, 0}, {{4, 5, 1, 0}, 3}, {{7, 4, 0, 3}, 2}};
+  Vec3 mean;
+  for (const auto& [f, at] : faces) {
+    std::vector<Vec3> mf(4);
+    for (size_t i = 0; i < 4; ++i) mf[i] = v[size_t(f[i])] * (1 - tw) + v[size_t(f[(i + 1) % 4])] * tw;
+    mean += honeycomb_direct(mf)[size_t(at)] / 3.0;
   }
-  EXPECT_TRUE(found);
+  EXPECT_EQ(valence_at(out, mean * a + Vec3{1, 1, 1} * (1 - a), 1e-12), 3u);
+  EXPECT_FALSE(has_vertex_at(out, {1, 1, 1}));
 }
 
 TEST(Checkerboard, InsetAndSplitPoints) {
