@@ -5,6 +5,7 @@
 #include "ops/primitives.h"
 #include "remesh/conversion.h"
 #include "remesh/remesh_operators.h"
+#include "texture/texture_operators.h"
 
 namespace topmod {
 
@@ -21,6 +22,7 @@ Registry build_registry() {
   register_remesh_subdivision_operators(reg);
   register_remesh_conversion_operators(reg);
   register_highgenus_operators(reg);
+  register_texture_operators(reg);
   return reg;
 }
 

@@ -1,0 +1,89 @@
+#include "texture/image.h"
+
+#include <cstring>
+#include <limits>
+
+#include "dlfl/errors.h"
+#include "io/mesh_io.h"
+
+// The stb implementations, private to this file (static linkage): no other object
+// in a program can clash with them, whoever else compiles stb.
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_NO_STDIO  // files are read through io/mesh_io.h, whose errors name the file
+#include <stb_image.h>
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#define STBI_WRITE_NO_STDIO
+#include <stb_image_write.h>
+
+namespace topmod {
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  const size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  std::string ext = path.substr(dot);
+  for (char& c : ext) c = char(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return ext;
+}
+
+void append_bytes(void* context, void* data, int size) {
+  auto* out = static_cast<std::vector<uint8_t>*>(context);
+  const auto* p = static_cast<const uint8_t*>(data);
+  out->insert(out->end(), p, p + size);
+}
+
+void check_image(const RgbaImage& image, const std::string& name) {
+  if (image.empty() || image.rgba.size() != size_t(image.width) * size_t(image.height) * 4)
+    throw IoError(name + ": cannot write an empty image (" + std::to_string(image.width) + " x " +
+                  std::to_string(image.height) + ")");
+}
+
+}  // namespace
+
+RgbaImage decode_image(const std::vector<uint8_t>& bytes, const std::string& name) {
+  if (bytes.empty()) throw IoError(name + ": the image file is empty");
+  if (bytes.size() > size_t(std::numeric_limits<int>::max())) throw IoError(name + ": the image file is too large");
+  int w = 0, h = 0, channels = 0;
+  stbi_uc* data = stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels, 4);
+  if (!data)
+    throw IoError(name + ": cannot read the image: " + std::string(stbi_failure_reason()) +
+                  " (PNG, JPEG, BMP, TGA, GIF, PSD, HDR and PNM are understood)");
+  RgbaImage image(w, h);
+  std::memcpy(image.rgba.data(), data, image.rgba.size());
+  stbi_image_free(data);
+  return image;
+}
+
+RgbaImage read_image(const std::string& path) {
+  const std::string text = read_file(path);
+  return decode_image(std::vector<uint8_t>(text.begin(), text.end()), path);
+}
+
+std::vector<uint8_t> encode_png(const RgbaImage& image) {
+  check_image(image, "PNG");
+  std::vector<uint8_t> out;
+  if (!stbi_write_png_to_func(append_bytes, &out, image.width, image.height, 4, image.rgba.data(), image.width * 4))
+    throw IoError("cannot encode a " + std::to_string(image.width) + " x " + std::to_string(image.height) + " PNG");
+  return out;
+}
+
+void write_image(const std::string& path, const RgbaImage& image) {
+  const std::string ext = lower_extension(path);
+  check_image(image, path);
+  std::vector<uint8_t> bytes;
+  if (ext == ".png") {
+    bytes = encode_png(image);
+  } else if (ext == ".jpg" || ext == ".jpeg") {
+    if (!stbi_write_jpg_to_func(append_bytes, &bytes, image.width, image.height, 4, image.rgba.data(), 95))
+      throw IoError(path + ": cannot encode the JPEG image");
+  } else {
+    throw IoError(path + ": cannot write an image of type '" + ext + "' (known: .png, .jpg, .jpeg)");
+  }
+  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+}  // namespace topmod
