@@ -1,5 +1,5 @@
 # Whole-mesh remeshing and subdivision schemes (operators.md section 4).
-# One source file per family; add new families to this list.
+# One source file per family; add new files to this list (one per line).
 add_library(topmod_remesh STATIC
   remesh_common.cpp
   dual.cpp
@@ -8,6 +8,11 @@ add_library(topmod_remesh STATIC
   preservation.cpp
   misc_schemes.cpp
   conversion_registry.cpp
+  subdivision.cpp
+  face_copy.cpp
+  truncation.cpp
+  triangulation.cpp
+  remesh_operators.cpp
 )
 target_link_libraries(topmod_remesh PUBLIC topmod_ops)
 topmod_warnings(topmod_remesh)
