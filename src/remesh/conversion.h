@@ -66,12 +66,13 @@ struct PentagonalizationParams {
 // point of each of its edges: face f becomes n_f pentagons
 // (c_f, t_i1, t_i2, v_i+1, t_(i+1)1). V' = V+2E+F, E' = 5E, F' = 2E, all pentagons.
 //
-//   v3 -t- -t- v2         v3 -t---t- v2
-//   t          t          t   |      t
-//   |          |   ->     |  c_f ----t      spokes c_f - t_i1
-//   t          t          t---/      |
-//   v0 -t- -t- v1         v0 -t---t- v1
-//                               (spoke to t_01)
+//   v3 -- f -- e -- v2        v3 -- f -- e -- v2
+//   |               |         |          |      |
+//   g               d         g ------ c_f      d     the spokes run from c_f to
+//   |               |   ->    |        /  `---- c     the first trisection point
+//   h               c         h       /         |     of each edge (a, c, e, g):
+//   |               |         |      /          |     a pinwheel of n pentagons
+//   v0 -- a -- b -- v1        v0 -- a -- b ---- v1
 Mesh pentagonalization(const Mesh& m, const PentagonalizationParams& p = {});
 // pentagonalization followed by two accurate duals: the same combinatorics, smoother geometry.
 Mesh cubic_pentagonalization(const Mesh& m, const PentagonalizationParams& p = {});
