@@ -1,5 +1,7 @@
 #include "io/mesh_io.h"
 
+#include "io/export.h"
+
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
@@ -25,10 +27,22 @@ std::string lower_extension(const std::string& path) {
 [[noreturn]] void unknown_type(const std::string& path) {
   const std::string ext = lower_extension(path);
   throw IoError(path + ": " + (ext.empty() ? std::string("no file extension") : "unknown file type '" + ext + "'") +
-                " (known: .obj, .off, .dlfl)");
+                " (known: .obj, .off, .dlfl, .gltf, .glb, .stl; written also: .ply)");
 }
 
 std::string errno_text(int e) { return std::strerror(e); }
+
+// folder_of("dir/name.obj") = "dir" ("" for a bare name); file_stem("dir/name.obj") = "name".
+std::string folder_of(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string() : path.substr(0, slash == 0 ? 1 : slash);
+}
+std::string file_stem(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const size_t dot = name.find_last_of('.');
+  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
 
 // A regular file mapped read-only: the readers scan the page cache in place, without
 // the copy (and the zero-fill) of reading into a buffer.
@@ -141,7 +155,8 @@ void write_file_atomically(const std::string& path, std::string_view contents) {
 
 ReadResult read_mesh(const std::string& path, const ReadOptions& options) {
   const std::string ext = lower_extension(path);
-  if (ext != ".obj" && ext != ".off" && ext != ".dlfl") unknown_type(path);
+  if (ext != ".obj" && ext != ".off" && ext != ".dlfl" && ext != ".gltf" && ext != ".glb" && ext != ".stl")
+    unknown_type(path);
   // A file that cannot be mapped (empty, a pipe, ...) is read the ordinary way, which
   // also words the error when it cannot be opened at all.
   const MappedFile mapped(path);
@@ -153,6 +168,9 @@ ReadResult read_mesh(const std::string& path, const ReadOptions& options) {
     buffer = read_file(path);
     text = buffer;
   }
+  // Export formats (io/export.h).
+  if (ext == ".gltf" || ext == ".glb") return read_gltf_bytes(text, path, folder_of(path), options);
+  if (ext == ".stl") return read_stl_bytes(text, path, options);
   if (ext == ".obj") return read_obj_text(text, path, options);
   if (ext == ".off") return read_off_text(text, path, options);
   return read_dlfl_text(text, path);
@@ -162,7 +180,16 @@ std::vector<std::string> write_mesh(const std::string& path, const Mesh& mesh, c
   const std::string ext = lower_extension(path);
   std::vector<std::string> warnings;
   std::string text;
-  if (ext == ".obj") text = write_obj_text(mesh, options, &warnings, options.mtllib);
+  if (ext == ".obj" && !options.texture_image.empty()) {
+    // A textured OBJ: its .mtl beside it first (io/export.h).
+    const std::string mtl = options.mtllib.empty() ? file_stem(path) + ".mtl" : options.mtllib;
+    if (!mesh.has_texcoords()) warnings.push_back("the mesh has no texture coordinates for the texture image");
+    write_file_atomically(folder_of(path).empty() ? mtl : folder_of(path) + "/" + mtl, write_mtl_text(mesh, options.texture_image));
+    text = write_obj_text(mesh, options, &warnings, mtl);
+  } else if (ext == ".obj") text = write_obj_text(mesh, options, &warnings, options.mtllib);
+  else if (ext == ".gltf" || ext == ".glb") text = write_gltf_bytes(mesh, options, ext == ".glb", folder_of(path), &warnings);
+  else if (ext == ".stl") text = write_stl_bytes(mesh, options.ascii, &warnings);
+  else if (ext == ".ply") text = write_ply_bytes(mesh, options.ascii, &warnings);
   else if (ext == ".off") text = write_off_text(mesh, &warnings);
   else if (ext == ".dlfl") text = write_dlfl_text(mesh, options.mtllib);
   else unknown_type(path);

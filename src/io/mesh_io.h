@@ -47,11 +47,20 @@ struct WriteOptions {
   bool normals = true;    // write per-corner normals when the mesh has them (OBJ)
   bool texcoords = true;  // write per-corner texture coordinates when the mesh has them (OBJ)
   std::string mtllib;     // written as the `mtllib` line (OBJ, .dlfl) when not empty; no .mtl file is written
+  // The image the texture coordinates refer to, as a path relative to the output's
+  // folder (or absolute). When set: OBJ also writes a .mtl beside the .obj (named by
+  // `mtllib`, else after the .obj) with a material per mesh material, each with
+  // `map_Kd` this image, and the .obj gets `mtllib` and a `usemtl` for every face group;
+  // .gltf refers to the image by uri, .glb embeds it (io/export.h).
+  std::string texture_image;
+  bool ascii = false;  // STL and PLY: ASCII instead of binary
 };
 
-// Reads by extension (.obj, .off, .dlfl; case-insensitive). Throws IoError.
+// Reads by extension (.obj, .off, .dlfl, and .gltf, .glb, .stl: io/export.h;
+// case-insensitive). Throws IoError.
 ReadResult read_mesh(const std::string& path, const ReadOptions& options = {});
-// Writes by extension; returns warnings (e.g. what OBJ cannot carry exactly). Throws IoError.
+// Writes by extension (.obj, .off, .dlfl, and .gltf, .glb, .stl, .ply: io/export.h);
+// returns warnings (e.g. what OBJ cannot carry exactly). Throws IoError.
 std::vector<std::string> write_mesh(const std::string& path, const Mesh& mesh, const WriteOptions& options = {});
 
 // The same, on text in memory; `name` stands in for the file name in messages.

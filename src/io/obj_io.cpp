@@ -363,7 +363,8 @@ std::string write_obj_text(const Mesh& mesh, const WriteOptions& options, std::v
     *c++ = '\n';
     out.commit(c);
   }
-  uint32_t material = 0;
+  // A textured OBJ names every face group's material, the default one too.
+  uint32_t material = options.texture_image.empty() ? 0 : kNone;
   for (FaceId f : mesh.faces()) {
     if (!written(f)) continue;
     if (mesh.material(f) != material) {

@@ -2,3 +2,18 @@ topmod_test(io_tests
   SOURCES io_test_util.cpp obj_io_test.cpp off_io_test.cpp dlfl_io_test.cpp assets_test.cpp file_io_test.cpp
           number_text_test.cpp robustness_test.cpp
   LIBS topmod_io)
+
+# Export formats (io/export.h), checked against outside readers: assimp, the Khronos
+# glTF validator (node + tests/tools, from scripts/setup.sh) and Blender when present.
+find_package(TinyGLTF REQUIRED)
+find_program(TOPMOD_NODE_PROGRAM node)
+find_program(TOPMOD_ASSIMP_PROGRAM assimp)
+find_program(TOPMOD_BLENDER_PROGRAM blender)
+topmod_test(io_export_tests
+  SOURCES io_test_util.cpp export_obj_mtl_test.cpp export_gltf_test.cpp export_stl_test.cpp export_ply_test.cpp
+  LIBS topmod_io TinyGLTF::TinyGLTF)
+target_compile_definitions(io_export_tests PRIVATE
+  TOPMOD_NODE="${TOPMOD_NODE_PROGRAM}"
+  TOPMOD_ASSIMP="${TOPMOD_ASSIMP_PROGRAM}"
+  TOPMOD_BLENDER="${TOPMOD_BLENDER_PROGRAM}"
+  TOPMOD_GLTF_VALIDATE_JS="${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.js")

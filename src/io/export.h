@@ -1,0 +1,87 @@
+#pragma once
+// Export to other programs, and import of what they write (read_mesh and write_mesh
+// choose these by extension; the functions here work on bytes in memory).
+//
+// Every format here holds triangles or plain polygons, so what a polygon list cannot
+// say (point-spheres, 2-gons) is left out with a warning, as are boundary faces.
+// Triangles are fans (p0, p_i, p_(i+1)) of each face from its first corner (operators.md
+// 0.8), which is exact for the convex faces the operators make.
+//
+// - OBJ + MTL (io/obj_io.cpp, with WriteOptions::texture_image): the .mtl gives each
+//   mesh material `map_Kd` the image; per-corner `vt` (and `vn` when the mesh has normals).
+// - glTF 2.0, .gltf (JSON, the buffer inline as a data URI, the image by its uri) and
+//   .glb (one binary file, the image inside): one mesh, one primitive per material,
+//   triangles; a glTF vertex per distinct (position, normal, texture coordinate), so
+//   vertices are split exactly where per-corner data differ; unit normals (the mesh's
+//   own per-corner normals when it has them, else the vertex normals of operators.md
+//   0.3); accessor min/max; V flipped (glTF's texture origin is the top left). Written
+//   through tinygltf, which checks nothing: the writer does. Read back: triangles of
+//   every primitive of the default scene (node transforms applied), vertices merged
+//   where their positions are equal, built like an OBJ.
+// - STL, binary (default) or ASCII: the fan triangles with their face's normal
+//   (outward, as the mesh's faces are). Read back with vertices merged where their
+//   positions are equal.
+// - PLY, binary little-endian (default) or ASCII: vertices and polygon faces.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "io/mesh_io.h"
+
+namespace topmod {
+
+// glTF. `binary` selects .glb. `base_dir` is where a relative texture_image is found
+// (to embed it in a .glb; a .gltf only names it). Throws IoError.
+std::string write_gltf_bytes(const Mesh& mesh, const WriteOptions& options, bool binary, const std::string& base_dir,
+                             std::vector<std::string>* warnings = nullptr);
+// Reads .gltf or .glb bytes (told apart by the "glTF" magic); `base_dir` resolves
+// external buffers. Throws IoError naming `name`.
+ReadResult read_gltf_bytes(std::string_view bytes, const std::string& name, const std::string& base_dir,
+                           const ReadOptions& options = {});
+
+// STL. ASCII starts "solid", binary has an 80-byte header and a triangle count.
+std::string write_stl_bytes(const Mesh& mesh, bool ascii, std::vector<std::string>* warnings = nullptr);
+struct StlTriangle {
+  Vec3 normal;
+  Vec3 p[3];
+};
+// The triangles as stored (either encoding). Throws IoError "NAME:LINE: ..." (ASCII) or
+// "NAME: ..." (binary).
+std::vector<StlTriangle> read_stl_triangles(std::string_view bytes, const std::string& name);
+ReadResult read_stl_bytes(std::string_view bytes, const std::string& name, const ReadOptions& options = {});
+
+// PLY: vertex x y z (float), face vertex_indices (uchar count, int indices).
+std::string write_ply_bytes(const Mesh& mesh, bool ascii, std::vector<std::string>* warnings = nullptr);
+
+// The .mtl text for a mesh's materials, each with map_Kd `texture_image`.
+std::string write_mtl_text(const Mesh& mesh, const std::string& texture_image);
+
+namespace io_detail {
+
+// What the exporters write: live faces of three or more corners that are not boundary faces.
+inline bool is_exported_face(const Mesh& m, FaceId f) { return m.degree(f) >= 3 && !m.is_boundary(f); }
+
+// For readers of triangle lists (glTF, STL): one vertex per distinct position (bit for
+// bit, with -0 equal to 0), in order of first appearance.
+class PositionWelder {
+ public:
+  explicit PositionWelder(std::vector<Vec3>& positions) : positions_(positions) {}
+  uint32_t id(const Vec3& p);
+
+ private:
+  struct Key {
+    uint64_t x, y, z;
+    bool operator==(const Key&) const = default;
+  };
+  struct Hash {
+    size_t operator()(const Key& k) const;
+  };
+  std::vector<Vec3>& positions_;
+  std::unordered_map<Key, uint32_t, Hash> ids_;
+};
+
+}  // namespace io_detail
+
+}  // namespace topmod
