@@ -2,5 +2,7 @@
 # (build/topmod-cli), where docs/cli.md and the tests expect it.
 add_executable(topmod-cli main.cpp)
 target_link_libraries(topmod-cli PRIVATE topmod_app)
+# --render: the off-screen renderer (OSMesa).
+target_link_libraries(topmod-cli PRIVATE topmod_render_offscreen)
 set_target_properties(topmod-cli PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 topmod_warnings(topmod-cli)

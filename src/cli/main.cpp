@@ -24,6 +24,7 @@
 #include "dlfl/stats.h"
 #include "dlfl/validate.h"
 #include "io/mesh_io.h"
+#include "render/offscreen.h"  // --render
 
 namespace topmod {
 namespace {
@@ -44,6 +45,8 @@ const char* const kUsage =
     "  --stats               print the result's statistics as one JSON object\n"
     "  --time                add the time of each step (milliseconds) to that object\n"
     "  --list-ops            list every operator with its parameters; --json for JSON\n"
+    "  --render OUT.png      draw the result off screen (OSMesa) into a PNG, with\n"
+    "     [--view front|back|left|right|side|top|bottom|iso] [--size WxH] [--mode smooth|flat|wire|textured]\n"
     "  -h, --help            this text\n"
     "\n"
     "Elements are numbered by rank among the live ones (face=3, edge=7, vertex=4);\n"
@@ -62,6 +65,8 @@ struct Options {
   std::vector<std::string> ops;
   std::string output;
   bool stats = false, time = false, list_ops = false, json = false, help = false;
+  // --render and its options (the off-screen renderer of src/render).
+  std::string render, render_view, render_size, render_mode;
 };
 
 // One entry per flag: a new flag (say --render) is one more entry here and one more
@@ -97,6 +102,11 @@ const std::vector<Flag>& flags() {
       {{"--list-ops"}, nullptr, [](Options& o, const std::string&) { o.list_ops = true; }},
       {{"--json"}, nullptr, [](Options& o, const std::string&) { o.json = true; }},
       {{"-h", "--help"}, nullptr, [](Options& o, const std::string&) { o.help = true; }},
+      // ---- off-screen rendering ----
+      {{"--render"}, "OUT.png", [](Options& o, const std::string& v) { o.render = v; }},
+      {{"--view"}, "VIEW", [](Options& o, const std::string& v) { o.render_view = v; }},
+      {{"--size"}, "WxH", [](Options& o, const std::string& v) { o.render_size = v; }},
+      {{"--mode"}, "MODE", [](Options& o, const std::string& v) { o.render_mode = v; }},
   };
   return table;
 }
@@ -357,6 +367,17 @@ int run(int argc, char** argv) {
       throw UsageError(e.what());
     }
     timings.write = ms_since(t0);
+  }
+
+  // ---- off-screen rendering of the result ----
+  if (!opt.render.empty()) {
+    try {
+      render_to_png(mesh, parse_render_options(opt.render_view, opt.render_size, opt.render_mode), opt.render);
+    } catch (const Error& e) {
+      throw UsageError(e.what());
+    }
+  } else if (!opt.render_view.empty() || !opt.render_size.empty() || !opt.render_mode.empty()) {
+    throw UsageError("--view, --size and --mode go with --render OUT.png");
   }
 
   if (opt.stats) std::cout << stats_json(mesh, opt.time ? &timings : nullptr, "", 0);

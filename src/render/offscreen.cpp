@@ -25,6 +25,17 @@ bool parse_image_size(const std::string& text, int* width, int* height) {
   return true;
 }
 
+RenderOptions parse_render_options(const std::string& view, const std::string& size, const std::string& mode) {
+  RenderOptions o;
+  if (!view.empty() && !parse_view_preset(view, &o.view))
+    throw InvalidInput("--view " + view + " is invalid: expected front, back, left, right, side, top, bottom or iso");
+  if (!size.empty() && !parse_image_size(size, &o.width, &o.height))
+    throw InvalidInput("--size " + size + " is invalid: expected WxH with each in 1..8192, e.g. 800x600");
+  if (!mode.empty() && !parse_shade_mode(mode, &o.style.mode))
+    throw InvalidInput("--mode " + mode + " is invalid: expected smooth, flat, wire or textured");
+  return o;
+}
+
 struct OffscreenContext::Impl {
   OSMesaContext ctx = nullptr;
   std::vector<uint8_t> buffer;  // OSMesa's own colour buffer (the resolve target)

@@ -22,6 +22,11 @@ struct RenderOptions {
 // Parses "WxH" (each 1..8192); false when malformed.
 bool parse_image_size(const std::string& text, int* width, int* height);
 
+// Options from the texts of `topmod-cli --render`: view (front, back, left, right, side,
+// top, bottom, iso), size "WxH" and mode (smooth, flat, wire, textured); empty texts keep
+// the defaults. Throws InvalidInput naming the bad value and what is accepted.
+RenderOptions parse_render_options(const std::string& view, const std::string& size, const std::string& mode);
+
 // A current OSMesa context with a framebuffer of the given size. Throws Error when
 // OSMesa cannot make a 3.3 core context.
 class OffscreenContext {
