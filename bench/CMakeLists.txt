@@ -21,6 +21,10 @@ topmod_bench(io_bench SOURCES io_bench.cpp LIBS topmod_io)
 topmod_bench(remesh_bench SOURCES remesh_bench.cpp LIBS topmod_remesh)
 topmod_bench(remesh_conversion_bench SOURCES remesh_conversion_bench.cpp LIBS topmod_remesh)
 
+if(TARGET topmod_render_offscreen)
+  topmod_bench(gui_bench SOURCES gui_bench.cpp LIBS topmod_render_offscreen)
+endif()
+
 add_executable(topmod-meshgen meshgen.cpp)
 target_link_libraries(topmod-meshgen PRIVATE topmod_bench_meshes topmod_io)
 topmod_warnings(topmod-meshgen)
