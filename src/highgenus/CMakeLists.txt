@@ -4,6 +4,7 @@ add_library(topmod_highgenus STATIC
   detail.cpp
   handles.cpp
   menger.cpp
+  multi_face_handle.cpp
   register.cpp
   rind.cpp
   sierpinski.cpp

@@ -6,6 +6,7 @@
 #include "dlfl/stats.h"
 #include "highgenus/handles.h"
 #include "highgenus/menger.h"
+#include "highgenus/multi_face_handle.h"
 #include "highgenus/rind.h"
 #include "highgenus/sierpinski.h"
 #include "highgenus/torus.h"
@@ -343,6 +344,37 @@ void register_highgenus_operators(Registry& reg) {
     s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
       menger_sponge(m, {v.get_double("thickness"), v.get_double("collapse-threshold"), v.get_bool("fractional")});
       return genus_message(m, "menger sponge");
+    };
+    reg.add(std::move(s));
+  }
+  {
+    OperatorSpec s;
+    s.name = "multi-face-handle";
+    s.category = cat;
+    s.description = "One junction joining three or more faces: a convex hull bridged to each, or quads between their closest edges";
+    ParamSpec method;
+    method.name = "method";
+    method.type = ParamType::Choice;
+    method.description = "convex-hull: bridge every face to a hull of their points; closest-edge: join nearest facing edges";
+    method.default_value = "convex-hull";
+    method.choices = {"convex-hull", "closest-edge"};
+    s.params = {element("faces", ParamType::Faces, "the faces to join (at least 3)", true), method,
+                dbl("scale", "convex-hull: scale of the hull points about their mean", "1", 0, 5),
+                dbl("extrude-distance", "convex-hull: how far each face's points move along its normal", "0.5", -2, 2),
+                flag("use-max-offsets", "convex-hull: move each face as far as it can go without crossing the others", "false")};
+    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+      MultiFaceHandleParams p;
+      p.method = v.get_string("method") == "closest-edge" ? MultiFaceHandleMethod::ClosestEdge : MultiFaceHandleMethod::ConvexHull;
+      p.scale = v.get_double("scale");
+      p.extrude_distance = v.get_double("extrude-distance");
+      p.use_max_offsets = v.get_bool("use-max-offsets");
+      const MultiFaceHandleResult r = multi_face_handle(m, v.get_faces("faces"), p);
+      OperatorResult res = genus_message(m, "multi-face handle");
+      res.message += ", " + std::to_string(r.connections) + " connection(s)";
+      if (!r.unpaired.empty()) res.message += ", " + std::to_string(r.unpaired.size()) + " face(s) with no hull face opposite";
+      res.faces = r.faces;
+      res.edges = r.edges;
+      return res;
     };
     reg.add(std::move(s));
   }

@@ -12,6 +12,7 @@ topmod_test(highgenus_tests
     wireframe_test.cpp
     sierpinski_test.cpp
     menger_test.cpp
+    multi_face_handle_test.cpp
     register_test.cpp
   LIBS ${HG_LIBS})
 target_compile_definitions(highgenus_tests PRIVATE TOPMOD_SHARED_ASSETS="${PROJECT_SOURCE_DIR}/../shared/assets-topmod")
