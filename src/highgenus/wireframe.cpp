@@ -8,7 +8,6 @@
 #include "dlfl/errors.h"
 #include "dlfl/geometry.h"
 #include "highgenus/detail.h"
-#include "highgenus/rind.h"
 
 namespace topmod {
 
@@ -76,27 +75,137 @@ FaceCopyResult modified_corner_cutting_tagged(const Mesh& m, double width) {
 
 namespace {
 
+// The wireframe of 5.7 is the face-copy mesh, a shell inside it and a tunnel through every
+// face face. All of its connectivity is known from the input, so the result is written
+// directly as faces of corners with their mates (no face copy, shell or bridge is built):
+// per old corner c a point q(c) (the face-copy point) and its copy q'(c); per old edge
+// (sides c0, c1) the outer quad (q(nx c0) q(c0) q(nx c1) q(c1)) and its reversed inner copy;
+// per old vertex the outer node face (q(x) for x around v) and its reversed copy; per old
+// corner the tunnel quad (q(c) q(nx c) q'(nx c) q'(c)).
+//
+//     q(nx c0) ---- q(c0)          outer beam quad, seen from outside; the tunnel quads
+//        |            |            hang from its two long sides into the shell, the node
+//     q(c1) ---- q(nx c1)          faces close its short ends
+//
+// Vertices: q(c) is the rank of c among the live corners, q'(c) that plus the corner count
+// (the numbering of the face-copy mesh and of its shell).
 WireframeResult wireframe_impl(Mesh& m, double width, double depth) {
   WireframeResult res{m.num_edges(), m.num_vertices()};
-  FaceCopyResult fc = modified_corner_cutting_tagged(m, width);
-  const Mesh& a = fc.mesh;
-  ShellResult sh = make_shell(a);  // a is compact: its handles are the shell's original half
+  const size_t cap = m.corner_capacity();
+  std::vector<uint32_t> rank(cap, Mesh::kNone);
+  uint32_t n = 0;
+  for (CornerId c : m.corners()) rank[c.idx] = n++;
+  const uint32_t E = uint32_t(m.num_edges());
+  CornerMeshInput in;
+  in.positions.resize(2 * size_t(n));
+  for (CornerId c : m.corners()) in.positions[rank[c.idx]] = inset_point(m, c, width);
   // Each copy goes to depth t along the line where the two beam sides through it meet.
-  for (FaceId h : fc.face_faces) {
-    for (CornerId c : a.face_corners(h)) {
-      const Vec3 v0 = a.position(a.vertex(c));
-      const Vec3 v1 = a.position(a.vertex(a.next(c))), v2 = a.position(a.vertex(a.prev(c)));
-      const Vec3 v3 = a.position(a.vertex(a.next(a.next(a.mate(c)))));
-      const Vec3 v4 = a.position(a.vertex(a.prev(a.mate(a.prev(c)))));
-      const Vec3 n1 = unit(cross(v1 - v0, v3 - v0)), k2 = unit(cross(n1, v1 - v0));
-      const Vec3 n3 = unit(cross(v2 - v0, v4 - v0)), k4 = unit(cross(v2 - v0, n3));
-      Vec3 d = unit(cross(k2, k4));
-      if (length(d) == 0) d = face_normal(a, h);
-      sh.mesh.set_position(sh.copy_vertex[a.vertex(c).idx], v0 - d * depth);
+  for (CornerId c : m.corners()) {
+    const Vec3 v0 = in.positions[rank[c.idx]];
+    const Vec3 v1 = in.positions[rank[m.next(c).idx]], v2 = in.positions[rank[m.prev(c).idx]];
+    const Vec3 v3 = in.positions[rank[m.next(m.mate(c)).idx]];
+    const Vec3 v4 = in.positions[rank[m.mate(m.prev(c)).idx]];
+    const Vec3 n1 = unit(cross(v1 - v0, v3 - v0)), k2 = unit(cross(n1, v1 - v0));
+    const Vec3 n3 = unit(cross(v2 - v0, v4 - v0)), k4 = unit(cross(v2 - v0, n3));
+    Vec3 d = unit(cross(k2, k4));
+    if (length(d) == 0) d = face_normal(m, m.face(c));  // degenerate corner: straight down
+    in.positions[n + rank[c.idx]] = v0 - d * depth;
+  }
+  // Corner slots, face after face: outer beam quads, outer node faces, inner beam quads,
+  // inner node faces, tunnel quads.
+  const uint32_t eq = 0, vf = 4 * E, eq2 = vf + n, vf2 = eq2 + 4 * E, tq = vf2 + n, total = tq + 4 * n;
+  in.corner_vertex.resize(total);
+  in.corner_mate.resize(total);
+  in.face_offsets.clear();
+  in.face_offsets.reserve(2 * E + 2 * m.num_vertices() + n + 1);
+  std::vector<uint32_t> face_mat;
+  const bool materials = m.has_materials();
+  auto mate = [&](uint32_t a, uint32_t b) {
+    in.corner_mate[a] = b;
+    in.corner_mate[b] = a;
+  };
+  auto q = [&](CornerId c) { return rank[c.idx]; };
+  auto q2 = [&](CornerId c) { return n + rank[c.idx]; };
+  auto t = [&](CornerId c, uint32_t k) { return tq + 4 * rank[c.idx] + k; };
+  // Node-face slots of each old corner (outer and inner).
+  std::vector<uint32_t> node(cap), node2(cap);
+  {
+    uint32_t s = vf, s2 = vf2;
+    for (VertexId v : m.vertices()) {
+      const uint32_t d = m.valence(v);
+      uint32_t i = 0;
+      for (CornerId x : m.vertex_corners(v)) {
+        node[x.idx] = s + i;
+        node2[x.idx] = s2 + (d - i) % d;  // the reversed face starts at the same corner
+        ++i;
+      }
+      s += d;
+      s2 += d;
     }
   }
-  for (FaceId h : fc.face_faces) punch_tunnel(sh.mesh, h, sh.copy_face[h.idx], true);
-  m = std::move(sh.mesh);
+  // Outer beam quads; the mates of their sides toward the nodes and the tunnels.
+  uint32_t j = 0;
+  for (EdgeId e : m.edges()) {
+    const CornerId c0 = m.side(e, 0), c1 = m.side(e, 1);
+    const uint32_t b = eq + 4 * j;
+    in.face_offsets.push_back(b);
+    in.corner_vertex[b] = q(m.next(c0));
+    in.corner_vertex[b + 1] = q(c0);
+    in.corner_vertex[b + 2] = q(m.next(c1));
+    in.corner_vertex[b + 3] = q(c1);
+    mate(b, t(c0, 0));
+    mate(b + 1, node[m.next(c1).idx]);
+    mate(b + 2, t(c1, 0));
+    mate(b + 3, node[m.next(c0).idx]);
+    if (materials) face_mat.push_back(m.material(m.face(c0)));
+    ++j;
+  }
+  for (VertexId v : m.vertices()) {
+    const CornerId x0 = m.corner(v);
+    in.face_offsets.push_back(node[x0.idx]);
+    for (CornerId x : m.vertex_corners(v)) in.corner_vertex[node[x.idx]] = q(x);
+    if (materials) face_mat.push_back(m.material(m.face(x0)));
+  }
+  // Inner beam quads: the outer ones reversed, on the copies.
+  j = 0;
+  for (EdgeId e : m.edges()) {
+    const CornerId c0 = m.side(e, 0), c1 = m.side(e, 1);
+    const uint32_t b = eq2 + 4 * j;
+    in.face_offsets.push_back(b);
+    in.corner_vertex[b] = q2(c1);
+    in.corner_vertex[b + 1] = q2(m.next(c1));
+    in.corner_vertex[b + 2] = q2(c0);
+    in.corner_vertex[b + 3] = q2(m.next(c0));
+    mate(b, t(c1, 2));
+    mate(b + 1, node2[c0.idx]);
+    mate(b + 2, t(c0, 2));
+    mate(b + 3, node2[c1.idx]);
+    if (materials) face_mat.push_back(m.material(m.face(c0)));
+    ++j;
+  }
+  // Inner node faces: corner at q'(x) runs to q'(y) with next_around_vertex(y) = x.
+  for (VertexId v : m.vertices()) {
+    const CornerId x0 = m.corner(v);
+    in.face_offsets.push_back(node2[x0.idx]);
+    for (CornerId x : m.vertex_corners(v)) in.corner_vertex[node2[x.idx]] = q2(x);
+    if (materials) face_mat.push_back(m.material(m.face(x0)));
+  }
+  // Tunnel quads through every old face, one per old corner.
+  for (CornerId c : m.corners()) {
+    const CornerId nc = m.next(c);
+    const uint32_t b = t(c, 0);
+    in.face_offsets.push_back(b);
+    in.corner_vertex[b] = q(c);
+    in.corner_vertex[b + 1] = q(nc);
+    in.corner_vertex[b + 2] = q2(nc);
+    in.corner_vertex[b + 3] = q2(c);
+    mate(b + 1, t(nc, 3));
+    if (materials) face_mat.push_back(m.material(m.face(c)));
+  }
+  in.face_offsets.push_back(total);
+  if (materials) in.face_materials = std::move(face_mat);
+  in.material_names = m.material_names();
+  m = build_corner_mesh(std::move(in), /*check=*/false);
   return res;
 }
 
