@@ -20,6 +20,7 @@ topmod_bench(core_bench SOURCES core_bench.cpp LIBS topmod_dlfl)
 topmod_bench(io_bench SOURCES io_bench.cpp LIBS topmod_io)
 topmod_bench(remesh_bench SOURCES remesh_bench.cpp LIBS topmod_remesh)
 topmod_bench(remesh_conversion_bench SOURCES remesh_conversion_bench.cpp LIBS topmod_remesh)
+topmod_bench(highgenus_bench SOURCES highgenus_bench.cpp LIBS topmod_highgenus)
 
 if(TARGET topmod_render_offscreen)
   topmod_bench(gui_bench SOURCES gui_bench.cpp LIBS topmod_render_offscreen)

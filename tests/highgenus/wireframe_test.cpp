@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "dlfl/geometry.h"
+#include "highgenus/rind.h"
 #include "hg_support.h"
 #include "ops/primitives.h"
 
@@ -72,6 +73,49 @@ TEST(Wireframe, BeamWidthAndDepth) {
     EXPECT_EQ(p, fc.mesh.position(VertexId(i)));
     // The inner copy is nearer the centre.
     EXPECT_LT(length(q), length(p));
+  }
+}
+
+// Faces as cycles of vertex numbers, each rotated to start at its smallest, sorted.
+std::vector<std::vector<uint32_t>> vertex_cycles(const Mesh& m) {
+  std::vector<std::vector<uint32_t>> out;
+  for (FaceId f : m.faces()) {
+    std::vector<uint32_t> c;
+    for (CornerId x : m.face_corners(f)) c.push_back(m.vertex(x).idx);
+    std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+    out.push_back(c);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// wireframe writes its result in one pass; it must be what the steps of 5.7 give one by one:
+// the face-copy mesh, its shell, every copy moved to depth t along its beam sides' meeting
+// line, and a tunnel (with cleanup) through every face face. Same vertices, same positions,
+// same faces.
+TEST(Wireframe, SameAsFaceCopyShellAndTunnels) {
+  const double w = 0.3, t = 0.2;
+  for (auto& [name, base] : inputs()) {
+    const FaceCopyResult fc = modified_corner_cutting_tagged(base, w);
+    const Mesh& a = fc.mesh;
+    ShellResult sh = make_shell(a);
+    for (FaceId h : fc.face_faces)
+      for (CornerId c : a.face_corners(h)) {
+        const Vec3 v0 = a.position(a.vertex(c));
+        const Vec3 v1 = a.position(a.vertex(a.next(c))), v2 = a.position(a.vertex(a.prev(c)));
+        const Vec3 v3 = a.position(a.vertex(a.next(a.next(a.mate(c)))));
+        const Vec3 v4 = a.position(a.vertex(a.prev(a.mate(a.prev(c)))));
+        const Vec3 n1 = unit(cross(v1 - v0, v3 - v0)), k2 = unit(cross(n1, v1 - v0));
+        const Vec3 n3 = unit(cross(v2 - v0, v4 - v0)), k4 = unit(cross(v2 - v0, n3));
+        sh.mesh.set_position(sh.copy_vertex[a.vertex(c).idx], v0 - unit(cross(k2, k4)) * t);
+      }
+    for (FaceId h : fc.face_faces) punch_tunnel(sh.mesh, h, sh.copy_face[h.idx], true);
+    ASSERT_VALID(sh.mesh);
+    Mesh m = base;
+    wireframe2(m, {t, w, true});
+    ASSERT_EQ(m.num_vertices(), sh.mesh.num_vertices()) << name;
+    for (VertexId v : m.vertices()) EXPECT_LT(distance(m.position(v), sh.mesh.position(v)), 1e-12) << name;
+    EXPECT_EQ(vertex_cycles(m), vertex_cycles(sh.mesh)) << name;
   }
 }
 
