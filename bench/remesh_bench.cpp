@@ -6,9 +6,14 @@
 //   sqrt3: the icosahedron after 9 sqrt3 steps, 393,660 triangles
 // Each iteration copies the input (untimed) and times the one step alone (manual time,
 // single thread). The first iteration's output is checked with validate() (untimed).
+//
+// `remesh_bench --write-inputs DIR` writes the three inputs as OBJ files (cube8.obj,
+// ico_loop7.obj, ico_sqrt3_9.obj) for the library anchors to time on the same meshes.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstring>
 #include <functional>
 #include <string>
 
@@ -77,6 +82,40 @@ TOPMOD_STEP(BM_DooSabin);
 TOPMOD_STEP(BM_Loop);
 TOPMOD_STEP(BM_Sqrt3);
 
+// Plain OBJ (positions with 17 significant digits, one polygon per face).
+bool write_obj(const Mesh& m, const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) return false;
+  std::vector<uint32_t> number(m.vertex_capacity(), 0);
+  uint32_t n = 0;
+  for (VertexId v : m.vertices()) {
+    number[v.idx] = ++n;
+    const Vec3& p = m.position(v);
+    std::fprintf(f, "v %.17g %.17g %.17g\n", p.x, p.y, p.z);
+  }
+  for (FaceId fc : m.faces()) {
+    std::fputc('f', f);
+    for (CornerId c : m.face_corners(fc)) std::fprintf(f, " %u", number[m.vertex(c).idx]);
+    std::fputc('\n', f);
+  }
+  return std::fclose(f) == 0;
+}
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::strcmp(argv[i], "--write-inputs") == 0) {
+      const std::string dir = argv[i + 1];
+      const bool ok = write_obj(cube8(), dir + "/cube8.obj") && write_obj(ico_loop7(), dir + "/ico_loop7.obj") &&
+                      write_obj(ico_sqrt3_9(), dir + "/ico_sqrt3_9.obj");
+      if (!ok) std::fprintf(stderr, "remesh_bench: cannot write the inputs into %s\n", dir.c_str());
+      return ok ? 0 : 1;
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

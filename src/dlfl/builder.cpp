@@ -639,4 +639,29 @@ Mesh build_corner_mesh(CornerMeshInput in, bool check) {
   return mesh;
 }
 
+Mesh adopt_mesh_arrays(MeshArrays&& a, bool check) {
+#ifndef NDEBUG
+  check = true;
+#endif
+  const size_t NC = a.corners.size(), NF = a.faces.size(), NV = a.positions.size();
+  if (NC >= Mesh::kIndexMask) throw BuildError("too many corners");
+  if (a.vertex_corner.size() != NV) throw BuildError("vertex corners do not match the positions");
+  if (!a.texcoords.empty() && a.texcoords.size() != NC) throw BuildError("texture coordinates do not match the corners");
+  if (!a.face_materials.empty() && a.face_materials.size() != NF) throw BuildError("materials do not match the faces");
+  if (a.num_edges * 2 > NC) throw BuildError("more edges than pairs of corners");
+  Mesh mesh;
+  MeshBuilderAccess::assign(mesh, std::move(a.corners), std::move(a.faces), std::move(a.vertex_corner),
+                            std::move(a.positions), a.num_edges);
+  if (!a.texcoords.empty()) MeshBuilderAccess::set_texcoords(mesh, std::move(a.texcoords));
+  if (!a.face_materials.empty() || !a.material_names.empty()) {
+    a.face_materials.resize(NF, 0);
+    MeshBuilderAccess::set_materials(mesh, std::move(a.face_materials), std::move(a.material_names));
+  }
+  if (check) {
+    const ValidationReport r = validate(mesh);
+    if (!r.ok()) throw BuildError(r.problems.front());
+  }
+  return mesh;
+}
+
 }  // namespace topmod

@@ -87,4 +87,23 @@ struct CornerMeshInput {
 // anyway, and tests call validate() on the result.
 Mesh build_corner_mesh(CornerMeshInput in, bool check = true);
 
+// Ready-made mesh records, for code that already knows the whole result in the mesh's own
+// storage form (a remeshing scheme writing its output in final order). Every slot is live:
+// corners [0, corners.size()), faces, vertices [0, positions.size()).
+struct MeshArrays {
+  std::vector<Mesh::CornerRecord> corners;  // next/prev/face/vertex and mate | kPrimaryBit
+  std::vector<Mesh::FaceRecord> faces;
+  std::vector<uint32_t> vertex_corner;      // one per vertex: a corner at it
+  std::vector<Vec3> positions;              // one per vertex
+  std::vector<Vec2> texcoords;              // empty, or one per corner
+  std::vector<uint32_t> face_materials;     // empty, or one per face
+  std::vector<std::string> material_names;  // empty means {"default"}
+  size_t num_edges = 0;                     // the number of primary corners
+};
+
+// Moves the arrays into a mesh, with no conversion. The array sizes are always checked.
+// check = true also runs validate() on the result and throws BuildError with its first
+// problem; check = false trusts the caller (release builds only: debug builds check anyway).
+Mesh adopt_mesh_arrays(MeshArrays&& arrays, bool check = true);
+
 }  // namespace topmod

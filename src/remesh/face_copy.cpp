@@ -124,9 +124,136 @@ struct WeightCache {
   }
 };
 
+// The face-copy connectivity written straight as mesh records, for inputs read through a
+// RecordView (no 2-gons to collapse). Output vertex k is q_k; the layout is that of
+// build_face_copy except the vertex faces: the vertex-face corner of input corner x is
+// 3N + x (not consecutive per vertex: a face's corners need not be), with
+//   next 3N + next_around(x) = 3N + mate(pv x),   prev 3N + prev_around(x) = 3N + nx(mate x),
+//   mate the edge quad side that ends at q_x: N + 4 eid(pv x) + (pv x primary ? 3 : 1).
+// Face-face corner k pairs with the quad side N + 4 eid(k) + (k primary ? 0 : 2).
+MeshArrays face_copy_records(const RecordView& in, const std::vector<uint32_t>& eid, const std::vector<uint32_t>& deg,
+                             std::vector<Vec3>&& q, std::vector<Vec2>&& tq) {
+  constexpr uint32_t kIndex = Mesh::kIndexMask, kPrimary = Mesh::kPrimaryBit;
+  const uint32_t N = in.N, F = in.F, E = in.E, V = in.V;
+  const Mesh::CornerRecord* cr = in.cr;
+  MeshArrays out;
+  out.num_edges = 2 * size_t(N);
+  out.positions = std::move(q);
+  reserve_output(out.corners, 4 * size_t(N));
+  // Face faces: every face-face corner is below its quad mate, so primary.
+  for (uint32_t k = 0; k < N; ++k) {
+    const Mesh::CornerRecord& c = cr[k];
+    const uint32_t m = N + 4 * eid[k] + ((c.mate & kPrimary) ? 0 : 2);
+    out.corners.push_back({k, c.face, c.next, c.prev, m | kPrimary});
+  }
+  // Edge quads (q_(nx k), q_k, q_(nx j), q_j), k the primary side, j its mate; each side
+  // is above its face-face mate and below its vertex-face mate.
+  for (uint32_t k = 0; k < N; ++k) {
+    const Mesh::CornerRecord& c = cr[k];
+    if (!(c.mate & kPrimary)) continue;
+    const uint32_t j = c.mate & kIndex, nk = c.next, nj = cr[j].next;
+    const uint32_t o = uint32_t(out.corners.size()), face = F + eid[k];
+    out.corners.push_back({nk, face, o + 1, o + 3, k});
+    out.corners.push_back({k, face, o + 2, o, (3 * N + nj) | kPrimary});
+    out.corners.push_back({nj, face, o + 3, o + 1, j});
+    out.corners.push_back({j, face, o, o + 2, (3 * N + nk) | kPrimary});
+  }
+  // Vertex faces.
+  for (uint32_t x = 0; x < N; ++x) {
+    const Mesh::CornerRecord& c = cr[x];
+    const uint32_t pv = c.prev;
+    const uint32_t m = N + 4 * eid[pv] + ((cr[pv].mate & kPrimary) ? 3 : 1);
+    out.corners.push_back({x, F + E + c.vertex, 3 * N + (cr[pv].mate & kIndex), 3 * N + cr[c.mate & kIndex].next, m});
+  }
+  reserve_output(out.faces, size_t(F) + E + V);
+  for (uint32_t f = 0; f < F; ++f) out.faces.push_back(in.fr[f]);
+  for (uint32_t e = 0; e < E; ++e) out.faces.push_back({N + 4 * e, 4});
+  for (uint32_t v = 0; v < V; ++v) out.faces.push_back({3 * N + in.vc[v], deg[v]});
+  reserve_output(out.vertex_corner, N);
+  for (uint32_t k = 0; k < N; ++k) out.vertex_corner.push_back(k);
+  if (!tq.empty()) {
+    reserve_output(out.texcoords, 4 * size_t(N));
+    for (const Mesh::CornerRecord& c : out.corners) out.texcoords.push_back(tq[c.vertex]);
+  }
+  if (in.mat) {
+    out.face_materials.reserve(size_t(F) + E + V);
+    for (uint32_t f = 0; f < F; ++f) out.face_materials.push_back(in.mat[f]);
+    for (uint32_t k = 0; k < N; ++k)
+      if (cr[k].mate & kPrimary) out.face_materials.push_back(in.mat[cr[k].face]);
+    for (uint32_t v = 0; v < V; ++v) out.face_materials.push_back(in.mat[cr[in.vc[v]].face]);
+    copy_material_names(in, out);
+  }
+  return out;
+}
+
+// Doo-Sabin points q_k of every corner, in corner order (positions or texcoords).
+template <class T, class Get>
+void doo_sabin_points(const RecordView& in, Get&& get, std::vector<T>& q) {
+  reserve_output(q, in.N);
+  q.resize(in.N);
+  // w(4, k) for quads: 9/16, 3/16, 1/16, 3/16.
+  constexpr double a = 9.0 / 16, b = 3.0 / 16, c = 1.0 / 16;
+  std::vector<std::vector<double>> rows;
+  std::vector<uint32_t> ids;
+  std::vector<T> p;
+  for (uint32_t f = 0; f < in.F; ++f) {
+    const uint32_t n = in.fr[f].size;
+    uint32_t k = in.fr[f].first;
+    if (n == 4) {
+      const uint32_t k1 = in.cr[k].next, k2 = in.cr[k1].next, k3 = in.cr[k2].next;
+      const T p0 = get(k), p1 = get(k1), p2 = get(k2), p3 = get(k3);
+      q[k] = p0 * a + (p1 + p3) * b + p2 * c;
+      q[k1] = p1 * a + (p2 + p0) * b + p3 * c;
+      q[k2] = p2 * a + (p3 + p1) * b + p0 * c;
+      q[k3] = p3 * a + (p0 + p2) * b + p1 * c;
+      continue;
+    }
+    if (rows.size() <= n) rows.resize(n + 1);
+    std::vector<double>& w = rows[n];
+    if (w.empty())
+      for (uint32_t i = 0; i < n; ++i) w.push_back(doo_sabin_weight(n, i));
+    ids.clear();
+    p.clear();
+    for (uint32_t i = 0; i < n; ++i, k = in.cr[k].next) {
+      ids.push_back(k);
+      p.push_back(get(k));
+    }
+    for (uint32_t i = 0; i < n; ++i) {
+      T s{};
+      for (uint32_t j = 0; j < n; ++j) s += p[j] * w[(j + n - i) % n];
+      q[ids[i]] = s;
+    }
+  }
+}
+
 }  // namespace
 
 Mesh doo_sabin(const Mesh& mesh, const DooSabinParams& params) {
+  {
+    Mesh storage;
+    const RecordView in = record_view(mesh, storage, "doo-sabin");
+    bool digons = false;
+    for (uint32_t f = 0; f < in.F; ++f) {
+      if (in.fr[f].size < 2)
+        throw InvalidInput("doo-sabin: face " + std::to_string(f) + " has " + std::to_string(in.fr[f].size) +
+                           " corner(s); the Doo-Sabin weights need at least two corners");
+      digons |= in.fr[f].size == 2;
+    }
+    std::vector<uint32_t> deg(in.V, 0);
+    for (uint32_t k = 0; k < in.N; ++k) ++deg[in.cr[k].vertex];
+    if (params.check)
+      for (uint32_t v = 0; v < in.V && !digons; ++v) digons = deg[v] == 2;
+    // With check, 2-gon face and vertex faces are glued away: the general path below.
+    if (!params.check || !digons) {
+      require_output_size("doo-sabin", 4 * size_t(in.N));
+      const std::vector<uint32_t> eid = edge_numbers(in);
+      std::vector<Vec3> q;
+      std::vector<Vec2> tq;
+      doo_sabin_points(in, [&](uint32_t k) { return in.pos[in.cr[k].vertex]; }, q);
+      if (in.tex) doo_sabin_points(in, [&](uint32_t k) { return in.tex[k]; }, tq);
+      return adopt_mesh_arrays(face_copy_records(in, eid, deg, std::move(q), std::move(tq)), false);
+    }
+  }
   const Topology t = make_topology(mesh, "doo-sabin");
   require_min_degree(t, 2, "doo-sabin", "the Doo-Sabin weights need at least two corners");
   std::vector<Vec3> q(t.N);

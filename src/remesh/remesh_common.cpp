@@ -5,6 +5,10 @@
 #include <numbers>
 #include <sstream>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 namespace topmod {
 
 namespace {
@@ -94,6 +98,76 @@ Topology make_topology(const Mesh& mesh, const std::string& scheme) {
       if (fr[fs].first != kNone) t.face_material[f++] = mesh.material(FaceId(fs));
   }
   return t;
+}
+
+RecordView record_view(const Mesh& mesh, Mesh& storage, const std::string& scheme) {
+  const Mesh* m = &mesh;
+  if (!mesh.is_compact()) {
+    storage = mesh;
+    storage.compact();
+    m = &storage;
+  }
+  RecordView in;
+  in.cr = m->corner_records().data();
+  in.fr = m->face_records().data();
+  in.vc = m->vertex_corner_records().data();
+  in.pos = m->positions().data();
+  in.tex = m->has_texcoords() ? m->texcoord_records().data() : nullptr;
+  in.mat = m->has_materials() ? m->face_material_records().data() : nullptr;
+  in.material_names = &m->material_names();
+  in.V = uint32_t(m->num_vertices());
+  in.F = uint32_t(m->num_faces());
+  in.N = uint32_t(m->num_corners());
+  in.E = uint32_t(m->num_edges());
+  for (uint32_t f = 0; f < in.F; ++f) {
+    if (in.fr[f].size == 1 && in.cr[in.fr[f].first].mate == kNone)
+      throw InvalidInput(scheme + ": the mesh has an isolated vertex (point-sphere at vertex " +
+                         std::to_string(in.cr[in.fr[f].first].vertex) +
+                         "); remeshing schemes need a closed surface, delete it first");
+  }
+  return in;
+}
+
+std::vector<uint32_t> edge_numbers(const RecordView& in) {
+  std::vector<uint32_t> eid;
+  eid.reserve(in.N);
+  uint32_t e = 0;
+  bool late = false;
+  for (uint32_t k = 0; k < in.N; ++k) {
+    const uint32_t m = in.mate(k);
+    late |= !in.primary(k) && m > k;
+    eid.push_back(in.primary(k) ? e++ : m < k ? eid[m] : 0);
+  }
+  if (late) fix_late_edge_numbers(in, eid);
+  return eid;
+}
+
+void fix_late_edge_numbers(const RecordView& in, std::vector<uint32_t>& eid) {
+  for (uint32_t k = 0; k < in.N; ++k)
+    if (!in.primary(k) && in.mate(k) > k) eid[k] = eid[in.mate(k)];
+}
+
+void require_output_size(const std::string& scheme, size_t corners) {
+  if (corners >= Mesh::kIndexMask)
+    throw InvalidInput(scheme + ": the result would have " + std::to_string(corners) +
+                       " corners, more than a mesh can index (2^31 - 1)");
+}
+
+void advise_huge_pages(const void* p, size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr uintptr_t kHuge = uintptr_t(2) << 20;
+  if (bytes < 2 * kHuge) return;
+  const uintptr_t b = (reinterpret_cast<uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
+  const uintptr_t e = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(kHuge - 1);
+  if (e > b) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);  // failure is harmless
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
+void copy_material_names(const RecordView& in, MeshArrays& out) {
+  if (in.mat) out.material_names = *in.material_names;
 }
 
 std::vector<uint32_t> vertex_valences(const Topology& t) {

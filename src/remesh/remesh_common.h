@@ -99,6 +99,54 @@ Mesh split_all_edges(const Mesh& mesh, uint32_t pieces);
 // Renumbers faces and corners; vertices are unchanged.
 void collapse_digons(CornerMeshInput& out, const std::vector<uint8_t>& remove);
 
+// ---- direct output of mesh records (the subdivision steps) ------------------------------
+// The fastest schemes skip Topology and CornerMeshInput: they read the input's own records
+// and write the output's Mesh::CornerRecord / FaceRecord arrays in final order, then hand
+// them to adopt_mesh_arrays(). On a compact mesh every index is already dense (corners,
+// faces and vertices numbered by slot; a face's corners need not be consecutive).
+struct RecordView {
+  const Mesh::CornerRecord* cr = nullptr;
+  const Mesh::FaceRecord* fr = nullptr;
+  const uint32_t* vc = nullptr;   // a corner per vertex
+  const Vec3* pos = nullptr;
+  const Vec2* tex = nullptr;      // null when the mesh has no texture coordinates
+  const uint32_t* mat = nullptr;  // null when the mesh has no materials
+  const std::vector<std::string>* material_names = nullptr;
+  uint32_t V = 0, E = 0, F = 0, N = 0;
+
+  uint32_t mate(uint32_t k) const { return cr[k].mate & Mesh::kIndexMask; }
+  bool primary(uint32_t k) const { return (cr[k].mate & Mesh::kPrimaryBit) != 0; }
+  uint32_t material(uint32_t f) const { return mat ? mat[f] : 0; }
+};
+
+// A view of `mesh`, or of a compacted copy of it kept in `storage` when it has dead slots.
+// Refuses a point-sphere like make_topology() does.
+RecordView record_view(const Mesh& mesh, Mesh& storage, const std::string& scheme);
+
+// Dense edge numbers per corner: edges in order of their primary corner. The builders make
+// the lower corner of a pair primary, but insert_edge may not, so a non-primary side can
+// come before its primary: a one-pass numbering leaves such sides for
+// fix_late_edge_numbers() (edge_numbers() does both).
+std::vector<uint32_t> edge_numbers(const RecordView& in);
+void fix_late_edge_numbers(const RecordView& in, std::vector<uint32_t>& eid);
+
+// Throws InvalidInput when an output of `corners` corners does not fit the mesh's indices.
+void require_output_size(const std::string& scheme, size_t corners);
+
+// Asks the kernel to back [p, p+bytes) with huge pages (Linux; only a hint): a fresh
+// output array of 100 MB then costs tens of page faults instead of tens of thousands.
+void advise_huge_pages(const void* p, size_t bytes);
+
+// Reserves an output array of n elements (filled by push_back, never zero-filled first).
+template <class T>
+void reserve_output(std::vector<T>& v, size_t n) {
+  v.reserve(n);
+  advise_huge_pages(v.data(), n * sizeof(T));
+}
+
+// Copies the material names of the input into an output, when it has materials.
+void copy_material_names(const RecordView& in, MeshArrays& out);
+
 }  // namespace topmod
 
 namespace topmod {

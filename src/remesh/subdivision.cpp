@@ -9,50 +9,153 @@ namespace topmod {
 
 namespace {
 
+constexpr uint32_t kIndex = Mesh::kIndexMask;
+constexpr uint32_t kPrimary = Mesh::kPrimaryBit;
+
+// One output corner record: the lower corner of a pair is the edge's primary side.
+inline Mesh::CornerRecord corner(uint32_t self, uint32_t vertex, uint32_t face, uint32_t next, uint32_t prev,
+                                 uint32_t mate) {
+  return {vertex, face, next, prev, mate > self ? mate | kPrimary : mate};
+}
+
+// How far ahead the passes that follow mates (random accesses) prefetch.
+constexpr uint32_t kAhead = 16;
+inline void prefetch_mate(const RecordView& in, uint32_t k) {
+  if (k + kAhead < in.N) __builtin_prefetch(&in.cr[in.cr[k + kAhead].mate & kIndex]);
+}
+
+// cos(2 pi / d), tabled for the common valences.
+struct CosTable {
+  double t[33];
+  CosTable() {
+    for (int d = 1; d < 33; ++d) t[d] = std::cos(2 * std::numbers::pi / d);
+    t[0] = 1;
+  }
+  double operator()(uint32_t d) const { return d < 33 ? t[d] : std::cos(2 * std::numbers::pi / d); }
+};
+const CosTable& cos_table() {
+  static const CosTable table;
+  return table;
+}
+
+// Per-face texture centroids of the input (only when textured).
+std::vector<Vec2> texcoord_centroids(const RecordView& in) {
+  std::vector<Vec2> c;
+  if (!in.tex) return c;
+  c.reserve(in.F);
+  for (uint32_t f = 0; f < in.F; ++f) {
+    Vec2 s;
+    uint32_t k = in.fr[f].first;
+    for (uint32_t i = 0; i < in.fr[f].size; ++i, k = in.cr[k].next) s += in.tex[k];
+    c.push_back(s / double(in.fr[f].size));
+  }
+  return c;
+}
+
 // ---- quad split (linear vertex insertion, Catmull-Clark) -------------------------------
 // Output vertices: [0,V) old, V+e edge points, V+E+f face points. Output face k (one per
 // input corner k, at v = vertex(k) in face f) is the quad with corners
-//   4k+0: v        side v -> m(e(k))           mate: 4*nx(mate(k)) + 3
-//   4k+1: m(e(k))  side m(e(k)) -> c_f          mate: 4*nx(k) + 2
-//   4k+2: c_f      side c_f -> m(e(pv k))       mate: 4*pv(k) + 1
-//   4k+3: m(e(pv k)) side -> v                  mate: 4*pv(mate(pv k))... = the 4x+0 with x = mate(pv(k))'s next... (symmetric)
-// The side 4k+3 (m -> v along the edge entering k) pairs with 4x+0 where x is the
-// corner at v in the face across that edge: x = nx(mate(pv k)).
-CornerMeshInput quad_split_connectivity(const Topology& t) {
-  CornerMeshInput out = begin_output(t, size_t(t.V) + t.E + t.F, t.N, size_t(4) * t.N);
-  uint32_t* cv = out.corner_vertex.data();
-  uint32_t* cm = out.corner_mate.data();
-  const uint32_t eb = t.V, fb = t.V + t.E;
-  for (uint32_t f = 0; f < t.F; ++f) {
-    const uint32_t b = t.face_offset[f], e = t.face_offset[f + 1];
-    for (uint32_t k = b; k < e; ++k) {
-      const uint32_t nx = k + 1 == e ? b : k + 1;
-      const uint32_t pv = k == b ? e - 1 : k - 1;
-      const size_t o = size_t(4) * k;
-      cv[o + 0] = t.corner_vertex[k];
-      cv[o + 1] = eb + t.corner_edge[k];
-      cv[o + 2] = fb + f;
-      cv[o + 3] = eb + t.corner_edge[pv];
-      cm[o + 0] = 4 * t.next(t.corner_mate[k]) + 3;
-      cm[o + 1] = 4 * nx + 2;
-      cm[o + 2] = 4 * pv + 1;
-      cm[o + 3] = 4 * t.corner_mate[pv];
+//   4k+0: v            side v -> m(e(k))            mate: 4*nx(mate(k)) + 3
+//   4k+1: m(e(k))      side m(e(k)) -> c_f          mate: 4*nx(k) + 2
+//   4k+2: c_f          side c_f -> m(e(pv k))       mate: 4*pv(k) + 1
+//   4k+3: m(e(pv k))   side m(e(pv k)) -> v         mate: 4*mate(pv k) + 0
+// (the side 4k+3 runs along the edge entering k; across it lies the quad of the corner
+// mate(pv k), at v in the other face, whose side 4x+0 runs v -> m(e(pv k))).
+// Face points C(f) (vertex averages) written to p[base + f].
+void face_points(const RecordView& in, Vec3* p, uint32_t base) {
+  for (uint32_t f = 0; f < in.F; ++f) {
+    Vec3 s;
+    uint32_t k = in.fr[f].first;
+    for (uint32_t i = 0; i < in.fr[f].size; ++i, k = in.cr[k].next) s += in.pos[in.cr[k].vertex];
+    p[base + f] = s / double(in.fr[f].size);
+  }
+}
+
+Mesh quad_split(const Mesh& mesh, bool smooth, const char* name) {
+  Mesh storage;
+  const RecordView in = record_view(mesh, storage, name);
+  require_output_size(name, 4 * size_t(in.N));
+  const uint32_t V = in.V, E = in.E, N = in.N, F = in.F, eb = V, fb = V + E;
+  const Mesh::CornerRecord* cr = in.cr;
+  MeshArrays out;
+  out.num_edges = 2 * size_t(N);
+  // Positions: face points first (the other points use them).
+  std::vector<Vec3>& pos = out.positions;
+  reserve_output(pos, size_t(V) + E + F);
+  pos.resize(size_t(V) + E + F);
+  Vec3* p = pos.data();
+  face_points(in, p, fb);
+  out.vertex_corner.resize(size_t(V) + E + F);
+  uint32_t* vc = out.vertex_corner.data();
+  for (uint32_t v = 0; v < V; ++v) vc[v] = 4 * in.vc[v];
+  for (uint32_t f = 0; f < F; ++f) vc[fb + f] = 4 * in.fr[f].first + 2;
+  // One pass over the corners: edge numbers, edge points (the midpoint, or
+  // (P1 + P2 + C(f1) + C(f2)) / 4), and for the vertex points, with Qs = sum of the face
+  // points and Ns = sum of the neighbours over the d corners at v: Q = Qs/d,
+  // R = (d P + Ns)/(2d), so (Q + 2R + (d-3)P)/d = (Qs + Ns)/d^2 + (d-2)P/d; p[v]
+  // accumulates Qs + Ns.
+  std::vector<uint32_t> eid;
+  eid.reserve(N);
+  std::vector<uint32_t> d(smooth ? V : 0, 0);
+  uint32_t e = 0;
+  bool late = false;
+  for (uint32_t k = 0; k < N; ++k) {
+    prefetch_mate(in, k);
+    const Mesh::CornerRecord& c = cr[k];
+    if (smooth) {
+      p[c.vertex] += p[fb + c.face] + in.pos[cr[c.next].vertex];
+      ++d[c.vertex];
+    }
+    if (!(c.mate & kPrimary)) {
+      late |= c.mate > k;
+      eid.push_back(c.mate < k ? eid[c.mate] : 0);
+      continue;
+    }
+    const Mesh::CornerRecord& m = cr[c.mate & kIndex];
+    const Vec3 ends = in.pos[c.vertex] + in.pos[m.vertex];
+    p[eb + e] = smooth ? (ends + p[fb + c.face] + p[fb + m.face]) * 0.25 : ends * 0.5;
+    vc[eb + e] = 4 * k + 1;
+    eid.push_back(e++);
+  }
+  if (late) fix_late_edge_numbers(in, eid);
+  if (!smooth) {
+    for (uint32_t v = 0; v < V; ++v) p[v] = in.pos[v];
+  } else {
+    for (uint32_t v = 0; v < V; ++v) {
+      const double dv = d[v];
+      p[v] = p[v] / (dv * dv) + in.pos[v] * ((dv - 2) / dv);
     }
   }
-  for (uint32_t k = 0; k <= t.N; ++k) out.face_offsets[k] = 4 * k;
-  if (t.has_texcoords()) {
-    const std::vector<Vec2> fc = face_texcoord_centroids(t);
-    for (uint32_t k = 0; k < t.N; ++k) {
-      const Vec2 a = t.texcoords[k];
-      out.texcoords[4 * size_t(k) + 0] = a;
-      out.texcoords[4 * size_t(k) + 1] = (a + t.texcoords[t.next(k)]) * 0.5;
-      out.texcoords[4 * size_t(k) + 2] = fc[t.corner_face[k]];
-      out.texcoords[4 * size_t(k) + 3] = (a + t.texcoords[t.prev(k)]) * 0.5;
+  reserve_output(out.corners, 4 * size_t(N));
+  for (uint32_t k = 0; k < N; ++k) {
+    prefetch_mate(in, k);
+    const Mesh::CornerRecord& c = cr[k];
+    const uint32_t o = 4 * k;
+    const uint32_t m = c.mate & kIndex, pv = c.prev;
+    out.corners.push_back(corner(o, c.vertex, k, o + 1, o + 3, 4 * cr[m].next + 3));
+    out.corners.push_back(corner(o + 1, eb + eid[k], k, o + 2, o, 4 * c.next + 2));
+    out.corners.push_back(corner(o + 2, fb + c.face, k, o + 3, o + 1, 4 * pv + 1));
+    out.corners.push_back(corner(o + 3, eb + eid[pv], k, o, o + 2, 4 * (cr[pv].mate & kIndex)));
+  }
+  reserve_output(out.faces, N);
+  for (uint32_t k = 0; k < N; ++k) out.faces.push_back({4 * k, 4});
+  if (in.tex) {
+    const std::vector<Vec2> fc = texcoord_centroids(in);
+    reserve_output(out.texcoords, 4 * size_t(N));
+    for (uint32_t k = 0; k < N; ++k) {
+      const Vec2 a = in.tex[k];
+      out.texcoords.push_back(a);
+      out.texcoords.push_back((a + in.tex[cr[k].next]) * 0.5);
+      out.texcoords.push_back(fc[cr[k].face]);
+      out.texcoords.push_back((a + in.tex[cr[k].prev]) * 0.5);
     }
   }
-  if (!t.face_material.empty())
-    for (uint32_t k = 0; k < t.N; ++k) out.face_materials[k] = t.face_material[t.corner_face[k]];
-  return out;
+  if (in.mat) {
+    out.face_materials.reserve(N);
+    for (uint32_t k = 0; k < N; ++k) out.face_materials.push_back(in.mat[cr[k].face]);
+    copy_material_names(in, out);
+  }
+  return adopt_mesh_arrays(std::move(out), false);
 }
 
 // ---- Loop split ------------------------------------------------------------------------------
@@ -62,199 +165,178 @@ CornerMeshInput quad_split_connectivity(const Topology& t) {
 //   0: v(k)        side v -> m(e(k))          mate: N + 3*nx(mate(k)) + 2
 //   1: m(e(k))     side -> m(e(pv k))         mate: central corner pv(k)
 //   2: m(e(pv k))  side -> v(k)               mate: N + 3*mate(pv k) + 0
-CornerMeshInput loop_connectivity(const Topology& t) {
-  const size_t N = t.N;
-  CornerMeshInput out = begin_output(t, size_t(t.V) + t.E, size_t(t.F) + t.N, N + 3 * N);
-  uint32_t* cv = out.corner_vertex.data();
-  uint32_t* cm = out.corner_mate.data();
-  const uint32_t eb = t.V;
-  for (uint32_t f = 0; f < t.F; ++f) {
-    const uint32_t b = t.face_offset[f], e = t.face_offset[f + 1];
-    for (uint32_t k = b; k < e; ++k) {
-      const uint32_t nx = k + 1 == e ? b : k + 1;
-      const uint32_t pv = k == b ? e - 1 : k - 1;
-      cv[k] = eb + t.corner_edge[k];
-      cm[k] = uint32_t(N + 3 * size_t(nx) + 1);
-      const size_t o = N + 3 * size_t(k);
-      cv[o + 0] = t.corner_vertex[k];
-      cv[o + 1] = eb + t.corner_edge[k];
-      cv[o + 2] = eb + t.corner_edge[pv];
-      cm[o + 0] = uint32_t(N + 3 * size_t(t.next(t.corner_mate[k])) + 2);
-      cm[o + 1] = pv;
-      cm[o + 2] = uint32_t(N + 3 * size_t(t.corner_mate[pv]));
+// The central side of k pairs with side 1 of the triangle at nx(k).
+Mesh loop_impl(const RecordView& in) {
+  const uint32_t V = in.V, N = in.N, F = in.F, E = in.E;
+  const Mesh::CornerRecord* cr = in.cr;
+  MeshArrays out;
+  out.num_edges = 2 * size_t(N);
+  reserve_output(out.corners, 4 * size_t(N));
+  reserve_output(out.vertex_corner, size_t(V) + E);
+  for (uint32_t v = 0; v < V; ++v) out.vertex_corner.push_back(N + 3 * in.vc[v]);
+  // Pass 1: edge numbers, the central polygons, and the neighbour sums of the vertex rule.
+  std::vector<uint32_t> eid;
+  eid.reserve(N);
+  std::vector<Vec3> sum(V);
+  std::vector<uint32_t> d(V, 0);
+  uint32_t e = 0;
+  bool late = false;
+  for (uint32_t k = 0; k < N; ++k) {
+    const Mesh::CornerRecord& c = cr[k];
+    uint32_t id = 0;
+    if (c.mate & kPrimary) {
+      id = e++;
+      out.vertex_corner.push_back(k);
+    } else if (c.mate < k) {
+      id = eid[c.mate];
+    } else {
+      late = true;  // numbered once its primary side is
+    }
+    eid.push_back(id);
+    out.corners.push_back(corner(k, V + id, c.face, c.next, c.prev, N + 3 * c.next + 1));
+    sum[c.vertex] += in.pos[cr[c.next].vertex];
+    ++d[c.vertex];
+  }
+  if (late) {
+    fix_late_edge_numbers(in, eid);
+    for (uint32_t k = 0; k < N; ++k) out.corners[k].vertex = V + eid[k];
+  }
+  // Vertex points: (1 - d beta) p + beta * sum of neighbours,
+  // beta = (5/8 - (3/8 + cos(2 pi/d)/4)^2)/d.
+  std::vector<Vec3>& pos = out.positions;
+  reserve_output(pos, size_t(V) + E);
+  const CosTable& cs = cos_table();
+  for (uint32_t v = 0; v < V; ++v) {
+    const double dv = d[v];
+    const double c = 3.0 / 8.0 + cs(d[v]) / 4.0;
+    const double beta = (5.0 / 8.0 - c * c) / dv;
+    pos.push_back(in.pos[v] * (1 - dv * beta) + sum[v] * beta);
+  }
+  // Pass 2: the corner triangles, and the edge points
+  // 3/8 (P1 + P2) + 1/16 (far corners pv(c), nx(nx(c)) of both sides).
+  for (uint32_t k = 0; k < N; ++k) {
+    prefetch_mate(in, k);
+    const Mesh::CornerRecord& c = cr[k];
+    const Mesh::CornerRecord& m = cr[c.mate & kIndex];
+    const uint32_t o = N + 3 * k, pv = c.prev, face = F + k;
+    out.corners.push_back(corner(o, c.vertex, face, o + 1, o + 2, N + 3 * m.next + 2));
+    out.corners.push_back(corner(o + 1, V + eid[k], face, o + 2, o, pv));
+    out.corners.push_back(corner(o + 2, V + eid[pv], face, o, o + 1, N + 3 * (cr[pv].mate & kIndex)));
+    if (c.mate & kPrimary) {
+      const Vec3 near = in.pos[c.vertex] + in.pos[m.vertex];
+      const Vec3 far = in.pos[cr[pv].vertex] + in.pos[cr[cr[c.next].next].vertex] + in.pos[cr[m.prev].vertex] +
+                       in.pos[cr[cr[m.next].next].vertex];
+      pos.push_back(near * (3.0 / 8.0) + far * (1.0 / 16.0));
     }
   }
-  for (uint32_t f = 0; f <= t.F; ++f) out.face_offsets[f] = t.face_offset[f];
-  for (uint32_t k = 1; k <= t.N; ++k) out.face_offsets[t.F + k] = uint32_t(N + 3 * size_t(k));
-  if (t.has_texcoords()) {
-    for (uint32_t k = 0; k < t.N; ++k) {
-      const Vec2 a = t.texcoords[k];
-      const Vec2 mid_next = (a + t.texcoords[t.next(k)]) * 0.5, mid_prev = (a + t.texcoords[t.prev(k)]) * 0.5;
-      out.texcoords[k] = mid_next;
-      out.texcoords[N + 3 * k + 0] = a;
-      out.texcoords[N + 3 * k + 1] = mid_next;
-      out.texcoords[N + 3 * k + 2] = mid_prev;
+  reserve_output(out.faces, size_t(F) + N);
+  for (uint32_t f = 0; f < F; ++f) out.faces.push_back(in.fr[f]);
+  for (uint32_t k = 0; k < N; ++k) out.faces.push_back({N + 3 * k, 3});
+  if (in.tex) {
+    reserve_output(out.texcoords, 4 * size_t(N));
+    for (uint32_t k = 0; k < N; ++k) out.texcoords.push_back((in.tex[k] + in.tex[cr[k].next]) * 0.5);
+    for (uint32_t k = 0; k < N; ++k) {
+      const Vec2 a = in.tex[k];
+      out.texcoords.push_back(a);
+      out.texcoords.push_back((a + in.tex[cr[k].next]) * 0.5);
+      out.texcoords.push_back((a + in.tex[cr[k].prev]) * 0.5);
     }
   }
-  if (!t.face_material.empty())
-    for (uint32_t k = 0; k < t.N; ++k) {
-      if (k < t.F) out.face_materials[k] = t.face_material[k];
-      out.face_materials[t.F + k] = t.face_material[t.corner_face[k]];
-    }
-  return out;
+  if (in.mat) {
+    out.face_materials.reserve(size_t(F) + N);
+    for (uint32_t f = 0; f < F; ++f) out.face_materials.push_back(in.mat[f]);
+    for (uint32_t k = 0; k < N; ++k) out.face_materials.push_back(in.mat[cr[k].face]);
+    copy_material_names(in, out);
+  }
+  return adopt_mesh_arrays(std::move(out), false);
 }
 
 // ---- sqrt3 split ----------------------------------------------------------------------------
 // Output vertices [0,V) old, V+f face centroids. Face k (input corner k in f, at v, its
 // side running v -> w, g the face across) is the triangle
-//   3k+0: v     side v -> c_g     mate: 3*nx(next_around... ) see below
+//   3k+0: v     side v -> c_g     mate: 3*nx(mate(k)) + 2
 //   3k+1: c_g   side c_g -> c_f   mate: 3*mate(k) + 1
-//   3k+2: c_f   side c_f -> v     mate: 3*next_around(k) + 0
-// (the side v -> c_g of face k pairs with c_g -> v of the triangle at v in g whose side
-// 3x+2 runs c_g -> v: x = mate(k)'s ... = prev_around(k) = nx(mate(k)).)
-CornerMeshInput sqrt3_connectivity(const Topology& t) {
-  const size_t N = t.N;
-  CornerMeshInput out = begin_output(t, size_t(t.V) + t.F, N, 3 * N);
-  uint32_t* cv = out.corner_vertex.data();
-  uint32_t* cm = out.corner_mate.data();
-  const uint32_t fb = t.V;
-  for (uint32_t f = 0; f < t.F; ++f) {
-    const uint32_t b = t.face_offset[f], e = t.face_offset[f + 1];
-    for (uint32_t k = b; k < e; ++k) {
-      const uint32_t pv = k == b ? e - 1 : k - 1;
-      const uint32_t m = t.corner_mate[k];
-      const size_t o = 3 * size_t(k);
-      cv[o + 0] = t.corner_vertex[k];
-      cv[o + 1] = fb + t.corner_face[m];
-      cv[o + 2] = fb + f;
-      cm[o + 0] = uint32_t(3 * size_t(t.next(m)) + 2);
-      cm[o + 1] = uint32_t(3 * size_t(m) + 1);
-      cm[o + 2] = uint32_t(3 * size_t(t.corner_mate[pv]) + 0);
+//   3k+2: c_f   side c_f -> v     mate: 3*mate(pv k) + 0
+// (nx(mate(k)) is the corner at v in g, whose triangle's side 2 runs c_g -> v; mate(pv k)
+// is the corner at v across the edge entering k, whose side 0 runs v -> c_f.)
+Mesh sqrt3_impl(const Mesh& mesh, bool smooth, const char* name) {
+  Mesh storage;
+  const RecordView in = record_view(mesh, storage, name);
+  require_output_size(name, 3 * size_t(in.N));
+  const uint32_t V = in.V, N = in.N, F = in.F;
+  const Mesh::CornerRecord* cr = in.cr;
+  MeshArrays out;
+  out.num_edges = 3 * size_t(N) / 2;
+  reserve_output(out.corners, 3 * size_t(N));
+  std::vector<Vec3> sum(smooth ? V : 0);
+  std::vector<uint32_t> d(smooth ? V : 0, 0);
+  for (uint32_t k = 0; k < N; ++k) {
+    prefetch_mate(in, k);
+    const Mesh::CornerRecord& c = cr[k];
+    const uint32_t m = c.mate & kIndex, o = 3 * k;
+    const Mesh::CornerRecord& cm = cr[m];
+    out.corners.push_back(corner(o, c.vertex, k, o + 1, o + 2, 3 * cm.next + 2));
+    out.corners.push_back(corner(o + 1, V + cm.face, k, o + 2, o, 3 * m + 1));
+    out.corners.push_back(corner(o + 2, V + c.face, k, o, o + 1, 3 * (cr[c.prev].mate & kIndex)));
+    if (smooth) {
+      sum[c.vertex] += in.pos[cm.vertex];  // the neighbour across k's side: vertex(nx k)
+      ++d[c.vertex];
     }
   }
-  for (uint32_t k = 0; k <= t.N; ++k) out.face_offsets[k] = 3 * k;
-  if (t.has_texcoords()) {
-    const std::vector<Vec2> fc = face_texcoord_centroids(t);
-    for (uint32_t k = 0; k < t.N; ++k) {
-      out.texcoords[3 * size_t(k) + 0] = t.texcoords[k];
-      out.texcoords[3 * size_t(k) + 1] = fc[t.corner_face[t.corner_mate[k]]];
-      out.texcoords[3 * size_t(k) + 2] = fc[t.corner_face[k]];
+  // Old vertices: (1-a_d)p + a_d mean(neighbours), a_d = (4 - 2cos(2pi/d))/9; then the
+  // face centroids.
+  std::vector<Vec3>& pos = out.positions;
+  reserve_output(pos, size_t(V) + F);
+  if (!smooth) {
+    pos.insert(pos.end(), in.pos, in.pos + V);
+  } else {
+    const CosTable& cs = cos_table();
+    for (uint32_t v = 0; v < V; ++v) {
+      const double dv = d[v];
+      const double a = (4 - 2 * cs(d[v])) / 9;
+      pos.push_back(in.pos[v] * (1 - a) + sum[v] * (a / dv));
     }
   }
-  if (!t.face_material.empty())
-    for (uint32_t k = 0; k < t.N; ++k) out.face_materials[k] = t.face_material[t.corner_face[k]];
-  return out;
+  for (uint32_t f = 0; f < F; ++f) {
+    Vec3 c;
+    uint32_t k = in.fr[f].first;
+    for (uint32_t i = 0; i < in.fr[f].size; ++i, k = cr[k].next) c += in.pos[cr[k].vertex];
+    pos.push_back(c / double(in.fr[f].size));
+  }
+  reserve_output(out.faces, N);
+  for (uint32_t k = 0; k < N; ++k) out.faces.push_back({3 * k, 3});
+  reserve_output(out.vertex_corner, size_t(V) + F);
+  for (uint32_t v = 0; v < V; ++v) out.vertex_corner.push_back(3 * in.vc[v]);
+  for (uint32_t f = 0; f < F; ++f) out.vertex_corner.push_back(3 * in.fr[f].first + 2);
+  if (in.tex) {
+    const std::vector<Vec2> fc = texcoord_centroids(in);
+    reserve_output(out.texcoords, 3 * size_t(N));
+    for (uint32_t k = 0; k < N; ++k) {
+      out.texcoords.push_back(in.tex[k]);
+      out.texcoords.push_back(fc[cr[cr[k].mate & kIndex].face]);
+      out.texcoords.push_back(fc[cr[k].face]);
+    }
+  }
+  if (in.mat) {
+    out.face_materials.reserve(N);
+    for (uint32_t k = 0; k < N; ++k) out.face_materials.push_back(in.mat[cr[k].face]);
+    copy_material_names(in, out);
+  }
+  return adopt_mesh_arrays(std::move(out), false);
 }
 
 }  // namespace
 
-Mesh linear_vertex_insertion(const Mesh& mesh) {
-  const Topology t = make_topology(mesh, "linear-vertex-insertion");
-  CornerMeshInput out = quad_split_connectivity(t);
-  Vec3* p = out.positions.data();
-  for (uint32_t v = 0; v < t.V; ++v) p[v] = t.positions[v];
-  for (uint32_t e = 0; e < t.E; ++e) {
-    const uint32_t k = t.edge_corner[e];
-    p[t.V + e] = (t.pos_of_corner(k) + t.pos_of_corner(t.corner_mate[k])) * 0.5;
-  }
-  const std::vector<Vec3> c = face_centroids(t);
-  for (uint32_t f = 0; f < t.F; ++f) p[t.V + t.E + f] = c[f];
-  return build_corner_mesh(std::move(out), false);
-}
+Mesh linear_vertex_insertion(const Mesh& mesh) { return quad_split(mesh, false, "linear-vertex-insertion"); }
 
-Mesh catmull_clark(const Mesh& mesh) {
-  const Topology t = make_topology(mesh, "catmull-clark");
-  CornerMeshInput out = quad_split_connectivity(t);
-  Vec3* p = out.positions.data();
-  const uint32_t eb = t.V, fb = t.V + t.E;
-  // Face points.
-  for (uint32_t f = 0; f < t.F; ++f) {
-    Vec3 s;
-    const uint32_t b = t.face_offset[f], e = t.face_offset[f + 1];
-    for (uint32_t k = b; k < e; ++k) s += t.positions[t.corner_vertex[k]];
-    p[fb + f] = s / double(e - b);
-  }
-  // Edge points: (P1 + P2 + C(f1) + C(f2)) / 4.
-  for (uint32_t e = 0; e < t.E; ++e) {
-    const uint32_t k = t.edge_corner[e], m = t.corner_mate[k];
-    p[eb + e] = (t.pos_of_corner(k) + t.pos_of_corner(m) + p[fb + t.corner_face[k]] + p[fb + t.corner_face[m]]) * 0.25;
-  }
-  // Vertex points. With Qs = sum of the face points and Ns = sum of the neighbours over
-  // the d corners at v: Q = Qs/d, R = (d P + Ns)/(2d), so
-  // (Q + 2R + (d-3)P)/d = (Qs + Ns)/d^2 + (d-2)P/d.
-  std::vector<Vec3> acc(t.V);
-  std::vector<uint32_t> d(t.V, 0);
-  for (uint32_t f = 0; f < t.F; ++f) {
-    const uint32_t b = t.face_offset[f], e = t.face_offset[f + 1];
-    const Vec3 cf = p[fb + f];
-    for (uint32_t k = b; k < e; ++k) {
-      const uint32_t nx = k + 1 == e ? b : k + 1;
-      const uint32_t v = t.corner_vertex[k];
-      acc[v] += cf + t.positions[t.corner_vertex[nx]];
-      ++d[v];
-    }
-  }
-  for (uint32_t v = 0; v < t.V; ++v) {
-    const double dv = d[v];
-    p[v] = acc[v] / (dv * dv) + t.positions[v] * ((dv - 2) / dv);
-  }
-  return build_corner_mesh(std::move(out), false);
-}
+Mesh catmull_clark(const Mesh& mesh) { return quad_split(mesh, true, "catmull-clark"); }
 
 Mesh loop(const Mesh& mesh) {
-  const Topology t = make_topology(mesh, "loop");
-  CornerMeshInput out = loop_connectivity(t);
-  Vec3* p = out.positions.data();
-  // Edge points: 3/8 (P1 + P2) + 1/16 (far corners of both sides).
-  for (uint32_t e = 0; e < t.E; ++e) {
-    const uint32_t k = t.edge_corner[e], m = t.corner_mate[k];
-    const Vec3 near = t.pos_of_corner(k) + t.pos_of_corner(m);
-    const Vec3 far = t.pos_of_corner(t.prev(k)) + t.pos_of_corner(t.next(t.next(k))) + t.pos_of_corner(t.prev(m)) +
-                     t.pos_of_corner(t.next(t.next(m)));
-    p[t.V + e] = near * (3.0 / 8.0) + far * (1.0 / 16.0);
-  }
-  std::vector<Vec3> sum(t.V);
-  std::vector<uint32_t> d(t.V, 0);
-  for (uint32_t k = 0; k < t.N; ++k) {
-    const uint32_t v = t.corner_vertex[k];
-    sum[v] += t.pos_of_corner(t.next(k));
-    ++d[v];
-  }
-  for (uint32_t v = 0; v < t.V; ++v) {
-    const double dv = d[v];
-    const double c = 3.0 / 8.0 + std::cos(2 * std::numbers::pi / dv) / 4.0;
-    const double beta = (5.0 / 8.0 - c * c) / dv;
-    p[v] = t.positions[v] * (1 - dv * beta) + sum[v] * beta;
-  }
-  return build_corner_mesh(std::move(out), false);
+  Mesh storage;
+  const RecordView in = record_view(mesh, storage, "loop");
+  require_output_size("loop", 4 * size_t(in.N));
+  return loop_impl(in);
 }
-
-namespace {
-Mesh sqrt3_impl(const Mesh& mesh, bool smooth, const char* name) {
-  const Topology t = make_topology(mesh, name);
-  CornerMeshInput out = sqrt3_connectivity(t);
-  Vec3* p = out.positions.data();
-  const std::vector<Vec3> c = face_centroids(t);
-  for (uint32_t f = 0; f < t.F; ++f) p[t.V + f] = c[f];
-  if (!smooth) {
-    for (uint32_t v = 0; v < t.V; ++v) p[v] = t.positions[v];
-  } else {
-    std::vector<Vec3> sum(t.V);
-    std::vector<uint32_t> d(t.V, 0);
-    for (uint32_t k = 0; k < t.N; ++k) {
-      const uint32_t v = t.corner_vertex[k];
-      sum[v] += t.pos_of_corner(t.next(k));
-      ++d[v];
-    }
-    for (uint32_t v = 0; v < t.V; ++v) {
-      const double dv = d[v];
-      const double a = (4 - 2 * std::cos(2 * std::numbers::pi / dv)) / 9;
-      p[v] = t.positions[v] * (1 - a) + sum[v] * (a / dv);
-    }
-  }
-  return build_corner_mesh(std::move(out), false);
-}
-}  // namespace
 
 Mesh dual_vertex_truncation(const Mesh& mesh) { return sqrt3_impl(mesh, false, "dual-vertex-truncation"); }
 Mesh sqrt3(const Mesh& mesh) { return sqrt3_impl(mesh, true, "sqrt3"); }

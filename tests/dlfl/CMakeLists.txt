@@ -3,4 +3,5 @@ topmod_test(dlfl_tests
     mesh_test.cpp
     random_sequence_test.cpp
     paper_examples_test.cpp
+    builder_test.cpp
   LIBS topmod_dlfl)
