@@ -1,6 +1,7 @@
 #include "remesh/dual.h"
 
 #include "remesh/remesh_common.h"
+#include "remesh/subdivision.h"
 
 namespace topmod {
 
@@ -33,11 +34,112 @@ Mesh dual_direct(const Mesh& mesh) {
   return build_corner_mesh(std::move(out), false);
 }
 
+// True when some component is one lone edge between two valence-1 vertices: its dual is
+// a lone self-loop between two 1-gons, which the core operators cannot make from the
+// intermediate mesh of the accurate method (its 2-gon of two edge halves has no two
+// distinct corners at one end to join).
+bool has_lone_edge(const Mesh& m) {
+  for (EdgeId e : m.edges()) {
+    const CornerId c = m.side(e, 0), d = m.side(e, 1);
+    if (m.next(c) == d && m.next(d) == c) return true;
+  }
+  return false;
+}
+
+// Removes the valence-2 vertex v by joining its two neighbours across one of its faces,
+// then deleting its two edges (the chord takes their place):
+//
+//     p --- v --- q          p --- v --- q            p ---------- q
+//                    ->       \_________/      ->
+//                            (chord p-q in the face of v's corner)
+//
+// p and q may be the same vertex (then the chord is a self-loop) but must be different
+// corners of the face; when they are not, the face on v's other side is used.
+// `owner` (per face slot) follows the faces: the face that held the chord's corners
+// keeps its slot; the face across may move to another slot.
+void dissolve_valence2(Mesh& m, VertexId v, std::vector<uint32_t>& owner) {
+  CornerId c = m.corner(v);
+  if (m.prev(c) == m.next(c)) c = m.next_around_vertex(c);
+  const CornerId p = m.prev(c), q = m.next(c);
+  const EdgeId e1 = m.edge(c), e2 = m.edge(p);
+  const uint32_t owner_across = owner[m.face(m.next_around_vertex(c)).idx];
+  m.insert_edge(p, q);
+  m.delete_edge(e1, false);
+  const DeleteEdgeResult r = m.delete_edge(e2, true);
+  const FaceId across = m.is_alive(r.face) ? r.face : r.other_face;
+  if (owner.size() < m.face_capacity()) owner.resize(m.face_capacity(), Mesh::kNone);
+  owner[across.idx] = owner_across;
+}
+
+// The faces of a mesh renumbered so that face i is the one with owner i (a renumbering
+// through the corner builder: the connectivity is unchanged). Vertices keep their numbers.
+Mesh faces_in_owner_order(const Mesh& m, const std::vector<uint32_t>& owner) {
+  std::vector<FaceId> order(m.num_faces());
+  for (FaceId f : m.faces()) order[owner[f.idx]] = f;
+  CornerMeshInput out;
+  out.positions = m.positions();
+  out.corner_vertex.reserve(m.num_corners());
+  std::vector<uint32_t> index(m.corner_capacity(), Mesh::kNone);
+  for (FaceId f : order) {
+    for (CornerId c : m.face_corners(f)) {
+      index[c.idx] = uint32_t(out.corner_vertex.size());
+      out.corner_vertex.push_back(m.vertex(c).idx);
+      if (m.has_texcoords()) out.texcoords.push_back(m.texcoord(c));
+    }
+    out.face_offsets.push_back(uint32_t(out.corner_vertex.size()));
+    if (m.has_materials()) out.face_materials.push_back(m.material(f));
+  }
+  if (m.has_materials()) out.material_names = m.material_names();
+  out.corner_mate.reserve(m.num_corners());
+  for (FaceId f : order)
+    for (CornerId c : m.face_corners(f)) out.corner_mate.push_back(index[m.mate(c).idx]);
+  return build_corner_mesh(std::move(out), false);
+}
+
+// The accurate method of operators.md 0.5, with the core operators only:
+//
+//     +-------+-------+          +---m---+---m---+          . - - - . - - - .
+//     |       |       |          |   |   |   |   |          |   |   |   |   |
+//     |   f   |   g   |    ->    m---c---m---c---m    ->    . --c-------c-- .
+//     |       |       |          |   |   |   |   |          |   |   |   |   |
+//     +-------v-------+          +---m---v---m---+          . - | - . - | - .
+//   (input)                     (linear vertex insertion)  (edges at old vertices
+//                                                            deleted, edge points m
+//                                                            dissolved)
+// The dual face of old vertex v is then given number v, as the direct method numbers it.
+Mesh dual_accurate(const Mesh& mesh) {
+  Mesh compacted;
+  const RecordView in = record_view(mesh, compacted, "dual");  // refuses point-spheres
+  if (in.N == 0) return Mesh();
+  if (has_lone_edge(mesh)) return dual_direct(mesh);
+  const uint32_t V = in.V, E = in.E;
+  // Old vertices [0,V), edge points [V,V+E), face points after; the quad of input corner
+  // k has its corner 4k+2 at the face point (linear_vertex_insertion's numbering).
+  Mesh m = linear_vertex_insertion(mesh);
+  std::vector<EdgeId> doomed;
+  for (EdgeId e : m.edges())
+    if (m.edge_vertex(e, 0).idx < V || m.edge_vertex(e, 1).idx < V) doomed.push_back(e);
+  for (EdgeId e : doomed) m.delete_edge(e, true);
+  // Corners at face points survive the deletions: 4k+2 now lies in the face of vertex(k).
+  std::vector<uint32_t> owner(m.face_capacity(), Mesh::kNone);
+  for (uint32_t v = 0; v < V; ++v) owner[m.face(CornerId(4 * in.vc[v] + 2)).idx] = v;
+  for (uint32_t x = V; x < V + E; ++x) dissolve_valence2(m, VertexId(x), owner);
+  const Mesh::CompactMap map = m.compact();
+  std::vector<uint32_t> compact_owner(m.num_faces());
+  std::vector<uint8_t> seen(V, 0);
+  for (uint32_t f = 0; f < map.faces.size(); ++f) {
+    if (map.faces[f] == Mesh::kNone) continue;
+    if (owner[f] >= V || seen[owner[f]]++) return m;  // not expected: keep the operators' order
+    compact_owner[map.faces[f]] = owner[f];
+  }
+  return faces_in_owner_order(m, compact_owner);
+}
+
 }  // namespace
 
 Mesh dual(const Mesh& mesh, const DualParams& params) {
   if (params.fast) return dual_direct(mesh);
-  return dual_direct(mesh);
+  return dual_accurate(mesh);
 }
 
 }  // namespace topmod

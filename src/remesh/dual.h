@@ -17,9 +17,11 @@ namespace topmod {
 struct DualParams {
   // false (default): the accurate method of operators.md 0.5, carried out with the core
   // operators (linear vertex insertion, then deleting every edge at an old vertex, then
-  // dissolving the valence-2 edge points). true: the mesh is rebuilt directly from the
-  // face cycles around each vertex (no hashing; also exact on self-loops, multi-edges
-  // and 2-gons, since the corner pairing is known).
+  // dissolving the valence-2 edge points). A mesh with a component that is one lone edge
+  // (its dual: a lone self-loop, which that sequence cannot make) is built directly.
+  // true: the mesh is rebuilt directly from the face cycles around each vertex (no
+  // hashing; also exact on self-loops, multi-edges and 2-gons, since the corner pairing
+  // is known), many times faster.
   bool fast = false;
 };
 
