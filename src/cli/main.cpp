@@ -25,6 +25,7 @@
 #include "dlfl/validate.h"
 #include "io/mesh_io.h"
 #include "render/offscreen.h"  // --render
+#include "texture/cli_texture.h"  // --texture, --synthesize-tiles
 
 namespace topmod {
 namespace {
@@ -47,6 +48,12 @@ const char* const kUsage =
     "  --list-ops            list every operator with its parameters; --json for JSON\n"
     "  --render OUT.png      draw the result off screen (OSMesa) into a PNG, with\n"
     "     [--view front|back|left|right|side|top|bottom|iso] [--size WxH] [--mode smooth|flat|wire|textured]\n"
+    "  --texture IMAGE       the image the output's texture coordinates use (.obj: map_Kd of a .mtl\n"
+    "                        written beside it; .gltf: referred to; .glb: embedded); after tile-texture\n"
+    "                        without --texture, an atlas is made beside the output (OUTPUT_atlas.png)\n"
+    "  --ascii               write .stl and .ply as text rather than binary\n"
+    "  --synthesize-tiles IN.png[:n=2,seed=1,tile=T]\n"
+    "                        make tile-texture's atlas from an image into -o OUT.png (nothing else)\n"
     "  -h, --help            this text\n"
     "\n"
     "Elements are numbered by rank among the live ones (face=3, edge=7, vertex=4);\n"
@@ -65,6 +72,9 @@ struct Options {
   std::vector<std::string> ops;
   std::string output;
   bool stats = false, time = false, list_ops = false, json = false, help = false;
+  // Texturing (src/texture): --texture, --ascii, --synthesize-tiles.
+  std::string texture, synthesize;
+  bool ascii = false;
   // --render and its options (the off-screen renderer of src/render).
   std::string render, render_view, render_size, render_mode;
 };
@@ -102,6 +112,10 @@ const std::vector<Flag>& flags() {
       {{"--list-ops"}, nullptr, [](Options& o, const std::string&) { o.list_ops = true; }},
       {{"--json"}, nullptr, [](Options& o, const std::string&) { o.json = true; }},
       {{"-h", "--help"}, nullptr, [](Options& o, const std::string&) { o.help = true; }},
+      // ---- texturing and export ----
+      {{"--texture"}, "IMAGE", [](Options& o, const std::string& v) { o.texture = v; }},
+      {{"--ascii"}, nullptr, [](Options& o, const std::string&) { o.ascii = true; }},
+      {{"--synthesize-tiles"}, "IN.png[:n=2,seed=1,tile=T]", [](Options& o, const std::string& v) { o.synthesize = v; }},
       // ---- off-screen rendering ----
       {{"--render"}, "OUT.png", [](Options& o, const std::string& v) { o.render = v; }},
       {{"--view"}, "VIEW", [](Options& o, const std::string& v) { o.render_view = v; }},
@@ -313,6 +327,23 @@ int run(int argc, char** argv) {
     return kExitDone;
   }
 
+  // ---- texturing: --synthesize-tiles makes an image and nothing else ----
+  if (!opt.synthesize.empty()) {
+    if (!opt.input.empty() || !opt.primitive.empty() || !opt.ops.empty() || opt.stats)
+      throw UsageError("--synthesize-tiles makes an image: give it only with -o OUT.png");
+    if (opt.output.empty()) throw UsageError("--synthesize-tiles needs -o OUT.png");
+    try {
+      synthesize_tiles_file(opt.synthesize, opt.output);
+    } catch (const InvalidInput& e) {
+      std::cerr << "topmod-cli: error: synthesize-tiles: " << one_line(e.what()) << "\n";
+      return kExitRefused;
+    } catch (const Error& e) {
+      throw UsageError(e.what());
+    }
+    return kExitDone;
+  }
+  OutputTexturing texturing;  // what the texturing operators of the run did
+
   std::optional<OpCall> primitive;
   if (!opt.primitive.empty()) primitive = resolve(reg, opt.primitive, true);
   std::vector<OpCall> calls;
@@ -350,6 +381,7 @@ int run(int argc, char** argv) {
     t0 = Clock::now();
     try {
       OperatorResult r = apply(calls[i], mesh);
+      texturing.note(*calls[i].spec, calls[i].raw, mesh);
       if (!r.message.empty()) std::cerr << "topmod-cli: " << calls[i].spec->name << ": " << one_line(r.message) << "\n";
     } catch (const Refusal& r) {
       std::cerr << "topmod-cli: error: " << one_line(r.message) << "\n";
@@ -362,7 +394,10 @@ int run(int argc, char** argv) {
   if (!opt.output.empty()) {
     t0 = Clock::now();
     try {
-      warn(write_mesh(opt.output, mesh));
+      WriteOptions wo;
+      wo.ascii = opt.ascii;
+      wo.texture_image = texturing.image_for(opt.output, opt.texture, mesh);  // may write an atlas
+      warn(write_mesh(opt.output, mesh, wo));
     } catch (const Error& e) {
       throw UsageError(e.what());
     }

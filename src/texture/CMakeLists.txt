@@ -8,6 +8,7 @@ add_library(topmod_texture STATIC
   synthesis.cpp
   image.cpp
   texture_operators.cpp
+  cli_texture.cpp
 )
 target_link_libraries(topmod_texture PUBLIC topmod_ops topmod_io)
 if(TARGET topmod_remesh)

@@ -16,3 +16,13 @@ topmod_test(texture_tests
 if(TARGET topmod_remesh)
   target_compile_definitions(texture_tests PRIVATE TOPMOD_HAVE_REMESH=1)
 endif()
+if(TARGET topmod-cli)
+  topmod_test(texture_cli_tests SOURCES texture_test_util.cpp texture_cli_test.cpp LIBS ${TEXTURE_TEST_LIBS})
+  add_dependencies(texture_cli_tests topmod-cli)
+  find_program(TOPMOD_ASSIMP_PROGRAM assimp)
+  find_program(TOPMOD_NODE_PROGRAM node)
+  target_compile_definitions(texture_cli_tests PRIVATE TOPMOD_CLI="$<TARGET_FILE:topmod-cli>"
+                                                       TOPMOD_ASSIMP="${TOPMOD_ASSIMP_PROGRAM}"
+                                                       TOPMOD_NODE="${TOPMOD_NODE_PROGRAM}"
+                                                       TOPMOD_GLTF_VALIDATE_JS="${PROJECT_SOURCE_DIR}/tests/io/validate_gltf.js")
+endif()

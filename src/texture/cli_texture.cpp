@@ -1,0 +1,87 @@
+#include "texture/cli_texture.h"
+
+#include <filesystem>
+
+#include "texture/image.h"
+
+namespace topmod {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+ParamSpec integer(std::string name, std::string desc, std::string def, double lo, double hi) {
+  ParamSpec p;
+  p.name = std::move(name);
+  p.type = ParamType::Int;
+  p.description = std::move(desc);
+  p.default_value = std::move(def);
+  p.min = lo;
+  p.max = hi;
+  return p;
+}
+
+// The parameters of --synthesize-tiles, checked like an operator's.
+const OperatorSpec& synthesize_spec() {
+  static const OperatorSpec spec = [] {
+    OperatorSpec s;
+    s.name = "synthesize-tiles";
+    s.params = {integer("n", "tiling number: even, 2..8", "2", 2, 8),
+                integer("seed", "where the edge patches come from", "1", 0, 4294967295.0),
+                integer("tile", "texels per tile side (0: automatic)", "0", 0, 512)};
+    return s;
+  }();
+  return spec;
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = char(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return ext;
+}
+
+}  // namespace
+
+void OutputTexturing::note(const OperatorSpec& spec, const std::map<std::string, std::string>& raw, const Mesh& mesh) {
+  if (spec.name == "tile-texture") {
+    const ParamValues v = parse_params(spec, mesh, raw);
+    SynthesizeTilesParams p;
+    p.n = int(v.get_int("n"));
+    p.seed = uint64_t(v.get_int("seed"));
+    tiles_ = p;
+    unit_square_ = false;
+  } else if (spec.name == "random-texture-coordinates") {
+    tiles_.reset();
+    unit_square_ = true;
+  }
+}
+
+std::string OutputTexturing::image_for(const std::string& output, const std::string& explicit_image, const Mesh& mesh) const {
+  const std::string ext = lower_extension(output);
+  if (ext != ".obj" && ext != ".gltf" && ext != ".glb") return "";
+  const fs::path folder = fs::absolute(fs::path(output)).parent_path();
+  if (!explicit_image.empty()) return fs::proximate(fs::absolute(explicit_image), folder).generic_string();
+  if (!mesh.has_texcoords() || (!tiles_ && !unit_square_)) return "";
+  const std::string stem = fs::path(output).stem().string();
+  const std::string name = stem + (tiles_ ? "_atlas.png" : "_texture.png");
+  const RgbaImage source = procedural_texture(256, tiles_ ? tiles_->seed : 1);
+  write_image((folder / name).string(), tiles_ ? synthesize_tiles(source, *tiles_) : source);
+  return name;
+}
+
+void synthesize_tiles_file(const std::string& argument, const std::string& output) {
+  auto [input, raw] = split_op_argument(argument);
+  if (input.empty()) throw InvalidInput("--synthesize-tiles names no input image");
+  const ParamValues v = parse_params(synthesize_spec(), Mesh(), raw);
+  SynthesizeTilesParams p;
+  p.n = int(v.get_int("n"));
+  p.seed = uint64_t(v.get_int("seed"));
+  p.tile_size = int(v.get_int("tile"));
+  const std::string ext = lower_extension(output);
+  if (ext != ".png" && ext != ".jpg" && ext != ".jpeg")
+    throw IoError(output + ": the atlas is an image: write it as .png or .jpg");
+  const RgbaImage source = read_image(input);
+  write_image(output, synthesize_tiles(source, p));
+}
+
+}  // namespace topmod
