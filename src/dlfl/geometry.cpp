@@ -57,8 +57,23 @@ bool inside_polygon(const std::vector<Vec3>& poly, const Vec3& q, const Vec3& n)
   return in;
 }
 
-// Newell's normal of the polygon: robust orientation for the concavity test.
-Vec3 newell(const std::vector<Vec3>& p) {
+// A quad whose four turns, seen in the axis plane the concavity test projects on,
+// all agree with the Newell normal is convex there: every probe of the test lies
+// inside, so the ray casts can be skipped (the common case on quad meshes).
+bool is_convex_quad(const std::vector<Vec3>& poly, const Vec3& nw) {
+  int drop = 0;
+  if (std::fabs(nw.y) > std::fabs(nw[drop])) drop = 1;
+  if (std::fabs(nw.z) > std::fabs(nw[drop])) drop = 2;
+  for (uint32_t k = 0; k < 4; ++k) {
+    const Vec3& p = poly[k];
+    if (!(cross(poly[(k + 1) % 4] - p, poly[(k + 3) % 4] - p)[drop] * nw[drop] > 0)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Vec3 newell_normal(const std::vector<Vec3>& p) {
   Vec3 n;
   for (size_t i = 0; i < p.size(); ++i) {
     const Vec3& a = p[i];
@@ -70,49 +85,77 @@ Vec3 newell(const std::vector<Vec3>& p) {
   return n;
 }
 
-Vec3 raw_corner_normal(const Mesh& m, CornerId c) {
-  const Vec3& p = m.position(m.vertex(c));
-  const Vec3& a = m.position(m.vertex(m.next(c)));
-  const Vec3& b = m.position(m.vertex(m.prev(c)));
-  return unit(cross(a - p, b - p));
+void polygon_corner_normals(const std::vector<Vec3>& poly, PolygonCornerNormals& out) {
+  const size_t n = poly.size();
+  out.normal.assign(n, Vec3{});
+  out.concave.assign(n, 0);
+  out.winged.assign(n, 0);
+  if (n < 3) return;
+  const Vec3 nw = n >= 4 ? newell_normal(poly) : Vec3{};
+  const bool convex_quad = n == 4 && is_convex_quad(poly, nw);
+  bool any_winged = false;
+  for (size_t k = 0; k < n; ++k) {
+    const Vec3& p = poly[k];
+    const Vec3& a = poly[k + 1 == n ? 0 : k + 1];
+    const Vec3& b = poly[k == 0 ? n - 1 : k - 1];
+    if (n >= 4 && is_winged(p, a, b)) {
+      out.winged[k] = 1;
+      any_winged = true;
+      continue;
+    }
+    Vec3 u = unit(cross(a - p, b - p));
+    if (n >= 4 && !convex_quad) {
+      // Concave when a point moved a tiny way into the corner's angle lies outside.
+      double scale = 0;
+      for (const Vec3& q : poly) scale = std::max(scale, distance(q, p));
+      const Vec3 probe = p + unit(unit(a - p) + unit(b - p)) * (scale * 1e-4);
+      if (!inside_polygon(poly, probe, nw)) {
+        u = -u;
+        out.concave[k] = 1;
+      }
+    }
+    out.normal[k] = u;
+  }
+  if (!any_winged) return;
+  // A winged corner takes the normal of the nearest non-winged corner, searching
+  // forward and backward alternately.
+  for (size_t k = 0; k < n; ++k) {
+    if (!out.winged[k]) continue;
+    size_t fwd = k, bwd = k;
+    for (size_t i = 0; i < n / 2 + 1; ++i) {
+      fwd = fwd + 1 == n ? 0 : fwd + 1;
+      if (!out.winged[fwd]) {
+        out.normal[k] = out.normal[fwd];
+        break;
+      }
+      bwd = bwd == 0 ? n - 1 : bwd - 1;
+      if (!out.winged[bwd]) {
+        out.normal[k] = out.normal[bwd];
+        break;
+      }
+    }
+  }
 }
 
-}  // namespace
+Vec3 polygon_normal(const std::vector<Vec3>& poly) {
+  PolygonCornerNormals cn;
+  polygon_corner_normals(poly, cn);
+  Vec3 s;
+  for (const Vec3& u : cn.normal) s += u;
+  return unit(s);
+}
 
 Vec3 corner_normal(const Mesh& m, CornerId c) {
   const FaceId f = m.face(c);
-  const uint32_t deg = m.degree(f);
-  if (deg < 3) return {};
-  auto pos = [&](CornerId x) { return m.position(m.vertex(x)); };
-  if (deg >= 4 && is_winged(pos(c), pos(m.next(c)), pos(m.prev(c)))) {
-    // Search forward and backward alternately for the nearest non-winged corner.
-    CornerId fwd = c, bwd = c;
-    for (uint32_t i = 0; i < deg / 2 + 1; ++i) {
-      fwd = m.next(fwd);
-      if (!is_winged(pos(fwd), pos(m.next(fwd)), pos(m.prev(fwd)))) return corner_normal(m, fwd);
-      bwd = m.prev(bwd);
-      if (!is_winged(pos(bwd), pos(m.next(bwd)), pos(m.prev(bwd)))) return corner_normal(m, bwd);
-    }
-    return {};
-  }
-  Vec3 u = raw_corner_normal(m, c);
-  if (deg >= 4) {
-    const Vec3 p = pos(c), a = pos(m.next(c)), b = pos(m.prev(c));
-    const Vec3 dir = unit(a - p) + unit(b - p);
-    const std::vector<Vec3> poly = face_positions(m, f);
-    double scale = 0;
-    for (const Vec3& q : poly) scale = std::max(scale, distance(q, p));
-    const Vec3 probe = p + unit(dir) * (scale * 1e-4);
-    if (!inside_polygon(poly, probe, newell(poly))) u = -u;
-  }
-  return u;
+  if (m.degree(f) < 3) return {};
+  PolygonCornerNormals cn;
+  polygon_corner_normals(face_positions(m, f), cn);
+  uint32_t k = 0;
+  for (CornerId x = m.first_corner(f); x != c; x = m.next(x)) ++k;
+  return cn.normal[k];
 }
 
-Vec3 face_normal(const Mesh& m, FaceId f) {
-  Vec3 s;
-  for (CornerId c : m.face_corners(f)) s += corner_normal(m, c);
-  return unit(s);
-}
+Vec3 face_normal(const Mesh& m, FaceId f) { return polygon_normal(face_positions(m, f)); }
 
 Vec3 vertex_normal(const Mesh& m, VertexId v) {
   if (m.is_point_sphere(v)) return {};
@@ -121,7 +164,7 @@ Vec3 vertex_normal(const Mesh& m, VertexId v) {
   return unit(s);
 }
 
-double face_area(const Mesh& m, FaceId f) { return 0.5 * length(newell(face_positions(m, f))); }
+double face_area(const Mesh& m, FaceId f) { return 0.5 * length(newell_normal(face_positions(m, f))); }
 
 double signed_volume(const Mesh& m) {
   double vol = 0;

@@ -1,5 +1,6 @@
 #pragma once
 // Geometric quantities of docs/operators.md section 0.3, shared by every operator.
+#include <cstdint>
 #include <vector>
 
 #include "dlfl/mesh.h"
@@ -19,6 +20,20 @@ Vec3 corner_normal(const Mesh& m, CornerId c);
 Vec3 face_normal(const Mesh& m, FaceId f);
 // Mean of the corner normals of all corners at v, normalised (zero for a point-sphere).
 Vec3 vertex_normal(const Mesh& m, VertexId v);
+
+// The same rules on a polygon given by its points, for code that works on copies of
+// positions (whole-mesh schemes): the corner normal of every corner, and which corners
+// are concave / winged (faces of >= 4 corners only). The arrays are resized to the
+// polygon's size; reusing them across faces avoids allocation.
+struct PolygonCornerNormals {
+  std::vector<Vec3> normal;
+  std::vector<uint8_t> concave, winged;
+};
+void polygon_corner_normals(const std::vector<Vec3>& poly, PolygonCornerNormals& out);
+// Normalised mean of the polygon's corner normals (the face normal of section 0.3).
+Vec3 polygon_normal(const std::vector<Vec3>& poly);
+// Newell's normal: twice the vector area of the polygon.
+Vec3 newell_normal(const std::vector<Vec3>& poly);
 
 // Positions of a face's corners in order.
 std::vector<Vec3> face_positions(const Mesh& m, FaceId f);

@@ -151,104 +151,11 @@ Mesh finish_scheme(Output&& out, const DenseMesh& d) {
   return build_corner_mesh(std::move(in), /*check=*/false);
 }
 
-namespace {
-
-// Even-odd test of q against the polygon projected on the axis plane most
-// orthogonal to n (docs/operators.md 0.3).
-bool inside_polygon(const std::vector<Vec3>& poly, const Vec3& q, const Vec3& n) {
-  int drop = 0;
-  if (std::fabs(n.y) > std::fabs(n[drop])) drop = 1;
-  if (std::fabs(n.z) > std::fabs(n[drop])) drop = 2;
-  const int i0 = drop == 0 ? 1 : 0, i1 = drop == 2 ? 1 : 2;
-  bool in = false;
-  const size_t k = poly.size();
-  for (size_t i = 0, j = k - 1; i < k; j = i++) {
-    const double xi = poly[i][i0], yi = poly[i][i1], xj = poly[j][i0], yj = poly[j][i1];
-    if ((yi > q[i1]) != (yj > q[i1]) && q[i0] < (xj - xi) * (q[i1] - yi) / (yj - yi) + xi) in = !in;
-  }
-  return in;
-}
-
-Vec3 newell(const std::vector<Vec3>& p) {
-  Vec3 n;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Vec3& a = p[i];
-    const Vec3& b = p[(i + 1) % p.size()];
-    n.x += (a.y - b.y) * (a.z + b.z);
-    n.y += (a.z - b.z) * (a.x + b.x);
-    n.z += (a.x - b.x) * (a.y + b.y);
-  }
-  return n;
-}
-
-bool is_winged_at(const Vec3& p, const Vec3& a, const Vec3& b) { return length(unit(a - p) + unit(b - p)) < 1e-5; }
-
-}  // namespace
-
 void FaceCornerGeometry::compute(const DenseMesh& d, uint32_t f) {
   const uint32_t b = d.face_begin[f], n = d.degree(f);
-  normal.assign(n, Vec3{});
-  concave.assign(n, 0);
-  winged.assign(n, 0);
-  if (n < 3) return;
   poly.resize(n);
   for (uint32_t k = 0; k < n; ++k) poly[k] = d.pos[d.vt[b + k]];
-  const Vec3 nw = n >= 4 ? newell(poly) : Vec3{};
-  bool any_winged = false;
-  // A quad whose four turns, seen in the axis plane the concavity test projects on,
-  // all agree with the Newell normal is convex there: every probe of the test lies
-  // inside, so the ray casts can be skipped.
-  bool convex_quad = false;
-  if (n == 4) {
-    int drop = 0;
-    if (std::fabs(nw.y) > std::fabs(nw[drop])) drop = 1;
-    if (std::fabs(nw.z) > std::fabs(nw[drop])) drop = 2;
-    convex_quad = true;
-    for (uint32_t k = 0; k < 4 && convex_quad; ++k) {
-      const Vec3& p = poly[k];
-      convex_quad = cross(poly[(k + 1) % 4] - p, poly[(k + 3) % 4] - p)[drop] * nw[drop] > 0;
-    }
-  }
-  for (uint32_t k = 0; k < n; ++k) {
-    const Vec3& p = poly[k];
-    const Vec3& a = poly[k + 1 == n ? 0 : k + 1];
-    const Vec3& bb = poly[k == 0 ? n - 1 : k - 1];
-    if (n >= 4 && is_winged_at(p, a, bb)) {
-      winged[k] = 1;
-      any_winged = true;
-      continue;
-    }
-    Vec3 u = unit(cross(a - p, bb - p));
-    if (n >= 4 && !convex_quad) {
-      const Vec3 dir = unit(a - p) + unit(bb - p);
-      double scale = 0;
-      for (const Vec3& q : poly) scale = std::max(scale, distance(q, p));
-      const Vec3 probe = p + unit(dir) * (scale * 1e-4);
-      if (!inside_polygon(poly, probe, nw)) {
-        u = -u;
-        concave[k] = 1;
-      }
-    }
-    normal[k] = u;
-  }
-  if (!any_winged) return;
-  // Nearest non-winged corner, forward first, then backward, alternately.
-  for (uint32_t k = 0; k < n; ++k) {
-    if (!winged[k]) continue;
-    uint32_t fwd = k, bwd = k;
-    for (uint32_t i = 0; i < n / 2 + 1; ++i) {
-      fwd = fwd + 1 == n ? 0 : fwd + 1;
-      if (!winged[fwd]) {
-        normal[k] = normal[fwd];
-        break;
-      }
-      bwd = bwd == 0 ? n - 1 : bwd - 1;
-      if (!winged[bwd]) {
-        normal[k] = normal[bwd];
-        break;
-      }
-    }
-  }
+  polygon_corner_normals(poly, *this);
 }
 
 Vec3 FaceCornerGeometry::mean_normal() const {

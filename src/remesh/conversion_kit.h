@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "dlfl/builder.h"
+#include "dlfl/geometry.h"
 #include "dlfl/mesh.h"
 
 namespace topmod::conversion_kit {
@@ -91,10 +92,9 @@ Mesh finish_scheme(Output&& out, const DenseMesh& d);
 // corners flipped, winged corners take the nearest non-winged corner's normal.
 // The same rule as corner_normal() of dlfl/geometry.h, computed for a whole face
 // with reused buffers instead of one allocation per corner.
-struct FaceCornerGeometry {
-  std::vector<Vec3> normal;      // per corner of the face, in face order
-  std::vector<uint8_t> concave;  // faces of >= 4 corners only
-  std::vector<uint8_t> winged;   // faces of >= 4 corners only
+// The corner normals of one face (docs/operators.md 0.3, computed by the core's
+// polygon_corner_normals): normal, concave and winged per corner, in face order.
+struct FaceCornerGeometry : PolygonCornerNormals {
   std::vector<Vec3> poly;        // scratch: the face's positions
   void compute(const DenseMesh& d, uint32_t f);
   // Unnormalised mean of the corner normals (the "mean of stored corner normals").

@@ -19,6 +19,7 @@
 
 #include "dlfl/builder.h"
 #include "dlfl/errors.h"
+#include "dlfl/geometry.h"
 #include "dlfl/mesh.h"
 
 namespace topmod {
@@ -151,10 +152,8 @@ void copy_material_names(const RecordView& in, MeshArrays& out);
 
 namespace topmod {
 
-// The face normal of operators.md 0.3 for a polygon given by its points: the normalised
-// mean of its corner normals (concave corners flipped, winged corners taking their
-// nearest non-winged neighbour's normal), as face_normal() computes it for a face.
-Vec3 polygon_normal(const std::vector<Vec3>& poly);
+// polygon_normal() (the face normal of operators.md 0.3 for a polygon given by its
+// points) comes from dlfl/geometry.h.
 
 // Weights of the Doo-Sabin mask for an n-gon: w(n, 0) = 1/4 + 5/(4n),
 // w(n, k) = (3 + 2cos(2 pi k/n))/(4n) for the corner k steps away.
