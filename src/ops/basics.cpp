@@ -429,9 +429,6 @@ void transform(Mesh& m, const std::vector<VertexId>& vertices, const std::vector
 // ---- registry -----------------------------------------------------------------------------------
 
 void register_basic_operators(Registry& reg) {
-  using local::corner_param;
-  using local::param;
-  using local::ranged;
   auto add = [&](std::string name, std::string desc, std::vector<ParamSpec> params,
                  std::function<OperatorResult(Mesh&, const ParamValues&, const OperatorContext&)> run) {
     OperatorSpec s;

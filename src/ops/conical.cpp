@@ -491,8 +491,6 @@ void dual_convex_hull(Mesh& m) {
 // ---- registry ------------------------------------------------------------------------------------------
 
 void register_conical_operators(Registry& reg) {
-  using local::param;
-  using local::ranged;
   auto add = [&](std::string name, std::string desc, std::vector<ParamSpec> params,
                  std::function<OperatorResult(Mesh&, const ParamValues&, const OperatorContext&)> run) {
     OperatorSpec s;

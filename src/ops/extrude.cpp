@@ -584,8 +584,6 @@ OperatorResult collect(const std::vector<ExtrudeResult>& rs) {
 }  // namespace
 
 void register_extrusion_operators(Registry& reg) {
-  using local::param;
-  using local::ranged;
   auto add = [&](std::string name, std::string desc, std::vector<ParamSpec> params,
                  std::function<OperatorResult(Mesh&, const ParamValues&, const OperatorContext&)> run) {
     OperatorSpec s;

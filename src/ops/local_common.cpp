@@ -74,26 +74,4 @@ void check_int_range(const std::string& op, const std::string& param, long value
                    ".." + std::to_string(hi));
 }
 
-ParamSpec param(const std::string& name, ParamType t, const std::string& desc, const std::string& def, bool required) {
-  ParamSpec p;
-  p.name = name;
-  p.type = t;
-  p.description = desc;
-  p.default_value = def;
-  p.required = required;
-  return p;
-}
-ParamSpec ranged(const std::string& name, ParamType t, const std::string& desc, const std::string& def, double lo,
-                 double hi) {
-  ParamSpec p = param(name, t, desc, def);
-  p.min = lo;
-  p.max = hi;
-  return p;
-}
-ParamSpec corner_param(const std::string& name, const std::string& face_key, const std::string& desc) {
-  ParamSpec p = param(name, ParamType::Corner, desc, "", true);
-  p.face_key = face_key;
-  return p;
-}
-
 }  // namespace topmod::local

@@ -31,11 +31,6 @@ void require_vertices(const Mesh& m, const std::vector<VertexId>& vs, const std:
 void check_range(const std::string& op, const std::string& param, double value, double lo, double hi);
 void check_int_range(const std::string& op, const std::string& param, long value, long lo, long hi);
 
-// Registry shorthands.
-ParamSpec param(const std::string& name, ParamType t, const std::string& desc, const std::string& def = "",
-                bool required = false);
-ParamSpec ranged(const std::string& name, ParamType t, const std::string& desc, const std::string& def, double lo,
-                 double hi);
-ParamSpec corner_param(const std::string& name, const std::string& face_key, const std::string& desc);
+// Registry shorthands: param(), ranged() and corner_param() of ops/registry.h.
 
 }  // namespace topmod::local

@@ -383,35 +383,14 @@ Mesh make_torus(const TorusParams& p) {
 
 namespace {
 
-ParamSpec int_param(std::string name, std::string desc, long def, long lo, long hi) {
-  ParamSpec p;
-  p.name = std::move(name);
-  p.type = ParamType::Int;
-  p.description = std::move(desc);
-  p.default_value = std::to_string(def);
-  p.min = double(lo);
-  p.max = double(hi);
-  return p;
+ParamSpec int_param(const std::string& name, const std::string& desc, long def, long lo, long hi) {
+  return ranged(name, ParamType::Int, desc, std::to_string(def), double(lo), double(hi));
 }
-
-ParamSpec double_param(std::string name, std::string desc, std::string def, double lo, double hi) {
-  ParamSpec p;
-  p.name = std::move(name);
-  p.type = ParamType::Double;
-  p.description = std::move(desc);
-  p.default_value = std::move(def);
-  p.min = lo;
-  p.max = hi;
-  return p;
+ParamSpec double_param(const std::string& name, const std::string& desc, const std::string& def, double lo, double hi) {
+  return ranged(name, ParamType::Double, desc, def, lo, hi);
 }
-
-ParamSpec bool_param(std::string name, std::string desc, std::string def) {
-  ParamSpec p;
-  p.name = std::move(name);
-  p.type = ParamType::Bool;
-  p.description = std::move(desc);
-  p.default_value = std::move(def);
-  return p;
+ParamSpec bool_param(const std::string& name, const std::string& desc, const std::string& def) {
+  return param(name, ParamType::Bool, desc, def);
 }
 
 void add_primitive(Registry& reg, std::string name, std::string desc, std::vector<ParamSpec> params,

@@ -27,6 +27,31 @@ const char* param_type_name(ParamType t) {
   return "?";
 }
 
+ParamSpec param(const std::string& name, ParamType type, const std::string& description,
+                const std::string& default_value, bool required) {
+  ParamSpec p;
+  p.name = name;
+  p.type = type;
+  p.description = description;
+  p.default_value = default_value;
+  p.required = required;
+  return p;
+}
+
+ParamSpec ranged(const std::string& name, ParamType type, const std::string& description,
+                 const std::string& default_value, double min, double max) {
+  ParamSpec p = param(name, type, description, default_value);
+  p.min = min;
+  p.max = max;
+  return p;
+}
+
+ParamSpec corner_param(const std::string& name, const std::string& face_key, const std::string& description) {
+  ParamSpec p = param(name, ParamType::Corner, description, "", true);
+  p.face_key = face_key;
+  return p;
+}
+
 // ---- ParamValues -----------------------------------------------------------------------
 
 const ParamValue& ParamValues::at(const std::string& name) const {
@@ -452,15 +477,6 @@ std::string describe_registry(const Registry& reg, bool json) {
 // ---- the core operators ------------------------------------------------------------------------
 
 void register_core_operators(Registry& reg) {
-  auto param = [](std::string name, ParamType t, std::string desc, std::string def = "", bool required = false) {
-    ParamSpec p;
-    p.name = std::move(name);
-    p.type = t;
-    p.description = std::move(desc);
-    p.default_value = std::move(def);
-    p.required = required;
-    return p;
-  };
   {
     OperatorSpec s;
     s.name = "create-vertex";
@@ -499,10 +515,8 @@ void register_core_operators(Registry& reg) {
     s.name = "insert-edge";
     s.category = "Core";
     s.description = "Insert an edge between two corners: splits a face or merges two (a handle or a join)";
-    ParamSpec c1 = param("c1", ParamType::Corner, "first corner: corner c1 of face f1", "", true);
-    c1.face_key = "f1";
-    ParamSpec c2 = param("c2", ParamType::Corner, "second corner: corner c2 of face f2", "", true);
-    c2.face_key = "f2";
+    ParamSpec c1 = corner_param("c1", "f1", "first corner: corner c1 of face f1");
+    ParamSpec c2 = corner_param("c2", "f2", "second corner: corner c2 of face f2");
     s.params = {c1, c2};
     s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
       auto r = m.insert_edge(v.get_corner("c1").corner, v.get_corner("c2").corner);

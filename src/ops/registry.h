@@ -48,6 +48,16 @@ struct ParamSpec {
   bool scalar_ok = false;         // Vec3 accepts a single number
 };
 
+// Short constructors for the registration tables of every operator family.
+struct ParamSpec;
+ParamSpec param(const std::string& name, ParamType type, const std::string& description,
+                const std::string& default_value = "", bool required = false);
+// An Int, Double or Vec3 parameter with its inclusive range.
+ParamSpec ranged(const std::string& name, ParamType type, const std::string& description,
+                 const std::string& default_value, double min, double max);
+// A required corner picked as `face_key`=face, `name`=corner.
+ParamSpec corner_param(const std::string& name, const std::string& face_key, const std::string& description);
+
 // A corner picked as (face, index of the corner walking the face from its first corner).
 struct CornerPick {
   FaceId face;

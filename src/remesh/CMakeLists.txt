@@ -13,6 +13,7 @@ add_library(topmod_remesh STATIC
   truncation.cpp
   triangulation.cpp
   remesh_operators.cpp
+  scheme_registry.cpp
 )
 target_link_libraries(topmod_remesh PUBLIC topmod_ops)
 topmod_warnings(topmod_remesh)

@@ -8,58 +8,21 @@
 #include "remesh/conversion.h"
 #include "remesh/misc_schemes.h"
 #include "remesh/preservation.h"
+#include "remesh/scheme_registry.h"
 
 namespace topmod {
 
 namespace {
 
 ParamSpec real_param(const std::string& name, const std::string& desc, double def, double lo, double hi) {
-  ParamSpec p;
-  p.name = name;
-  p.type = ParamType::Double;
-  p.description = desc;
   std::ostringstream o;
   o << def;
-  p.default_value = o.str();
-  p.min = lo;
-  p.max = hi;
-  return p;
+  return ranged(name, ParamType::Double, desc, o.str(), lo, hi);
 }
-
-ParamSpec levels_param() {
-  // Built through real_param: assigning the one-character literal directly trips a
-  // GCC 12 -Wrestrict false positive.
-  ParamSpec p = real_param("levels", "how many times the scheme is applied", 1.0, 1.0, 10.0);
-  p.type = ParamType::Int;
-  return p;
-}
-
-using Step = std::function<Mesh(const Mesh&, const ParamValues&)>;
 
 void add_scheme(Registry& reg, const std::string& name, const std::string& group, const std::string& desc,
-                std::vector<ParamSpec> params, Step step, std::vector<std::string> aliases = {}) {
-  OperatorSpec s;
-  s.name = name;
-  s.category = "Remeshing";
-  s.group = group;
-  s.description = desc;
-  s.params = std::move(params);
-  s.params.push_back(levels_param());
-  s.aliases = std::move(aliases);
-  s.run = [step](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
-    const long levels = v.get_int("levels");
-    for (long i = 0; i < levels; ++i) {
-      ctx.report(double(i) / double(levels));
-      m = step(m, v);
-    }
-    ctx.report(1.0);
-    OperatorResult r;
-    std::ostringstream o;
-    o << m.num_vertices() << " vertices, " << m.num_edges() << " edges, " << m.num_faces() << " faces";
-    r.message = o.str();
-    return r;
-  };
-  reg.add(std::move(s));
+                std::vector<ParamSpec> params, RemeshScheme step, std::vector<std::string> aliases = {}) {
+  add_remesh_scheme(reg, name, group, desc, std::move(params), std::move(step), std::move(aliases));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include "remesh/dual.h"
 #include "remesh/face_copy.h"
+#include "remesh/scheme_registry.h"
 #include "remesh/subdivision.h"
 #include "remesh/triangulation.h"
 #include "remesh/truncation.h"
@@ -12,54 +13,17 @@ namespace topmod {
 
 namespace {
 
-ParamSpec number(std::string name, ParamType type, std::string desc, std::string def, double lo, double hi) {
-  ParamSpec p;
-  p.name = std::move(name);
-  p.type = type;
-  p.description = std::move(desc);
-  p.default_value = std::move(def);
-  p.min = lo;
-  p.max = hi;
-  return p;
+ParamSpec number(const std::string& name, ParamType type, const std::string& desc, const std::string& def, double lo,
+                 double hi) {
+  return ranged(name, type, desc, def, lo, hi);
+}
+ParamSpec flag(const std::string& name, const std::string& desc, const std::string& def) {
+  return param(name, ParamType::Bool, desc, def);
 }
 
-ParamSpec flag(std::string name, std::string desc, std::string def) {
-  ParamSpec p;
-  p.name = std::move(name);
-  p.type = ParamType::Bool;
-  p.description = std::move(desc);
-  p.default_value = std::move(def);
-  return p;
-}
-
-using Scheme = std::function<Mesh(const Mesh&, const ParamValues&)>;
-
-void add(Registry& reg, std::string name, std::string group, std::string desc, std::vector<ParamSpec> params,
-         Scheme scheme, std::vector<std::string> aliases = {}) {
-  OperatorSpec s;
-  s.name = std::move(name);
-  s.category = "Remeshing";
-  s.group = std::move(group);
-  s.description = std::move(desc);
-  params.insert(params.begin(),
-                number("levels", ParamType::Int, "how many times to apply the scheme", "1", 1, 10));
-  s.params = std::move(params);
-  s.aliases = std::move(aliases);
-  s.run = [scheme](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
-    const long levels = v.get_int("levels");
-    Mesh cur = m;
-    for (long i = 0; i < levels; ++i) {
-      ctx.report(double(i) / double(levels));
-      cur = scheme(cur, v);
-    }
-    ctx.report(1.0);
-    m = std::move(cur);
-    OperatorResult r;
-    r.message = std::to_string(m.num_vertices()) + " vertices, " + std::to_string(m.num_edges()) + " edges, " +
-                std::to_string(m.num_faces()) + " faces";
-    return r;
-  };
-  reg.add(std::move(s));
+void add(Registry& reg, const std::string& name, const std::string& group, const std::string& desc,
+         std::vector<ParamSpec> params, RemeshScheme scheme, std::vector<std::string> aliases = {}) {
+  add_remesh_scheme(reg, name, group, desc, std::move(params), std::move(scheme), std::move(aliases));
 }
 
 }  // namespace

@@ -50,16 +50,18 @@ TEST(ConversionRegistry, EveryEntryHasItsGroupParametersAndLevels) {
     ASSERT_NE(s, nullptr);
     EXPECT_EQ(s->category, "Remeshing");
     EXPECT_EQ(s->group, w.group);
+    // levels comes first (as for every remeshing scheme), then the scheme's own.
     ASSERT_EQ(s->params.size(), w.params.size() + 1);
     for (size_t i = 0; i < w.params.size(); ++i) {
       const auto& [name, def, lo, hi] = w.params[i];
-      EXPECT_EQ(s->params[i].name, name);
-      EXPECT_EQ(s->params[i].type, ParamType::Double);
-      EXPECT_DOUBLE_EQ(std::stod(s->params[i].default_value), def);
-      EXPECT_EQ(s->params[i].min, lo);
-      EXPECT_EQ(s->params[i].max, hi);
+      const ParamSpec& p = s->params[i + 1];
+      EXPECT_EQ(p.name, name);
+      EXPECT_EQ(p.type, ParamType::Double);
+      EXPECT_DOUBLE_EQ(std::stod(p.default_value), def);
+      EXPECT_EQ(p.min, lo);
+      EXPECT_EQ(p.max, hi);
     }
-    const ParamSpec& levels = s->params.back();
+    const ParamSpec& levels = s->params.front();
     EXPECT_EQ(levels.name, "levels");
     EXPECT_EQ(levels.type, ParamType::Int);
     EXPECT_EQ(levels.default_value, "1");

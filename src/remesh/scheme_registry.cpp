@@ -1,0 +1,34 @@
+#include "remesh/scheme_registry.h"
+
+namespace topmod {
+
+void add_remesh_scheme(Registry& reg, const std::string& name, const std::string& group,
+                       const std::string& description, std::vector<ParamSpec> params, RemeshScheme scheme,
+                       std::vector<std::string> aliases) {
+  OperatorSpec s;
+  s.name = name;
+  s.category = "Remeshing";
+  s.group = group;
+  s.description = description;
+  params.insert(params.begin(), ranged("levels", ParamType::Int, "how many times to apply the scheme", "1", 1, 10));
+  s.params = std::move(params);
+  s.aliases = std::move(aliases);
+  s.run = [scheme](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
+    const long levels = v.get_int("levels");
+    // Work on a copy so that a refusal or a cancel at any level leaves the mesh as it was.
+    Mesh cur = m;
+    for (long i = 0; i < levels; ++i) {
+      ctx.report(double(i) / double(levels));
+      cur = scheme(cur, v);
+    }
+    ctx.report(1.0);
+    m = std::move(cur);
+    OperatorResult r;
+    r.message = std::to_string(m.num_vertices()) + " vertices, " + std::to_string(m.num_edges()) + " edges, " +
+                std::to_string(m.num_faces()) + " faces";
+    return r;
+  };
+  reg.add(std::move(s));
+}
+
+}  // namespace topmod
