@@ -15,4 +15,4 @@ topmod_test(highgenus_tests
     multi_face_handle_test.cpp
     register_test.cpp
   LIBS ${HG_LIBS})
-target_compile_definitions(highgenus_tests PRIVATE TOPMOD_SHARED_ASSETS="${PROJECT_SOURCE_DIR}/../shared/assets-topmod")
+target_compile_definitions(highgenus_tests PRIVATE TOPMOD_ORIGINAL_ASSETS="${PROJECT_SOURCE_DIR}/assets/topmod")

@@ -52,7 +52,7 @@ TEST(AddHandle, OppositeCubeFacesMatchTheOriginalsFile) {
   auto r = add_handle(m, m.first_corner(top), below(m, m.first_corner(top), bottom));
   EXPECT_TRUE(valid_and_subdivides(m));
   EXPECT_EQ(counts(m), (Counts{44, 88, 44, 1, 1}));
-  const FileCounts orig = dlfl_counts(std::string(TOPMOD_SHARED_ASSETS) + "/dlfl/cube-connect_faces.dlfl");
+  const FileCounts orig = dlfl_counts(std::string(TOPMOD_ORIGINAL_ASSETS) + "/dlfl/cube-connect_faces.dlfl");
   EXPECT_EQ(orig.V, 44);
   EXPECT_EQ(long(m.num_vertices()), orig.V);
   EXPECT_EQ(long(m.num_edges()), orig.E);

@@ -19,7 +19,7 @@ TEST(Menger, CubeWithTheDefaultsMatchesTheOriginalsFile) {
   const MeshStats st = compute_stats(m);
   EXPECT_EQ(st.face_degrees.at(4), 72u);
   EXPECT_EQ(st.face_degrees.at(2), 12u);
-  const FileCounts orig = dlfl_counts(std::string(TOPMOD_SHARED_ASSETS) + "/dlfl/cube-menger.dlfl");
+  const FileCounts orig = dlfl_counts(std::string(TOPMOD_ORIGINAL_ASSETS) + "/dlfl/cube-menger.dlfl");
   EXPECT_EQ(long(m.num_vertices()), orig.V);
   EXPECT_EQ(long(m.num_edges()), orig.E);
   EXPECT_EQ(long(m.num_faces()), orig.F);

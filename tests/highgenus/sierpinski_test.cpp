@@ -28,7 +28,7 @@ TEST(Sierpinski, FirstLevelCounts) {
   Mesh tet = make_tetrahedron();
   sierpinski(tet);
   EXPECT_EQ(counts(tet), (Counts{10, 30, 16, 1, 3}));
-  const FileCounts orig = dlfl_counts(std::string(TOPMOD_SHARED_ASSETS) + "/dlfl/tetrahedron-sierpinski.dlfl");
+  const FileCounts orig = dlfl_counts(std::string(TOPMOD_ORIGINAL_ASSETS) + "/dlfl/tetrahedron-sierpinski.dlfl");
   EXPECT_EQ(long(tet.num_vertices()), orig.V);
   EXPECT_EQ(long(tet.num_edges()), orig.E);
   EXPECT_EQ(long(tet.num_faces()), orig.F);

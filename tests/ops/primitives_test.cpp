@@ -1,6 +1,6 @@
 // The primitives: exact counts, histograms, genus, validity, outward orientation and
 // vertex positions. Expected counts come from the formulas in ops/primitives.h and
-// agree with the original's sample meshes (../shared/assets-topmod, README table).
+// agree with the original's sample meshes (assets/topmod, its README table).
 #include <gtest/gtest.h>
 
 #include <algorithm>
