@@ -21,6 +21,14 @@ shots=(
   "doo-sabin|--primitive cube --op doo-sabin --op doo-sabin"
   "dual|--primitive soccer-ball --op dual"
   "torus-wire|--primitive torus"
+  "dodecahedron-frame|--primitive dodecahedron --op wireframe --op catmull-clark"
+  "sierpinski|--primitive tetrahedron --op sierpinski:levels=3"
+  "menger-sponge|--primitive cube --op menger-sponge:fractional=true,thickness=0.33 --op menger-sponge:fractional=true,thickness=0.33"
+  "add-handle-hermite|--primitive cube --op add-handle-hermite:f1=0,c1=0,f2=5,c2=0 --op catmull-clark"
+  "rind|--primitive soccer-ball --op rind-thickness:faces=0;5;10 --op catmull-clark"
+  "columns|--primitive octahedron --op columns --op doo-sabin"
+  "pentagonalization|--primitive cube --op catmull-clark --op pentagonalization"
+  "tile-texture|--primitive cube --op catmull-clark:levels=2 --op tile-texture:n=2"
 )
 for shot in "${shots[@]}"; do
   name=${shot%%|*}
