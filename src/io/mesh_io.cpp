@@ -1,6 +1,7 @@
 #include "io/mesh_io.h"
 
 #include "io/export.h"
+#include "io/write_common.h"
 
 #include <fcntl.h>
 #include <sys/mman.h>
@@ -111,46 +112,74 @@ std::string read_file(const std::string& path) {
   return data;
 }
 
-void write_file_atomically(const std::string& path, std::string_view contents) {
-  if (path.empty()) throw IoError("cannot write: no file name given");
-  if (path.back() == '/') throw IoError(path + ": is a folder, not a file");
-  // The temporary file lives beside the target so that rename() replaces it in one step.
-  static std::atomic<unsigned> counter{0};
-  std::string tmp;
-  int fd = -1;
-  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-    tmp = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST) throw IoError(path + ": cannot write: " + errno_text(errno));
-  }
-  if (fd < 0) throw IoError(path + ": cannot write: no free name for a temporary file");
-  // Keep the permissions of a file being replaced.
-  struct stat st {};
-  if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode)) ::fchmod(fd, st.st_mode & 07777);
-  const char* p = contents.data();
-  size_t left = contents.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int e = errno;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw IoError(path + ": cannot write: " + errno_text(e));
+namespace {
+
+// A temporary file beside the target (so that rename() replaces the target in one
+// step), removed again unless commit() renames it over the target.
+class TempFile {
+ public:
+  explicit TempFile(const std::string& path) : path_(path) {
+    if (path.empty()) throw IoError("cannot write: no file name given");
+    if (path.back() == '/') throw IoError(path + ": is a folder, not a file");
+    static std::atomic<unsigned> counter{0};
+    for (int attempt = 0; attempt < 100 && fd_ < 0; ++attempt) {
+      tmp_ = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+      fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+      if (fd_ < 0 && errno != EEXIST) throw IoError(path + ": cannot write: " + errno_text(errno));
     }
-    p += n;
-    left -= size_t(n);
+    if (fd_ < 0) throw IoError(path + ": cannot write: no free name for a temporary file");
+    // Keep the permissions of a file being replaced.
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode)) ::fchmod(fd_, st.st_mode & 07777);
   }
-  if (::close(fd) != 0) {
-    const int e = errno;
-    ::unlink(tmp.c_str());
-    throw IoError(path + ": cannot write: " + errno_text(e));
+  ~TempFile() {
+    if (fd_ >= 0) ::close(fd_);
+    if (!committed_) ::unlink(tmp_.c_str());
   }
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    ::unlink(tmp.c_str());
-    throw IoError(path + ": cannot replace the file: " + errno_text(e));
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+
+  void write(std::string_view data) {
+    const char* p = data.data();
+    size_t left = data.size();
+    while (left > 0) {
+      const ssize_t n = ::write(fd_, p, left);
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        throw IoError(path_ + ": cannot write: " + errno_text(errno));
+      }
+      p += n;
+      left -= size_t(n);
+    }
   }
+  void commit() {
+    const int fd = fd_;
+    fd_ = -1;
+    if (::close(fd) != 0) throw IoError(path_ + ": cannot write: " + errno_text(errno));
+    if (::rename(tmp_.c_str(), path_.c_str()) != 0) throw IoError(path_ + ": cannot replace the file: " + errno_text(errno));
+    committed_ = true;
+  }
+
+ private:
+  std::string path_, tmp_;
+  int fd_ = -1;
+  bool committed_ = false;
+};
+
+}  // namespace
+
+void write_file_atomically(const std::string& path, std::string_view contents) {
+  TempFile file(path);
+  file.write(contents);
+  file.commit();
+}
+
+void io_detail::write_file_atomically(const std::string& path, const std::function<void(io_detail::ChunkWriter&)>& produce) {
+  TempFile file(path);
+  io_detail::ChunkWriter out([&file](std::string_view chunk) { file.write(chunk); });
+  produce(out);
+  out.flush();
+  file.commit();
 }
 
 ReadResult read_mesh(const std::string& path, const ReadOptions& options) {
@@ -180,14 +209,22 @@ std::vector<std::string> write_mesh(const std::string& path, const Mesh& mesh, c
   const std::string ext = lower_extension(path);
   std::vector<std::string> warnings;
   std::string text;
-  if (ext == ".obj" && !options.texture_image.empty()) {
-    // A textured OBJ: its .mtl beside it first (io/export.h).
-    const std::string mtl = options.mtllib.empty() ? file_stem(path) + ".mtl" : options.mtllib;
-    if (!mesh.has_texcoords()) warnings.push_back("the mesh has no texture coordinates for the texture image");
-    write_file_atomically(folder_of(path).empty() ? mtl : folder_of(path) + "/" + mtl, write_mtl_text(mesh, options.texture_image));
-    text = write_obj_text(mesh, options, &warnings, mtl);
-  } else if (ext == ".obj") text = write_obj_text(mesh, options, &warnings, options.mtllib);
-  else if (ext == ".gltf" || ext == ".glb") text = write_gltf_bytes(mesh, options, ext == ".glb", folder_of(path), &warnings);
+  if (ext == ".obj") {
+    std::string mtllib = options.mtllib;
+    if (!options.texture_image.empty()) {
+      // A textured OBJ: its .mtl beside it first (io/export.h).
+      mtllib = options.mtllib.empty() ? file_stem(path) + ".mtl" : options.mtllib;
+      if (!mesh.has_texcoords()) warnings.push_back("the mesh has no texture coordinates for the texture image");
+      write_file_atomically(folder_of(path).empty() ? mtllib : folder_of(path) + "/" + mtllib,
+                            write_mtl_text(mesh, options.texture_image));
+    }
+    // Written as it is produced: the text never sits whole in memory.
+    io_detail::write_file_atomically(path, [&](io_detail::ChunkWriter& out) {
+      io_detail::write_obj(out, mesh, options, &warnings, mtllib);
+    });
+    for (std::string& w : warnings) w = path + ": " + w;
+    return warnings;
+  } else if (ext == ".gltf" || ext == ".glb") text = write_gltf_bytes(mesh, options, ext == ".glb", folder_of(path), &warnings);
   else if (ext == ".stl") text = write_stl_bytes(mesh, options.ascii, &warnings);
   else if (ext == ".ply") text = write_ply_bytes(mesh, options.ascii, &warnings);
   else if (ext == ".off") text = write_off_text(mesh, &warnings);

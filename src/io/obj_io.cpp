@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <unordered_map>
 
 #include "io/mesh_io.h"
@@ -289,12 +290,13 @@ struct ValueTable {
 
 }  // namespace
 
-std::string write_obj_text(const Mesh& mesh, const WriteOptions& options, std::vector<std::string>* warnings,
-                           const std::string& mtllib) {
-  if (warnings) add_exactness_warnings(mesh, "OBJ", *warnings);
+void io_detail::write_obj(ChunkWriter& out, const Mesh& mesh, const WriteOptions& options,
+                          std::vector<std::string>* warnings, const std::string& mtllib) {
   const VertexNumbers vnum(mesh);
   const bool tex = options.texcoords && mesh.has_texcoords();
   const bool nrm = options.normals && mesh.has_normals();
+  const std::vector<Mesh::FaceRecord>& faces = mesh.face_records();
+  const Mesh::CornerRecord* corners = mesh.corner_records().data();
 
   auto written = [&](FaceId f) { return !mesh.is_boundary(f) && !mesh.is_point_sphere(f); };
 
@@ -320,14 +322,16 @@ std::string write_obj_text(const Mesh& mesh, const WriteOptions& options, std::v
     }
   }
 
-  OutBuffer out(mesh.num_vertices() * 40 + mesh.num_corners() * 9 + mesh.num_faces() * 4 + 256);
   if (!mtllib.empty()) {
     out.append("mtllib ");
     out.append(mtllib);
     out.put_char('\n');
   }
-  for (VertexId v : mesh.vertices()) {
-    const Vec3& p = mesh.position(v);
+  const std::vector<Vec3>& positions = mesh.positions();
+  const std::vector<uint32_t>& vertex_corner = mesh.vertex_corner_records();
+  for (uint32_t v = 0; v < vertex_corner.size(); ++v) {
+    if (vertex_corner[v] == kNone) continue;
+    const Vec3& p = positions[v];
     char* c = out.room(3 * 32 + 8);
     *c++ = 'v';
     *c++ = ' ';
@@ -363,9 +367,17 @@ std::string write_obj_text(const Mesh& mesh, const WriteOptions& options, std::v
     *c++ = '\n';
     out.commit(c);
   }
+  // The check for what OBJ cannot carry rides on this pass over the faces (it needs
+  // every live face, the ones not written too).
+  std::optional<ExactnessScan> scan;
+  if (warnings) scan.emplace(mesh);
   // A textured OBJ names every face group's material, the default one too.
   uint32_t material = options.texture_image.empty() ? 0 : kNone;
-  for (FaceId f : mesh.faces()) {
+  for (uint32_t fi = 0; fi < faces.size(); ++fi) {
+    const Mesh::FaceRecord& fr = faces[fi];
+    if (fr.first == kNone) continue;
+    if (scan) scan->face(fi);
+    const FaceId f(fi);
     if (!written(f)) continue;
     if (mesh.material(f) != material) {
       material = mesh.material(f);
@@ -374,23 +386,45 @@ std::string write_obj_text(const Mesh& mesh, const WriteOptions& options, std::v
       out.put_char('\n');
     }
     out.put_char('f');
-    for (CornerId k : mesh.face_corners(f)) {
-      char* c = out.room(3 * 24 + 4);
-      *c++ = ' ';
-      c = format_uint(c, uint64_t(vnum[mesh.vertex(k)]) + 1);
-      if (tex || nrm) {
+    uint32_t k = fr.first;
+    if (!tex && !nrm) {
+      do {
+        char* c = out.room(16);
+        *c++ = ' ';
+        out.commit(format_index(c, vnum[corners[k].vertex] + 1));
+        k = corners[k].next;
+      } while (k != fr.first);
+    } else {
+      do {
+        char* c = out.room(3 * 12 + 4);
+        *c++ = ' ';
+        c = format_index(c, vnum[corners[k].vertex] + 1);
         *c++ = '/';
-        if (tex) c = format_uint(c, uint64_t(corner_vt[k.idx]) + 1);
+        if (tex) c = format_index(c, corner_vt[k] + 1);
         if (nrm) {
           *c++ = '/';
-          c = format_uint(c, uint64_t(corner_vn[k.idx]) + 1);
+          c = format_index(c, corner_vn[k] + 1);
         }
-      }
-      out.commit(c);
+        out.commit(c);
+        k = corners[k].next;
+      } while (k != fr.first);
     }
     out.put_char('\n');
   }
-  return out.take();
+  if (scan) add_exactness_warnings(scan->report(), "OBJ", *warnings);
+}
+
+std::string write_obj_text(const Mesh& mesh, const WriteOptions& options, std::vector<std::string>* warnings,
+                           const std::string& mtllib) {
+  // Room for the usual text (shortest numbers of up to 17 digits): reserving only
+  // claims address space; a mesh that needs more grows the string.
+  std::string text;
+  const bool attrs = (options.texcoords && mesh.has_texcoords()) || (options.normals && mesh.has_normals());
+  text.reserve(mesh.num_vertices() * 64 + mesh.num_corners() * (attrs ? 24 : 9) + mesh.num_faces() * 4 + 4096);
+  ChunkWriter out([&text](std::string_view chunk) { text.append(chunk); });
+  write_obj(out, mesh, options, warnings, mtllib);
+  out.flush();
+  return text;
 }
 
 }  // namespace topmod

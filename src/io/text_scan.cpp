@@ -1,6 +1,11 @@
 #include "io/text_scan.h"
 
+#include <array>
 #include <climits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace topmod::io_detail {
 
@@ -54,17 +59,119 @@ std::string_view checked_text(std::string_view text, const std::string& name, co
 
 namespace {
 
+constexpr std::array<uint64_t, 20> kPow10u = [] {
+  std::array<uint64_t, 20> t{};
+  t[0] = 1;
+  for (size_t i = 1; i < t.size(); ++i) t[i] = t[i - 1] * 10;
+  return t;
+}();
 
-constexpr char kPairs[] =
-    "0001020304050607080910111213141516171819202122232425262728293031323334353637383940414243444546474849"
-    "5051525354555657585960616263646566676869707172737475767778798081828384858687888990919293949596979899";
+// The decimal digit count of 0 < v < 10^19: from the bit length (1233 / 4096 ~ log10 2),
+// corrected by one compare.
+inline int digit_count(uint64_t v) {
+  const int approx = ((64 - __builtin_clzll(v)) * 1233) >> 12;
+  return approx + (v >= kPow10u[size_t(approx)] ? 1 : 0);
+}
 
-// Exactly `n` (even) digits of v, most significant first.
-inline void put_pairs(char* out, uint32_t v, int n) {
-  for (int i = n - 2; i >= 0; i -= 2) {
-    std::memcpy(out + i, kPairs + 2 * (v % 100), 2);
-    v /= 100;
+// Sixteen ASCII digits of v < 10^16, in order, as two little-endian words.
+struct Digits16 {
+  uint64_t a, b;
+};
+inline Digits16 ascii16(uint64_t v) {
+  const uint32_t high = uint32_t(v / 100000000), low = uint32_t(v % 100000000);
+#if defined(__SSE2__)
+  // ascii8's steps on all four 4-digit quarters at once, in 16-bit lanes (x / 100 =
+  // (x * 5243) >> 19, x / 10 = (x * 6554) >> 16 for the sizes here).
+  const uint64_t quarters = uint64_t(high / 10000) | (uint64_t(high % 10000) << 16) | (uint64_t(low / 10000) << 32) |
+                            (uint64_t(low % 10000) << 48);
+  const __m128i x = _mm_cvtsi64_si128(int64_t(quarters));
+  const __m128i h = _mm_srli_epi16(_mm_mulhi_epu16(x, _mm_set1_epi16(5243)), 3);
+  const __m128i pairs = _mm_unpacklo_epi16(h, _mm_sub_epi16(x, _mm_mullo_epi16(h, _mm_set1_epi16(100))));
+  const __m128i t = _mm_mulhi_epu16(pairs, _mm_set1_epi16(6554));
+  const __m128i o = _mm_sub_epi16(pairs, _mm_mullo_epi16(t, _mm_set1_epi16(10)));
+  const __m128i d = _mm_add_epi8(_mm_or_si128(t, _mm_slli_epi16(o, 8)), _mm_set1_epi8('0'));
+  return {uint64_t(_mm_cvtsi128_si64(d)), uint64_t(_mm_cvtsi128_si64(_mm_unpackhi_epi64(d, d)))};
+#else
+  return {ascii8(high), ascii8(low)};
+#endif
+}
+
+using u128 = unsigned __int128;
+
+// Per binary exponent e = -32..53 of a double in [2^e, 2^(e+1)): the decimal scale
+// s = ceil((52 - e) log10 2), which makes one unit in the last place 1 to 10 units
+// wide, and k = 54 - e - s, so that the value times 10^s is (4 m) * 5^s / 2^k for the
+// 53-bit mantissa m. s is 0..26, k is 1..60.
+struct Scale {
+  uint64_t pow5;
+  int s, k;
+};
+constexpr int kMinExponent = -32, kMaxExponent = 53;
+constexpr std::array<Scale, kMaxExponent - kMinExponent + 1> kScales = [] {
+  std::array<Scale, kMaxExponent - kMinExponent + 1> t{};
+  for (int e = kMinExponent; e <= kMaxExponent; ++e) {
+    const int n = 52 - e;
+    // (n * 78913) >> 18 = floor(n log10 2) for |n| < 1650; n log10 2 is an integer only for n = 0.
+    const int s = n == 0 ? 0 : ((n * 78913) >> 18) + 1;
+    uint64_t p = 1;
+    for (int i = 0; i < s; ++i) p *= 5;
+    t[size_t(e - kMinExponent)] = {p, s, 54 - e - s};
   }
+  return t;
+}();
+
+// The shortest decimal q * 10^exp10 that reads back as the positive finite double
+// with these bits, and of those the closest to it (an exact tie to the even q): the
+// digits std::to_chars prints. The interval of reals that read back as the double
+// (its bounds included when the mantissa is even: IEEE round-half-even on reading) is
+// scaled by 10^s to 1 to 10 units wide; then a multiple of ten inside it is the one
+// shorter candidate (the idea of Giulietti's Schubfach, 2020), and otherwise the
+// shortest are the integers inside, of which the one nearest the value is taken. For
+// 2^-32 <= value < 2^54 all this is exact in integers: the scaled value is one 128-bit
+// product, and the bounds differ from it by less than 5 * 2^k, so their fractions fit
+// 64 bits. False elsewhere, and in the rare case (a power of two, where the interval
+// is narrower) that no integer lies inside at this scale.
+bool shortest_decimal(uint64_t bits, uint64_t& q, int& exp10) {
+  const int e = int((bits >> 52) & 0x7ff) - 1023;
+  if (e < kMinExponent || e > kMaxExponent) return false;
+  const Scale& sc = kScales[size_t(e - kMinExponent)];
+  const int k = sc.k;
+  const uint64_t frac = bits & ((uint64_t(1) << 52) - 1);
+  const uint64_t m2 = frac | (uint64_t(1) << 52);
+  const bool accept_bounds = (m2 & 1) == 0;
+  // The value in quarter units in the last place, scaled: floor vr, fraction f / 2^k.
+  const u128 pv = u128(4 * m2) * sc.pow5;
+  const uint64_t vr = (uint64_t(pv) >> k) | (uint64_t(pv >> 64) << (64 - k));
+  const uint64_t below = (uint64_t(1) << k) - 1;
+  const uint64_t f = uint64_t(pv) & below;
+  // The bounds: half a unit above, half (a quarter below a power of two, where the gap
+  // below is half as big) below; as fractions over 2^k beside vr.
+  const uint64_t up = f + 2 * sc.pow5;
+  const int64_t down = int64_t(f) - int64_t(frac != 0 ? 2 * sc.pow5 : sc.pow5);
+  // The integers inside the interval: lo..hi.
+  const uint64_t hi = vr + (up >> k) - ((up & below) == 0 && !accept_bounds ? 1 : 0);
+  const uint64_t lo = vr + uint64_t(down >> k) + ((uint64_t(down) & below) == 0 && accept_bounds ? 0 : 1);
+  const uint64_t hi10 = hi / 10;
+  if (hi - hi10 * 10 <= hi - lo) {
+    // The one multiple of ten inside (the interval is narrower than 10), without the
+    // zeros it ends in: at most 16, removed 8, 4, 2, 1 at a time.
+    uint64_t r = hi10;
+    int j = 1;
+    if (r % 100000000 == 0) r /= 100000000, j += 8;
+    if (r % 10000 == 0) r /= 10000, j += 4;
+    if (r % 100 == 0) r /= 100, j += 2;
+    if (r % 10 == 0) r /= 10, j += 1;
+    q = r;
+    exp10 = j - sc.s;
+    return true;
+  }
+  if (lo > hi) return false;
+  // The integer nearest the value (a tie to even), kept inside.
+  const uint64_t half = uint64_t(1) << (k - 1);
+  const uint64_t nearest = vr + ((f > half || (f == half && (vr & 1))) ? 1 : 0);
+  q = std::min(std::max(nearest, lo), hi);
+  exp10 = -sc.s;
+  return true;
 }
 
 }  // namespace
@@ -93,63 +200,51 @@ char* format_double(char* out, double v) {
     *out = '0';
     return out + 1;
   }
-  const double a = std::fabs(v);
-  // Fast path: a value whose shortest round-trip form has at most 15 significant
-  // digits. Every decimal of at most 15 digits maps to a distinct double, so a
-  // 15-digit decimal m * 10^-s that parses back to v, stripped of trailing zeros, is
-  // the shortest form -- the digits std::to_chars would print.
-  if (a >= 1e-7 && a < 1e15) {
-    // The decimal exponent of the first digit, from the binary one (maybe one too low):
-    // floor(e2 * log10(2)) as 78913 / 2^18.
-    uint64_t bits;
-    std::memcpy(&bits, &a, 8);
-    const int e2 = int((bits >> 52) & 0x7ff) - 1023;
-    int x = (e2 * 78913) >> 18;
-    for (int attempt = 0; attempt < 3; ++attempt) {
-      const int s = 14 - x;
-      if (s > 22 || s < -22) break;
-      const double scaled = s >= 0 ? a * kPow10[s] : a / kPow10[-s];
-      const uint64_t m = uint64_t(scaled + 0.5);
-      if (m >= uint64_t(1e15)) {
-        ++x;
-        continue;
+  uint64_t bits;
+  std::memcpy(&bits, &v, 8);
+  uint64_t q;
+  int exp10;
+  if (shortest_decimal(bits & ~(uint64_t(1) << 63), q, exp10)) {
+    const int len = digit_count(q);  // <= 17
+    const int x = len - 1 + exp10;   // the decimal exponent of the first digit
+    // std::to_chars takes the shorter of fixed and scientific notation (fixed on a tie).
+    const int fixed_len = x >= len - 1 ? x + 1 : (x >= 0 ? len + 1 : len + 1 - x);
+    const int sci_len = len + (len > 1 ? 1 : 0) + 2 + (x >= 100 || x <= -100 ? 3 : 2);
+    if (fixed_len <= sci_len) {
+      // Every piece is stored straight into place, left to right, as fixed-size
+      // stores whose bytes past the number are overwritten by the next piece or lie
+      // beyond the end (within the 32 bytes; fixed notation here is at most 24).
+      // The digits, left-aligned to 17: the first, then sixteen as two words.
+      const uint64_t digits = q * kPow10u[size_t(17 - len)];
+      const uint64_t first = digits / 10000000000000000ull;
+      const Digits16 w = ascii16(digits - first * 10000000000000000ull);
+      char* p = out;
+      if (v < 0) *p++ = '-';
+      if (x < 0) {  // 0.000ddd: at most three zeros after the point when fixed is shorter
+        std::memcpy(p, "0.000000", 8);
+        p += 1 - x;
+        *p = char('0' + first);
+        std::memcpy(p + 1, &w.a, 8);
+        std::memcpy(p + 9, &w.b, 8);
+        return p + len;
       }
-      if (m < uint64_t(1e14)) {
-        --x;
-        continue;
+      if (x >= len - 1) {  // an integer: the digits, then zeros (x <= 16)
+        *p = char('0' + first);
+        std::memcpy(p + 1, &w.a, 8);
+        std::memcpy(p + 9, &w.b, 8);
+        return p + x + 1;
       }
-      const double back = s >= 0 ? double(m) / kPow10[s] : double(m) * kPow10[-s];
-      if (back != a) break;
-      char digits[16];
-      const uint32_t hi = uint32_t(m / 100000000), lo = uint32_t(m % 100000000);
-      digits[0] = char('0' + hi / 1000000);
-      put_pairs(digits + 1, hi % 1000000, 6);
-      put_pairs(digits + 7, lo, 8);
-      int len = 15;
-      while (digits[len - 1] == '0') --len;
-      // std::to_chars takes the shorter of fixed and scientific notation (fixed on a tie).
-      const int fixed_len = x >= len - 1 ? x + 1 : (x >= 0 ? len + 1 : len + 1 - x);
-      const int sci_len = len + (len > 1 ? 1 : 0) + 2 + (x >= 100 || x <= -100 ? 3 : 2);
-      if (fixed_len > sci_len) break;
-      if (v < 0) *out++ = '-';
-      if (x >= len - 1) {
-        std::memcpy(out, digits, size_t(len));
-        out += len;
-        for (int z = 0; z < x - len + 1; ++z) *out++ = '0';
-      } else if (x >= 0) {
-        std::memcpy(out, digits, size_t(x + 1));
-        out += x + 1;
-        *out++ = '.';
-        std::memcpy(out, digits + x + 1, size_t(len - x - 1));
-        out += len - x - 1;
-      } else {
-        *out++ = '0';
-        *out++ = '.';
-        for (int z = 0; z < -x - 1; ++z) *out++ = '0';
-        std::memcpy(out, digits, size_t(len));
-        out += len;
+      if (x < 8) {  // d.ddd with 1 to 8 digits before the point
+        *p = char('0' + first);
+        std::memcpy(p + 1, &w.a, 8);  // the integer part's other x digits are its first x bytes
+        p[x + 1] = '.';
+        // The digits after the point: the two words shifted down by x bytes.
+        const int shift = 8 * x;
+        const uint64_t fa = (w.a >> shift) | ((w.b << 1) << (63 - shift)), fb = w.b >> shift;
+        std::memcpy(p + x + 2, &fa, 8);
+        std::memcpy(p + x + 10, &fb, 8);
+        return p + len + 1;
       }
-      return out;
     }
   }
   return std::to_chars(out, out + 32, v).ptr;

@@ -167,10 +167,49 @@ inline bool Scanner::fast_decimal(const char*& cursor, const char* end, double& 
 
 
 // The shortest text that parses back to exactly the same double, in the notation
-// std::to_chars picks (C locale): the same characters as std::to_chars, faster for
-// the common numbers of up to 15 significant digits. -0 is written as 0. Needs 32 bytes.
+// std::to_chars picks (C locale): the same characters as std::to_chars, computed
+// exactly in 128-bit integers for 2^-36 <= |v| < 2^54 (all that mesh coordinates
+// usually hold) and by std::to_chars elsewhere. -0 is written as 0. Writes 32 bytes
+// (the number is at most 24 of them) and returns the end of the number.
 char* format_double(char* out, double v);
 inline char* format_uint(char* out, uint64_t v) { return std::to_chars(out, out + 24, v).ptr; }
+
+inline constexpr char kDigitPairs[] =
+    "0001020304050607080910111213141516171819202122232425262728293031323334353637383940414243444546474849"
+    "5051525354555657585960616263646566676869707172737475767778798081828384858687888990919293949596979899";
+
+// Eight ASCII digits of v < 10^8, the first in the lowest byte (so that one 8-byte
+// store writes them in order), computed in a register: the two 4-digit halves, then
+// the four 2-digit quarters, then the eight digits, each split by multiplying with a
+// scaled reciprocal (n / 100 = n * 5243 >> 19 for n < 43699, n / 10 = n * 103 >> 10
+// for n < 179), all lanes at once. (Assembling digits in memory and reading them back
+// in bigger pieces stalls the store-to-load forwarding instead.)
+inline uint64_t ascii8(uint32_t v) {
+  const uint64_t x = (v / 10000) | (uint64_t(v % 10000) << 32);
+  const uint64_t h = ((x * 5243) >> 19) & 0x0000007F0000007Full;
+  const uint64_t y = h | ((x - h * 100) << 16);
+  const uint64_t t = ((y * 103) >> 10) & 0x000F000F000F000Full;
+  return (t | ((y - t * 10) << 8)) + 0x3030303030303030ull;
+}
+
+// The decimal digits of v, as format_uint: writes 16 bytes, of which the digits are
+// the first 1 to 10, and returns their end.
+inline char* format_index(char* out, uint32_t v) {
+  static constexpr uint32_t pow10[10] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000, 1000000000};
+  // The digit count from the bit length (1233 / 4096 ~ log10 2), corrected by one compare.
+  const int approx = ((32 - __builtin_clz(v | 1)) * 1233) >> 12;
+  const int len = approx + ((v | 1) >= pow10[approx] ? 1 : 0);
+  if (len <= 8) {
+    const uint64_t w = ascii8(v) >> (8 * (8 - len));  // the leading zeros dropped
+    std::memcpy(out, &w, 8);
+  } else {
+    const uint32_t high = v / 100000000;  // 1..42
+    std::memcpy(out, kDigitPairs + 2 * high + (high < 10 ? 1 : 0), 2);
+    const uint64_t w = ascii8(v % 100000000);
+    std::memcpy(out + len - 8, &w, 8);
+  }
+  return out + len;
+}
 
 // A growing output buffer written through a raw cursor (no per-item allocation).
 class OutBuffer {

@@ -1,5 +1,7 @@
 #include "io/write_common.h"
 
+#include <cstring>
+
 namespace topmod::io_detail {
 
 VertexNumbers::VertexNumbers(const Mesh& m) {
@@ -9,36 +11,94 @@ VertexNumbers::VertexNumbers(const Mesh& m) {
   for (VertexId v : m.vertices()) table_[v.idx] = n++;
 }
 
-ExactnessReport exactness_report(const Mesh& m) {
-  ExactnessReport r;
-  for (FaceId f : m.faces()) {
-    if (m.is_point_sphere(f)) ++r.point_spheres;
-    else if (m.degree(f) == 2 && !m.is_boundary(f)) ++r.two_gons;
+ExactnessScan::ExactnessScan(const Mesh& m)
+    : m_(m), corners_(m.corner_records().data()), walked_((m.vertex_capacity() + 63) / 64, 0) {}
+
+void ExactnessScan::face(uint32_t f) {
+  const Mesh::FaceRecord& fr = m_.face_records()[f];
+  if (fr.size == 1 && corners_[fr.first].mate == Mesh::kNone) {
+    ++r_.point_spheres;
+    return;  // its vertex has no other corner and no edge
   }
-  // Around each vertex every edge shows up once (a self-loop twice): a neighbour met
-  // twice is a multi-edge. Counted from the lower-numbered end only.
-  std::vector<uint32_t> mark(m.vertex_capacity(), Mesh::kNone);
-  for (VertexId v : m.vertices()) {
-    if (m.is_point_sphere(v)) continue;
-    for (CornerId c : m.vertex_corners(v)) {
-      const VertexId w = m.vertex(m.next(c));
-      if (w == v) {
-        ++r.self_loops;  // both of its sides start here: counted twice, halved below
-        continue;
-      }
-      if (mark[w.idx] == v.idx) {
-        if (v.idx < w.idx) ++r.multi_edges;
+  if (fr.size == 2 && !m_.is_boundary(FaceId(f))) ++r_.two_gons;
+  uint32_t k = fr.first;
+  do {
+    const uint32_t v = corners_[k].vertex;
+    uint64_t& word = walked_[v >> 6];
+    const uint64_t bit = uint64_t(1) << (v & 63);
+    if (!(word & bit)) {
+      word |= bit;
+      walk(v, k);
+    }
+    k = corners_[k].next;
+  } while (k != fr.first);
+}
+
+// Around a vertex every edge shows up once as an outgoing side (a self-loop twice): a
+// neighbour met again is a multi-edge, counted from the lower-numbered end.
+void ExactnessScan::walk(uint32_t v, uint32_t start) {
+  constexpr int kLocal = 32;
+  uint32_t seen[kLocal];  // the higher-numbered neighbours met so far
+  int n = 0;
+  size_t self_loops = 0, multi_edges = 0;
+  uint32_t c = start;
+  do {
+    const Mesh::CornerRecord& cr = corners_[c];
+    const uint32_t w = corners_[cr.next].vertex;
+    if (w == v) {
+      ++self_loops;  // both of its sides start here: counted twice, halved in report()
+    } else if (v < w) {
+      bool again = false;
+      for (int i = 0; i < n; ++i) again |= seen[i] == w;
+      if (again) {
+        ++multi_edges;
+      } else if (n < kLocal) {
+        seen[n++] = w;
       } else {
-        mark[w.idx] = v.idx;
+        // A vertex of high valence: count it again with the mark array, in
+        // O(valence) instead of O(valence^2).
+        walk_with_marks(v, start);
+        return;
       }
     }
-  }
+    c = corners_[cr.prev].mate & Mesh::kIndexMask;  // next around v
+  } while (c != start);
+  r_.self_loops += self_loops;
+  r_.multi_edges += multi_edges;
+}
+
+void ExactnessScan::walk_with_marks(uint32_t v, uint32_t start) {
+  if (mark_.empty()) mark_.assign(m_.vertex_capacity(), Mesh::kNone);
+  uint32_t c = start;
+  do {
+    const Mesh::CornerRecord& cr = corners_[c];
+    const uint32_t w = corners_[cr.next].vertex;
+    if (w == v) {
+      ++r_.self_loops;
+    } else if (mark_[w] == v) {
+      if (v < w) ++r_.multi_edges;
+    } else {
+      mark_[w] = v;
+    }
+    c = corners_[cr.prev].mate & Mesh::kIndexMask;
+  } while (c != start);
+}
+
+ExactnessReport ExactnessScan::report() const {
+  ExactnessReport r = r_;
   r.self_loops /= 2;
   return r;
 }
 
-void add_exactness_warnings(const Mesh& m, const char* format, std::vector<std::string>& warnings) {
-  const ExactnessReport r = exactness_report(m);
+ExactnessReport exactness_report(const Mesh& m) {
+  ExactnessScan scan(m);
+  const std::vector<Mesh::FaceRecord>& faces = m.face_records();
+  for (uint32_t f = 0; f < faces.size(); ++f)
+    if (faces[f].first != Mesh::kNone) scan.face(f);
+  return scan.report();
+}
+
+void add_exactness_warnings(const ExactnessReport& r, const char* format, std::vector<std::string>& warnings) {
   std::string what;
   auto add = [&](size_t n, const char* one, const char* many) {
     if (!n) return;
@@ -52,6 +112,28 @@ void add_exactness_warnings(const Mesh& m, const char* format, std::vector<std::
   if (what.empty()) return;
   warnings.push_back(std::string(format) + " cannot hold this mesh exactly (" + what +
                      "): reading the file back drops or refuses them; save as .dlfl to keep them");
+}
+
+void add_exactness_warnings(const Mesh& m, const char* format, std::vector<std::string>& warnings) {
+  add_exactness_warnings(exactness_report(m), format, warnings);
+}
+
+ChunkWriter::ChunkWriter(Sink sink)
+    : sink_(std::move(sink)), buf_(new char[kChunk]), capacity_(kChunk), cur_(buf_.get()), end_(buf_.get() + kChunk) {}
+
+void ChunkWriter::flush() {
+  if (cur_ > buf_.get()) sink_(std::string_view(buf_.get(), size_t(cur_ - buf_.get())));
+  cur_ = buf_.get();
+}
+
+void ChunkWriter::make_room(size_t n) {
+  flush();
+  if (n > capacity_) {
+    buf_.reset(new char[n]);
+    capacity_ = n;
+    cur_ = buf_.get();
+  }
+  end_ = buf_.get() + capacity_;
 }
 
 }  // namespace topmod::io_detail

@@ -1,9 +1,14 @@
 #pragma once
 // Internal to src/io: what the writers share.
+#include <cstring>
+#include <functional>
+#include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dlfl/mesh.h"
+#include "io/mesh_io.h"
 
 namespace topmod::io_detail {
 
@@ -13,6 +18,7 @@ class VertexNumbers {
  public:
   explicit VertexNumbers(const Mesh& m);
   uint32_t operator[](VertexId v) const { return table_.empty() ? v.idx : table_[v.idx]; }
+  uint32_t operator[](uint32_t v) const { return table_.empty() ? v : table_[v]; }
 
  private:
   std::vector<uint32_t> table_;
@@ -25,5 +31,70 @@ struct ExactnessReport {
 };
 ExactnessReport exactness_report(const Mesh& m);
 void add_exactness_warnings(const Mesh& m, const char* format, std::vector<std::string>& warnings);
+void add_exactness_warnings(const ExactnessReport& r, const char* format, std::vector<std::string>& warnings);
+
+// exactness_report() one face at a time, so that a writer can fuse it with its own
+// pass over the faces (every live face must be given once, written or not). A
+// vertex's rotation is walked when its first corner in face order comes: the faces
+// the walk touches are then neighbours of the face at hand, which the writer has just
+// read or is about to, instead of a second pass over all the corners. Which vertices
+// were walked is one bit each, and a rotation's neighbours are compared in a small
+// local list (a per-vertex mark array only for vertices of high valence), so that
+// nothing bigger than the cache is looked up per corner.
+class ExactnessScan {
+ public:
+  explicit ExactnessScan(const Mesh& m);
+  void face(uint32_t f);
+  ExactnessReport report() const;
+
+ private:
+  void walk(uint32_t v, uint32_t start);
+  void walk_with_marks(uint32_t v, uint32_t start);
+  const Mesh& m_;
+  const Mesh::CornerRecord* corners_;
+  std::vector<uint64_t> walked_;  // per vertex slot: its rotation was walked
+  std::vector<uint32_t> mark_;    // per vertex slot, made on first need
+  ExactnessReport r_;
+};
+
+// Text produced through a small buffer that is handed on whenever it fills (appended
+// to a string, or written to a file): a large file never needs all of its text in
+// fresh memory at once, and the buffer stays in cache. room(n) takes any n.
+class ChunkWriter {
+ public:
+  using Sink = std::function<void(std::string_view)>;
+  static constexpr size_t kChunk = size_t(1) << 18;
+  explicit ChunkWriter(Sink sink);
+  char* room(size_t n) {
+    if (size_t(end_ - cur_) < n) make_room(n);
+    return cur_;
+  }
+  void commit(char* cursor) { cur_ = cursor; }
+  void append(std::string_view s) {
+    char* c = room(s.size());
+    std::memcpy(c, s.data(), s.size());
+    cur_ = c + s.size();
+  }
+  void put_char(char ch) { *room(1) = ch, ++cur_; }
+  // Hands on what is buffered.
+  void flush();
+
+ private:
+  void make_room(size_t n);
+  Sink sink_;
+  std::unique_ptr<char[]> buf_;
+  size_t capacity_;
+  char* cur_;
+  char* end_;
+};
+
+// The OBJ text of write_obj_text, produced into `out` (finish with out.flush()).
+void write_obj(ChunkWriter& out, const Mesh& mesh, const WriteOptions& options, std::vector<std::string>* warnings,
+               const std::string& mtllib);
+
+// write_file_atomically with the contents produced by `produce` as they are written:
+// the temporary file gets each chunk in turn and is renamed over `path` once
+// `produce` returns; on any error (or exception from `produce`) it is removed.
+void write_file_atomically(const std::string& path, const std::function<void(ChunkWriter&)>& produce);
 
 }  // namespace topmod::io_detail
