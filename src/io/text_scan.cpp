@@ -3,9 +3,6 @@
 #include <array>
 #include <climits>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace topmod::io_detail {
 
@@ -77,24 +74,7 @@ inline int digit_count(uint64_t v) {
 struct Digits16 {
   uint64_t a, b;
 };
-inline Digits16 ascii16(uint64_t v) {
-  const uint32_t high = uint32_t(v / 100000000), low = uint32_t(v % 100000000);
-#if defined(__SSE2__)
-  // ascii8's steps on all four 4-digit quarters at once, in 16-bit lanes (x / 100 =
-  // (x * 5243) >> 19, x / 10 = (x * 6554) >> 16 for the sizes here).
-  const uint64_t quarters = uint64_t(high / 10000) | (uint64_t(high % 10000) << 16) | (uint64_t(low / 10000) << 32) |
-                            (uint64_t(low % 10000) << 48);
-  const __m128i x = _mm_cvtsi64_si128(int64_t(quarters));
-  const __m128i h = _mm_srli_epi16(_mm_mulhi_epu16(x, _mm_set1_epi16(5243)), 3);
-  const __m128i pairs = _mm_unpacklo_epi16(h, _mm_sub_epi16(x, _mm_mullo_epi16(h, _mm_set1_epi16(100))));
-  const __m128i t = _mm_mulhi_epu16(pairs, _mm_set1_epi16(6554));
-  const __m128i o = _mm_sub_epi16(pairs, _mm_mullo_epi16(t, _mm_set1_epi16(10)));
-  const __m128i d = _mm_add_epi8(_mm_or_si128(t, _mm_slli_epi16(o, 8)), _mm_set1_epi8('0'));
-  return {uint64_t(_mm_cvtsi128_si64(d)), uint64_t(_mm_cvtsi128_si64(_mm_unpackhi_epi64(d, d)))};
-#else
-  return {ascii8(high), ascii8(low)};
-#endif
-}
+inline Digits16 ascii16(uint64_t v) { return {ascii8(uint32_t(v / 100000000)), ascii8(uint32_t(v % 100000000))}; }
 
 using u128 = unsigned __int128;
 

@@ -3,6 +3,7 @@
 // memory and scanned in place: lines are views into that buffer and numbers are
 // parsed with std::from_chars, so reading allocates nothing per line.
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -178,19 +179,20 @@ inline constexpr char kDigitPairs[] =
     "0001020304050607080910111213141516171819202122232425262728293031323334353637383940414243444546474849"
     "5051525354555657585960616263646566676869707172737475767778798081828384858687888990919293949596979899";
 
-// Eight ASCII digits of v < 10^8, the first in the lowest byte (so that one 8-byte
-// store writes them in order), computed in a register: the two 4-digit halves, then
-// the four 2-digit quarters, then the eight digits, each split by multiplying with a
-// scaled reciprocal (n / 100 = n * 5243 >> 19 for n < 43699, n / 10 = n * 103 >> 10
-// for n < 179), all lanes at once. (Assembling digits in memory and reading them back
-// in bigger pieces stalls the store-to-load forwarding instead.)
-inline uint64_t ascii8(uint32_t v) {
-  const uint64_t x = (v / 10000) | (uint64_t(v % 10000) << 32);
-  const uint64_t h = ((x * 5243) >> 19) & 0x0000007F0000007Full;
-  const uint64_t y = h | ((x - h * 100) << 16);
-  const uint64_t t = ((y * 103) >> 10) & 0x000F000F000F000Full;
-  return (t | ((y - t * 10) << 8)) + 0x3030303030303030ull;
-}
+// The four ASCII digits of every i < 10^4 (with leading zeros), the first in the
+// lowest byte, so that digits are put together in registers and stored as whole
+// words: building them in memory a byte pair at a time and reading them back in
+// bigger pieces stalls the store-to-load forwarding. (40 KB, read-only.)
+inline constexpr std::array<uint32_t, 10000> kFourDigits = [] {
+  std::array<uint32_t, 10000> t{};
+  for (uint32_t i = 0; i < 10000; ++i)
+    t[i] = uint32_t('0' + i / 1000) | uint32_t('0' + i / 100 % 10) << 8 | uint32_t('0' + i / 10 % 10) << 16 |
+           uint32_t('0' + i % 10) << 24;
+  return t;
+}();
+
+// Eight ASCII digits of v < 10^8, the first in the lowest byte.
+inline uint64_t ascii8(uint32_t v) { return uint64_t(kFourDigits[v / 10000]) | uint64_t(kFourDigits[v % 10000]) << 32; }
 
 // The decimal digits of v, as format_uint: writes 16 bytes, of which the digits are
 // the first 1 to 10, and returns their end.

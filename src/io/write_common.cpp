@@ -1,5 +1,6 @@
 #include "io/write_common.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace topmod::io_detail {
@@ -12,7 +13,18 @@ VertexNumbers::VertexNumbers(const Mesh& m) {
 }
 
 ExactnessScan::ExactnessScan(const Mesh& m)
-    : m_(m), corners_(m.corner_records().data()), walked_((m.vertex_capacity() + 63) / 64, 0) {}
+    : m_(m), corners_(m.corner_records().data()), higher_(m.vertex_capacity(), 0) {}
+
+namespace {
+// 0..14 from a vertex number. Not linear in it (a multiply, a shift-xor, a multiply),
+// so that neighbours at fixed offsets (rows of a grid) do not collide systematically.
+inline uint32_t hash15(uint32_t w) {
+  uint32_t r = w * 0x9E3779B1u;
+  r ^= r >> 15;
+  return uint32_t((uint64_t(r * 0x2C1B3C6Du) * 15) >> 32);
+}
+constexpr uint16_t kDone = 0x8000;
+}  // namespace
 
 void ExactnessScan::face(uint32_t f) {
   const Mesh::FaceRecord& fr = m_.face_records()[f];
@@ -21,72 +33,69 @@ void ExactnessScan::face(uint32_t f) {
     return;  // its vertex has no other corner and no edge
   }
   if (fr.size == 2 && !m_.is_boundary(FaceId(f))) ++r_.two_gons;
-  uint32_t k = fr.first;
+  uint32_t k = fr.first, v = corners_[k].vertex;
   do {
-    const uint32_t v = corners_[k].vertex;
-    uint64_t& word = walked_[v >> 6];
-    const uint64_t bit = uint64_t(1) << (v & 63);
-    if (!(word & bit)) {
-      word |= bit;
-      walk(v, k);
+    const uint32_t next = corners_[k].next, w = corners_[next].vertex;
+    if (v < w) {
+      uint16_t& h = higher_[v];
+      const uint16_t bit = uint16_t(1u << hash15(w));
+      if (!(h & (bit | kDone))) {
+        h = uint16_t(h | bit);
+      } else if (!(h & kDone)) {
+        r_.multi_edges += repeats_around(v, k);
+        h = kDone;
+      }
+    } else if (v == w) {
+      ++self_loop_sides_;  // both sides of a self-loop start at its vertex: halved in report()
     }
-    k = corners_[k].next;
+    k = next;
+    v = w;
   } while (k != fr.first);
 }
 
-// Around a vertex every edge shows up once as an outgoing side (a self-loop twice): a
-// neighbour met again is a multi-edge, counted from the lower-numbered end.
-void ExactnessScan::walk(uint32_t v, uint32_t start) {
+// Around a vertex every edge shows up once as an outgoing side: a higher-numbered
+// neighbour met again is a multi-edge (counted from the lower-numbered end).
+size_t ExactnessScan::repeats_around(uint32_t v, uint32_t start) {
   constexpr int kLocal = 32;
   uint32_t seen[kLocal];  // the higher-numbered neighbours met so far
   int n = 0;
-  size_t self_loops = 0, multi_edges = 0;
+  size_t repeats = 0;
   uint32_t c = start;
   do {
     const Mesh::CornerRecord& cr = corners_[c];
     const uint32_t w = corners_[cr.next].vertex;
-    if (w == v) {
-      ++self_loops;  // both of its sides start here: counted twice, halved in report()
-    } else if (v < w) {
+    if (v < w) {
       bool again = false;
       for (int i = 0; i < n; ++i) again |= seen[i] == w;
       if (again) {
-        ++multi_edges;
+        ++repeats;
       } else if (n < kLocal) {
         seen[n++] = w;
       } else {
-        // A vertex of high valence: count it again with the mark array, in
-        // O(valence) instead of O(valence^2).
-        walk_with_marks(v, start);
-        return;
+        break;  // a vertex of high valence: O(valence) with the mark array below
       }
     }
     c = corners_[cr.prev].mate & Mesh::kIndexMask;  // next around v
   } while (c != start);
-  r_.self_loops += self_loops;
-  r_.multi_edges += multi_edges;
-}
-
-void ExactnessScan::walk_with_marks(uint32_t v, uint32_t start) {
+  if (n < kLocal) return repeats;
   if (mark_.empty()) mark_.assign(m_.vertex_capacity(), Mesh::kNone);
-  uint32_t c = start;
+  repeats = 0;
+  c = start;
   do {
     const Mesh::CornerRecord& cr = corners_[c];
     const uint32_t w = corners_[cr.next].vertex;
-    if (w == v) {
-      ++r_.self_loops;
-    } else if (mark_[w] == v) {
-      if (v < w) ++r_.multi_edges;
-    } else {
-      mark_[w] = v;
+    if (v < w) {
+      if (mark_[w] == v) ++repeats;
+      else mark_[w] = v;
     }
     c = corners_[cr.prev].mate & Mesh::kIndexMask;
   } while (c != start);
+  return repeats;
 }
 
 ExactnessReport ExactnessScan::report() const {
   ExactnessReport r = r_;
-  r.self_loops /= 2;
+  r.self_loops = self_loop_sides_ / 2;
   return r;
 }
 

@@ -34,13 +34,13 @@ void add_exactness_warnings(const Mesh& m, const char* format, std::vector<std::
 void add_exactness_warnings(const ExactnessReport& r, const char* format, std::vector<std::string>& warnings);
 
 // exactness_report() one face at a time, so that a writer can fuse it with its own
-// pass over the faces (every live face must be given once, written or not). A
-// vertex's rotation is walked when its first corner in face order comes: the faces
-// the walk touches are then neighbours of the face at hand, which the writer has just
-// read or is about to, instead of a second pass over all the corners. Which vertices
-// were walked is one bit each, and a rotation's neighbours are compared in a small
-// local list (a per-vertex mark array only for vertices of high valence), so that
-// nothing bigger than the cache is looked up per corner.
+// pass over the faces (every live face must be given once, written or not; the face's
+// corner records are then read once for both). Self-loops are seen side by side. For
+// multi-edges each vertex keeps a 15-bit set of a hash of the higher-numbered vertices
+// its sides reach: a side whose bit is already set (a repeat, or a hash collision)
+// has the vertex's rotation walked at once (its faces are neighbours of the face at
+// hand, so in cache) and the vertex marked done. So most rotations are never walked,
+// and a side looks up nothing but its own vertex's two bytes.
 class ExactnessScan {
  public:
   explicit ExactnessScan(const Mesh& m);
@@ -48,12 +48,12 @@ class ExactnessScan {
   ExactnessReport report() const;
 
  private:
-  void walk(uint32_t v, uint32_t start);
-  void walk_with_marks(uint32_t v, uint32_t start);
+  size_t repeats_around(uint32_t v, uint32_t start);
   const Mesh& m_;
   const Mesh::CornerRecord* corners_;
-  std::vector<uint64_t> walked_;  // per vertex slot: its rotation was walked
+  std::vector<uint16_t> higher_;  // per vertex slot: bits 0-14 the hash set, bit 15 done
   std::vector<uint32_t> mark_;    // per vertex slot, made on first need
+  size_t self_loop_sides_ = 0;
   ExactnessReport r_;
 };
 
