@@ -96,8 +96,9 @@ void BM_LocalEditUpload(benchmark::State& st) {
 }
 BENCHMARK(BM_LocalEditUpload)->Arg(408)->Unit(benchmark::kMillisecond);
 
-// One orbit frame: the camera turns a little, the mesh is drawn (faces and edges) and
-// finished, at 1024x768.
+// One orbit frame: the camera turns a little, the mesh is drawn (flat faces, with edges
+// when the second argument is 1, back faces culled when the third is) and finished, at
+// 1024x768.
 void BM_OrbitFrame(benchmark::State& st) {
   const Mesh& m = grid(int(st.range(0)));
   OffscreenContext ctx(1024, 768, 1);
@@ -108,6 +109,10 @@ void BM_OrbitFrame(benchmark::State& st) {
     st.SkipWithError(err.c_str());
     return;
   }
+  RenderStyle style;
+  style.show_edges = st.range(1) != 0;
+  style.cull_back_faces = st.range(2) != 0;
+  r.set_style(style);
   r.sync(m);
   Camera cam = view_of(m, 1024, 768);
   // llvmpipe compiles shaders on their first draw: keep that out of the frame times.
@@ -122,7 +127,7 @@ void BM_OrbitFrame(benchmark::State& st) {
   st.counters["fps"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
   r.release();
 }
-BENCHMARK(BM_OrbitFrame)->Arg(129)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_OrbitFrame)->ArgsProduct({{129}, {1, 0}, {0, 1}})->ArgNames({"grid", "edges", "cull"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
 }  // namespace
 }  // namespace topmod

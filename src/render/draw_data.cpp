@@ -28,7 +28,8 @@ void SlotRanges::assign(std::vector<uint32_t>& slots, uint32_t gap) {
 
 size_t MeshDrawData::Changes::bytes() const {
   return corners.slots() * (sizeof(DrawVertex) + 5 * sizeof(uint32_t)) + vertices.slots() * sizeof(uint32_t) +
-         face_states.slots() + edge_states.slots() + vertex_states.slots();
+         face_states.slots() + edge_states.slots() + vertex_states.slots() +
+         (3 * draw_triangles.slots() + 2 * draw_lines.slots()) * sizeof(uint32_t);
 }
 
 namespace {
@@ -48,8 +49,59 @@ Vec3 newell_normal(const Mesh& m, FaceId f) {
 
 }  // namespace
 
+template <int K>
+void MeshDrawData::CompactList<K>::sync(uint32_t c, const uint32_t* src, bool record) {
+  bool live = false;
+  for (int k = 1; k < K; ++k) live |= src[k] != src[0];
+  if (at.size() <= c) at.resize(size_t(c) + 1, kAbsent);
+  uint32_t e = at[c];
+  if (live) {
+    if (e == kAbsent) {
+      e = uint32_t(slot.size());
+      at[c] = e;
+      slot.push_back(c);
+      items.resize(items.size() + K);
+    } else if (std::equal(src, src + K, &items[size_t(e) * K])) {
+      return;
+    }
+    std::copy(src, src + K, &items[size_t(e) * K]);
+    if (record) dirty.push_back(e);
+  } else if (e != kAbsent) {
+    // Swap-remove: the last entry fills the hole, so the list stays dense.
+    const uint32_t last = uint32_t(slot.size() - 1);
+    if (e != last) {
+      std::copy_n(&items[size_t(last) * K], K, &items[size_t(e) * K]);
+      slot[e] = slot[last];
+      at[slot[e]] = e;
+      if (record) dirty.push_back(e);
+    }
+    slot.pop_back();
+    items.resize(items.size() - K);
+    at[c] = kAbsent;
+  }
+}
+
+void MeshDrawData::sync_lists(const uint32_t* corners, size_t n, bool record) {
+  for (size_t i = 0; i < n; ++i) {
+    const uint32_t c = corners[i];
+    tri_list_.sync(c, &triangles_[3 * size_t(c)], record);
+    line_list_.sync(c, &lines_[2 * size_t(c)], record);
+  }
+}
+
+void MeshDrawData::rebuild_lists() {
+  const size_t nc = vertices_.size();
+  tri_list_.clear();
+  line_list_.clear();
+  tri_list_.at.assign(nc, tri_list_.kAbsent);
+  line_list_.at.assign(nc, line_list_.kAbsent);
+  for (uint32_t c = 0; c < nc; ++c) sync_lists(&c, 1, false);
+}
+
 void MeshDrawData::reset() {
   built_ = false;
+  tri_list_.clear();
+  line_list_.clear();
   vertices_.clear();
   triangles_.clear();
   lines_.clear();
@@ -143,6 +195,7 @@ void MeshDrawData::full_rebuild(const Mesh& m) {
   vertex_states_.assign(nv, kStateHidden);
   for (FaceId f : m.faces()) write_face(m, f);
   for (uint32_t v = 0; v < nv; ++v) write_vertex(m, v);
+  rebuild_lists();
   shadow_corners_ = m.corner_records();
   shadow_faces_ = m.face_records();
   shadow_vertex_corner_ = m.vertex_corner_records();
@@ -273,6 +326,9 @@ DrawUpdateStats MeshDrawData::update(const Mesh& m) {
   std::sort(normal_vertices.begin(), normal_vertices.end());
   normal_vertices.erase(std::unique(normal_vertices.begin(), normal_vertices.end()), normal_vertices.end());
   for (uint32_t v : normal_vertices) write_vertex(m, v);
+  // While a full rebuild is still pending upload the dirty lists are not kept: redo all.
+  if (full_) rebuild_lists();
+  else sync_lists(dirty_corners_.data() + dirty_corners_before, dirty_corners_.size() - dirty_corners_before, true);
 
   stats.corner_slots = dirty_corners_.size() - dirty_corners_before;
   stats.vertex_slots = dirty_vertices_.size() - dirty_vertices_before;
@@ -312,7 +368,12 @@ MeshDrawData::Changes MeshDrawData::take_changes() {
     ch.face_states.ranges = {{0, uint32_t(face_states_.size())}};
     ch.edge_states.ranges = {{0, uint32_t(edge_states_.size())}};
     ch.vertex_states.ranges = {{0, uint32_t(vertex_states_.size())}};
+    ch.draw_triangles.full = ch.draw_lines.full = true;
+    ch.draw_triangles.ranges = {{0, uint32_t(tri_list_.slot.size())}};
+    ch.draw_lines.ranges = {{0, uint32_t(line_list_.slot.size())}};
   } else {
+    ch.draw_triangles.assign(tri_list_.dirty);
+    ch.draw_lines.assign(line_list_.dirty);
     ch.corners.assign(dirty_corners_);
     ch.vertices.assign(dirty_vertices_);
     ch.face_states.assign(dirty_face_states_, 64);
@@ -325,6 +386,8 @@ MeshDrawData::Changes MeshDrawData::take_changes() {
   dirty_face_states_.clear();
   dirty_edge_states_.clear();
   dirty_vertex_states_.clear();
+  tri_list_.dirty.clear();
+  line_list_.dirty.clear();
   return ch;
 }
 

@@ -10,6 +10,11 @@
 //   points     one index per vertex slot: a corner of the vertex
 //   states     one byte per face / edge / vertex slot: selected, hover, hidden
 //
+// What is drawn comes from two compact lists built on top of the slot arrays: the live
+// fan triangles (no degenerate slots) and the live edges, in no particular order. A slot
+// that becomes live is appended, one that dies is replaced by the list's last entry
+// (swap-remove), so an edit still rewrites only a few list positions.
+//
 // update() compares the mesh with the copy of its connectivity and positions seen last
 // time and lists the slot ranges it rewrote; the renderer uploads exactly those.
 #include <cstdint>
@@ -72,6 +77,9 @@ class MeshDrawData {
   const std::vector<uint32_t>& triangles() const { return triangles_; }
   const std::vector<uint32_t>& lines() const { return lines_; }
   const std::vector<uint32_t>& points() const { return points_; }
+  // The live triangles (3 corner indices each) and edges (2 each), compacted.
+  const std::vector<uint32_t>& draw_triangles() const { return tri_list_.items; }
+  const std::vector<uint32_t>& draw_lines() const { return line_list_.items; }
   const std::vector<uint8_t>& face_states() const { return face_states_; }
   const std::vector<uint8_t>& edge_states() const { return edge_states_; }
   const std::vector<uint8_t>& vertex_states() const { return vertex_states_; }
@@ -84,6 +92,7 @@ class MeshDrawData {
     SlotRanges corners;        // vertices_, triangles_ and lines_ (same slot numbers)
     SlotRanges vertices;       // points_
     SlotRanges face_states, edge_states, vertex_states;
+    SlotRanges draw_triangles, draw_lines;  // positions in the compact lists
     size_t bytes() const;      // what uploading them costs
   };
   Changes take_changes();
@@ -95,11 +104,28 @@ class MeshDrawData {
   void write_vertex(const Mesh& mesh, uint32_t v);  // normal into its corners, point index
   void set_state(std::vector<uint8_t>& states, std::vector<uint32_t>& dirty, uint32_t slot, uint8_t value);
 
+  // A compact list of K-index entries, each standing for one corner slot.
+  template <int K>
+  struct CompactList {
+    std::vector<uint32_t> items;  // K indices per entry
+    std::vector<uint32_t> slot;   // entry -> corner slot
+    std::vector<uint32_t> at;     // corner slot -> entry, or kAbsent
+    std::vector<uint32_t> dirty;  // entries rewritten since take_changes()
+    static constexpr uint32_t kAbsent = 0xffffffffu;
+    void clear() { items.clear(); slot.clear(); at.clear(); dirty.clear(); }
+    // Brings slot c's entry in line with `src` (K indices; live unless all equal).
+    void sync(uint32_t c, const uint32_t* src, bool record);
+  };
+  void sync_lists(const uint32_t* corners, size_t n, bool record);
+  void rebuild_lists();
+
   std::vector<DrawVertex> vertices_;
   std::vector<uint32_t> triangles_, lines_, points_;
   std::vector<uint8_t> face_states_, edge_states_, vertex_states_;
   bool has_texcoords_ = false;
   bool built_ = false;
+  CompactList<3> tri_list_;
+  CompactList<2> line_list_;
 
   // The mesh as seen last: what update() compares against.
   std::vector<Mesh::CornerRecord> shadow_corners_;

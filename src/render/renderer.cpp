@@ -73,18 +73,25 @@ void main() {
 }
 )";
 
+// The edge list is compacted, so the primitive number is not the edge; the edge is the
+// line's first index (its primary corner), passed on with the first-vertex convention.
 const char* kEdgeVs = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
 uniform mat4 u_mvp;
-void main() { gl_Position = u_mvp * vec4(a_pos, 1.0); }
+flat out int v_edge;
+void main() {
+  gl_Position = u_mvp * vec4(a_pos, 1.0);
+  v_edge = gl_VertexID;
+}
 )";
 
 const char* kEdgeFs = R"(#version 330 core
 uniform usamplerBuffer u_states;
 uniform vec3 u_color, u_selected, u_hover;
+flat in int v_edge;
 out vec4 o_color;
 void main() {
-  uint st = texelFetch(u_states, gl_PrimitiveID).r;
+  uint st = texelFetch(u_states, v_edge).r;
   if ((st & 128u) != 0u) discard;
   vec3 c = u_color;
   if ((st & 1u) != 0u) c = u_selected;
@@ -310,9 +317,10 @@ UploadStats Renderer::sync(const Mesh& mesh) {
   glBindVertexArray(0);
   upload(vbo_, GL_ARRAY_BUFFER, data_.vertices().data(), data_.vertices().size() * sizeof(DrawVertex),
          sizeof(DrawVertex), ch.corners, st);
-  upload(ebo_triangles_, GL_ELEMENT_ARRAY_BUFFER, data_.triangles().data(), data_.triangles().size() * 4, 12,
-         ch.corners, st);
-  upload(ebo_lines_, GL_ELEMENT_ARRAY_BUFFER, data_.lines().data(), data_.lines().size() * 4, 8, ch.corners, st);
+  upload(ebo_triangles_, GL_ELEMENT_ARRAY_BUFFER, data_.draw_triangles().data(), data_.draw_triangles().size() * 4,
+         12, ch.draw_triangles, st);
+  upload(ebo_lines_, GL_ELEMENT_ARRAY_BUFFER, data_.draw_lines().data(), data_.draw_lines().size() * 4, 8,
+         ch.draw_lines, st);
   upload(ebo_points_, GL_ELEMENT_ARRAY_BUFFER, data_.points().data(), data_.points().size() * 4, 4, ch.vertices, st);
   upload(face_states_, GL_TEXTURE_BUFFER, data_.face_states().data(), data_.face_states().size(), 1, ch.face_states, st);
   upload(edge_states_, GL_TEXTURE_BUFFER, data_.edge_states().data(), data_.edge_states().size(), 1, ch.edge_states, st);
@@ -320,6 +328,8 @@ UploadStats Renderer::sync(const Mesh& mesh) {
          ch.vertex_states, st);
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
   draw_corners_ = data_.vertices().size();
+  draw_triangles_ = data_.draw_triangles().size() / 3;
+  draw_lines_ = data_.draw_lines().size() / 2;
   draw_vertices_ = data_.points().size();
   if (u.full || u.corner_slots || u.vertex_slots) {
     overlay_dirty_ = true;
@@ -327,6 +337,7 @@ UploadStats Renderer::sync(const Mesh& mesh) {
   }
   if (overlay_dirty_) rebuild_overlays(mesh);
   rebuild_corner_points(mesh);
+  overlay_uploaded_ = false;
   last_upload_ = st;
   return st;
 }
@@ -417,11 +428,13 @@ void Renderer::draw(const Camera& cam) {
     // Faces sit slightly behind their edges so the edges are not half-hidden.
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 1.0f);
+    if (style_.cull_back_faces) glEnable(GL_CULL_FACE);
     glBindVertexArray(vao_faces_);
-    glDrawElements(GL_TRIANGLES, GLsizei(3 * draw_corners_), GL_UNSIGNED_INT, nullptr);
+    glDrawElements(GL_TRIANGLES, GLsizei(3 * draw_triangles_), GL_UNSIGNED_INT, nullptr);
+    glDisable(GL_CULL_FACE);
     glDisable(GL_POLYGON_OFFSET_FILL);
   }
-  if ((style_.show_edges || style_.mode == ShadeMode::Wire) && draw_corners_) {
+  if ((style_.show_edges || style_.mode == ShadeMode::Wire) && draw_lines_) {
     glUseProgram(program_edges_);
     glUniformMatrix4fv(glGetUniformLocation(program_edges_, "u_mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
     set_vec3(program_edges_, "u_color", style_.mode == ShadeMode::Wire ? glm::vec3(0.85f, 0.88f, 0.92f) : style_.edge_color);
@@ -431,9 +444,13 @@ void Renderer::draw(const Camera& cam) {
     glBindTexture(GL_TEXTURE_BUFFER, tex_edge_states_);
     glUniform1i(glGetUniformLocation(program_edges_, "u_states"), 0);
     glBindVertexArray(vao_edges_);
-    glDrawElements(GL_LINES, GLsizei(2 * draw_corners_), GL_UNSIGNED_INT, nullptr);
+    glProvokingVertex(GL_FIRST_VERTEX_CONVENTION);
+    glDrawElements(GL_LINES, GLsizei(2 * draw_lines_), GL_UNSIGNED_INT, nullptr);
+    glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
   }
-  if (draw_vertices_) {
+  // Hidden vertices cost a vertex-shader run each: draw them only when some can show.
+  const Highlight& hl = data_.highlight();
+  if (draw_vertices_ && (style_.show_vertices || !hl.vertices.empty() || hl.hover_vertex.valid())) {
     glUseProgram(program_points_);
     glUniformMatrix4fv(glGetUniformLocation(program_points_, "u_mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
     glUniform1f(glGetUniformLocation(program_points_, "u_size"), style_.point_size);
@@ -449,13 +466,17 @@ void Renderer::draw(const Camera& cam) {
   }
   const size_t nl = overlay_lines_.size() / 6, np = overlay_points_.size() / 6, nc = corner_points_.size() / 6;
   if (nl + np + nc) {
-    std::vector<float> all;
-    all.reserve(overlay_lines_.size() + overlay_points_.size() + corner_points_.size());
-    all.insert(all.end(), overlay_lines_.begin(), overlay_lines_.end());
-    all.insert(all.end(), overlay_points_.begin(), overlay_points_.end());
-    all.insert(all.end(), corner_points_.begin(), corner_points_.end());
-    glBindBuffer(GL_ARRAY_BUFFER, vbo_overlay_);
-    glBufferData(GL_ARRAY_BUFFER, all.size() * sizeof(float), all.data(), GL_STREAM_DRAW);
+    if (!overlay_uploaded_) {
+      // Overlays change with the mesh or style, not with the camera.
+      std::vector<float> all;
+      all.reserve(overlay_lines_.size() + overlay_points_.size() + corner_points_.size());
+      all.insert(all.end(), overlay_lines_.begin(), overlay_lines_.end());
+      all.insert(all.end(), overlay_points_.begin(), overlay_points_.end());
+      all.insert(all.end(), corner_points_.begin(), corner_points_.end());
+      glBindBuffer(GL_ARRAY_BUFFER, vbo_overlay_);
+      glBufferData(GL_ARRAY_BUFFER, all.size() * sizeof(float), all.data(), GL_STATIC_DRAW);
+      overlay_uploaded_ = true;
+    }
     glUseProgram(program_lines_);
     glUniformMatrix4fv(glGetUniformLocation(program_lines_, "u_mvp"), 1, GL_FALSE, glm::value_ptr(mvp));
     glBindVertexArray(vao_overlay_);

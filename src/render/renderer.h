@@ -30,6 +30,10 @@ struct RenderStyle {
   bool show_centroids = false;
   bool show_axes = false;
   bool show_grid = false;
+  // Skips back-facing triangles: about half the fill cost of a closed mesh seen from
+  // outside, but hides the back colour where a mesh intersects itself, is inside out or
+  // is cut by the near plane. Off unless a caller knows its meshes allow it.
+  bool cull_back_faces = false;
   float point_size = 7.0f;
   glm::vec3 background{0.20f, 0.21f, 0.24f};
   glm::vec3 face_color{0.74f, 0.77f, 0.82f};
@@ -68,7 +72,7 @@ class Renderer {
   void set_highlight(const Mesh& mesh, const Highlight& h);
   // Overlays that depend on the mesh (normals, centroids) are rebuilt by sync() while
   // the style asks for them.
-  void set_style(const RenderStyle& s) { style_ = s; overlay_dirty_ = true; }
+  void set_style(const RenderStyle& s) { style_ = s; overlay_dirty_ = true; overlay_uploaded_ = false; }
   const RenderStyle& style() const { return style_; }
 
   // Draws into the current framebuffer, of size cam.width x cam.height.
@@ -100,11 +104,12 @@ class Renderer {
   Buffer face_states_, edge_states_, vertex_states_;
   unsigned tex_face_states_ = 0, tex_edge_states_ = 0, tex_vertex_states_ = 0;
   unsigned vbo_overlay_ = 0;
-  size_t draw_corners_ = 0, draw_vertices_ = 0;
+  size_t draw_corners_ = 0, draw_triangles_ = 0, draw_lines_ = 0, draw_vertices_ = 0;
 
   // Overlay lines and points: position + colour, 6 floats a vertex.
   std::vector<float> overlay_lines_, overlay_points_, corner_points_;
   bool overlay_dirty_ = true;
+  bool overlay_uploaded_ = false;  // vbo_overlay_ holds the current overlays
   Bounds bounds_;
 };
 
