@@ -11,19 +11,7 @@
 namespace topmod::testing {
 namespace {
 
-const Registry& registry() {
-  static const Registry reg = [] {
-    Registry r;
-    register_local_operators(r);
-    return r;
-  }();
-  return reg;
-}
-const OperatorSpec& op(const std::string& name) {
-  const OperatorSpec* s = registry().find(name);
-  EXPECT_NE(s, nullptr) << name;
-  return *s;
-}
+const OperatorSpec& op(const std::string& name) { return local_op(name); }
 
 // Distinct faces on the two sides of e.
 int adjacent_triangles(const Mesh& m, EdgeId e) {
@@ -595,7 +583,7 @@ TEST(Registry, BasicsAreRegisteredOnce) {
   for (const char* name : {"collapse-edge", "subdivide-edge", "splice-corners", "connect-edges", "cleanup-2gons",
                            "remove-valence2-vertices", "split-valence2-vertices", "subdivide-face", "triangulate-face",
                            "reorder-face", "reverse-orientation", "planarize", "spheralize", "smooth", "transform"}) {
-    const OperatorSpec* s = registry().find(name);
+    const OperatorSpec* s = local_registry().find(name);
     ASSERT_NE(s, nullptr) << name;
     EXPECT_EQ(s->category, "Basics");
   }

@@ -15,19 +15,7 @@
 namespace topmod::testing {
 namespace {
 
-const Registry& registry() {
-  static const Registry reg = [] {
-    Registry r;
-    register_local_operators(r);
-    return r;
-  }();
-  return reg;
-}
-const OperatorSpec& op(const std::string& name) {
-  const OperatorSpec* s = registry().find(name);
-  EXPECT_NE(s, nullptr) << name;
-  return *s;
-}
+const OperatorSpec& op(const std::string& name) { return local_op(name); }
 
 bool has_vertex_at(const Mesh& m, const Vec3& p, double tol = 1e-9) {
   for (VertexId v : m.vertices())

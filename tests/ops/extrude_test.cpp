@@ -14,19 +14,7 @@
 namespace topmod::testing {
 namespace {
 
-const Registry& registry() {
-  static const Registry reg = [] {
-    Registry r;
-    register_local_operators(r);
-    return r;
-  }();
-  return reg;
-}
-const OperatorSpec& op(const std::string& name) {
-  const OperatorSpec* s = registry().find(name);
-  EXPECT_NE(s, nullptr) << name;
-  return *s;
-}
+const OperatorSpec& op(const std::string& name) { return local_op(name); }
 
 Counts plus(const Counts& c, long dv, long de, long df, long dg = 0) {
   return {c.V + dv, c.E + de, c.F + df, c.components, c.genus + dg};
@@ -382,7 +370,7 @@ TEST(Extrusions, RefusalsLeaveTheMeshUnchanged) {
 TEST(Registry, ExtrusionsAreRegisteredOnce) {
   for (const char* name : {"extrude-cubical", "extrude-doo-sabin", "extrude-octahedral", "stellate-face",
                            "double-stellate-face", "extrude-dodecahedral", "extrude-icosahedral", "extrude-dome"}) {
-    const OperatorSpec* s = registry().find(name);
+    const OperatorSpec* s = local_registry().find(name);
     ASSERT_NE(s, nullptr) << name;
     EXPECT_EQ(s->category, "Extrusion");
   }

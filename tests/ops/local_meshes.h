@@ -1,6 +1,8 @@
 #pragma once
 // Extra test meshes for the local operators: an n-gon prism, a genus-3 plate, the
 // octahedron, and the list of meshes every count test loops over.
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <functional>
 #include <map>
@@ -11,10 +13,27 @@
 
 #include "dlfl/errors.h"
 #include "dlfl/geometry.h"
+#include "ops/local_operators.h"
 #include "ops/registry.h"
 #include "support/mesh_fixtures.h"
 
 namespace topmod::testing {
+
+// The local operators' registry entries, for tests that go through parse_params and
+// run_operator as the CLI does.
+inline const Registry& local_registry() {
+  static const Registry reg = [] {
+    Registry r;
+    register_local_operators(r);
+    return r;
+  }();
+  return reg;
+}
+inline const OperatorSpec& local_op(const std::string& name) {
+  const OperatorSpec* s = local_registry().find(name);
+  EXPECT_NE(s, nullptr) << name;
+  return *s;
+}
 
 // A prism over a regular n-gon of circumradius r: caps n-gons (bottom z=0 face 0, top
 // z=h face 1, both outward), n side quads. V=2n, E=3n, F=n+2.
