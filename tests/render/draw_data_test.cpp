@@ -3,7 +3,9 @@
 // fresh build gives, while rewriting only the slots near the edit.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstring>
+#include <set>
 #include <random>
 
 #include "render/draw_data.h"
@@ -25,7 +27,32 @@ size_t visible(const std::vector<uint8_t>& states) {
   return n;
 }
 
+// The compact draw lists hold exactly the live entries of the slot arrays (a dead
+// triangle slot repeats one index three times, a dead or empty line slot twice).
+template <size_t K>
+std::multiset<std::array<uint32_t, K>> entries(const std::vector<uint32_t>& list, bool skip_dead) {
+  std::multiset<std::array<uint32_t, K>> out;
+  for (size_t i = 0; i + K <= list.size(); i += K) {
+    std::array<uint32_t, K> e;
+    bool all_equal = true;
+    for (size_t k = 0; k < K; ++k) {
+      e[k] = list[i + k];
+      all_equal = all_equal && e[k] == e[0];
+    }
+    if (skip_dead && all_equal) continue;
+    out.insert(e);
+  }
+  return out;
+}
+
+void expect_compact_lists_match_slots(const MeshDrawData& d) {
+  EXPECT_EQ((entries<3>(d.draw_triangles(), false)), (entries<3>(d.triangles(), true)));
+  EXPECT_EQ((entries<2>(d.draw_lines(), false)), (entries<2>(d.lines(), true)));
+}
+
 void expect_same_arrays(const MeshDrawData& a, const MeshDrawData& b) {
+  expect_compact_lists_match_slots(a);
+  expect_compact_lists_match_slots(b);
   ASSERT_EQ(a.vertices().size(), b.vertices().size());
   for (size_t i = 0; i < a.vertices().size(); ++i) {
     const DrawVertex &x = a.vertices()[i], &y = b.vertices()[i];
