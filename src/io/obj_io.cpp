@@ -77,6 +77,10 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
   in.face_vertices.reserve(text.size() / 5);
   in.face_offsets.reserve(text.size() / 10);
   src.face_line.reserve(text.size() / 10);
+  advise_huge_pages(in.positions.data(), in.positions.capacity() * sizeof(Vec3));
+  advise_huge_pages(in.face_vertices.data(), in.face_vertices.capacity() * sizeof(uint32_t));
+  advise_huge_pages(in.face_offsets.data(), in.face_offsets.capacity() * sizeof(uint32_t));
+  advise_huge_pages(src.face_line.data(), src.face_line.capacity() * sizeof(uint64_t));
 
   std::vector<Vec2> vts;
   std::vector<Vec3> vns;
@@ -90,38 +94,46 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
   uint64_t first_unknown_line = 0;
   std::string first_unknown;
 
-  LineReader lines(text);
-  std::string_view line;
-  while (lines.next(line)) {
+  // Lines end at "\n" (a "\r" before it is a blank); a file without any "\n" but with
+  // "\r" (old Mac text) has its lines end at "\r" (as LineReader).
+  const char* p = text.data();
+  const char* const end = text.data() + text.size();
+  const bool lf = std::memchr(p, '\n', text.size()) != nullptr;
+  const char sep = lf ? '\n' : '\r';
+  uint64_t ln = 0;
+  while (p < end) {
+    ++ln;
     // Fast paths for the two statements that make up nearly all of a large file:
-    // "v x y z" with short decimals, and "f" with plain positive vertex indices.
-    // Anything unusual falls through to the general code below, which also words
-    // the errors.
-    if (line.size() >= 2 && is_blank(line[1])) {
-      const char* q = line.data() + 2;
-      const char* e = line.data() + line.size();
-      if (line[0] == 'v') {
-        double p[3];
+    // "v x y z" with short decimals, and "f" with plain positive vertex indices,
+    // read in place up to the line's end. Anything unusual falls through to the
+    // general code below, which reads the line again and words the errors.
+    if (lf && end - p >= 2 && is_blank(p[1])) {
+      const char* q = p + 2;
+      if (p[0] == 'v') {
+        double xyz[3];
         int k = 0;
         for (; k < 3; ++k) {
-          while (q < e && (is_blank(*q) || *q == ',')) ++q;
-          if (!Scanner::fast_decimal(q, e, p[k]) || (q < e && !is_blank(*q) && *q != ',')) break;
+          while (q < end && (is_blank(*q) || *q == ',')) ++q;
+          if (!Scanner::fast_decimal(q, end, xyz[k]) || (q < end && !is_blank(*q) && *q != ',' && *q != '\n')) break;
         }
         if (k == 3) {
-          in.positions.push_back({p[0], p[1], p[2]});
+          in.positions.push_back({xyz[0], xyz[1], xyz[2]});
+          // What follows the third number is not looked at (nor is it below).
+          const char* eol = q < end && *q == '\n' ? q : static_cast<const char*>(std::memchr(q, '\n', size_t(end - q)));
+          p = eol ? eol + 1 : end;
           continue;
         }
-      } else if (line[0] == 'f' && !any_vt && !any_vn) {
+      } else if (p[0] == 'f' && !any_vt && !any_vn) {
         const size_t start = in.face_vertices.size();
         const uint64_t nv = in.positions.size();
         bool plain = true;
         while (true) {
-          while (q < e && is_blank(*q)) ++q;
-          if (q >= e) break;
+          while (q < end && is_blank(*q)) ++q;
+          if (q >= end || *q == '\n') break;
           uint64_t v = 0;
-          const char* d = q;
-          while (q < e && is_digit(*q) && q - d < 12) v = v * 10 + unsigned(*q++ - '0');
-          if (q == d || (q < e && !is_blank(*q)) || v == 0 || v > nv) {
+          int digits = 0;
+          q = scan_digits(q, end, v, digits);
+          if (digits == 0 || digits > 12 || (q < end && !is_blank(*q) && *q != '\n') || v == 0 || v > nv) {
             plain = false;
             break;
           }
@@ -129,17 +141,23 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
         }
         if (plain && in.face_vertices.size() > start) {
           in.face_offsets.push_back(uint32_t(in.face_vertices.size()));
-          src.face_line.push_back(lines.line_number());
+          src.face_line.push_back(ln);
           if (any_material) in.face_materials.push_back(material);
+          p = q < end ? q + 1 : end;
           continue;
         }
         in.face_vertices.resize(start);  // read again, in full, below
       }
     }
+    const char* eol = static_cast<const char*>(std::memchr(p, sep, size_t(end - p)));
+    const char* last = eol ? eol : end;
+    if (last > p && last[-1] == '\r') --last;
+    const std::string_view line(p, size_t(last - p));
+    p = eol ? eol + 1 : end;
+
     Scanner s(line);
     s.skip_blanks();
     if (s.at_end() || *s.p == '#') continue;
-    const uint64_t ln = lines.line_number();
     const char* kw_begin = s.p;
     while (s.p < s.end && is_keyword_byte(*s.p)) ++s.p;
     if (s.p < s.end && !is_blank(*s.p))
@@ -147,9 +165,9 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
     const std::string_view kw(kw_begin, size_t(s.p - kw_begin));
 
     if (kw == "v") {
-      double p[3];
-      read_coords(s, p, 3, 0, "vertex", name, ln);
-      in.positions.push_back({p[0], p[1], p[2]});
+      double xyz[3];
+      read_coords(s, xyz, 3, 0, "vertex", name, ln);
+      in.positions.push_back({xyz[0], xyz[1], xyz[2]});
     } else if (kw == "f") {
       const size_t start = in.face_vertices.size();
       s.skip_blanks();

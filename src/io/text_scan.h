@@ -26,6 +26,12 @@ std::string quote(std::string_view token);
 // byte order mark. UTF-16/UTF-32 and binary data (NUL bytes) are refused naming the file.
 std::string_view checked_text(std::string_view text, const std::string& name, const char* format);
 
+// Asks the system to back [data, data + bytes) with huge pages where it can (Linux
+// transparent huge pages, when the system leaves them to madvise): a large array
+// filled once then takes a few hundred page faults instead of one per 4 KB page.
+// Only a hint; nothing changes where it is not supported.
+void advise_huge_pages(const void* data, size_t bytes);
+
 // Splits text into lines. The terminator is "\n" (a "\r" before it is dropped);
 // a file with no "\n" but with "\r" (old Mac text) is split at "\r". The last line
 // needs no terminator.
@@ -61,7 +67,42 @@ inline constexpr double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  
 
 inline bool is_digit(char c) { return unsigned(c - '0') <= 9; }
 
-inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+// ' ', '\t', '\r', '\f', '\v' (one compare and one bit test).
+inline bool is_blank(char c) {
+  constexpr uint64_t kBlanks = (uint64_t(1) << ' ') | (1u << '\t') | (1u << '\r') | (1u << '\f') | (1u << '\v');
+  return static_cast<unsigned char>(c) <= ' ' && ((kBlanks >> static_cast<unsigned char>(c)) & 1);
+}
+
+inline constexpr uint64_t kPow10Int[9] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+
+// Reads the run of decimal digits at q (stopping at the first other byte or at end):
+// m = m * 10^n + the run's value, digits += n, and returns the end of the run. m is
+// exact while digits <= 19 (beyond, it wraps: callers check `digits`). Eight bytes at
+// a time: which of them are digits from one mask (a byte xor '0' is a digit's value
+// when it and it + 6 have no high nibble; a carry out of a non-digit byte can only
+// spoil the bytes after it), their value by combining neighbours in the register (10
+// b[i] + b[i+1] in 16-bit lanes, then 100 p + p' in 32-bit lanes, then 10^4 q + q').
+// So a number costs no branch per digit.
+[[gnu::always_inline]] inline const char* scan_digits(const char* q, const char* end, uint64_t& m, int& digits) {
+  while (end - q >= 8) {
+    uint64_t x;
+    std::memcpy(&x, q, 8);
+    const uint64_t t = x ^ 0x3030303030303030ull;
+    const uint64_t other = (t | (t + 0x0606060606060606ull)) & 0xF0F0F0F0F0F0F0F0ull;
+    const int n = other ? __builtin_ctzll(other) >> 3 : 8;
+    if (n == 0) return q;
+    uint64_t v = t << (8 * (8 - n));  // the n digits last, zeros before them
+    v = ((v * 10) + (v >> 8)) & 0x00FF00FF00FF00FFull;
+    v = ((v * 100) + (v >> 16)) & 0x0000FFFF0000FFFFull;
+    v = ((v * 10000) + (v >> 32)) & 0xFFFFFFFFull;
+    m = m * kPow10Int[n] + v;
+    digits += n;
+    q += n;
+    if (n < 8) return q;
+  }
+  for (; q < end && unsigned(*q - '0') <= 9; ++q, ++digits) m = m * 10 + unsigned(*q - '0');
+  return q;
+}
 
 // A cursor over one line.
 struct Scanner {
@@ -135,19 +176,27 @@ struct Scanner {
   }
 };
 
-inline bool Scanner::fast_decimal(const char*& cursor, const char* end, double& out) {
+[[gnu::always_inline]] inline bool Scanner::fast_decimal(const char*& cursor, const char* end, double& out) {
   const char* q = cursor;
   bool negative = false;
   if (q < end && (*q == '-' || *q == '+')) negative = *q++ == '-';
   uint64_t m = 0;
   int digits = 0, fraction = 0;
-  for (; q < end && is_digit(*q); ++q, ++digits) m = m * 10 + unsigned(*q - '0');
+  if (end - q >= 2 && is_digit(q[0]) && !is_digit(q[1])) {
+    // One digit before the point (or alone), as in most coordinates.
+    m = unsigned(*q++ - '0');
+    digits = 1;
+  } else {
+    q = scan_digits(q, end, m, digits);
+  }
   if (q < end && *q == '.') {
-    for (++q; q < end && is_digit(*q); ++q, ++digits, ++fraction) m = m * 10 + unsigned(*q - '0');
+    const int before = digits;
+    q = scan_digits(q + 1, end, m, digits);
+    fraction = digits - before;
   }
   if (digits == 0 || digits > 19) return false;
   int exponent = 0;
-  if (q < end && (*q == 'e' || *q == 'E')) {
+  if (q < end && (*q | 0x20) == 'e') {
     const char* r = q + 1;
     bool eneg = false;
     if (r < end && (*r == '-' || *r == '+')) eneg = *r++ == '-';
