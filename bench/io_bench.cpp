@@ -6,6 +6,7 @@
 //                       the comparison benchmarks' cube408.obj (6 significant digits, 50 MB)
 //                       to time both libraries and this one on the very same bytes
 //   BM_WriteObj         write_mesh() of cube:408 to an .obj in the temporary folder
+//   BM_WriteObjText     write_obj_text() of cube:408: the same text, into a string
 //
 // read_mesh() returns a mesh built by the validating builder (a checked 2-manifold).
 // One read or write per repetition; min/max over the repetitions. The file is read
@@ -92,6 +93,21 @@ void BM_WriteObj(benchmark::State& state) {
   state.counters["file_MB"] = double(fs::file_size(path)) / 1e6;
 }
 
+void BM_WriteObjText(benchmark::State& state) {
+  const Mesh& m = cube408();
+  size_t bytes = 0;
+  for (auto _ : state) {
+    std::string text = write_obj_text(m);
+    bytes = text.size();
+    benchmark::DoNotOptimize(text);
+    state.PauseTiming();
+    text = std::string();  // freeing the text is not part of making it
+    state.ResumeTiming();
+  }
+  state.counters["faces"] = double(m.num_faces());
+  state.counters["text_MB"] = double(bytes) / 1e6;
+}
+
 void configure(benchmark::internal::Benchmark* b) {
   b->Iterations(1)
       ->Repetitions(kRepetitions)
@@ -103,6 +119,7 @@ void configure(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_ReadObjOwn)->Name("BM_ReadObj/own/cube:408")->Apply(configure);
 BENCHMARK(BM_ReadObjEnv)->Name("BM_ReadObj/env")->Apply(configure);
 BENCHMARK(BM_WriteObj)->Name("BM_WriteObj/cube:408")->Apply(configure);
+BENCHMARK(BM_WriteObjText)->Name("BM_WriteObjText/cube:408")->Apply(configure);
 
 }  // namespace
 

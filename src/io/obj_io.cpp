@@ -394,9 +394,12 @@ void io_detail::write_obj(ChunkWriter& out, const Mesh& mesh, const WriteOptions
   for (uint32_t fi = 0; fi < faces.size(); ++fi) {
     const Mesh::FaceRecord& fr = faces[fi];
     if (fr.first == kNone) continue;
-    if (scan) scan->face(fi);
     const FaceId f(fi);
-    if (!written(f)) continue;
+    if (!written(f)) {
+      if (scan) scan->face(fi);
+      continue;
+    }
+    if (scan) scan->begin_face(fi);  // (a written face is no point-sphere)
     if (mesh.material(f) != material) {
       material = mesh.material(f);
       out.append("usemtl ");
@@ -407,16 +410,20 @@ void io_detail::write_obj(ChunkWriter& out, const Mesh& mesh, const WriteOptions
     uint32_t k = fr.first;
     if (!tex && !nrm) {
       do {
+        const uint32_t v = corners[k].vertex, next = corners[k].next;
+        if (scan) scan->side(k, v, corners[next].vertex);
         char* c = out.room(16);
         *c++ = ' ';
-        out.commit(format_index(c, vnum[corners[k].vertex] + 1));
-        k = corners[k].next;
+        out.commit(format_index(c, vnum[v] + 1));
+        k = next;
       } while (k != fr.first);
     } else {
       do {
+        const uint32_t v = corners[k].vertex;
+        if (scan) scan->side(k, v, corners[corners[k].next].vertex);
         char* c = out.room(3 * 12 + 4);
         *c++ = ' ';
-        c = format_index(c, vnum[corners[k].vertex] + 1);
+        c = format_index(c, vnum[v] + 1);
         *c++ = '/';
         if (tex) c = format_index(c, corner_vt[k] + 1);
         if (nrm) {
@@ -439,6 +446,7 @@ std::string write_obj_text(const Mesh& mesh, const WriteOptions& options, std::v
   std::string text;
   const bool attrs = (options.texcoords && mesh.has_texcoords()) || (options.normals && mesh.has_normals());
   text.reserve(mesh.num_vertices() * 64 + mesh.num_corners() * (attrs ? 24 : 9) + mesh.num_faces() * 4 + 4096);
+  advise_huge_pages(text.data(), text.capacity());
   ChunkWriter out([&text](std::string_view chunk) { text.append(chunk); });
   write_obj(out, mesh, options, warnings, mtllib);
   out.flush();

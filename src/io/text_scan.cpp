@@ -201,11 +201,12 @@ char* format_double(char* out, double v) {
   int exp10;
   if (shortest_decimal(bits & ~(uint64_t(1) << 63), q, exp10)) {
     const int len = digit_count(q);  // <= 17
-    const int x = len - 1 + exp10;   // the decimal exponent of the first digit
-    // std::to_chars takes the shorter of fixed and scientific notation (fixed on a tie).
-    const int fixed_len = x >= len - 1 ? x + 1 : (x >= 0 ? len + 1 : len + 1 - x);
-    const int sci_len = len + (len > 1 ? 1 : 0) + 2 + (x >= 100 || x <= -100 ? 3 : 2);
-    if (fixed_len <= sci_len) {
+    const int x = len - 1 + exp10;   // the decimal exponent of the first digit, -10..16 here
+    // std::to_chars takes the shorter of fixed and scientific notation (fixed on a tie):
+    // fixed is x + 1 characters for an integer, len + 1 with a point inside, len + 1 - x
+    // for 0.000ddd; scientific len + (len > 1) + 4 ("d.ddde-07").
+    const int point = len > 1 ? 1 : 0;
+    if (x < 0 ? -x <= 3 + point : (x < len - 1 || x <= len + point + 3)) {
       // Every piece is stored straight into place, left to right, as fixed-size
       // stores whose bytes past the number are overwritten by the next piece or lie
       // beyond the end (within the 32 bytes; fixed notation here is at most 24).

@@ -15,42 +15,26 @@ VertexNumbers::VertexNumbers(const Mesh& m) {
 ExactnessScan::ExactnessScan(const Mesh& m)
     : m_(m), corners_(m.corner_records().data()), higher_(m.vertex_capacity(), 0) {}
 
-namespace {
-// 0..14 from a vertex number. Not linear in it (a multiply, a shift-xor, a multiply),
-// so that neighbours at fixed offsets (rows of a grid) do not collide systematically.
-inline uint32_t hash15(uint32_t w) {
-  uint32_t r = w * 0x9E3779B1u;
-  r ^= r >> 15;
-  return uint32_t((uint64_t(r * 0x2C1B3C6Du) * 15) >> 32);
-}
-constexpr uint16_t kDone = 0x8000;
-}  // namespace
-
-void ExactnessScan::face(uint32_t f) {
+bool ExactnessScan::begin_face(uint32_t f) {
   const Mesh::FaceRecord& fr = m_.face_records()[f];
   if (fr.size == 1 && corners_[fr.first].mate == Mesh::kNone) {
     ++r_.point_spheres;
-    return;  // its vertex has no other corner and no edge
+    return false;  // its vertex has no other corner and no edge
   }
   if (fr.size == 2 && !m_.is_boundary(FaceId(f))) ++r_.two_gons;
-  uint32_t k = fr.first, v = corners_[k].vertex;
+  return true;
+}
+
+void ExactnessScan::face(uint32_t f) {
+  if (!begin_face(f)) return;
+  const uint32_t first = m_.face_records()[f].first;
+  uint32_t k = first, v = corners_[k].vertex;
   do {
     const uint32_t next = corners_[k].next, w = corners_[next].vertex;
-    if (v < w) {
-      uint16_t& h = higher_[v];
-      const uint16_t bit = uint16_t(1u << hash15(w));
-      if (!(h & (bit | kDone))) {
-        h = uint16_t(h | bit);
-      } else if (!(h & kDone)) {
-        r_.multi_edges += repeats_around(v, k);
-        h = kDone;
-      }
-    } else if (v == w) {
-      ++self_loop_sides_;  // both sides of a self-loop start at its vertex: halved in report()
-    }
+    side(k, v, w);
     k = next;
     v = w;
-  } while (k != fr.first);
+  } while (k != first);
 }
 
 // Around a vertex every edge shows up once as an outgoing side: a higher-numbered

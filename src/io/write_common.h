@@ -45,9 +45,36 @@ class ExactnessScan {
  public:
   explicit ExactnessScan(const Mesh& m);
   void face(uint32_t f);
+  // face(f) in parts, for a caller that walks the face's corners itself: begin_face(f)
+  // (false for a point-sphere, which has no sides), then side() for every corner k,
+  // with v its vertex and w the next corner's.
+  bool begin_face(uint32_t f);
+  void side(uint32_t k, uint32_t v, uint32_t w) {
+    if (v < w) {
+      uint16_t& h = higher_[v];
+      const uint16_t bit = uint16_t(1u << hash15(w));
+      if (!(h & (bit | kDone))) {
+        h = uint16_t(h | bit);
+      } else if (!(h & kDone)) {
+        r_.multi_edges += repeats_around(v, k);
+        h = kDone;
+      }
+    } else if (v == w) {
+      ++self_loop_sides_;  // both sides of a self-loop start at its vertex: halved in report()
+    }
+  }
   ExactnessReport report() const;
 
  private:
+  static constexpr uint16_t kDone = 0x8000;
+  // 0..14 from a vertex number. Not linear in it (a multiply, a shift-xor, a
+  // multiply), so that neighbours at fixed offsets (rows of a grid) do not collide
+  // systematically.
+  static uint32_t hash15(uint32_t w) {
+    uint32_t r = w * 0x9E3779B1u;
+    r ^= r >> 15;
+    return uint32_t((uint64_t(r * 0x2C1B3C6Du) * 15) >> 32);
+  }
   size_t repeats_around(uint32_t v, uint32_t start);
   const Mesh& m_;
   const Mesh::CornerRecord* corners_;
