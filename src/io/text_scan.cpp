@@ -114,6 +114,15 @@ constexpr std::array<Scale, kMaxExponent - kMinExponent + 1> kScales = [] {
   }
   return t;
 }();
+// What shortest_decimal relies on: k in 1..60, and one unit in the last place, 4 * 5^s
+// / 2^k in quarter units, between 1 and 10.
+static_assert([] {
+  for (const Scale& sc : kScales) {
+    const unsigned __int128 unit = (unsigned __int128)(4) * sc.pow5, one = (unsigned __int128)(1) << sc.k;
+    if (sc.k < 1 || sc.k > 60 || unit < one || unit >= 10 * one) return false;
+  }
+  return true;
+}());
 
 // The shortest decimal q * 10^exp10 that reads back as the positive finite double
 // with these bits, and of those the closest to it (an exact tie to the even q): the

@@ -4,6 +4,7 @@
 // parsed with std::from_chars, so reading allocates nothing per line.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -66,6 +67,10 @@ inline constexpr double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  
                                       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
 inline bool is_digit(char c) { return unsigned(c - '0') <= 9; }
+
+// The digit code below reads and writes text as 64-bit words, first character in the
+// lowest byte.
+static_assert(std::endian::native == std::endian::little, "src/io's digit code assumes a little-endian machine");
 
 // ' ', '\t', '\r', '\f', '\v' (one compare and one bit test).
 inline bool is_blank(char c) {
@@ -218,9 +223,10 @@ struct Scanner {
 
 // The shortest text that parses back to exactly the same double, in the notation
 // std::to_chars picks (C locale): the same characters as std::to_chars, computed
-// exactly in 128-bit integers for 2^-36 <= |v| < 2^54 (all that mesh coordinates
-// usually hold) and by std::to_chars elsewhere. -0 is written as 0. Writes 32 bytes
-// (the number is at most 24 of them) and returns the end of the number.
+// exactly in 64/128-bit integers for 2^-32 <= |v| < 2^54 in fixed notation (what mesh
+// coordinates usually hold; about twice as fast) and by std::to_chars elsewhere. -0 is
+// written as 0. Needs 32 bytes of room (bytes past the number may be overwritten; the
+// number is at most 24) and returns the end of the number.
 char* format_double(char* out, double v);
 inline char* format_uint(char* out, uint64_t v) { return std::to_chars(out, out + 24, v).ptr; }
 
@@ -243,8 +249,8 @@ inline constexpr std::array<uint32_t, 10000> kFourDigits = [] {
 // Eight ASCII digits of v < 10^8, the first in the lowest byte.
 inline uint64_t ascii8(uint32_t v) { return uint64_t(kFourDigits[v / 10000]) | uint64_t(kFourDigits[v % 10000]) << 32; }
 
-// The decimal digits of v, as format_uint: writes 16 bytes, of which the digits are
-// the first 1 to 10, and returns their end.
+// The decimal digits of v, as format_uint. Needs 16 bytes of room (it writes whole
+// words: bytes past the digits may be overwritten) and returns the digits' end.
 inline char* format_index(char* out, uint32_t v) {
   static constexpr uint32_t pow10[10] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000, 1000000000};
   // The digit count from the bit length (1233 / 4096 ~ log10 2), corrected by one compare.
