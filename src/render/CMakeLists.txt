@@ -13,6 +13,7 @@ add_library(topmod_render STATIC
   draw_data.cpp
   renderer.cpp
   image.cpp
+  face_triangulation.cpp
 )
 target_link_libraries(topmod_render PUBLIC topmod_dlfl)
 target_include_directories(topmod_render SYSTEM PUBLIC ${GLM_INCLUDE_DIR} PRIVATE ${STB_INCLUDE_DIR})

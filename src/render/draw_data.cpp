@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "render/face_triangulation.h"
+
 namespace topmod {
 
 uint32_t pack_normal(const Vec3& n) {
@@ -121,10 +123,16 @@ void MeshDrawData::set_state(std::vector<uint8_t>& states, std::vector<uint32_t>
 void MeshDrawData::write_face(const Mesh& m, FaceId f) {
   const CornerId c0 = m.first_corner(f);
   const uint32_t n = m.degree(f);
+  // A concave face is ear-clipped: its i-th triangle still goes to the slot of its i-th
+  // corner (i = 1..n-2 from the first corner) but need not contain that corner.
+  thread_local FaceTriangulator tri;
+  const bool clipped = n >= 4 && tri.run(m, f);
   uint32_t i = 0;
   for (CornerId c : m.face_corners(f)) {
     uint32_t* t = &triangles_[3 * size_t(c.idx)];
-    if (i >= 1 && i + 1 < n) {
+    if (i >= 1 && i + 1 < n && clipped) {
+      for (int k = 0; k < 3; ++k) t[k] = tri.corners()[tri.triangles()[i - 1][k]];
+    } else if (i >= 1 && i + 1 < n) {
       t[0] = c0.idx;
       t[1] = c.idx;
       t[2] = m.next(c).idx;
@@ -302,8 +310,11 @@ DrawUpdateStats MeshDrawData::update(const Mesh& m) {
   for (uint32_t v : moved) {
     normal_vertices.push_back(v);
     if (!m.is_alive(VertexId(v)) || m.is_point_sphere(VertexId(v))) continue;
-    for (CornerId c : m.vertex_corners(VertexId(v)))
+    for (CornerId c : m.vertex_corners(VertexId(v))) {
       for (CornerId k : m.face_corners(m.face(c))) normal_vertices.push_back(m.vertex(k).idx);
+      // A moved corner can make its face concave (or convex again): re-triangulate.
+      if (m.degree(m.face(c)) >= 4) dirty_faces.push_back(m.face(c).idx);
+    }
   }
 
   std::sort(dirty_faces.begin(), dirty_faces.end());

@@ -6,4 +6,5 @@ topmod_test(render_tests
     picking_test.cpp
     draw_data_test.cpp
     offscreen_test.cpp
+    face_triangulation_test.cpp
   LIBS topmod_render_offscreen)
