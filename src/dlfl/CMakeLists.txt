@@ -4,6 +4,7 @@ add_library(topmod_dlfl STATIC
   validate.cpp
   stats.cpp
   geometry.cpp
+  mesh_delta.cpp
 )
 target_include_directories(topmod_dlfl PUBLIC ${PROJECT_SOURCE_DIR}/src)
 topmod_warnings(topmod_dlfl)

@@ -309,6 +309,7 @@ class Mesh {
 
  private:
   friend class MeshBuilderAccess;
+  friend class MeshDelta;  // restores recorded states byte for byte (dlfl/mesh_delta.h)
 
   uint32_t alloc_vertex(const Vec3& p);
   uint32_t alloc_face();

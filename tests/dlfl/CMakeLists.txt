@@ -4,4 +4,5 @@ topmod_test(dlfl_tests
     random_sequence_test.cpp
     paper_examples_test.cpp
     builder_test.cpp
+    mesh_delta_test.cpp
   LIBS topmod_dlfl)

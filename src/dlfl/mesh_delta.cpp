@@ -1,0 +1,203 @@
+#include "dlfl/mesh_delta.h"
+
+#include <algorithm>
+#include <type_traits>
+#include <utility>
+
+#include "dlfl/errors.h"
+
+namespace topmod {
+
+namespace {
+// In the order of MeshDelta::visit, for error messages.
+constexpr const char* kArrayNames[] = {"corner",        "face",          "vertex-corner", "position",
+                                       "texcoord",      "normal",        "face-material", "face-boundary",
+                                       "free-vertex",   "free-face",     "free-corner"};
+}  // namespace
+
+template <class M, class F>
+void MeshDelta::visit(M& m, F&& f) {
+  f(m.corners_);
+  f(m.faces_);
+  f(m.vertex_corner_);
+  f(m.positions_);
+  f(m.texcoords_);
+  f(m.normals_);
+  f(m.face_material_);
+  f(m.face_boundary_);
+  f(m.free_vertices_);
+  f(m.free_faces_);
+  f(m.free_corners_);
+}
+
+void MeshDelta::views(const Mesh& m, View (&out)[kArrays]) {
+  int k = 0;
+  visit(m, [&](const auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    // Byte copies are exact copies only for these; padding would make memcmp see
+    // differences that operator== does not (none of the records has any).
+    static_assert(std::is_trivially_copyable_v<T> &&
+                  (std::has_unique_object_representations_v<T> || std::is_same_v<T, Vec3> ||
+                   std::is_same_v<T, Vec2>));
+    out[k++] = {reinterpret_cast<const unsigned char*>(v.data()), v.size() * sizeof(T)};
+  });
+}
+
+MeshDelta::Scalars MeshDelta::scalars_of(const Mesh& m) {
+  return {m.has_texcoords_, m.has_normals_, m.num_vertices_, m.num_edges_,
+          m.num_faces_,     m.num_corners_, m.material_names_};
+}
+
+void MeshDelta::swap_scalars(Mesh& m, Scalars& s) {
+  std::swap(m.has_texcoords_, s.has_texcoords);
+  std::swap(m.has_normals_, s.has_normals);
+  std::swap(m.num_vertices_, s.num_vertices);
+  std::swap(m.num_edges_, s.num_edges);
+  std::swap(m.num_faces_, s.num_faces);
+  std::swap(m.num_corners_, s.num_corners);
+  m.material_names_.swap(s.material_names);
+}
+
+MeshDelta::ArrayDelta MeshDelta::diff(View from, View to) {
+  ArrayDelta d;
+  d.size_now = to.bytes;
+  d.size_other = from.bytes;
+  const unsigned char* a = from.data;
+  const unsigned char* b = to.data;
+  const size_t common = std::min(from.bytes, to.bytes);
+
+  // A run of differing lines [start, end) is trimmed to its first and last differing
+  // byte: both exist, since its first and last line differ.
+  size_t total = 0;
+  auto close = [&](size_t start, size_t end) {
+    while (a[start] == b[start]) ++start;
+    while (a[end - 1] == b[end - 1]) --end;
+    d.runs.push_back(start);
+    d.runs.push_back(end - start);
+    total += end - start;
+  };
+  constexpr size_t kOpen = ~size_t(0);
+  size_t run = kOpen;
+  for (size_t s = 0; s < common; s += kBlockBytes) {
+    const size_t len = std::min(kBlockBytes, common - s);
+    if (std::memcmp(a + s, b + s, len) == 0) {
+      if (run != kOpen) close(run, s), run = kOpen;
+      continue;
+    }
+    for (size_t l = s; l < s + len; l += kLineBytes) {
+      const size_t ll = std::min(kLineBytes, s + len - l);
+      if (std::memcmp(a + l, b + l, ll) != 0) {
+        if (run == kOpen) run = l;
+      } else if (run != kOpen) {
+        close(run, l), run = kOpen;
+      }
+    }
+  }
+  if (run != kOpen) close(run, common);
+  d.runs.shrink_to_fit();
+
+  d.bytes = Buffer(total);
+  unsigned char* q = d.bytes.data.get();
+  for (size_t i = 0; i < d.runs.size(); i += 2) {
+    std::memcpy(q, a + d.runs[i], d.runs[i + 1]);
+    q += d.runs[i + 1];
+  }
+  if (from.bytes > common) d.tail = Buffer(a + common, from.bytes - common);
+  return d;
+}
+
+MeshDelta MeshDelta::between(const Mesh& from, const Mesh& to) {
+  View vf[kArrays], vt[kArrays];
+  views(from, vf);
+  views(to, vt);
+  MeshDelta d;
+  for (int k = 0; k < kArrays; ++k) d.arrays_[k] = diff(vf[k], vt[k]);
+  Scalars sf = scalars_of(from);
+  if (!(sf == scalars_of(to))) {
+    d.other_ = std::move(sf);
+    d.scalars_differ_ = true;
+  }
+  return d;
+}
+
+MeshDelta MeshDelta::between_positions(const std::vector<Vec3>& positions_before, const Mesh& now) {
+  if (positions_before.size() != now.positions_.size())
+    throw PreconditionError("mesh delta: " + std::to_string(positions_before.size()) +
+                            " positions before a move, but the mesh has " +
+                            std::to_string(now.positions_.size()) + " vertex slots");
+  View v[kArrays];
+  views(now, v);
+  MeshDelta d;
+  for (int k = 0; k < kArrays; ++k) d.arrays_[k].size_now = d.arrays_[k].size_other = v[k].bytes;
+  d.arrays_[3] = diff({reinterpret_cast<const unsigned char*>(positions_before.data()),
+                       positions_before.size() * sizeof(Vec3)},
+                      v[3]);
+  return d;
+}
+
+void MeshDelta::apply(Mesh& mesh) {
+  View v[kArrays];
+  views(mesh, v);
+  for (int k = 0; k < kArrays; ++k)
+    if (v[k].bytes != arrays_[k].size_now)
+      throw PreconditionError(std::string("mesh delta: the mesh is not in the state this delta starts from (its ") +
+                              kArrayNames[k] + " array has " + std::to_string(v[k].bytes) + " bytes, expected " +
+                              std::to_string(arrays_[k].size_now) + ")");
+
+  // Everything that can throw (allocation) first, so a failure leaves the mesh alone;
+  // the swaps after it cannot fail.
+  Buffer new_tails[kArrays];
+  int k = 0;
+  visit(mesh, [&](auto& vec) {
+    using T = typename std::decay_t<decltype(vec)>::value_type;
+    ArrayDelta& d = arrays_[k];
+    const size_t common = std::min(d.size_now, d.size_other);
+    if (d.size_now > common) new_tails[k] = Buffer(v[k].data + common, d.size_now - common);
+    vec.reserve(d.size_other / sizeof(T));
+    ++k;
+  });
+
+  k = 0;
+  visit(mesh, [&](auto& vec) {
+    using T = typename std::decay_t<decltype(vec)>::value_type;
+    ArrayDelta& d = arrays_[k];
+    unsigned char* p = reinterpret_cast<unsigned char*>(vec.data());
+    unsigned char* q = d.bytes.data.get();
+    for (size_t i = 0; i < d.runs.size(); i += 2) {
+      std::swap_ranges(p + d.runs[i], p + d.runs[i] + d.runs[i + 1], q);
+      q += d.runs[i + 1];
+    }
+    if (d.size_now != d.size_other) {
+      const size_t common = std::min(d.size_now, d.size_other);
+      vec.resize(d.size_other / sizeof(T));  // within the reserved capacity: no allocation
+      if (d.tail.size) std::memcpy(reinterpret_cast<unsigned char*>(vec.data()) + common, d.tail.data.get(), d.tail.size);
+      d.tail = std::move(new_tails[k]);
+      std::swap(d.size_now, d.size_other);
+    }
+    ++k;
+  });
+  if (scalars_differ_) swap_scalars(mesh, other_);
+}
+
+bool MeshDelta::empty() const {
+  if (scalars_differ_) return false;
+  for (const ArrayDelta& d : arrays_)
+    if (!d.empty()) return false;
+  return true;
+}
+
+size_t MeshDelta::changed_bytes() const {
+  size_t n = 0;
+  for (const ArrayDelta& d : arrays_) n += d.bytes.size + d.tail.size;
+  return n;
+}
+
+size_t MeshDelta::memory_bytes() const {
+  size_t n = sizeof(MeshDelta) + changed_bytes();
+  for (const ArrayDelta& d : arrays_) n += d.runs.capacity() * sizeof(uint64_t);
+  n += other_.material_names.capacity() * sizeof(std::string);
+  for (const std::string& s : other_.material_names) n += s.capacity() > 15 ? s.capacity() + 1 : 0;
+  return n;
+}
+
+}  // namespace topmod

@@ -1,0 +1,118 @@
+#pragma once
+// The difference between two states of one mesh, for undo histories that keep what
+// changed instead of whole copies.
+//
+// A mesh is a handful of arrays (corners, faces, vertex corners, positions, per-corner
+// attributes, per-face marks, free lists) and a few counters. MeshDelta::between(from, to)
+// compares the two states array by array in blocks of 4 KiB (memcmp), refines each block
+// that differs to 64-byte lines, trims each run of differing lines to its first and last
+// differing byte, and keeps `from`'s bytes of those runs, `from`'s tail where its array is
+// longer, the array sizes, the counters and the material names.
+//
+//     from:  [....AAAA..........BB......]          delta: runs (8, "AAAA"), (22, "BB"),
+//     to:    [....aaaa..........bb......cc]                sizes 26 <-> 28, no tail
+//
+// apply(mesh) takes a mesh equal to `to` back to `from` by swapping the kept bytes with
+// the mesh's own, so afterwards the delta holds `to`'s side and a second apply() goes
+// forward again: one object serves undo and redo, and holds one side of what changed.
+//
+// This restores a state that was valid, byte for byte (the same slots, links, free lists
+// and counters: Mesh::operator== holds); it does not go through the four operators, which
+// is why it is the one class besides the builders with access to the arrays. A local edit
+// on a 1M-face mesh costs a few KiB; a whole-mesh operation about one copy of the
+// mesh's arrays. Computing a delta reads both meshes once (tens of milliseconds per
+// 100 MB); applying it touches only the runs and tails.
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dlfl/mesh.h"
+
+namespace topmod {
+
+class MeshDelta {
+ public:
+  // The delta that changes nothing.
+  MeshDelta() = default;
+
+  // What takes `to` back to `from`. Both are states of one mesh (any two meshes work;
+  // the delta is small when they share most of their bytes).
+  static MeshDelta between(const Mesh& from, const Mesh& to);
+
+  // The same for an edit that changed positions only: `now` is the mesh after it and
+  // `positions_before` its position array before (same size). Cheaper than between()
+  // since nothing but the positions is compared, and no copy of the mesh is needed.
+  static MeshDelta between_positions(const std::vector<Vec3>& positions_before, const Mesh& now);
+
+  // Takes `mesh` from the state the delta leads away from to the state it leads to, and
+  // turns the delta around (apply twice: back where it started). `mesh` must be in that
+  // state: when its array sizes say otherwise this is a PreconditionError and `mesh` is
+  // unchanged. (Only the sizes are checked; a mesh of the right sizes but other contents
+  // gets the runs written over it and is then not a valid restore.)
+  void apply(Mesh& mesh);
+
+  // True when applying changes nothing.
+  bool empty() const;
+  // Bytes this delta holds (its buffers and bookkeeping): what a history budget counts.
+  size_t memory_bytes() const;
+  // Bytes of mesh arrays it would write (runs and tails), without bookkeeping.
+  size_t changed_bytes() const;
+
+  // The granularity of the comparison (public for tests and benchmarks).
+  static constexpr size_t kBlockBytes = 4096;
+  static constexpr size_t kLineBytes = 64;
+
+ private:
+  // One array of the mesh: the runs where the two states differ inside the common length
+  // (offset, length in bytes, and the other state's bytes of them, back to back), and
+  // the other state's bytes past the common length.
+  // Bytes without the zero fill of a std::vector (a whole-mesh delta holds ~100 MB).
+  struct Buffer {
+    std::unique_ptr<unsigned char[]> data;
+    size_t size = 0;
+    Buffer() = default;
+    explicit Buffer(size_t n) : data(n ? new unsigned char[n] : nullptr), size(n) {}
+    Buffer(const unsigned char* from, size_t n) : Buffer(n) { if (n) std::memcpy(data.get(), from, n); }
+    Buffer(const Buffer& o) : Buffer(o.data.get(), o.size) {}
+    Buffer(Buffer&&) noexcept = default;
+    Buffer& operator=(Buffer o) noexcept { data = std::move(o.data); size = o.size; return *this; }
+  };
+  struct ArrayDelta {
+    size_t size_now = 0;    // byte size in the state apply() starts from
+    size_t size_other = 0;  // byte size in the state apply() leads to
+    std::vector<uint64_t> runs;  // offset, length, offset, length, ... (ascending, disjoint)
+    Buffer bytes;                // the other state's bytes of the runs, back to back
+    Buffer tail;                 // the other state's bytes in [min of the sizes, size_other)
+    bool empty() const { return size_now == size_other && runs.empty(); }
+  };
+  static constexpr int kArrays = 11;
+
+  // The counters and small members, swapped whole.
+  struct Scalars {
+    bool has_texcoords = false, has_normals = false;
+    size_t num_vertices = 0, num_edges = 0, num_faces = 0, num_corners = 0;
+    std::vector<std::string> material_names;
+    bool operator==(const Scalars&) const = default;
+  };
+
+  struct View {
+    const unsigned char* data;
+    size_t bytes;
+  };
+  static void views(const Mesh& m, View (&out)[kArrays]);
+  // Calls f on each of the mesh's trivially copyable arrays, always in the same order.
+  template <class M, class F>
+  static void visit(M& m, F&& f);
+  static Scalars scalars_of(const Mesh& m);
+  static void swap_scalars(Mesh& m, Scalars& s);
+  static ArrayDelta diff(View from, View to);
+
+  ArrayDelta arrays_[kArrays];
+  Scalars other_;
+  bool scalars_differ_ = false;
+};
+
+}  // namespace topmod
