@@ -5,7 +5,9 @@
 //   Loop:  the icosahedron after 7 Loop steps, 327,680 triangles
 //   sqrt3: the icosahedron after 9 sqrt3 steps, 393,660 triangles
 // Each iteration copies the input (untimed) and times the one step alone (manual time,
-// single thread). The first iteration's output is checked with validate() (untimed).
+// single thread), three repetitions. The first iteration's output is checked with
+// validate() (untimed). The process runs under the programs' memory policy
+// (retain_freed_memory, dlfl/memory.h); `--system-malloc` measures the C library's defaults.
 //
 // `remesh_bench --write-inputs DIR` writes the three inputs as OBJ files (cube8.obj,
 // ico_loop7.obj, ico_sqrt3_9.obj) for the library anchors to time on the same meshes.
@@ -18,6 +20,7 @@
 #include <string>
 
 #include "dlfl/builder.h"
+#include "dlfl/memory.h"
 #include "dlfl/validate.h"
 #include "mesh_generator.h"
 #include "remesh/face_copy.h"
@@ -76,7 +79,7 @@ void BM_DooSabin(benchmark::State& s) {
 void BM_Loop(benchmark::State& s) { run_step(s, ico_loop7(), loop); }
 void BM_Sqrt3(benchmark::State& s) { run_step(s, ico_sqrt3_9(), sqrt3); }
 
-#define TOPMOD_STEP(fn) BENCHMARK(fn)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1)->Repetitions(2)
+#define TOPMOD_STEP(fn) BENCHMARK(fn)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(1)->Repetitions(3)
 TOPMOD_STEP(BM_CatmullClark);
 TOPMOD_STEP(BM_DooSabin);
 TOPMOD_STEP(BM_Loop);
@@ -104,6 +107,17 @@ bool write_obj(const Mesh& m, const std::string& path) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The programs' memory policy (dlfl/memory.h), unless --system-malloc asks for the C
+  // library's defaults (each big array freshly mapped and zeroed by the kernel).
+  bool system_malloc = false;
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--system-malloc") == 0) {
+      system_malloc = true;
+      for (int j = i; j + 1 < argc; ++j) argv[j] = argv[j + 1];
+      --argc;
+      break;
+    }
+  if (!system_malloc) retain_freed_memory();
   for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--write-inputs") == 0) {
       const std::string dir = argv[i + 1];

@@ -21,6 +21,7 @@
 
 #include "app/operator_table.h"
 #include "dlfl/errors.h"
+#include "dlfl/memory.h"
 #include "dlfl/stats.h"
 #include "dlfl/validate.h"
 #include "io/mesh_io.h"
@@ -424,6 +425,7 @@ int run(int argc, char** argv) {
 }  // namespace topmod
 
 int main(int argc, char** argv) {
+  topmod::retain_freed_memory();  // repeated steps reuse mapped pages (dlfl/memory.h)
   try {
     return topmod::run(argc, argv);
   } catch (const topmod::UsageError& e) {

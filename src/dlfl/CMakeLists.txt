@@ -5,6 +5,7 @@ add_library(topmod_dlfl STATIC
   stats.cpp
   geometry.cpp
   mesh_delta.cpp
+  memory.cpp
 )
 target_include_directories(topmod_dlfl PUBLIC ${PROJECT_SOURCE_DIR}/src)
 topmod_warnings(topmod_dlfl)

@@ -7,11 +7,13 @@
 #include <cstring>
 #include <string>
 
+#include "dlfl/memory.h"
 #include "doc/document.h"
 #include "gui/main_window.h"
 
 int main(int argc, char** argv) {
   using namespace topmod;
+  retain_freed_memory();  // edits, undo copies and remeshing reuse mapped pages (dlfl/memory.h)
   int first = 0;
   if (Fl::args(argc, argv, first) == 0 && first < argc && argv[first][0] == '-') {
     if (std::strcmp(argv[first], "--help") == 0 || std::strcmp(argv[first], "-h") == 0) {

@@ -3,23 +3,7 @@
 #include <array>
 #include <climits>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
-
 namespace topmod::io_detail {
-
-void advise_huge_pages(const void* data, size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr uintptr_t kHuge = uintptr_t(2) << 20;
-  const uintptr_t b = (uintptr_t(data) + kHuge - 1) & ~(kHuge - 1), e = (uintptr_t(data) + bytes) & ~(kHuge - 1);
-  if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
-#else
-  (void)data;
-  (void)bytes;
-#endif
-}
 
 std::string located(const std::string& name, uint64_t line, const std::string& what) {
   return line ? name + ":" + std::to_string(line) + ": " + what : name + ": " + what;

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "dlfl/errors.h"
+#include "dlfl/memory.h"
 
 namespace topmod::io_detail {
 
@@ -26,12 +27,6 @@ std::string quote(std::string_view token);
 // Checks that `text` is 8-bit text (ASCII or UTF-8) and returns it without a UTF-8
 // byte order mark. UTF-16/UTF-32 and binary data (NUL bytes) are refused naming the file.
 std::string_view checked_text(std::string_view text, const std::string& name, const char* format);
-
-// Asks the system to back [data, data + bytes) with huge pages where it can (Linux
-// transparent huge pages, when the system leaves them to madvise): a large array
-// filled once then takes a few hundred page faults instead of one per 4 KB page.
-// Only a hint; nothing changes where it is not supported.
-void advise_huge_pages(const void* data, size_t bytes);
 
 // Splits text into lines. The terminator is "\n" (a "\r" before it is dropped);
 // a file with no "\n" but with "\r" (old Mac text) is split at "\r". The last line

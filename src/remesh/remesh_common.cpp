@@ -5,9 +5,6 @@
 #include <numbers>
 #include <sstream>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
 
 namespace topmod {
 
@@ -151,19 +148,6 @@ void require_output_size(const std::string& scheme, size_t corners) {
   if (corners >= Mesh::kIndexMask)
     throw InvalidInput(scheme + ": the result would have " + std::to_string(corners) +
                        " corners, more than a mesh can index (2^31 - 1)");
-}
-
-void advise_huge_pages(const void* p, size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr uintptr_t kHuge = uintptr_t(2) << 20;
-  if (bytes < 2 * kHuge) return;
-  const uintptr_t b = (reinterpret_cast<uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
-  const uintptr_t e = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(kHuge - 1);
-  if (e > b) madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);  // failure is harmless
-#else
-  (void)p;
-  (void)bytes;
-#endif
 }
 
 void copy_material_names(const RecordView& in, MeshArrays& out) {

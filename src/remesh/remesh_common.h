@@ -20,6 +20,7 @@
 #include "dlfl/builder.h"
 #include "dlfl/errors.h"
 #include "dlfl/geometry.h"
+#include "dlfl/memory.h"
 #include "dlfl/mesh.h"
 
 namespace topmod {
@@ -133,10 +134,6 @@ void fix_late_edge_numbers(const RecordView& in, std::vector<uint32_t>& eid);
 
 // Throws InvalidInput when an output of `corners` corners does not fit the mesh's indices.
 void require_output_size(const std::string& scheme, size_t corners);
-
-// Asks the kernel to back [p, p+bytes) with huge pages (Linux; only a hint): a fresh
-// output array of 100 MB then costs tens of page faults instead of tens of thousands.
-void advise_huge_pages(const void* p, size_t bytes);
 
 // Reserves an output array of n elements (filled by push_back, never zero-filled first).
 template <class T>

@@ -174,11 +174,9 @@ Mesh loop_impl(const RecordView& in) {
   reserve_output(out.corners, 4 * size_t(N));
   reserve_output(out.vertex_corner, size_t(V) + E);
   for (uint32_t v = 0; v < V; ++v) out.vertex_corner.push_back(N + 3 * in.vc[v]);
-  // Pass 1: edge numbers, the central polygons, and the neighbour sums of the vertex rule.
+  // Pass 1: edge numbers and the central polygons (a sequential read and write).
   std::vector<uint32_t> eid;
   eid.reserve(N);
-  std::vector<Vec3> sum(V);
-  std::vector<uint32_t> d(V, 0);
   uint32_t e = 0;
   bool late = false;
   for (uint32_t k = 0; k < N; ++k) {
@@ -194,26 +192,25 @@ Mesh loop_impl(const RecordView& in) {
     }
     eid.push_back(id);
     out.corners.push_back(corner(k, V + id, c.face, c.next, c.prev, N + 3 * c.next + 1));
-    sum[c.vertex] += in.pos[cr[c.next].vertex];
-    ++d[c.vertex];
   }
   if (late) {
     fix_late_edge_numbers(in, eid);
     for (uint32_t k = 0; k < N; ++k) out.corners[k].vertex = V + eid[k];
   }
-  // Vertex points: (1 - d beta) p + beta * sum of neighbours,
-  // beta = (5/8 - (3/8 + cos(2 pi/d)/4)^2)/d.
+  // On an all-triangle mesh (the usual input) the two far corners of a side are the same
+  // corner, so an edge point needs neither the second far corner nor its face walk.
+  bool triangles = true;
+  for (uint32_t f = 0; f < F && triangles; ++f) triangles = in.fr[f].size == 3;
+  // Pass 2: the corner triangles, the edge points
+  // 3/8 (P1 + P2) + 1/16 (far corners pv(c), nx(nx(c)) of both sides), and per edge the
+  // neighbour sums and valences of the vertex rule (from the two end positions the edge
+  // point loads anyway; a self-loop adds its vertex twice, as its two corners would).
+  // Vertex points go first in the output, so their slots are reserved here and filled after.
   std::vector<Vec3>& pos = out.positions;
   reserve_output(pos, size_t(V) + E);
-  const CosTable& cs = cos_table();
-  for (uint32_t v = 0; v < V; ++v) {
-    const double dv = d[v];
-    const double c = 3.0 / 8.0 + cs(d[v]) / 4.0;
-    const double beta = (5.0 / 8.0 - c * c) / dv;
-    pos.push_back(in.pos[v] * (1 - dv * beta) + sum[v] * beta);
-  }
-  // Pass 2: the corner triangles, and the edge points
-  // 3/8 (P1 + P2) + 1/16 (far corners pv(c), nx(nx(c)) of both sides).
+  pos.resize(V);
+  std::vector<Vec3> sum(V);
+  std::vector<uint32_t> d(V, 0);
   for (uint32_t k = 0; k < N; ++k) {
     prefetch_mate(in, k);
     const Mesh::CornerRecord& c = cr[k];
@@ -223,11 +220,26 @@ Mesh loop_impl(const RecordView& in) {
     out.corners.push_back(corner(o + 1, V + eid[k], face, o + 2, o, pv));
     out.corners.push_back(corner(o + 2, V + eid[pv], face, o, o + 1, N + 3 * (cr[pv].mate & kIndex)));
     if (c.mate & kPrimary) {
-      const Vec3 near = in.pos[c.vertex] + in.pos[m.vertex];
-      const Vec3 far = in.pos[cr[pv].vertex] + in.pos[cr[cr[c.next].next].vertex] + in.pos[cr[m.prev].vertex] +
-                       in.pos[cr[cr[m.next].next].vertex];
-      pos.push_back(near * (3.0 / 8.0) + far * (1.0 / 16.0));
+      const Vec3& a = in.pos[c.vertex];
+      const Vec3& b = in.pos[m.vertex];
+      const Vec3 far = triangles ? (in.pos[cr[pv].vertex] + in.pos[cr[m.prev].vertex]) * 2.0
+                                 : in.pos[cr[pv].vertex] + in.pos[cr[cr[c.next].next].vertex] +
+                                       in.pos[cr[m.prev].vertex] + in.pos[cr[cr[m.next].next].vertex];
+      pos.push_back((a + b) * (3.0 / 8.0) + far * (1.0 / 16.0));
+      sum[c.vertex] += b;
+      sum[m.vertex] += a;
+      ++d[c.vertex];
+      ++d[m.vertex];
     }
+  }
+  // Vertex points: (1 - d beta) p + beta * sum of neighbours,
+  // beta = (5/8 - (3/8 + cos(2 pi/d)/4)^2)/d.
+  const CosTable& cs = cos_table();
+  for (uint32_t v = 0; v < V; ++v) {
+    const double dv = d[v];
+    const double c = 3.0 / 8.0 + cs(d[v]) / 4.0;
+    const double beta = (5.0 / 8.0 - c * c) / dv;
+    pos[v] = in.pos[v] * (1 - dv * beta) + sum[v] * beta;
   }
   reserve_output(out.faces, size_t(F) + N);
   for (uint32_t f = 0; f < F; ++f) out.faces.push_back(in.fr[f]);
