@@ -6,3 +6,9 @@ topmod_test(dlfl_tests
     builder_test.cpp
     mesh_delta_test.cpp
   LIBS topmod_dlfl)
+
+# The process-wide memory policy gets a program of its own.
+topmod_test(dlfl_memory_tests
+  SOURCES
+    memory_test.cpp
+  LIBS topmod_dlfl)
