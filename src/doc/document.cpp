@@ -23,27 +23,39 @@ void Document::set_selection_mode(SelectionMode m) {
   selection_.mode = m;
 }
 
-void Document::push_undo(const std::string& label) {
-  undo_.push_back({label, mesh_, selection_, selection_, revision_, 0});
-  undo_.back().bytes = undo_.back().mesh.memory_bytes();  // the copy's own size (no slack)
-  history_bytes_ += undo_.back().bytes;
+size_t Document::step_bytes(const Step& s) {
+  auto sel = [](const Selection& x) {
+    return x.faces.capacity() * sizeof(FaceId) + x.edges.capacity() * sizeof(EdgeId) +
+           x.vertices.capacity() * sizeof(VertexId) + x.corners.capacity() * sizeof(CornerId);
+  };
+  return sizeof(Step) + s.label.capacity() + s.delta.memory_bytes() + sel(s.before) + sel(s.after);
+}
+
+void Document::push_step(const std::string& label, MeshDelta delta, Selection before) {
   for (const Step& s : redo_) history_bytes_ -= s.bytes;
   redo_.clear();
+  undo_.push_back({label, std::move(delta), std::move(before), selection_, revision_, 0});
+  undo_.back().bytes = step_bytes(undo_.back());
+  history_bytes_ += undo_.back().bytes;
   revision_ = next_revision_++;
   enforce_limits();
 }
 
 void Document::enforce_limits() {
-  // The newest undo step stays even when it alone is over the byte budget.
+  if (limits_.max_steps == 0) {
+    clear_history();
+    return;
+  }
+  // The newest undo step stays even when it alone is over the byte budget, and so does
+  // the step just undone (the newest redo step).
   while (undo_.size() > 1 && (undo_.size() > limits_.max_steps || history_bytes_ > limits_.max_bytes)) {
     history_bytes_ -= undo_.front().bytes;
     undo_.pop_front();
   }
-  while (!redo_.empty() && history_bytes_ > limits_.max_bytes) {
+  while (redo_.size() > 1 && history_bytes_ > limits_.max_bytes) {
     history_bytes_ -= redo_.front().bytes;
     redo_.pop_front();
   }
-  if (limits_.max_steps == 0) clear_history();
 }
 
 void Document::set_history_limits(const HistoryLimits& l) {
@@ -88,11 +100,12 @@ OperatorResult Document::apply(const OperatorSpec& spec, const std::map<std::str
 }
 
 void Document::commit(const std::string& label, Mesh result, Selection selection) {
-  push_undo(label);
+  MeshDelta delta = MeshDelta::between(mesh_, result);  // may throw (memory): nothing changed yet
+  Selection before = std::move(selection_);
   mesh_ = std::move(result);
   selection.prune(mesh_);
   selection_ = std::move(selection);
-  undo_.back().after = selection_;
+  push_step(label, std::move(delta), std::move(before));
 }
 
 void Document::move_vertices(const std::string& label, const std::vector<VertexId>& vs,
@@ -100,39 +113,39 @@ void Document::move_vertices(const std::string& label, const std::vector<VertexI
   if (vs.size() != positions.size()) throw InvalidInput(label + ": as many positions as vertices are needed");
   for (VertexId v : vs)
     if (!mesh_.is_alive(v)) throw InvalidInput(label + ": vertex slot " + std::to_string(v.idx) + " does not exist");
-  push_undo(label);
+  // Only positions change: compare the position array alone, no copy of the mesh.
+  const std::vector<Vec3> old_positions = mesh_.positions();
   for (size_t i = 0; i < vs.size(); ++i) mesh_.set_position(vs[i], positions[i]);
-  undo_.back().after = selection_;
+  MeshDelta delta;
+  try {
+    delta = MeshDelta::between_positions(old_positions, mesh_);
+  } catch (...) {
+    for (VertexId v : vs) mesh_.set_position(v, old_positions[v.idx]);
+    throw;
+  }
+  push_step(label, std::move(delta), selection_);
 }
 
-bool Document::undo() {
-  if (undo_.empty()) return false;
-  Step s = std::move(undo_.back());
-  undo_.pop_back();
-  // The present becomes a redo step; both lists share the byte budget.
-  const size_t bytes = mesh_.memory_bytes();
-  redo_.push_back({s.label, std::move(mesh_), s.before, s.after, revision_, bytes});
-  history_bytes_ += bytes;
+bool Document::travel(bool forward) {
+  std::deque<Step>& from = forward ? redo_ : undo_;
+  std::deque<Step>& to = forward ? undo_ : redo_;
+  if (from.empty()) return false;
+  from.back().delta.apply(mesh_);  // throws before changing anything; then holds the way back
+  Step s = std::move(from.back());
+  from.pop_back();
   history_bytes_ -= s.bytes;
-  mesh_ = std::move(s.mesh);
-  selection_ = std::move(s.before);
-  revision_ = s.revision;
+  selection_ = forward ? s.after : s.before;
+  std::swap(revision_, s.revision);
+  s.bytes = step_bytes(s);
+  history_bytes_ += s.bytes;
+  to.push_back(std::move(s));
+  enforce_limits();
   return true;
 }
 
-bool Document::redo() {
-  if (redo_.empty()) return false;
-  Step s = std::move(redo_.back());
-  redo_.pop_back();
-  const size_t bytes = mesh_.memory_bytes();
-  undo_.push_back({s.label, std::move(mesh_), s.before, s.after, revision_, bytes});
-  history_bytes_ += bytes;
-  history_bytes_ -= s.bytes;
-  mesh_ = std::move(s.mesh);
-  selection_ = std::move(s.after);
-  revision_ = s.revision;
-  return true;
-}
+bool Document::undo() { return travel(false); }
+
+bool Document::redo() { return travel(true); }
 
 std::vector<std::string> Document::open(const std::string& path) {
   ReadResult r = read_mesh(path);  // throws IoError: nothing changed

@@ -2,16 +2,20 @@
 // The document the modeler edits: the mesh, the selection, the undo history, the file
 // name and the dirty flag. GUI-free, so every behaviour here is unit-tested.
 //
-// Undo keeps, per step, a copy of the mesh and the selection as they were (a mesh copy
-// is a few memcpy's of its arrays): undo and redo restore them exactly, slot for slot.
-// The history holds at most `max_steps` steps and `max_bytes` bytes of copies; the
-// oldest steps go first (the most recent step always stays undoable).
+// Undo keeps, per step, what the step changed in the mesh (a MeshDelta: the differing
+// bytes of its arrays, found by comparing the mesh before and after) and the selection
+// before and after: undo and redo restore them exactly, slot for slot. A local edit on a
+// 1M-face mesh costs a few KiB of history, a whole-mesh operation about one copy of the
+// mesh. The history holds at most `max_steps` undo steps and `max_bytes` bytes across
+// undo and redo; the oldest steps go first (the most recent undo step, and after an
+// undo the step just undone, always stay).
 #include <cstdint>
 #include <deque>
 #include <optional>
 #include <string>
 
 #include "dlfl/mesh.h"
+#include "dlfl/mesh_delta.h"
 #include "doc/selection.h"
 #include "ops/registry.h"
 
@@ -19,7 +23,7 @@ namespace topmod {
 
 struct HistoryLimits {
   size_t max_steps = 128;               // at least 64 is what a user can expect
-  size_t max_bytes = size_t(2) << 30;   // 2 GiB of mesh copies across undo and redo
+  size_t max_bytes = size_t(2) << 30;   // 2 GiB of recorded changes across undo and redo
 };
 
 class Document {
@@ -86,16 +90,23 @@ class Document {
   void restore_recovery(const std::string& path);
 
  private:
-  // An undo step holds the mesh before the change, a redo step the mesh after it; both
-  // know the selection before (the picks it used) and after (what it selected).
+  // An undo step's delta takes the present mesh back to before the change, a redo
+  // step's forward to after it (applying a delta turns it around, so undo and redo
+  // move one step between the lists). Both know the selection before (the picks it
+  // used) and after (what it selected), and the revision of the state they lead to.
   struct Step {
     std::string label;
-    Mesh mesh;
+    MeshDelta delta;
     Selection before, after;
     uint64_t revision;
-    size_t bytes;
+    size_t bytes;  // what the step holds: see step_bytes()
   };
-  void push_undo(const std::string& label);
+  static size_t step_bytes(const Step& s);
+  // Records a change already made to mesh_ (delta leads back to before it, the
+  // selection then was `before`, the present selection is the step's `after`).
+  void push_step(const std::string& label, MeshDelta delta, Selection before);
+  // Undo (forward = false: from undo_ to redo_) and redo (the other way).
+  bool travel(bool forward);
   void enforce_limits();
 
   Mesh mesh_;

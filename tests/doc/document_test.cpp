@@ -88,6 +88,167 @@ TEST(Document, RandomSequencesUndoToTheExactStartAndRedoToTheEnd) {
   }
 }
 
+// A wider random step: core and registry operators (local ones and whole-mesh ones),
+// vertex moves, and commits of meshes computed elsewhere that compact the arrays or drop
+// the texture coordinates. Sets the picks, records them in `used` and runs the step;
+// refusals are allowed (and must change nothing).
+void wide_random_step(Document& doc, std::mt19937& rng, Selection& used) {
+  const Mesh& m = doc.mesh();
+  auto live_face = [&] {
+    for (;;) {
+      FaceId f(uint32_t(rng() % m.face_capacity()));
+      if (m.is_alive(f)) return f;
+    }
+  };
+  auto live_edge = [&] {
+    for (;;) {
+      EdgeId e(uint32_t(rng() % m.edge_capacity()));
+      if (m.is_alive(e)) return e;
+    }
+  };
+  Selection s;
+  const int kind = int(rng() % 14);
+  std::string name;
+  std::map<std::string, std::string> args;
+  switch (kind) {
+    case 0:
+    case 1:
+      if (m.num_faces() > 400) return;  // keep the mesh small
+      s.mode = SelectionMode::Faces;
+      s.faces = {live_face()};
+      name = kind == 0 ? "extrude-cubical" : "stellate-face";
+      break;
+    case 2:
+      s.mode = SelectionMode::Edges;
+      s.edges = {live_edge()};
+      name = "subdivide-edge";
+      break;
+    case 3:
+      s.mode = SelectionMode::Faces;
+      s.faces = {live_face()};
+      name = "triangulate-face";
+      break;
+    case 4:
+      s.mode = SelectionMode::Edges;
+      s.edges = {live_edge()};
+      name = "collapse-edge";
+      break;
+    case 5:
+      if (m.num_faces() > 150) return;
+      name = rng() % 2 ? "dual" : "catmull-clark";
+      break;
+    case 6: {
+      if (rng() % 2) {  // the registry's (quad meshes only: refused once other faces appear)
+        name = "random-texture-coordinates";
+        args["seed"] = std::to_string(rng() % 100);
+        break;
+      }
+      Mesh c = m;  // texture coordinates computed elsewhere: the array appears
+      c.enable_texcoords();
+      for (CornerId k : c.corners()) c.set_texcoord(k, {double(rng() % 8) / 8, 0.5});
+      used = doc.selection();
+      doc.commit("set texture coordinates", std::move(c), doc.selection());
+      return;
+    }
+    case 7: {
+      Mesh c = m;
+      c.compact();
+      used = doc.selection();
+      doc.commit("compact", std::move(c), {});
+      return;
+    }
+    case 8: {
+      if (!m.has_texcoords()) return;
+      Mesh c = m;
+      c.disable_texcoords();
+      used = doc.selection();
+      doc.commit("drop texture coordinates", std::move(c), doc.selection());
+      return;
+    }
+    case 9: {
+      std::vector<VertexId> vs;
+      std::vector<Vec3> ps;
+      for (VertexId v : m.vertices())
+        if (rng() % 5 == 0) vs.push_back(v), ps.push_back({double(rng() % 10), 1, 2});
+      used = doc.selection();
+      doc.move_vertices("move vertices", vs, ps);
+      return;
+    }
+    default: {  // the core operators as the GUI runs them
+      const CornerId a = CornerId(uint32_t(rng() % m.corner_capacity()));
+      if (!m.is_alive(a)) return;
+      if (kind == 10 && m.num_edges() > 16) {
+        s.mode = SelectionMode::Edges;
+        s.edges = {live_edge()};
+        name = "delete-edge";
+      } else if (kind == 11) {
+        name = "create-vertex";
+        args["x"] = std::to_string(int(rng() % 5));
+        s = doc.selection();
+      } else {
+        const CornerId b = kind == 12 ? m.next(m.next(a)) : CornerId(uint32_t(rng() % m.corner_capacity()));
+        if (a == b || !m.is_alive(b)) return;
+        s.mode = SelectionMode::Corners;
+        s.corners = {a, b};
+        name = "insert-edge";
+      }
+    }
+  }
+  doc.set_selection(s);
+  used = doc.selection();
+  const Mesh before = doc.mesh();
+  const size_t steps = doc.undo_steps();
+  try {
+    doc.apply(op(name), args);
+  } catch (const Error&) {
+    EXPECT_TRUE(doc.mesh() == before) << name << " refused but changed the mesh";
+    EXPECT_EQ(doc.undo_steps(), steps);
+  }
+}
+
+TEST(Document, WideRandomSequencesUndoToTheExactStartAndRedoToTheEnd) {
+  for (uint32_t seed : {11u, 12u, 13u}) {
+    Document doc(torus_mesh(5, 4));
+    doc.set_history_limits({512, size_t(1) << 40});
+    std::mt19937 rng(seed);
+    std::vector<Mesh> meshes{doc.mesh()};
+    std::vector<Selection> selections{doc.selection()};  // after each step
+    std::vector<Selection> picks;                         // before each step
+    std::map<std::string, int> seen;
+    while (doc.undo_steps() < 220) {
+      const size_t before = doc.undo_steps();
+      Selection used;
+      wide_random_step(doc, rng, used);
+      if (doc.undo_steps() == before) continue;
+      ASSERT_VALID(doc.mesh());
+      ++seen[doc.undo_label()];
+      meshes.push_back(doc.mesh());
+      selections.push_back(doc.selection());
+      picks.push_back(used);
+    }
+    // Growing, shrinking (compaction), whole-mesh and attribute steps were all among them.
+    for (const char* k : {"extrude-cubical", "compact", "set texture coordinates", "drop texture coordinates",
+                          "insert-edge", "delete-edge", "move vertices", "subdivide-edge", "collapse-edge"})
+      EXPECT_GT(seen[k], 0) << "seed " << seed << ": no " << k;
+    EXPECT_GT(seen["dual"] + seen["catmull-clark"], 0) << "seed " << seed;
+    for (size_t i = meshes.size() - 1; i > 0; --i) {
+      ASSERT_TRUE(doc.undo());
+      ASSERT_TRUE(doc.mesh() == meshes[i - 1]) << "seed " << seed << " undo to step " << i - 1;
+      ASSERT_VALID(doc.mesh());
+      ASSERT_TRUE(doc.selection() == picks[i - 1]) << "seed " << seed << " undo restores the picks of step " << i;
+    }
+    EXPECT_FALSE(doc.can_undo());
+    EXPECT_FALSE(doc.dirty());
+    for (size_t i = 1; i < meshes.size(); ++i) {
+      ASSERT_TRUE(doc.redo());
+      ASSERT_TRUE(doc.mesh() == meshes[i]) << "seed " << seed << " redo to step " << i;
+      ASSERT_TRUE(doc.selection() == selections[i]);
+    }
+    ASSERT_VALID(doc.mesh());
+    EXPECT_FALSE(doc.can_redo());
+  }
+}
+
 TEST(Document, UndoRestoresTheSelectionOfItsTime) {
   Document doc(cube_mesh());
   Selection s;
@@ -119,17 +280,109 @@ TEST(Document, HistoryKeepsAtMostMaxStepsOldestFirst) {
   EXPECT_EQ(doc.redo_steps(), 64u);
 }
 
-TEST(Document, HistoryKeepsWithinItsMemoryCap) {
+// One step that moves every vertex: its delta holds the whole position array.
+Mesh moved_copy(const Mesh& m, double dz) {
+  Mesh r = m;
+  for (VertexId v : r.vertices()) r.set_position(v, r.position(v) + Vec3{0, 0, dz});
+  return r;
+}
+
+TEST(Document, HistoryKeepsWithinItsMemoryCapOldestFirst) {
   Document doc(torus_mesh(20, 20));
-  const size_t one = Mesh(doc.mesh()).memory_bytes();  // a copy's size: what a step holds
+  std::vector<Mesh> meshes{doc.mesh()};
+  // Steps of about one size each: every one moves all 400 vertices up by 1, so its
+  // delta holds the old z's and what lies between them in one run (the ends of the run
+  // are trimmed to differing bytes, a few bytes more or less from step to step).
+  doc.commit("move", moved_copy(doc.mesh(), 1), {});
+  meshes.push_back(doc.mesh());
+  const size_t one = doc.history_bytes();
+  EXPECT_GE(one, 400 * sizeof(Vec3) / 3);  // at least the changed bytes of the z's
+  doc.commit("move", moved_copy(doc.mesh(), 1), {});
+  meshes.push_back(doc.mesh());
+  ASSERT_NEAR(double(doc.history_bytes()), 2.0 * double(one), 64.0);
   doc.set_history_limits({128, one * 3 + one / 2});
-  for (int i = 0; i < 10; ++i) doc.apply(op("create-vertex"), {{"x", std::to_string(i)}});
-  // Each step holds about one mesh copy: three fit.
-  EXPECT_LE(doc.history_bytes(), one * 3 + one / 2);
-  EXPECT_GE(doc.undo_steps(), 2u);
-  EXPECT_LE(doc.undo_steps(), 3u);
-  // Undo moves copies to the redo side without exceeding the cap.
-  while (doc.undo()) EXPECT_LE(doc.history_bytes(), one * 3 + one / 2 + one);
+  for (int i = 0; i < 8; ++i) {
+    doc.commit("move", moved_copy(doc.mesh(), 1), {});
+    meshes.push_back(doc.mesh());
+    EXPECT_LE(doc.history_bytes(), one * 3 + one / 2);
+  }
+  // Three steps fit; the oldest went first, so the last three can be undone.
+  EXPECT_EQ(doc.undo_steps(), 3u);
+  for (size_t k = 1; k <= 3; ++k) {
+    ASSERT_TRUE(doc.undo());
+    EXPECT_TRUE(doc.mesh() == meshes[meshes.size() - 1 - k]);
+    EXPECT_LE(doc.history_bytes(), one * 3 + one / 2);
+  }
+  EXPECT_FALSE(doc.can_undo());
+  EXPECT_EQ(doc.redo_steps(), 3u);
+  while (doc.redo()) {
+  }
+  EXPECT_TRUE(doc.mesh() == meshes.back());
+}
+
+TEST(Document, TheNewestStepStaysEvenOverTheCap) {
+  Document doc(torus_mesh(10, 10));
+  const Mesh start = doc.mesh();
+  doc.set_history_limits({128, 1});  // no step fits in one byte
+  doc.apply(op("catmull-clark"), std::map<std::string, std::string>{});
+  doc.apply(op("catmull-clark"), std::map<std::string, std::string>{});
+  const Mesh after = doc.mesh();
+  EXPECT_EQ(counts(after), (Counts{1600, 3200, 1600, 1, 1}));
+  EXPECT_EQ(doc.undo_steps(), 1u);
+  ASSERT_TRUE(doc.undo());
+  EXPECT_EQ(counts(doc.mesh()), (Counts{400, 800, 400, 1, 1}));
+  EXPECT_VALID(doc.mesh());
+  // The step just undone stays redoable, though the budget is still exceeded.
+  EXPECT_EQ(doc.redo_steps(), 1u);
+  ASSERT_TRUE(doc.redo());
+  EXPECT_TRUE(doc.mesh() == after);
+}
+
+TEST(Document, LocalEditsOnALargeMeshCostLittleHistory) {
+  Document doc(torus_mesh(100, 100));  // 10,000 quads
+  const Mesh start = doc.mesh();
+  const size_t mesh_bytes = Mesh(start).memory_bytes();
+  std::vector<Mesh> meshes{start};
+  // 64 face splits, each across a different quad (corners 0 and 2).
+  for (uint32_t i = 0; i < 64; ++i) {
+    Selection s;
+    s.mode = SelectionMode::Corners;
+    const FaceId f(i * 150);
+    s.corners = {doc.mesh().corner_at(f, 0), doc.mesh().corner_at(f, 2)};
+    doc.set_selection(s);
+    doc.apply(op("insert-edge"), std::map<std::string, std::string>{});
+    meshes.push_back(doc.mesh());
+  }
+  EXPECT_EQ(counts(doc.mesh()), (Counts{10000, 20064, 10064, 1, 1}));
+  EXPECT_EQ(doc.undo_steps(), 64u);
+  // A copy per step would be 64 copies of the mesh; a step holds a few KiB.
+  EXPECT_LT(doc.history_bytes(), 64u * 4096);
+  EXPECT_LT(doc.history_bytes(), mesh_bytes / 4);
+  for (size_t i = 64; i > 0; --i) {
+    ASSERT_TRUE(doc.undo());
+    ASSERT_TRUE(doc.mesh() == meshes[i - 1]) << "undo to step " << i - 1;
+  }
+  EXPECT_TRUE(doc.mesh() == start);
+}
+
+TEST(Document, MovingVerticesIsOneStepOfPositionsOnly) {
+  Document doc(torus_mesh(30, 30));
+  const Mesh start = doc.mesh();
+  Selection s;
+  s.mode = SelectionMode::Vertices;
+  s.vertices = {VertexId(3), VertexId(400)};
+  doc.set_selection(s);
+  doc.move_vertices("move vertices", {VertexId(3), VertexId(400)}, {{1, 2, 3}, {4, 5, 6}});
+  const Mesh moved = doc.mesh();
+  EXPECT_EQ(doc.mesh().position(VertexId(400)), (Vec3{4, 5, 6}));
+  EXPECT_LT(doc.history_bytes(), 4096u);
+  EXPECT_THROW(doc.move_vertices("move vertices", {VertexId(100000)}, {{0, 0, 0}}), InvalidInput);
+  EXPECT_EQ(doc.undo_steps(), 1u);
+  ASSERT_TRUE(doc.undo());
+  EXPECT_TRUE(doc.mesh() == start);
+  EXPECT_TRUE(doc.selection() == s);
+  ASSERT_TRUE(doc.redo());
+  EXPECT_TRUE(doc.mesh() == moved);
 }
 
 TEST(Document, RefusedOperationChangesNothing) {
