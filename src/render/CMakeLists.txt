@@ -14,6 +14,9 @@ add_library(topmod_render STATIC
   renderer.cpp
   image.cpp
   face_triangulation.cpp
+  texture_image.cpp
+  labels.cpp
+  label_layer.cpp
 )
 target_link_libraries(topmod_render PUBLIC topmod_dlfl)
 target_include_directories(topmod_render SYSTEM PUBLIC ${GLM_INCLUDE_DIR} PRIVATE ${STB_INCLUDE_DIR})

@@ -7,4 +7,6 @@ topmod_test(render_tests
     draw_data_test.cpp
     offscreen_test.cpp
     face_triangulation_test.cpp
+    labels_test.cpp
+    texture_image_test.cpp
   LIBS topmod_render_offscreen)
