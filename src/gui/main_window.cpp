@@ -14,6 +14,7 @@
 #include <FL/Fl_Scroll.H>
 #include <FL/Fl_Value_Input.H>
 #include <FL/Fl_Value_Slider.H>
+#include <FL/filename.H>
 #include <FL/fl_ask.H>
 #include <FL/Fl_Color_Chooser.H>
 
@@ -26,8 +27,11 @@
 #include "app/operator_table.h"
 #include "dlfl/geometry.h"
 #include "dlfl/stats.h"
+#include "gui/dialogs.h"
+#include "gui/drop.h"
 #include "io/mesh_io.h"
 #include "ops/primitives.h"
+#include "render/texture_image.h"
 
 namespace topmod {
 
@@ -42,6 +46,27 @@ double now_seconds() {
 }
 
 bool trace() { return std::getenv("TOPMOD_TRACE") != nullptr; }
+
+// The material library a mesh file names (`mtllib` of OBJ and .dlfl), from the head of
+// the file where writers put it; empty when none.
+std::string mtllib_of(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return "";
+  std::string head(65536, '\0');
+  head.resize(std::fread(head.data(), 1, head.size(), f));
+  std::fclose(f);
+  for (size_t at = 0; at < head.size();) {
+    size_t end = head.find('\n', at);
+    if (end == std::string::npos) end = head.size();
+    if (head.compare(at, 7, "mtllib ") == 0) {
+      std::string name = head.substr(at + 7, end - at - 7);
+      while (!name.empty() && (name.back() == '\r' || name.back() == ' ')) name.pop_back();
+      return name;
+    }
+    at = end + 1;
+  }
+  return "";
+}
 
 // Menu labels treat '/', '&' and '_' specially.
 std::string menu_escape(const std::string& s) {
@@ -150,15 +175,16 @@ MainWindow::MainWindow(int W, int H) : Fl_Double_Window(W, H, "TopMod") {
   size_range(640, 420);
   callback([](Fl_Widget*, void*) {
     if (Fl::event() == FL_SHORTCUT && Fl::event_key() == FL_Escape) return;  // Esc cancels tools, not the window
+    if (g_main->running_) {
+      g_main->cancel_requested_ = true;  // closing while an operation runs cancels it first
+      return;
+    }
     g_main->action_quit();
   });
 
   view_->on_click = [this](const PickHit& hit, bool shift) { handle_click(hit, shift); };
   view_->on_hover = [this](const PickHit& hit) { handle_hover(hit); };
   view_->on_rectangle = [this](double a, double b, double c, double d, bool s) { handle_rectangle(a, b, c, d, s); };
-  view_->on_drop = [this](const std::string& path) {
-    if (confirm_discard()) open_file(path);
-  };
   view_->on_drag_start = [this](const PickHit& hit) {
     const Selection& s = doc_.selection();
     if (s.mode != SelectionMode::Vertices || tool_ || !hit.vertex.valid() || !s.contains(hit.vertex)) return false;
@@ -249,7 +275,7 @@ void MainWindow::build_menus() {
   add("Edit/Redo", FL_CTRL + FL_SHIFT + 'z', [](MainWindow* m) { m->action_redo(); });
   add("Edit/Redo (alternative)", FL_CTRL + 'y', [](MainWindow* m) { m->action_redo(); }, FL_MENU_DIVIDER);
   add("Edit/Delete Selected", FL_Delete, [](MainWindow* m) { m->action_delete_selected(); }, FL_MENU_DIVIDER);
-  add("Edit/Preferences...", 0, [](MainWindow* m) { m->action_preferences(); });
+  add("Edit/Preferences...", FL_CTRL + ',', [](MainWindow* m) { m->action_preferences(); });
 
   const int radio = FL_MENU_RADIO;
   add("Display/Wireframe", FL_F + 5, [](MainWindow* m) { m->action_shade(ShadeMode::Wire); },
@@ -266,8 +292,21 @@ void MainWindow::build_menus() {
   add("Display/Show Normals", 0, [](MainWindow* m) { m->action_toggle("normals"); }, tog | (style_.show_normals ? FL_MENU_VALUE : 0));
   add("Display/Show Face Centroids", 0, [](MainWindow* m) { m->action_toggle("centroids"); }, tog | (style_.show_centroids ? FL_MENU_VALUE : 0));
   add("Display/Show Axes", 0, [](MainWindow* m) { m->action_toggle("axes"); }, tog | (style_.show_axes ? FL_MENU_VALUE : 0));
-  add("Display/Show Grid", 0, [](MainWindow* m) { m->action_toggle("grid"); },
-      tog | FL_MENU_DIVIDER | (style_.show_grid ? FL_MENU_VALUE : 0));
+  add("Display/Show Grid", 0, [](MainWindow* m) { m->action_toggle("grid"); }, tog | (style_.show_grid ? FL_MENU_VALUE : 0));
+  add("Display/Show IDs", 0, [](MainWindow* m) { m->action_toggle("ids"); },
+      tog | FL_MENU_DIVIDER | (style_.show_ids ? FL_MENU_VALUE : 0));
+  add("Display/Texture Image...", 0, [](MainWindow* m) { m->action_texture_image(); });
+  add("Display/No Texture Image (checker)", 0, [](MainWindow* m) { m->action_clear_texture(); }, FL_MENU_DIVIDER);
+  add("Display/Back Faces/Always Drawn", 0, [](MainWindow* m) { m->action_cull(CullMode::Never); },
+      radio | (style_.cull == CullMode::Never ? FL_MENU_VALUE : 0));
+  add("Display/Back Faces/Culled While Moving", 0, [](MainWindow* m) { m->action_cull(CullMode::WhileMoving); },
+      radio | (style_.cull == CullMode::WhileMoving ? FL_MENU_VALUE : 0));
+  add("Display/Back Faces/Always Culled", 0, [](MainWindow* m) { m->action_cull(CullMode::Always); },
+      radio | (style_.cull == CullMode::Always ? FL_MENU_VALUE : 0));
+  add("Display/Interactive Frames While Moving", 0, [](MainWindow* m) { m->action_toggle("interactive"); },
+      tog | (view_->interactive_frames() ? FL_MENU_VALUE : 0));
+  add("Display/Edges While Moving", 0, [](MainWindow* m) { m->action_toggle("edges moving"); },
+      tog | FL_MENU_DIVIDER | (style_.edges_while_moving ? FL_MENU_VALUE : 0));
   add("Display/Front View", '1', [](MainWindow* m) { m->action_view(ViewPreset::Front); });
   add("Display/Side View", '3', [](MainWindow* m) { m->action_view(ViewPreset::Right); });
   add("Display/Top View", '7', [](MainWindow* m) { m->action_view(ViewPreset::Top); });
@@ -306,6 +345,7 @@ void MainWindow::build_menus() {
                const_cast<OperatorSpec*>(&s));
   }
   add("Tools/Geometry (move, rotate, scale)", 't', [](MainWindow* m) { m->action_geometry_tool(); });
+  add("Tools/Tool by Name...", FL_F + 3, [](MainWindow* m) { m->action_tool_by_name(); });
   add("Help/Shortcuts", FL_F + 1, [](MainWindow* m) { m->action_shortcuts(); });
   add("Help/About TopMod", 0, [](MainWindow* m) { m->action_about(); });
   rebuild_recent_menu();
@@ -342,7 +382,18 @@ bool MainWindow::open_file(const std::string& path) {
     try {
       auto warnings = doc_.open(path);
       update_recent(path);
-      set_message("opened " + path + (warnings.empty() ? "" : " (" + warnings.front() + ")"));
+      std::string note = warnings.empty() ? "" : " (" + warnings.front() + ")";
+      // Textured mode shows the image of the file's material, when it has one.
+      style_.texture.reset();
+      texture_path_.clear();
+      if (const std::string lib = mtllib_of(path); !lib.empty()) {
+        MeshTexture t = load_mesh_texture(doc_.mesh(), path, lib);
+        style_.texture = t.image;
+        if (t.image) texture_path_ = t.image_path;
+        if (!t.message.empty()) note += "; " + t.message;
+      }
+      view_->set_style(style_);
+      set_message("opened " + path + note);
     } catch (const Error& e) {
       set_message(e.what(), true);
       std::fprintf(stderr, "topmod: %s\n", e.what());
@@ -373,8 +424,8 @@ void MainWindow::new_from_primitive(const OperatorSpec& spec) {
 
 void MainWindow::action_open() {
   if (!confirm_discard()) return;
-  const char* f = fl_file_chooser("Open a mesh", "Meshes (*.{obj,off,dlfl})\tAll files (*)", nullptr);
-  if (f) open_file(f);
+  const std::string f = ask_path("Open a mesh", doc_.file_name(), "Meshes (*.{obj,off,dlfl})\tAll files (*)", false);
+  if (!f.empty()) open_file(f);
 }
 
 void MainWindow::action_open_recent(int ix) {
@@ -398,12 +449,21 @@ bool MainWindow::action_save() {
 }
 
 bool MainWindow::action_save_as() {
-  const char* f = fl_file_chooser("Save as (.obj, .off or .dlfl)", "Meshes (*.{obj,off,dlfl})",
-                                  doc_.file_name().empty() ? nullptr : doc_.file_name().c_str());
-  if (!f) return false;
-  std::string path = f;
+  std::string path = ask_path("Save As (.obj, .off or .dlfl)", doc_.file_name().empty() ? "untitled.dlfl" : doc_.file_name(),
+                              "Meshes (*.{obj,off,dlfl})", true);
+  if (path.empty()) return false;
   const auto dot = path.find_last_of('.');
   if (dot == std::string::npos || path.find('/', dot) != std::string::npos) path += ".dlfl";
+  if (path != doc_.file_name() && fl_filename_isdir(path.c_str())) {
+    set_message(path + " is a directory", true);
+    return false;
+  }
+  std::FILE* existing = path != doc_.file_name() ? std::fopen(path.c_str(), "r") : nullptr;
+  if (existing) {
+    std::fclose(existing);
+    fl_message_title("Replace file");
+    if (fl_choice("%s already exists.\nReplace it?", "Cancel", "Replace", nullptr, path.c_str()) != 1) return false;
+  }
   try {
     doc_.save(path);
     update_recent(path);
@@ -419,8 +479,8 @@ bool MainWindow::action_save_as() {
 }
 
 void MainWindow::action_export() {
-  const char* f = fl_file_chooser("Export (the extension chooses the format)", "*", nullptr);
-  if (!f) return;
+  const std::string f = ask_path("Export (the extension chooses the format)", "export.obj", "*", true);
+  if (f.empty()) return;
   try {
     auto w = write_mesh(f, doc_.mesh());
     set_message(std::string("exported ") + f + (w.empty() ? "" : " (" + w.front() + ")"));
@@ -430,8 +490,8 @@ void MainWindow::action_export() {
 }
 
 void MainWindow::action_screenshot() {
-  const char* f = fl_file_chooser("Screenshot (PNG)", "*.png", "screenshot.png");
-  if (!f) return;
+  const std::string f = ask_path("Screenshot (PNG)", "screenshot.png", "*.png", true);
+  if (f.empty()) return;
   try {
     write_png(f, view_->screenshot());
     set_message(std::string("wrote ") + f);
@@ -522,11 +582,44 @@ void MainWindow::action_shade(ShadeMode m) {
 
 void MainWindow::action_toggle(const char* what) {
   const std::string w = what;
+  if (w == "interactive") {
+    view_->set_interactive_frames(!view_->interactive_frames());
+    save_preferences();
+    return;
+  }
   bool* flag = w == "edges" ? &style_.show_edges : w == "vertices" ? &style_.show_vertices
              : w == "normals" ? &style_.show_normals : w == "centroids" ? &style_.show_centroids
-             : w == "axes" ? &style_.show_axes : &style_.show_grid;
+             : w == "axes" ? &style_.show_axes : w == "ids" ? &style_.show_ids
+             : w == "edges moving" ? &style_.edges_while_moving : &style_.show_grid;
   *flag = !*flag;
   view_->set_style(style_);
+  save_preferences();
+}
+
+void MainWindow::action_cull(CullMode c) {
+  style_.cull = c;
+  view_->set_style(style_);
+  save_preferences();
+}
+
+void MainWindow::action_texture_image() {
+  const std::string f = ask_path("Texture image (PNG, JPEG, BMP, TGA, ...)", texture_path_, "Images (*.{png,jpg,jpeg,bmp,tga,gif,ppm,pgm})", false);
+  if (f.empty()) return;
+  try {
+    style_.texture = std::make_shared<const Image>(read_texture_image(f));
+    texture_path_ = f;
+    view_->set_style(style_);
+    set_message("texture " + f + (style_.mode == ShadeMode::Textured ? "" : " (Display > Textured shows it)"));
+  } catch (const Error& e) {
+    set_message(e.what(), true);
+  }
+}
+
+void MainWindow::action_clear_texture() {
+  style_.texture.reset();
+  texture_path_.clear();
+  view_->set_style(style_);
+  set_message("textured mode shows the checker pattern of the texture coordinates");
 }
 
 void MainWindow::action_view(ViewPreset v) {
@@ -625,8 +718,8 @@ void MainWindow::handle_click(const PickHit& hit_in, bool shift) {
   if (trace() && h.hit)
     std::fprintf(stderr, "pick face=%u corner=%u vertex=%u edge=%u selected=%zu\n", h.face.idx, h.corner.idx,
                  h.vertex.idx, h.edge.idx, s.size());
+  if (tool_) update_preview();
   if (tool_) {
-    update_preview();
     // A pick tool whose picks are complete and that has nothing else to set applies at once.
     bool other_params = false;
     for (const auto& p : tool_->params)
@@ -697,10 +790,16 @@ Highlight MainWindow::highlight() const {
 
 // ---- tools ----------------------------------------------------------------------------------------
 
-void MainWindow::action_tool(const OperatorSpec* spec, bool quick) {
+void MainWindow::action_tool(const OperatorSpec* spec, bool quick, const std::map<std::string, std::string>& values) {
   if (!spec) return;
   cancel_tool();
   open_panel(spec);
+  for (const auto& [k, v] : values) {
+    if (!set_panel_value(k, v)) {
+      set_message(spec->name + ": no parameter '" + k + "' that the panel sets (see its tooltips)", true);
+      quick = false;
+    }
+  }
   const ToolPicks tp = tool_picks(*spec);
   if (tp.count > 0 && doc_.selection().mode != tp.mode) {
     action_select_mode(tp.mode);
@@ -714,6 +813,62 @@ void MainWindow::action_tool(const OperatorSpec* spec, bool quick) {
 }
 
 void MainWindow::action_geometry_tool() { action_tool(geometry_spec_.get(), false); }
+
+void MainWindow::action_tool_by_name() {
+  std::string text = ask_tool_command(operator_registry());
+  if (text.empty()) return;
+  // "name k=v k=v" is the command line's "name:k=v,k=v".
+  const size_t space = text.find(' ');
+  if (space != std::string::npos && text.find(':') == std::string::npos) {
+    std::string arg = text.substr(0, space) + ":";
+    std::istringstream rest(text.substr(space + 1));
+    std::string kv;
+    bool first = true;
+    while (rest >> kv) arg += (first ? "" : ",") + kv, first = false;
+    text = arg;
+  }
+  auto [name, values] = split_op_argument(text);
+  const OperatorSpec* spec = operator_registry().find(name);
+  if (!spec || spec->creates_mesh) {
+    set_message("no tool named '" + name + "'", true);
+    return;
+  }
+  action_tool(spec, false, values);
+}
+
+bool MainWindow::set_panel_value(const std::string& name, const std::string& text) {
+  for (ParamWidget& pw : widgets_) {
+    const ParamSpec& p = *pw.spec;
+    if (p.name != name) continue;
+    switch (p.type) {
+      case ParamType::Int:
+      case ParamType::Double: {
+        auto* v = static_cast<Fl_Valuator*>(pw.widget);
+        v->value(v->clamp(std::atof(text.c_str())));
+        return true;
+      }
+      case ParamType::Bool:
+        static_cast<Fl_Check_Button*>(pw.widget)->value(text == "true" || text == "1" || text == "yes");
+        return true;
+      case ParamType::Choice:
+        for (size_t ix = 0; ix < p.choices.size(); ++ix)
+          if (p.choices[ix] == text) static_cast<Fl_Choice*>(pw.widget)->value(int(ix));
+        return true;
+      case ParamType::String: static_cast<Fl_Input*>(pw.widget)->value(text.c_str()); return true;
+      case ParamType::Vec3: {
+        double d[3] = {0, 0, 0};
+        const int n = std::sscanf(text.c_str(), "%lf;%lf;%lf", &d[0], &d[1], &d[2]);
+        if (n == 1) d[1] = d[2] = d[0];
+        static_cast<Fl_Value_Input*>(pw.widget)->value(d[0]);
+        static_cast<Fl_Value_Input*>(pw.extra[0])->value(d[1]);
+        static_cast<Fl_Value_Input*>(pw.extra[1])->value(d[2]);
+        return true;
+      }
+      default: return false;  // elements come from the picks
+    }
+  }
+  return false;
+}
 
 void MainWindow::open_panel(const OperatorSpec* spec) {
   tool_ = spec;
@@ -890,11 +1045,13 @@ bool MainWindow::picks_complete() const {
 OperatorContext MainWindow::progress_context() {
   cancel_requested_ = false;
   progress_shown_ = false;
+  running_ = true;
   progress_started_ = now_seconds();
   OperatorContext ctx;
   ctx.progress = [this](double f) {
     if (!progress_shown_ && now_seconds() - progress_started_ > 0.15) {
       progress_shown_ = true;
+      if (trace()) std::fprintf(stderr, "progress shown\n");
       progress_->show();
       cancel_->show();
       menu_->deactivate();
@@ -911,6 +1068,7 @@ OperatorContext MainWindow::progress_context() {
 }
 
 void MainWindow::end_progress() {
+  running_ = false;
   if (!progress_shown_) return;
   progress_->hide();
   cancel_->hide();
@@ -958,7 +1116,16 @@ void MainWindow::update_preview() {
     preview_selection_ = selection_from_result(work, r, doc_.selection().mode);
     if (tool_ == geometry_spec_.get()) preview_selection_ = doc_.selection();
     preview_ = std::move(work);
+    if (trace())
+      std::fprintf(stderr, "preview %s V=%zu E=%zu F=%zu\n", tool_->name.c_str(), preview_->num_vertices(),
+                   preview_->num_edges(), preview_->num_faces());
     if (!r.message.empty()) set_message(r.message);
+  } catch (const Cancelled& e) {
+    // The mesh is as it was (the work was on a copy); the panel stays for another try.
+    end_progress();
+    preview_error_ = e.what();
+    set_message("cancelled: no change (Apply runs it again, Esc closes the tool)");
+    if (trace()) std::fprintf(stderr, "cancelled %s\n", tool_->name.c_str());
   } catch (const Error& e) {
     end_progress();
     preview_error_ = e.what();
@@ -1048,6 +1215,38 @@ void MainWindow::update_status() {
 // ---- keyboard -------------------------------------------------------------------------------
 
 int MainWindow::handle(int event) {
+  if (running_) {
+    // An operation runs (events arrive through its progress calls): Esc cancels it,
+    // the Cancel button works, everything else waits.
+    if ((event == FL_SHORTCUT || event == FL_KEYBOARD) && Fl::event_key() == FL_Escape) {
+      cancel_requested_ = true;
+      return 1;
+    }
+    if (event == FL_SHORTCUT || event == FL_KEYBOARD || event == FL_PASTE || (event >= FL_DND_ENTER && event <= FL_DND_RELEASE))
+      return 0;
+    return Fl_Double_Window::handle(event);
+  }
+  switch (event) {
+    case FL_DND_ENTER:
+    case FL_DND_DRAG:
+    case FL_DND_LEAVE:
+      // The window takes drops anywhere (and its own FL_PASTE), not its children.
+      Fl::belowmouse(this);
+      return 1;
+    case FL_DND_RELEASE: return 1;
+    case FL_PASTE: {
+      const std::vector<std::string> paths = parse_dropped_paths(std::string(Fl::event_text(), size_t(Fl::event_length())));
+      if (trace()) std::fprintf(stderr, "drop %zu path(s)\n", paths.size());
+      if (paths.empty()) {
+        set_message("the drop held no local file", true);
+        return 1;
+      }
+      if (confirm_discard() && open_file(paths.front()) && paths.size() > 1)
+        set_message("opened " + paths.front() + " (the first of " + std::to_string(paths.size()) + " dropped files)");
+      return 1;
+    }
+    default: break;
+  }
   if (event == FL_SHORTCUT && Fl::event_key() == FL_Escape) {
     if (tool_ || preview_) {
       cancel_tool();
@@ -1085,15 +1284,36 @@ void set_color(Fl_Preferences& p, const char* key, const glm::vec3& c) {
 
 void MainWindow::load_preferences() {
   Fl_Preferences& p = prefs();
-  int preset = 0, mode = int(ShadeMode::Flat), undo = int(doc_.history_limits().max_steps);
-  p.get("camera_preset", preset, 0);
+  int mode = int(ShadeMode::Flat), undo = int(doc_.history_limits().max_steps);
+  p.get("camera_preset", camera_preset_, 0);
+  camera_preset_ = std::clamp(camera_preset_, 0, 1);
   p.get("shade_mode", mode, mode);
   p.get("autosave_minutes", autosave_minutes_, 3);
   p.get("undo_limit", undo, undo);
   get_color(p, "face_color", style_.face_color);
   get_color(p, "background", style_.background);
+  get_color(p, "edge_color", style_.edge_color);
+  get_color(p, "selected_color", style_.selected_color);
   style_.mode = ShadeMode(std::clamp(mode, 0, 3));
-  view_->set_camera_preset(preset ? CameraPreset::Blender : CameraPreset::Maya);
+  auto get_flag = [&p](const char* key, bool& flag) {
+    int v = flag;
+    p.get(key, v, v);
+    flag = v != 0;
+  };
+  get_flag("show_edges", style_.show_edges);
+  get_flag("show_vertices", style_.show_vertices);
+  get_flag("show_normals", style_.show_normals);
+  get_flag("show_centroids", style_.show_centroids);
+  get_flag("show_axes", style_.show_axes);
+  get_flag("show_grid", style_.show_grid);
+  get_flag("show_ids", style_.show_ids);
+  get_flag("edges_while_moving", style_.edges_while_moving);
+  int cull = int(style_.cull), interactive = 1;
+  p.get("cull", cull, cull);
+  p.get("interactive_frames", interactive, 1);
+  style_.cull = CullMode(std::clamp(cull, 0, 2));
+  view_->set_interactive_frames(interactive != 0);
+  view_->set_camera_preset(camera_preset_ ? CameraPreset::Blender : CameraPreset::Maya);
   HistoryLimits l = doc_.history_limits();
   l.max_steps = size_t(std::max(undo, 1));
   doc_.set_history_limits(l);
@@ -1105,15 +1325,31 @@ void MainWindow::load_preferences() {
     std::free(s);
   }
   view_->set_style(style_);
+  if (trace())
+    std::fprintf(stderr, "preferences camera_preset=%d undo_limit=%zu autosave_minutes=%d shade_mode=%d\n", camera_preset_,
+                 doc_.history_limits().max_steps, autosave_minutes_, int(style_.mode));
 }
 
 void MainWindow::save_preferences() {
   Fl_Preferences& p = prefs();
+  p.set("camera_preset", camera_preset_);
   p.set("shade_mode", int(style_.mode));
   p.set("autosave_minutes", autosave_minutes_);
   p.set("undo_limit", int(doc_.history_limits().max_steps));
   set_color(p, "face_color", style_.face_color);
   set_color(p, "background", style_.background);
+  set_color(p, "edge_color", style_.edge_color);
+  set_color(p, "selected_color", style_.selected_color);
+  p.set("show_edges", int(style_.show_edges));
+  p.set("show_vertices", int(style_.show_vertices));
+  p.set("show_normals", int(style_.show_normals));
+  p.set("show_centroids", int(style_.show_centroids));
+  p.set("show_axes", int(style_.show_axes));
+  p.set("show_grid", int(style_.show_grid));
+  p.set("show_ids", int(style_.show_ids));
+  p.set("edges_while_moving", int(style_.edges_while_moving));
+  p.set("cull", int(style_.cull));
+  p.set("interactive_frames", int(view_->interactive_frames()));
   for (int ix = 0; ix < 8; ++ix) p.set(("recent" + std::to_string(ix)).c_str(), size_t(ix) < recent_.size() ? recent_[size_t(ix)].c_str() : "");
   p.flush();
 }
@@ -1129,11 +1365,16 @@ void MainWindow::offer_recovery() {
   std::FILE* f = std::fopen(rec.c_str(), "r");
   if (!f) return;
   std::fclose(f);
+  if (trace()) std::fprintf(stderr, "recovery offered %s\n", rec.c_str());
+  fl_message_title("Restore unsaved work");
   if (fl_choice("A previous session ended without saving.\nRestore its work?", "Discard", "Restore", nullptr) == 1) {
     try {
       cancel_tool();
       doc_.restore_recovery(rec);
       set_message("restored the unsaved work of the previous session");
+      if (trace())
+        std::fprintf(stderr, "restored V=%zu E=%zu F=%zu file=%s\n", doc_.mesh().num_vertices(), doc_.mesh().num_edges(),
+                     doc_.mesh().num_faces(), doc_.file_name().c_str());
       refresh_view(true);
       view_->frame_all();
     } catch (const Error& e) {
@@ -1143,9 +1384,20 @@ void MainWindow::offer_recovery() {
   Document::remove_recovery(rec);
 }
 
+double MainWindow::autosave_interval() const {
+  // TOPMOD_AUTOSAVE_SECONDS overrides the preference (tests, or a user who wants seconds).
+  if (const char* e = std::getenv("TOPMOD_AUTOSAVE_SECONDS")) {
+    char* end = nullptr;
+    const double v = std::strtod(e, &end);
+    if (end != e && v > 0) return v;
+  }
+  return autosave_minutes_ * 60.0;
+}
+
 void MainWindow::schedule_autosave() {
   Fl::remove_timeout(autosave_cb, this);
-  if (autosave_minutes_ > 0) Fl::add_timeout(autosave_minutes_ * 60.0, autosave_cb, this);
+  const double seconds = autosave_interval();
+  if (seconds > 0) Fl::add_timeout(seconds, autosave_cb, this);
 }
 
 void MainWindow::autosave_cb(void* d) {
@@ -1154,6 +1406,9 @@ void MainWindow::autosave_cb(void* d) {
     try {
       w->doc_.write_recovery(w->recovery_path());
       w->autosaved_revision_ = w->doc_.revision();
+      if (trace())
+        std::fprintf(stderr, "autosaved %s V=%zu E=%zu F=%zu\n", w->recovery_path().c_str(), w->doc_.mesh().num_vertices(),
+                     w->doc_.mesh().num_edges(), w->doc_.mesh().num_faces());
     } catch (const Error& e) {
       w->set_message(std::string("autosave failed: ") + e.what(), true);
     }
@@ -1166,9 +1421,7 @@ void MainWindow::action_preferences() {
   Fl_Choice camera(150, 15, 190, 25, "Camera bindings");
   camera.add("TopMod / Maya (Alt + drag)");
   camera.add("Blender (middle drag)");
-  int preset = 0;
-  prefs().get("camera_preset", preset, 0);
-  camera.value(preset);
+  camera.value(camera_preset_);
   Fl_Value_Input autosave(150, 50, 80, 25, "Autosave (minutes)");
   autosave.value(autosave_minutes_);
   autosave.step(1);
@@ -1194,8 +1447,8 @@ void MainWindow::action_preferences() {
   dlg.set_modal();
   dlg.show();
   while (dlg.shown()) Fl::wait();
-  prefs().set("camera_preset", camera.value());
-  view_->set_camera_preset(camera.value() ? CameraPreset::Blender : CameraPreset::Maya);
+  camera_preset_ = camera.value() ? 1 : 0;
+  view_->set_camera_preset(camera_preset_ ? CameraPreset::Blender : CameraPreset::Maya);
   autosave_minutes_ = int(autosave.value());
   HistoryLimits l = doc_.history_limits();
   l.max_steps = size_t(std::max(1.0, undo.value()));

@@ -56,12 +56,17 @@ class MainWindow : public Fl_Double_Window {
   void action_shade(ShadeMode m);
   void action_toggle(const char* what);
   void action_view(ViewPreset v);
+  void action_cull(CullMode c);
+  void action_texture_image();
+  void action_clear_texture();
   void action_frame_selection();
   void action_reset_camera();
   void action_select_mode(SelectionMode m);
   void action_select(const std::string& what);
-  void action_tool(const OperatorSpec* spec, bool quick);
+  void action_tool(const OperatorSpec* spec, bool quick, const std::map<std::string, std::string>& values = {});
   void action_geometry_tool();
+  // Opens a tool typed by name, with parameters as on the command line (F3).
+  void action_tool_by_name();
   void action_shortcuts();
   void action_about();
 
@@ -91,6 +96,8 @@ class MainWindow : public Fl_Double_Window {
   OperatorContext progress_context();
   void end_progress();
   static void panel_changed_cb(Fl_Widget*, void*);
+  // Sets a panel widget from a parameter text; false when the panel has no such widget.
+  bool set_panel_value(const std::string& name, const std::string& text);
 
   // Picking.
   void handle_click(const PickHit& h, bool shift);
@@ -101,6 +108,7 @@ class MainWindow : public Fl_Double_Window {
   bool confirm_discard();
   void load_preferences();
   void save_preferences();
+  double autosave_interval() const;  // seconds, 0: off
   void schedule_autosave();
   static void autosave_cb(void*);
 
@@ -130,6 +138,7 @@ class MainWindow : public Fl_Double_Window {
   PickHit hover_;
   bool cancel_requested_ = false;
   bool progress_shown_ = false;
+  bool running_ = false;  // an operator runs (its progress calls let events in)
   double progress_started_ = 0;
 
   // Vertex dragging.
@@ -137,8 +146,10 @@ class MainWindow : public Fl_Double_Window {
   std::vector<Vec3> drag_start_;
 
   RenderStyle style_;
+  std::string texture_path_;
   std::vector<std::string> recent_;
   int autosave_minutes_ = 3;
+  int camera_preset_ = 0;  // 0 TopMod/Maya, 1 Blender
   uint64_t autosaved_revision_ = 0;
 };
 

@@ -1,0 +1,152 @@
+#include "gui/dialogs.h"
+
+#include <FL/Fl.H>
+#include <FL/Fl_Button.H>
+#include <FL/Fl_File_Chooser.H>
+#include <FL/Fl_Hold_Browser.H>
+#include <FL/Fl_Input.H>
+#include <FL/Fl_Return_Button.H>
+#include <FL/Fl_Window.H>
+#include <FL/filename.H>
+
+#include <vector>
+
+#include "ops/registry.h"
+
+namespace topmod {
+
+namespace {
+
+// Centres a dialog over the application's first window (or leaves it where it is).
+void centre(Fl_Window& dlg) {
+  Fl_Window* main = Fl::first_window();
+  if (main && main != &dlg)
+    dlg.position(main->x() + (main->w() - dlg.w()) / 2, main->y() + (main->h() - dlg.h()) / 3);
+}
+
+struct PathDialog {
+  Fl_Input* input = nullptr;
+  const char* pattern = "*";
+  const char* title = "";
+  bool save = false;
+  bool accepted = false;
+};
+
+void run_modal(Fl_Window& dlg) {
+  dlg.end();
+  dlg.set_modal();
+  centre(dlg);
+  dlg.show();
+  while (dlg.shown()) Fl::wait();
+}
+
+}  // namespace
+
+std::string ask_path(const char* title, const std::string& initial, const char* pattern, bool save) {
+  Fl_Window dlg(560, 100, title);
+  PathDialog st;
+  st.pattern = pattern;
+  st.title = title;
+  st.save = save;
+  Fl_Input input(60, 15, 490, 26, "Path:");
+  input.value(initial.c_str());
+  st.input = &input;
+  Fl_Button browse(10, 60, 100, 28, "Browse...");
+  browse.callback([](Fl_Widget*, void* d) {
+    auto* s = static_cast<PathDialog*>(d);
+    // The chooser starts in the directory of what is typed.
+    char dir[FL_PATH_MAX];
+    fl_filename_absolute(dir, sizeof dir, s->input->value());
+    Fl_File_Chooser fc(dir, s->pattern, s->save ? Fl_File_Chooser::CREATE : Fl_File_Chooser::SINGLE, s->title);
+    fc.preview(0);
+    fc.show();
+    while (fc.shown()) Fl::wait();
+    if (fc.value()) {
+      s->input->value(fc.value());
+      s->input->take_focus();
+    }
+  }, &st);
+  Fl_Return_Button ok(340, 60, 100, 28, save ? "Save" : "OK");
+  ok.callback([](Fl_Widget* w, void* d) {
+    static_cast<PathDialog*>(d)->accepted = true;
+    w->window()->hide();
+  }, &st);
+  Fl_Button cancel(450, 60, 100, 28, "Cancel");
+  cancel.callback([](Fl_Widget* w, void*) { w->window()->hide(); });
+  input.take_focus();
+  input.position(input.size(), 0);  // all selected: typing replaces it
+  run_modal(dlg);
+  if (!st.accepted || !*input.value()) return "";
+  char expanded[FL_PATH_MAX], absolute[FL_PATH_MAX];
+  fl_filename_expand(expanded, sizeof expanded, input.value());
+  fl_filename_absolute(absolute, sizeof absolute, expanded);
+  return absolute;
+}
+
+namespace {
+
+struct ToolDialog {
+  const Registry* reg = nullptr;
+  Fl_Input* input = nullptr;
+  Fl_Hold_Browser* list = nullptr;
+  std::vector<std::string> names;
+  bool accepted = false;
+};
+
+// The operator name typed so far: up to the first space or ':'.
+std::string typed_name(const char* text) {
+  std::string s = text;
+  const size_t end = s.find_first_of(" :");
+  return end == std::string::npos ? s : s.substr(0, end);
+}
+
+void refill(ToolDialog& st) {
+  const std::string typed = typed_name(st.input->value());
+  st.list->clear();
+  for (const std::string& n : st.names)
+    if (n.find(typed) != std::string::npos) st.list->add(n.c_str());
+  if (st.list->size() > 0) st.list->select(1);
+}
+
+}  // namespace
+
+std::string ask_tool_command(const Registry& reg) {
+  Fl_Window dlg(420, 330, "Tool by name");
+  ToolDialog st;
+  st.reg = &reg;
+  for (const OperatorSpec& s : reg.all())
+    if (!s.creates_mesh) st.names.push_back(s.name);
+  Fl_Input input(10, 25, 400, 26, "Operator and parameters (e.g. catmull-clark levels=2):");
+  input.align(FL_ALIGN_TOP_LEFT);
+  input.when(FL_WHEN_CHANGED);
+  st.input = &input;
+  Fl_Hold_Browser list(10, 60, 400, 220);
+  st.list = &list;
+  input.callback([](Fl_Widget*, void* d) { refill(*static_cast<ToolDialog*>(d)); }, &st);
+  list.callback([](Fl_Widget*, void* d) {
+    auto* s = static_cast<ToolDialog*>(d);
+    if (s->list->value() > 0 && Fl::event_clicks()) {
+      s->input->value(s->list->text(s->list->value()));
+      s->accepted = true;
+      s->input->window()->hide();
+    }
+  }, &st);
+  Fl_Return_Button ok(200, 290, 100, 28, "Open");
+  ok.callback([](Fl_Widget* w, void* d) {
+    static_cast<ToolDialog*>(d)->accepted = true;
+    w->window()->hide();
+  }, &st);
+  Fl_Button cancel(310, 290, 100, 28, "Cancel");
+  cancel.callback([](Fl_Widget* w, void*) { w->window()->hide(); });
+  refill(st);
+  input.take_focus();
+  run_modal(dlg);
+  if (!st.accepted) return "";
+  std::string text = input.value();
+  // A name that is no operator's becomes the first one listed.
+  const std::string name = typed_name(text.c_str());
+  if (!reg.find(name) && list.value() > 0) text = std::string(list.text(list.value())) + text.substr(name.size());
+  return text;
+}
+
+}  // namespace topmod
