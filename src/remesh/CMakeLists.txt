@@ -3,6 +3,7 @@
 add_library(topmod_remesh STATIC
   remesh_common.cpp
   dual.cpp
+  dense_mesh.cpp
   conversion_kit.cpp
   conversion.cpp
   preservation.cpp

@@ -1,4 +1,4 @@
-// Conversion schemes built directly from their corner layouts (see conversion_kit.h).
+// Conversion schemes built directly from their corner layouts (see remesh/dense_mesh.h).
 // Notation: x is an old corner, nx/pv its next/previous corner in its face, mt its
 // mate (the corner starting the other side of its edge), vt its vertex, fc its face.
 #include "remesh/conversion.h"
@@ -8,12 +8,10 @@
 
 namespace topmod {
 
-using conversion_kit::DenseMesh;
-using conversion_kit::Output;
 
 Mesh double_stellate(const Mesh& m, const DoubleStellateParams& p) {
-  conversion_kit::check_range("double-stellate", "offset", p.offset, 0.0, 1.0);
-  const DenseMesh d = conversion_kit::dense_view(m);
+  require_range("double-stellate", "offset", p.offset, 0.0, 1.0);
+  const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, F = d.nf, C = d.nc;
   // Vertices: old [0,V), first-level apex c_f at V+f, second-level apex d_x at V+F+x.
   // Faces: per corner x the three triangles of its fan triangle (c_f, p_x, p_nx):
@@ -50,12 +48,12 @@ Mesh double_stellate(const Mesh& m, const DoubleStellateParams& p) {
       for (uint32_t k = 0; k < 3; ++k) out.face_material(3 * x + k, d.mat(f));
     }
   }
-  return conversion_kit::finish_scheme(std::move(out), d);
+  return std::move(out).finish(d);
 }
 
 Mesh dual_twelve_six_four(const Mesh& m, const TwelveSixFourParams& p) {
-  conversion_kit::check_range("dual-1264", "scale", p.scale, 0.0, 1.0);
-  const DenseMesh d = conversion_kit::dense_view(m);
+  require_range("dual-1264", "scale", p.scale, 0.0, 1.0);
+  const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, E = d.ne, F = d.nf, C = d.nc;
   const double s = p.scale < 0 ? -p.scale : p.scale;
   // Vertices: a_x = 2x (third-point near vt x on edge x), b_x = 2x+1 (near vt nx x).
@@ -77,7 +75,7 @@ Mesh dual_twelve_six_four(const Mesh& m, const TwelveSixFourParams& p) {
       do {
         vpos[y] = base;
         base += 2;
-        y = d.around(y);
+        y = d.next_around(y);
       } while (y != y0);
     }
     out.in.face_offsets[F + E + V] = base;
@@ -110,16 +108,16 @@ Mesh dual_twelve_six_four(const Mesh& m, const TwelveSixFourParams& p) {
       out.face_material(F + E + d.vt[x], d.mat(f));
     }
   }
-  return conversion_kit::finish_scheme(std::move(out), d);
+  return std::move(out).finish(d);
 }
 
 Mesh twelve_six_four(const Mesh& m, const TwelveSixFourParams& p) {
-  conversion_kit::check_range("1264", "scale", p.scale, 0.0, 1.0);
-  return conversion_kit::around_point_spheres(m, [&](const Mesh& x) { return dual(dual_twelve_six_four(dual(x), p)); });
+  require_range("1264", "scale", p.scale, 0.0, 1.0);
+  return around_point_spheres(m, [&](const Mesh& x) { return dual(dual_twelve_six_four(dual(x), p)); });
 }
 
 Mesh stellate_edge_removal(const Mesh& m) {
-  const DenseMesh d = conversion_kit::dense_view(m);
+  const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, E = d.ne, F = d.nf;
   // Vertices: old [0,V), centroid c_f at V+f. Faces: one quad per edge,
   // (c_f, vt c, c_g, vt c') with c the primary side in f and c' its mate in g.
@@ -141,12 +139,12 @@ Mesh stellate_edge_removal(const Mesh& m) {
       if (d.primary[x]) out.face_material(e, d.mat(f));
     }
   }
-  return conversion_kit::finish_scheme(std::move(out), d);
+  return std::move(out).finish(d);
 }
 
 Mesh pentagonalization(const Mesh& m, const PentagonalizationParams& p) {
-  conversion_kit::check_range("pentagonalization", "offset", p.offset, 0.0, 1.0);
-  const DenseMesh d = conversion_kit::dense_view(m);
+  require_range("pentagonalization", "offset", p.offset, 0.0, 1.0);
+  const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, F = d.nf, C = d.nc;
   const double o = p.offset;
   // Vertices: old [0,V), T_x = V+x (the trisection point of edge x nearest vt x),
@@ -178,17 +176,17 @@ Mesh pentagonalization(const Mesh& m, const PentagonalizationParams& p) {
       out.face_material(x, d.mat(f));
     }
   }
-  return conversion_kit::finish_scheme(std::move(out), d);
+  return std::move(out).finish(d);
 }
 
 Mesh cubic_pentagonalization(const Mesh& m, const PentagonalizationParams& p) {
-  conversion_kit::check_range("cubic-pentagonalization", "offset", p.offset, 0.0, 1.0);
-  return conversion_kit::around_point_spheres(m, [&](const Mesh& x) { return dual(dual(pentagonalization(x, p))); });
+  require_range("cubic-pentagonalization", "offset", p.offset, 0.0, 1.0);
+  return around_point_spheres(m, [&](const Mesh& x) { return dual(dual(pentagonalization(x, p))); });
 }
 
 Mesh dual_pentagonalization(const Mesh& m, const PentagonalizationParams& p) {
-  conversion_kit::check_range("dual-pentagonalization", "offset", p.offset, 0.0, 1.0);
-  return conversion_kit::around_point_spheres(m, [&](const Mesh& x) { return dual(pentagonalization(dual(x), p)); });
+  require_range("dual-pentagonalization", "offset", p.offset, 0.0, 1.0);
+  return around_point_spheres(m, [&](const Mesh& x) { return dual(pentagonalization(dual(x), p)); });
 }
 
 }  // namespace topmod

@@ -14,24 +14,24 @@ namespace {
 // from u to v); the side back lies in the dual face of u, at the corner of u in h,
 // nx(mate(pv k)) = nx(next_around(k)).
 Mesh dual_direct(const Mesh& mesh) {
-  const Topology t = make_topology(mesh, "dual");
+  const DenseMesh t = dense_view(mesh);
   const VertexBlocks b = vertex_blocks(t, /*forward=*/true);
-  CornerMeshInput out = begin_output(t, t.F, t.V, t.N);
+  CornerMeshInput out = begin_output(t, t.nf, t.nv, t.nc);
   out.positions = face_centroids(t);
-  for (uint32_t v = 0; v <= t.V; ++v) out.face_offsets[v] = b.offset[v];
-  auto dual_corner = [&](uint32_t k) { return b.offset[t.corner_vertex[k]] + b.position[k]; };
-  for (uint32_t k = 0; k < t.N; ++k) {
+  for (uint32_t v = 0; v <= t.nv; ++v) out.face_offsets[v] = b.offset[v];
+  auto dual_corner = [&](uint32_t k) { return b.offset[t.vt[k]] + b.position[k]; };
+  for (uint32_t k = 0; k < t.nc; ++k) {
     const uint32_t d = dual_corner(k);
-    out.corner_vertex[d] = t.corner_face[k];
-    out.corner_mate[d] = dual_corner(t.next(t.next_around(k)));
+    out.corner_vertex[d] = t.fc[k];
+    out.corner_mate[d] = dual_corner(t.nx[t.next_around(k)]);
   }
-  if (t.has_texcoords()) {
+  if (t.has_tex) {
     const std::vector<Vec2> tc = face_texcoord_centroids(t);
-    for (uint32_t k = 0; k < t.N; ++k) out.texcoords[dual_corner(k)] = tc[t.corner_face[k]];
+    for (uint32_t k = 0; k < t.nc; ++k) out.texcoords[dual_corner(k)] = tc[t.fc[k]];
   }
-  if (!t.face_material.empty())
-    for (uint32_t v = 0; v < t.V; ++v) out.face_materials[v] = t.face_material[t.corner_face[t.vertex_corner[v]]];
-  return build_corner_mesh(std::move(out), false);
+  if (t.has_mat)
+    for (uint32_t v = 0; v < t.nv; ++v) out.face_materials[v] = t.material[t.fc[t.vertex_corner[v]]];
+  return finish_output(std::move(out), t);
 }
 
 // True when some component is one lone edge between two valence-1 vertices: its dual is
@@ -109,7 +109,7 @@ Mesh faces_in_owner_order(const Mesh& m, const std::vector<uint32_t>& owner) {
 // The dual face of old vertex v is then given number v, as the direct method numbers it.
 Mesh dual_accurate(const Mesh& mesh) {
   Mesh compacted;
-  const RecordView in = record_view(mesh, compacted, "dual");  // refuses point-spheres
+  const RecordView in = record_view(mesh, compacted, "dual");  // no point-spheres here (see dual())
   if (in.N == 0) return Mesh();
   if (has_lone_edge(mesh)) return dual_direct(mesh);
   const uint32_t V = in.V, E = in.E;
@@ -139,7 +139,8 @@ Mesh dual_accurate(const Mesh& mesh) {
 
 Mesh dual(const Mesh& mesh, const DualParams& params) {
   if (params.fast) return dual_direct(mesh);
-  return dual_accurate(mesh);
+  // A point-sphere is its own dual (V = F = 1, E = 0): set aside and put back unchanged.
+  return around_point_spheres(mesh, dual_accurate);
 }
 
 }  // namespace topmod

@@ -27,8 +27,8 @@ struct DualParams {
 
 // Returns the dual; the input is not changed. Per-corner texture coordinates of a dual
 // corner are the mean of the texture coordinates of the old face it stands for; each
-// dual face takes the material of one old face around its vertex. A point-sphere in
-// the input is refused (InvalidInput).
+// dual face takes the material of one old face around its vertex. A point-sphere is its
+// own dual: it is passed through unchanged (see scheme_registry.h).
 Mesh dual(const Mesh& mesh, const DualParams& params = {});
 
 }  // namespace topmod

@@ -18,18 +18,18 @@ namespace {
 // The quad side q_k -> q_(nx j) pairs with the vertex-face side q_(nx j) -> q_k (since
 // next_around(nx j) = mate(j) = k), and q_j -> q_(nx k) with the one from q_(nx k).
 // With `check`, 2-gon face and vertex faces are removed by gluing their two edges.
-Mesh build_face_copy(const Topology& t, std::vector<Vec3> q, const std::vector<Vec2>& tq, bool check) {
-  const size_t N = t.N;
+Mesh build_face_copy(const DenseMesh& t, std::vector<Vec3> q, const std::vector<Vec2>& tq, bool check) {
+  const size_t N = t.nc;
   const VertexBlocks b = vertex_blocks(t, /*forward=*/true);
-  CornerMeshInput out = begin_output(t, N, size_t(t.F) + t.E + t.V, 4 * N);
+  CornerMeshInput out = begin_output(t, N, size_t(t.nf) + t.ne + t.nv, 4 * N);
   out.positions = std::move(q);
   uint32_t* cv = out.corner_vertex.data();
   uint32_t* cm = out.corner_mate.data();
-  auto vf = [&](uint32_t x) { return uint32_t(3 * N + b.offset[t.corner_vertex[x]] + b.position[x]); };
-  for (uint32_t k = 0; k < t.N; ++k) cv[k] = k;
-  for (uint32_t e = 0; e < t.E; ++e) {
-    const uint32_t k = t.edge_corner[e], j = t.corner_mate[k];
-    const uint32_t nk = t.next(k), nj = t.next(j);
+  auto vf = [&](uint32_t x) { return uint32_t(3 * N + b.offset[t.vt[x]] + b.position[x]); };
+  for (uint32_t k = 0; k < t.nc; ++k) cv[k] = k;
+  for (uint32_t e = 0; e < t.ne; ++e) {
+    const uint32_t k = t.edge_corner[e], j = t.mt[k];
+    const uint32_t nk = t.nx[k], nj = t.nx[j];
     const uint32_t o = uint32_t(N + 4 * size_t(e));
     cv[o + 0] = nk;
     cv[o + 1] = k;
@@ -45,20 +45,20 @@ Mesh build_face_copy(const Topology& t, std::vector<Vec3> q, const std::vector<V
     cm[o + 3] = c;
     cm[c] = o + 3;
   }
-  for (uint32_t i = 0; i < t.N; ++i) cv[3 * N + i] = b.order[i];
+  for (uint32_t i = 0; i < t.nc; ++i) cv[3 * N + i] = b.order[i];
   uint32_t* fo = out.face_offsets.data();
-  for (uint32_t f = 0; f <= t.F; ++f) fo[f] = t.face_offset[f];
-  for (uint32_t e = 1; e <= t.E; ++e) fo[t.F + e] = uint32_t(N + 4 * size_t(e));
-  for (uint32_t v = 1; v <= t.V; ++v) fo[t.F + t.E + v] = uint32_t(3 * N + b.offset[v]);
+  for (uint32_t f = 0; f <= t.nf; ++f) fo[f] = t.face_begin[f];
+  for (uint32_t e = 1; e <= t.ne; ++e) fo[t.nf + e] = uint32_t(N + 4 * size_t(e));
+  for (uint32_t v = 1; v <= t.nv; ++v) fo[t.nf + t.ne + v] = uint32_t(3 * N + b.offset[v]);
   if (!tq.empty()) {
-    for (uint32_t k = 0; k < t.N; ++k) out.texcoords[k] = tq[k];
+    for (uint32_t k = 0; k < t.nc; ++k) out.texcoords[k] = tq[k];
     for (size_t c = N; c < 4 * N; ++c) out.texcoords[c] = tq[cv[c]];
   }
-  if (!t.face_material.empty()) {
-    for (uint32_t f = 0; f < t.F; ++f) out.face_materials[f] = t.face_material[f];
-    for (uint32_t e = 0; e < t.E; ++e) out.face_materials[t.F + e] = t.face_material[t.corner_face[t.edge_corner[e]]];
-    for (uint32_t v = 0; v < t.V; ++v)
-      out.face_materials[t.F + t.E + v] = t.face_material[t.corner_face[t.vertex_corner[v]]];
+  if (t.has_mat) {
+    for (uint32_t f = 0; f < t.nf; ++f) out.face_materials[f] = t.material[f];
+    for (uint32_t e = 0; e < t.ne; ++e) out.face_materials[t.nf + e] = t.material[t.fc[t.edge_corner[e]]];
+    for (uint32_t v = 0; v < t.nv; ++v)
+      out.face_materials[t.nf + t.ne + v] = t.material[t.fc[t.vertex_corner[v]]];
   }
   if (check) {
     std::vector<uint8_t> remove(out.face_offsets.size() - 1, 0);
@@ -67,25 +67,25 @@ Mesh build_face_copy(const Topology& t, std::vector<Vec3> q, const std::vector<V
       if (out.face_offsets[f + 1] - out.face_offsets[f] == 2) remove[f] = 1, any = true;
     if (any) collapse_digons(out, remove);
   }
-  return build_corner_mesh(std::move(out), false);
+  return finish_output(std::move(out), t);
 }
 
 // Applies `rule(points, out)` to every face's corner positions (and, when textured,
 // `rule` to the texture coordinates) to get one new point per corner.
 template <class Rule>
-void per_face_points(const Topology& t, Rule&& rule, std::vector<Vec3>& q, std::vector<Vec2>& tq) {
-  q.resize(t.N);
-  if (t.has_texcoords()) tq.resize(t.N);
+void per_face_points(const DenseMesh& t, Rule&& rule, std::vector<Vec3>& q, std::vector<Vec2>& tq) {
+  q.resize(t.nc);
+  if (t.has_tex) tq.resize(t.nc);
   std::vector<Vec3> p, r;
   std::vector<Vec2> tp, tr;
-  for (uint32_t f = 0; f < t.F; ++f) {
-    const uint32_t b = t.face_offset[f], n = t.degree(f);
+  for (uint32_t f = 0; f < t.nf; ++f) {
+    const uint32_t b = t.face_begin[f], n = t.degree(f);
     p.resize(n);
-    for (uint32_t i = 0; i < n; ++i) p[i] = t.pos_of_corner(b + i);
+    for (uint32_t i = 0; i < n; ++i) p[i] = t.p(b + i);
     rule(p, r);
     for (uint32_t i = 0; i < n; ++i) q[b + i] = r[i];
-    if (t.has_texcoords()) {
-      tp.assign(t.texcoords.begin() + b, t.texcoords.begin() + b + n);
+    if (t.has_tex) {
+      tp.assign(t.tex.begin() + b, t.tex.begin() + b + n);
       rule(tp, tr);
       for (uint32_t i = 0; i < n; ++i) tq[b + i] = tr[i];
     }
@@ -229,7 +229,9 @@ void doo_sabin_points(const RecordView& in, Get&& get, std::vector<T>& q) {
 }  // namespace
 
 Mesh doo_sabin(const Mesh& mesh, const DooSabinParams& params) {
-  {
+  // The records path reads the input in place; point-spheres (passed through) and, with
+  // check, 2-gons to glue away take the dense path below.
+  if (!has_point_spheres(mesh)) {
     Mesh storage;
     const RecordView in = record_view(mesh, storage, "doo-sabin");
     bool digons = false;
@@ -254,9 +256,9 @@ Mesh doo_sabin(const Mesh& mesh, const DooSabinParams& params) {
       return adopt_mesh_arrays(face_copy_records(in, eid, deg, std::move(q), std::move(tq)), false);
     }
   }
-  const Topology t = make_topology(mesh, "doo-sabin");
-  require_min_degree(t, 2, "doo-sabin", "the Doo-Sabin weights need at least two corners");
-  std::vector<Vec3> q(t.N);
+  const DenseMesh t = dense_view(mesh);
+  require_min_degree(mesh, t, 2, "doo-sabin", "the Doo-Sabin weights need at least two corners");
+  std::vector<Vec3> q(t.nc);
   std::vector<Vec2> tq;
   WeightCache cache;
   auto make = [](uint32_t n) {
@@ -265,23 +267,23 @@ Mesh doo_sabin(const Mesh& mesh, const DooSabinParams& params) {
     return w;
   };
   // Quads (the common case, and the benchmark's) without the per-face buffers.
-  for (uint32_t f = 0; f < t.F; ++f) {
-    const uint32_t b = t.face_offset[f], n = t.degree(f);
+  for (uint32_t f = 0; f < t.nf; ++f) {
+    const uint32_t b = t.face_begin[f], n = t.degree(f);
     const std::vector<double>& w = cache.get(n, make);
     for (uint32_t i = 0; i < n; ++i) {
       Vec3 s;
-      for (uint32_t j = 0; j < n; ++j) s += t.pos_of_corner(b + j) * w[(j + n - i) % n];
+      for (uint32_t j = 0; j < n; ++j) s += t.p(b + j) * w[(j + n - i) % n];
       q[b + i] = s;
     }
   }
-  if (t.has_texcoords()) {
-    tq.resize(t.N);
-    for (uint32_t f = 0; f < t.F; ++f) {
-      const uint32_t b = t.face_offset[f], n = t.degree(f);
+  if (t.has_tex) {
+    tq.resize(t.nc);
+    for (uint32_t f = 0; f < t.nf; ++f) {
+      const uint32_t b = t.face_begin[f], n = t.degree(f);
       const std::vector<double>& w = cache.get(n, make);
       for (uint32_t i = 0; i < n; ++i) {
         Vec2 s;
-        for (uint32_t j = 0; j < n; ++j) s += t.texcoords[b + j] * w[(j + n - i) % n];
+        for (uint32_t j = 0; j < n; ++j) s += t.tex[b + j] * w[(j + n - i) % n];
         tq[b + i] = s;
       }
     }
@@ -291,8 +293,8 @@ Mesh doo_sabin(const Mesh& mesh, const DooSabinParams& params) {
 
 Mesh corner_cutting(const Mesh& mesh, const CornerCuttingParams& params) {
   require_range("corner-cutting", "alpha", params.alpha, 0.333, 0.999);
-  const Topology t = make_topology(mesh, "corner-cutting");
-  require_min_degree(t, 3, "corner-cutting", "its weights are undefined for faces of fewer than three corners");
+  const DenseMesh t = dense_view(mesh);
+  require_min_degree(mesh, t, 3, "corner-cutting", "its weights are undefined for faces of fewer than three corners");
   WeightCache cache;
   std::vector<Vec3> q;
   std::vector<Vec2> tq;
@@ -308,21 +310,21 @@ Mesh corner_cutting(const Mesh& mesh, const CornerCuttingParams& params) {
 
 Mesh modified_corner_cutting(const Mesh& mesh, const ModifiedCornerCuttingParams& params) {
   require_range("modified-corner-cutting", "thickness", params.thickness, 0.0, 1.0);
-  const Topology t = make_topology(mesh, "modified-corner-cutting");
-  require_min_degree(t, 3, "modified-corner-cutting", "a corner needs two distinct neighbours");
+  const DenseMesh t = dense_view(mesh);
+  require_min_degree(mesh, t, 3, "modified-corner-cutting", "a corner needs two distinct neighbours");
   const double h = params.thickness / 2;
-  std::vector<Vec3> q(t.N);
+  std::vector<Vec3> q(t.nc);
   std::vector<Vec2> tq;
-  if (t.has_texcoords()) tq.resize(t.N);
+  if (t.has_tex) tq.resize(t.nc);
   const std::vector<Vec3> centre = face_centroids(t);
   const std::vector<Vec2> tcentre = face_texcoord_centroids(t);
-  for (uint32_t f = 0; f < t.F; ++f) {
-    const uint32_t b = t.face_offset[f], n = t.degree(f);
+  for (uint32_t f = 0; f < t.nf; ++f) {
+    const uint32_t b = t.face_begin[f], n = t.degree(f);
     for (uint32_t i = 0; i < n; ++i) {
-      const Vec3& p = t.pos_of_corner(b + i);
-      const Vec3& pp = t.pos_of_corner(b + (i + n - 1) % n);
-      Vec3 pn = t.pos_of_corner(b + (i + 1) % n);
-      if (distance(pp, pn) < 0.001) pn = t.pos_of_corner(b + (i + 2) % n);
+      const Vec3& p = t.p(b + i);
+      const Vec3& pp = t.p(b + (i + n - 1) % n);
+      Vec3 pn = t.p(b + (i + 1) % n);
+      if (distance(pp, pn) < 0.001) pn = t.p(b + (i + 2) % n);
       const Vec3 u1 = unit(pp - p), u2 = unit(pn - p);
       const double d = dot(u1, u2);
       Vec3 r;
@@ -335,12 +337,12 @@ Mesh modified_corner_cutting(const Mesh& mesh, const ModifiedCornerCuttingParams
         r = p + (u1 + u2) * (h / std::sqrt(1 - d * d));
       }
       q[b + i] = r;
-      if (t.has_texcoords()) {
+      if (t.has_tex) {
         // The same move in texture space, measured as a fraction of the distance to
         // the centroid.
         const double dc = distance(centre[f], p);
         const double frac = dc > 0 ? std::min(1.0, distance(r, p) / dc) : 0;
-        tq[b + i] = t.texcoords[b + i] + (tcentre[f] - t.texcoords[b + i]) * frac;
+        tq[b + i] = t.tex[b + i] + (tcentre[f] - t.tex[b + i]) * frac;
       }
     }
   }
@@ -354,8 +356,8 @@ Mesh modified_corner_cutting(const Mesh& mesh, const ModifiedCornerCuttingParams
 //     Y(c) at q_(pv c), side -> q_(mate(pv c))  (the join across the old edge pv c;
 //                                                mate: Y(nx(mate(pv c))))
 Mesh honeycomb(const Mesh& mesh) {
-  const Topology t = make_topology(mesh, "honeycomb");
-  require_min_degree(t, 2, "honeycomb", "its weights need at least two corners");
+  const DenseMesh t = dense_view(mesh);
+  require_min_degree(mesh, t, 2, "honeycomb", "its weights need at least two corners");
   WeightCache cache;
   auto weights = [&](uint32_t n) {
     return corner_cutting_weights(n, 1 / std::sqrt(2.0) - 0.25 + 5.0 / (4.0 * n));
@@ -372,65 +374,64 @@ Mesh honeycomb(const Mesh& mesh) {
         circulant(mid, cache.get(uint32_t(n), weights), out);
       },
       q, tq);
-  const size_t N = t.N;
+  const size_t N = t.nc;
   const VertexBlocks b = vertex_blocks(t, /*forward=*/true);
-  CornerMeshInput out = begin_output(t, N, size_t(t.F) + t.V, 3 * N);
+  CornerMeshInput out = begin_output(t, N, size_t(t.nf) + t.nv, 3 * N);
   out.positions = std::move(q);
-  auto X = [&](uint32_t c) { return uint32_t(N + 2 * (b.offset[t.corner_vertex[c]] + b.position[c])); };
-  for (uint32_t k = 0; k < t.N; ++k) {
-    const uint32_t pv = t.prev(k);
+  auto X = [&](uint32_t c) { return uint32_t(N + 2 * (b.offset[t.vt[c]] + b.position[c])); };
+  for (uint32_t k = 0; k < t.nc; ++k) {
+    const uint32_t pv = t.pv[k];
     out.corner_vertex[k] = k;
-    out.corner_mate[k] = X(t.next(k));
+    out.corner_mate[k] = X(t.nx[k]);
     const uint32_t x = X(k);
     out.corner_vertex[x] = k;
     out.corner_mate[x] = pv;
     out.corner_vertex[x + 1] = pv;
-    out.corner_mate[x + 1] = X(t.next(t.corner_mate[pv])) + 1;
+    out.corner_mate[x + 1] = X(t.nx[t.mt[pv]]) + 1;
   }
-  for (uint32_t f = 0; f <= t.F; ++f) out.face_offsets[f] = t.face_offset[f];
-  for (uint32_t v = 1; v <= t.V; ++v) out.face_offsets[t.F + v] = uint32_t(N + 2 * b.offset[v]);
+  for (uint32_t f = 0; f <= t.nf; ++f) out.face_offsets[f] = t.face_begin[f];
+  for (uint32_t v = 1; v <= t.nv; ++v) out.face_offsets[t.nf + v] = uint32_t(N + 2 * b.offset[v]);
   if (!tq.empty())
     for (size_t c = 0; c < 3 * N; ++c) out.texcoords[c] = tq[out.corner_vertex[c]];
-  if (!t.face_material.empty()) {
-    for (uint32_t f = 0; f < t.F; ++f) out.face_materials[f] = t.face_material[f];
-    for (uint32_t v = 0; v < t.V; ++v) out.face_materials[t.F + v] = t.face_material[t.corner_face[t.vertex_corner[v]]];
+  if (t.has_mat) {
+    for (uint32_t f = 0; f < t.nf; ++f) out.face_materials[f] = t.material[f];
+    for (uint32_t v = 0; v < t.nv; ++v) out.face_materials[t.nf + v] = t.material[t.fc[t.vertex_corner[v]]];
   }
-  return build_corner_mesh(std::move(out), false);
+  return finish_output(std::move(out), t);
 }
 
 Mesh doo_sabin_bc(const Mesh& mesh) {
-  make_topology(mesh, "doo-sabin-bc");  // refuses point-spheres with this scheme's name
   return doo_sabin(split_all_edges(mesh, 2), {.check = true});
 }
 
 Mesh doo_sabin_bc_new(const Mesh& mesh, const DooSabinBcNewParams& params) {
   require_range("doo-sabin-bc-new", "scale", params.scale, 0.0, 2.0);
   require_range("doo-sabin-bc-new", "length", params.length, 0.0, 1.0);
-  const Topology t = make_topology(mesh, "doo-sabin-bc-new");
-  const size_t N = t.N;
+  const DenseMesh t = dense_view(mesh);
+  const size_t N = t.nc;
   const double s = std::fabs(params.scale), lambda = params.length;
   // Vertices: [0,V) old; V+2k = R0(k) (inner point of old corner k), V+2k+1 = R1(k)
   // (inner point of the midpoint of edge k in k's face).
-  CornerMeshInput out = begin_output(t, t.V + 2 * N, size_t(t.F) + N, 7 * N);
+  CornerMeshInput out = begin_output(t, t.nv + 2 * N, size_t(t.nf) + N, 7 * N);
   std::vector<Vec3> poly, r;
   std::vector<Vec2> tpoly, tr;
-  for (uint32_t f = 0; f < t.F; ++f) {
-    const uint32_t b = t.face_offset[f], n = t.degree(f);
+  for (uint32_t f = 0; f < t.nf; ++f) {
+    const uint32_t b = t.face_begin[f], n = t.degree(f);
     poly.resize(2 * n);
     for (uint32_t i = 0; i < n; ++i) {
-      poly[2 * i] = t.pos_of_corner(b + i);
-      poly[2 * i + 1] = (t.pos_of_corner(b + i) + t.pos_of_corner(b + (i + 1) % n)) * 0.5;
+      poly[2 * i] = t.p(b + i);
+      poly[2 * i + 1] = (t.p(b + i) + t.p(b + (i + 1) % n)) * 0.5;
     }
     doo_sabin_mask(poly, r);
     Vec3 c;
     for (const Vec3& x : r) c += x;
     c /= double(r.size());
-    for (uint32_t i = 0; i < 2 * n; ++i) out.positions[t.V + 2 * size_t(b) + i] = c + (r[i] - c) * s;
-    if (t.has_texcoords()) {
+    for (uint32_t i = 0; i < 2 * n; ++i) out.positions[t.nv + 2 * size_t(b) + i] = c + (r[i] - c) * s;
+    if (t.has_tex) {
       tpoly.resize(2 * n);
       for (uint32_t i = 0; i < n; ++i) {
-        tpoly[2 * i] = t.texcoords[b + i];
-        tpoly[2 * i + 1] = (t.texcoords[b + i] + t.texcoords[b + (i + 1) % n]) * 0.5;
+        tpoly[2 * i] = t.tex[b + i];
+        tpoly[2 * i + 1] = (t.tex[b + i] + t.tex[b + (i + 1) % n]) * 0.5;
       }
       doo_sabin_mask(tpoly, tr);
       Vec2 tc;
@@ -443,87 +444,87 @@ Mesh doo_sabin_bc_new(const Mesh& mesh, const DooSabinBcNewParams& params) {
   }
   // Old vertices: lambda p + (1 - lambda) mean of R0 over their corners.
   {
-    std::vector<Vec3> sum(t.V);
-    std::vector<uint32_t> d(t.V, 0);
-    for (uint32_t k = 0; k < t.N; ++k) {
-      sum[t.corner_vertex[k]] += out.positions[t.V + 2 * size_t(k)];
-      ++d[t.corner_vertex[k]];
+    std::vector<Vec3> sum(t.nv);
+    std::vector<uint32_t> d(t.nv, 0);
+    for (uint32_t k = 0; k < t.nc; ++k) {
+      sum[t.vt[k]] += out.positions[t.nv + 2 * size_t(k)];
+      ++d[t.vt[k]];
     }
-    for (uint32_t v = 0; v < t.V; ++v) out.positions[v] = t.positions[v] * lambda + sum[v] * ((1 - lambda) / d[v]);
+    for (uint32_t v = 0; v < t.nv; ++v) out.positions[v] = t.pos[v] * lambda + sum[v] * ((1 - lambda) / d[v]);
   }
   // Inner faces [0,F): corners 2k (R0(k), side -> R1(k)) and 2k+1 (R1(k), side -> R0(nx k)).
   // Pentagon of corner k (face F+k), corners 2N+5k+{0..4} with j = mate(k):
   //   (R1(k), R0(k), v(k), R0(nx j), R1(j))
   const uint32_t P = uint32_t(2 * N);
-  for (uint32_t k = 0; k < t.N; ++k) {
-    const uint32_t j = t.corner_mate[k], nj = t.next(j);
+  for (uint32_t k = 0; k < t.nc; ++k) {
+    const uint32_t j = t.mt[k], nj = t.nx[j];
     const uint32_t o = P + 5 * k;
-    out.corner_vertex[2 * k] = t.V + 2 * k;
-    out.corner_vertex[2 * k + 1] = t.V + 2 * k + 1;
+    out.corner_vertex[2 * k] = t.nv + 2 * k;
+    out.corner_vertex[2 * k + 1] = t.nv + 2 * k + 1;
     out.corner_mate[2 * k] = o + 0;
     out.corner_mate[2 * k + 1] = P + 5 * j + 3;
-    out.corner_vertex[o + 0] = t.V + 2 * k + 1;
-    out.corner_vertex[o + 1] = t.V + 2 * k;
-    out.corner_vertex[o + 2] = t.corner_vertex[k];
-    out.corner_vertex[o + 3] = t.V + 2 * nj;
-    out.corner_vertex[o + 4] = t.V + 2 * j + 1;
+    out.corner_vertex[o + 0] = t.nv + 2 * k + 1;
+    out.corner_vertex[o + 1] = t.nv + 2 * k;
+    out.corner_vertex[o + 2] = t.vt[k];
+    out.corner_vertex[o + 3] = t.nv + 2 * nj;
+    out.corner_vertex[o + 4] = t.nv + 2 * j + 1;
     out.corner_mate[o + 0] = 2 * k;
     out.corner_mate[o + 1] = P + 5 * t.next_around(k) + 2;
     out.corner_mate[o + 2] = P + 5 * t.prev_around(k) + 1;
     out.corner_mate[o + 3] = 2 * j + 1;
     out.corner_mate[o + 4] = P + 5 * j + 4;
-    if (t.has_texcoords()) {
+    if (t.has_tex) {
       out.texcoords[o + 0] = out.texcoords[2 * k + 1];
       out.texcoords[o + 1] = out.texcoords[2 * k];
-      out.texcoords[o + 2] = t.texcoords[k];
+      out.texcoords[o + 2] = t.tex[k];
       out.texcoords[o + 3] = out.texcoords[2 * nj];
       out.texcoords[o + 4] = out.texcoords[2 * j + 1];
     }
   }
-  for (uint32_t f = 0; f <= t.F; ++f) out.face_offsets[f] = 2 * t.face_offset[f];
-  for (uint32_t k = 1; k <= t.N; ++k) out.face_offsets[t.F + k] = P + 5 * k;
-  if (!t.face_material.empty()) {
-    for (uint32_t f = 0; f < t.F; ++f) out.face_materials[f] = t.face_material[f];
-    for (uint32_t k = 0; k < t.N; ++k) out.face_materials[t.F + k] = t.face_material[t.corner_face[k]];
+  for (uint32_t f = 0; f <= t.nf; ++f) out.face_offsets[f] = 2 * t.face_begin[f];
+  for (uint32_t k = 1; k <= t.nc; ++k) out.face_offsets[t.nf + k] = P + 5 * k;
+  if (t.has_mat) {
+    for (uint32_t f = 0; f < t.nf; ++f) out.face_materials[f] = t.material[f];
+    for (uint32_t k = 0; k < t.nc; ++k) out.face_materials[t.nf + k] = t.material[t.fc[k]];
   }
-  return build_corner_mesh(std::move(out), false);
+  return finish_output(std::move(out), t);
 }
 
 Mesh dome(const Mesh& mesh, const DomeParams& params) {
   require_range("dome", "height", params.height, 0.0, 2.0);
   require_range("dome", "scale", params.scale, 0.0, 2.0);
-  const Topology t = make_topology(mesh, "dome");
+  const DenseMesh t = dense_view(mesh);
   const double h = params.height, sc = params.scale;
   const double steps[7][2] = {{0, 1.6 * sc},      {0.3 * h, 1.7 * sc},   {0.18 * h, 1.6 * sc}, {0.1 * h, 1.4 * sc},
                               {0.05 * h, 1.2 * sc}, {0.025 * h, 1.1 * sc}, {0.01 * h, 0.01 * sc}};
-  const size_t N = t.N;
+  const size_t N = t.nc;
   constexpr uint32_t kSplit = 4, kSteps = 7;
   // Vertices: [0,V) old, V+3e+(i-1) the i/4 point of edge e (from its primary side's
   // start), then per face f a block of 7 rings of 4n points: base + 7*4*off(f) + 4n*s + i.
-  const size_t ring_base = size_t(t.V) + 3 * size_t(t.E);
+  const size_t ring_base = size_t(t.nv) + 3 * size_t(t.ne);
   // Corners per face: 7 rings of 4n quads plus the cap, i.e. 4n*(28+1);
   // face f's block starts at 29*4*off(f).
   const size_t per = 4 * kSteps + 1;
-  CornerMeshInput out = begin_output(t, ring_base + kSteps * kSplit * N, size_t(t.F) * (kSteps * 0 + 1) + kSteps * kSplit * N,
+  CornerMeshInput out = begin_output(t, ring_base + kSteps * kSplit * N, size_t(t.nf) * (kSteps * 0 + 1) + kSteps * kSplit * N,
                                      per * kSplit * N);
-  for (uint32_t v = 0; v < t.V; ++v) out.positions[v] = t.positions[v];
-  for (uint32_t e = 0; e < t.E; ++e) {
+  for (uint32_t v = 0; v < t.nv; ++v) out.positions[v] = t.pos[v];
+  for (uint32_t e = 0; e < t.ne; ++e) {
     const uint32_t k = t.edge_corner[e];
     for (uint32_t i = 1; i < kSplit; ++i)
-      out.positions[t.V + 3 * size_t(e) + i - 1] =
-          lerp(t.pos_of_corner(k), t.pos_of_corner(t.corner_mate[k]), double(i) / kSplit);
+      out.positions[t.nv + 3 * size_t(e) + i - 1] =
+          lerp(t.p(k), t.p(t.mt[k]), double(i) / kSplit);
   }
   auto ring0_vertex = [&](uint32_t k, uint32_t i) -> uint32_t {  // point i/4 along side k
-    if (i == 0) return t.corner_vertex[k];
-    const uint32_t e = t.corner_edge[k];
-    return t.V + 3 * e + (t.edge_corner[e] == k ? i - 1 : kSplit - i - 1);
+    if (i == 0) return t.vt[k];
+    const uint32_t e = t.ed[k];
+    return t.nv + 3 * e + (t.edge_corner[e] == k ? i - 1 : kSplit - i - 1);
   };
   std::vector<Vec3> ring, q, r;
   std::vector<Vec2> tring, tq2;
   std::vector<uint32_t> ring_ids;
   size_t face_out = 0;
-  for (uint32_t f = 0; f < t.F; ++f) {
-    const uint32_t b = t.face_offset[f], n = t.degree(f), M = kSplit * n;
+  for (uint32_t f = 0; f < t.nf; ++f) {
+    const uint32_t b = t.face_begin[f], n = t.degree(f), M = kSplit * n;
     ring.resize(M);
     ring_ids.resize(M);
     for (uint32_t c = 0; c < n; ++c)
@@ -531,11 +532,11 @@ Mesh dome(const Mesh& mesh, const DomeParams& params) {
         ring_ids[kSplit * c + i] = ring0_vertex(b + c, i);
         ring[kSplit * c + i] = out.positions[ring_ids[kSplit * c + i]];
       }
-    if (t.has_texcoords()) {
+    if (t.has_tex) {
       tring.resize(M);
       for (uint32_t c = 0; c < n; ++c)
         for (uint32_t i = 0; i < kSplit; ++i)
-          tring[kSplit * c + i] = t.texcoords[b + c] + (t.texcoords[t.next(b + c)] - t.texcoords[b + c]) * (double(i) / kSplit);
+          tring[kSplit * c + i] = t.tex[b + c] + (t.tex[t.nx[b + c]] - t.tex[b + c]) * (double(i) / kSplit);
     }
     const size_t vbase = ring_base + size_t(kSteps) * kSplit * b;
     const size_t cbase = per * kSplit * size_t(b);
@@ -551,7 +552,7 @@ Mesh dome(const Mesh& mesh, const DomeParams& params) {
       const double a = std::fabs(steps[s][1]);
       for (uint32_t i = 0; i < M; ++i) r[i] = cen + (r[i] - cen) * a;
       std::vector<Vec2> tnew;
-      if (t.has_texcoords()) {
+      if (t.has_tex) {
         doo_sabin_mask(tring, tq2);
         Vec2 tc;
         for (const Vec2& x : tq2) tc += x;
@@ -572,10 +573,10 @@ Mesh dome(const Mesh& mesh, const DomeParams& params) {
         if (s == 0) {
           // Along the split old edge: the side (c, i) pairs with (mate c, 3 - i) of the other face.
           const uint32_t c = i / kSplit, piece = i % kSplit;
-          const uint32_t m = t.corner_mate[b + c];
-          const uint32_t mf = t.corner_face[m];
-          const uint32_t mi = kSplit * (m - t.face_offset[mf]) + (kSplit - 1 - piece);
-          out.corner_mate[o + 0] = uint32_t(per * kSplit * size_t(t.face_offset[mf]) + 4 * size_t(mi));
+          const uint32_t m = t.mt[b + c];
+          const uint32_t mf = t.fc[m];
+          const uint32_t mi = kSplit * (m - t.face_begin[mf]) + (kSplit - 1 - piece);
+          out.corner_mate[o + 0] = uint32_t(per * kSplit * size_t(t.face_begin[mf]) + 4 * size_t(mi));
         } else {
           out.corner_mate[o + 0] = uint32_t(qb - 4 * size_t(M) + 4 * size_t(i) + 2);
         }
@@ -583,7 +584,7 @@ Mesh dome(const Mesh& mesh, const DomeParams& params) {
         out.corner_mate[o + 2] = s + 1 < kSteps ? uint32_t(qb + 4 * size_t(M) + 4 * size_t(i))
                                                 : uint32_t(cbase + 4 * size_t(M) * kSteps + i);
         out.corner_mate[o + 3] = uint32_t(qb + 4 * size_t(im) + 1);
-        if (t.has_texcoords()) {
+        if (t.has_tex) {
           out.texcoords[o + 0] = tring[i];
           out.texcoords[o + 1] = tring[i1];
           out.texcoords[o + 2] = tnew[i1];
@@ -595,26 +596,26 @@ Mesh dome(const Mesh& mesh, const DomeParams& params) {
         out.positions[ring_ids[i]] = r[i];
       }
       ring = r;
-      if (t.has_texcoords()) tring = tnew;
+      if (t.has_tex) tring = tnew;
     }
     // Cap: ring 7, side p_i -> p_(i+1) pairs with the last quad ring's corner 2.
     const size_t cap = cbase + 4 * size_t(M) * kSteps;
     for (uint32_t i = 0; i < M; ++i) {
       out.corner_vertex[cap + i] = ring_ids[i];
       out.corner_mate[cap + i] = uint32_t(cbase + 4 * size_t(M) * (kSteps - 1) + 4 * size_t(i) + 2);
-      if (t.has_texcoords()) out.texcoords[cap + i] = tring[i];
+      if (t.has_tex) out.texcoords[cap + i] = tring[i];
     }
     // Faces of this block: the quads, then the cap.
     for (uint32_t i = 0; i < kSteps * M; ++i) {
       out.face_offsets[face_out + 1] = uint32_t(cbase + 4 * size_t(i) + 4);
-      if (!t.face_material.empty()) out.face_materials[face_out] = t.face_material[f];
+      if (t.has_mat) out.face_materials[face_out] = t.material[f];
       ++face_out;
     }
     out.face_offsets[face_out + 1] = uint32_t(cap + M);
-    if (!t.face_material.empty()) out.face_materials[face_out] = t.face_material[f];
+    if (t.has_mat) out.face_materials[face_out] = t.material[f];
     ++face_out;
   }
-  return build_corner_mesh(std::move(out), false);
+  return finish_output(std::move(out), t);
 }
 
 }  // namespace topmod

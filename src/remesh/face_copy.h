@@ -12,6 +12,7 @@
 // Each returns a new mesh; the input is unchanged. Texture coordinates of a new point
 // are combined with the same weights as its position, within its old face; face faces
 // keep their face's material, edge and vertex faces take an adjacent face's.
+// Point-spheres are passed through unchanged (see scheme_registry.h).
 #include "dlfl/mesh.h"
 
 namespace topmod {

@@ -1,5 +1,5 @@
 // Miscellaneous stellation schemes built directly from their corner layouts
-// (see conversion_kit.h). Notation: x is an old corner, nx/pv its next/previous
+// (see remesh/dense_mesh.h). Notation: x is an old corner, nx/pv its next/previous
 // corner in its face, mt its mate, vt its vertex, ed its edge, fc its face.
 #include "remesh/misc_schemes.h"
 
@@ -10,13 +10,11 @@
 
 namespace topmod {
 
-using conversion_kit::DenseMesh;
-using conversion_kit::Output;
 
 Mesh double_stellate_misc(const Mesh& m, const DoubleStellateMiscParams& p) {
-  conversion_kit::check_range("double-stellate-misc", "height", p.height, -1.0, 1.0);
-  conversion_kit::check_range("double-stellate-misc", "curve", p.curve, -1.0, 1.0);
-  const DenseMesh d = conversion_kit::dense_view(m);
+  require_range("double-stellate-misc", "height", p.height, -1.0, 1.0);
+  require_range("double-stellate-misc", "curve", p.curve, -1.0, 1.0);
+  const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, F = d.nf, C = d.nc;
   // Vertices: old [0,V), first-level apex c_f = V+f, second-level apex d_x = V+F+x
   // (of the fan triangle (c_f, p_x, p_nx)). Faces: the spoke quads
@@ -59,12 +57,12 @@ Mesh double_stellate_misc(const Mesh& m, const DoubleStellateMiscParams& p) {
     out.face_material(x, d.mat(f));
     if (d.primary[x]) out.face_material(C + d.ed[x], d.mat(f));
   }
-  return conversion_kit::finish_scheme(std::move(out), d);
+  return std::move(out).finish(d);
 }
 
 Mesh fractal(const Mesh& m, const FractalParams& p) {
-  conversion_kit::check_range("fractal", "multiplier", p.multiplier, 0.0, 2.0);
-  const DenseMesh d = conversion_kit::dense_view(m);
+  require_range("fractal", "multiplier", p.multiplier, 0.0, 2.0);
+  const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, E = d.ne, F = d.nf, C = d.nc;
   // Vertices: old [0,V), midpoint M_e = V+e, apex a_f = V+E+f. Faces: the corner
   // triangles T_x = (vt x, M_x, M_pv x) as face x; the apex triangles
@@ -104,7 +102,7 @@ Mesh fractal(const Mesh& m, const FractalParams& p) {
       out.face_material(C + x, d.mat(f));
     }
   }
-  return conversion_kit::finish_scheme(std::move(out), d);
+  return std::move(out).finish(d);
 }
 
 }  // namespace topmod

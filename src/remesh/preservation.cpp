@@ -1,4 +1,4 @@
-// Preservation schemes built directly from their corner layouts (see conversion_kit.h).
+// Preservation schemes built directly from their corner layouts (see remesh/dense_mesh.h).
 // Notation: x is an old corner, nx/pv its next/previous corner in its face, mt its
 // mate, vt its vertex, ed its edge, fc its face.
 #include "remesh/preservation.h"
@@ -9,12 +9,10 @@
 
 namespace topmod {
 
-using conversion_kit::DenseMesh;
-using conversion_kit::Output;
 
 Mesh loop_style(const Mesh& m, const LoopStyleParams& p) {
-  conversion_kit::check_range("loop-style", "length", p.length, 0.0, 1.0);
-  const DenseMesh d = conversion_kit::dense_view(m);
+  require_range("loop-style", "length", p.length, 0.0, 1.0);
+  const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, E = d.ne, F = d.nf, C = d.nc;
   const double lam = p.length;
   // Vertices: old [0,V), midpoint M_e = V+e. Faces: the central midpoint faces
@@ -34,7 +32,7 @@ Mesh loop_style(const Mesh& m, const LoopStyleParams& p) {
     uint32_t y = y0;
     do {
       ++deg;
-      y = d.around(y);
+      y = d.next_around(y);
     } while (y != y0);
     out.in.positions[v] = d.pos[v] * lam + acc[v] * ((1.0 - lam) / double(deg));
   }
@@ -53,13 +51,13 @@ Mesh loop_style(const Mesh& m, const LoopStyleParams& p) {
       out.face_material(F + x, d.mat(f));
     }
   }
-  return conversion_kit::finish_scheme(std::move(out), d);
+  return std::move(out).finish(d);
 }
 
 Mesh dual_loop_style(const Mesh& m, const DualLoopStyleParams& p) {
-  conversion_kit::check_range("dual-loop-style", "twist", p.twist, 0.0, 1.0);
-  conversion_kit::check_range("dual-loop-style", "weight", p.weight, 0.0, 1.0);
-  const DenseMesh d = conversion_kit::dense_view(m);
+  require_range("dual-loop-style", "twist", p.twist, 0.0, 1.0);
+  require_range("dual-loop-style", "weight", p.weight, 0.0, 1.0);
+  const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, E = d.ne, F = d.nf, C = d.nc;
   const double tw = p.twist, a = p.weight;
   // Vertices: old [0,V), Q_x = V+x. Faces: the face copies (face f, corner x = Q_x);
@@ -104,22 +102,22 @@ Mesh dual_loop_style(const Mesh& m, const DualLoopStyleParams& p) {
     if (d.primary[x]) out.face_material(F + d.ed[x], d.mat(d.fc[x]));
   }
   for (uint32_t v = 0; v < V; ++v) out.in.positions[v] = acc[v] * (a / double(cnt[v])) + d.pos[v] * (1.0 - a);
-  return conversion_kit::finish_scheme(std::move(out), d);
+  return std::move(out).finish(d);
 }
 
 Mesh dual_loop(const Mesh& m) {
-  return conversion_kit::around_point_spheres(m, [](const Mesh& x) { return dual(loop(dual(x))); });
+  return around_point_spheres(m, [](const Mesh& x) { return dual(loop(dual(x))); });
 }
 
 Mesh dual_hexagon_preserving(const Mesh& m, const DualLoopStyleParams& p) {
-  conversion_kit::check_range("dual-hexagon-preserving", "twist", p.twist, 0.0, 1.0);
-  conversion_kit::check_range("dual-hexagon-preserving", "weight", p.weight, 0.0, 1.0);
-  return conversion_kit::around_point_spheres(m, [&](const Mesh& x) { return dual(dual_loop_style(dual(x), p)); });
+  require_range("dual-hexagon-preserving", "twist", p.twist, 0.0, 1.0);
+  require_range("dual-hexagon-preserving", "weight", p.weight, 0.0, 1.0);
+  return around_point_spheres(m, [&](const Mesh& x) { return dual(dual_loop_style(dual(x), p)); });
 }
 
 Mesh checkerboard(const Mesh& m, const CheckerboardParams& p) {
-  conversion_kit::check_range("checkerboard", "thickness", p.thickness, 0.0, 0.5);
-  const DenseMesh d = conversion_kit::dense_view(m);
+  require_range("checkerboard", "thickness", p.thickness, 0.0, 0.5);
+  const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, F = d.nf, C = d.nc;
   const double t = p.thickness;
   // Vertices: old [0,V), inset I_x = V+x, edge split S_x = V+C+x (on edge x at t|e|
@@ -173,17 +171,17 @@ Mesh checkerboard(const Mesh& m, const CheckerboardParams& p) {
     out.face_material(F + x, d.mat(d.fc[x]));
     out.face_material(F + C + x, d.mat(d.fc[x]));
   }
-  return conversion_kit::finish_scheme(std::move(out), d);
+  return std::move(out).finish(d);
 }
 
 Mesh dual_checkerboard(const Mesh& m, const CheckerboardParams& p) {
-  conversion_kit::check_range("dual-checkerboard", "thickness", p.thickness, 0.0, 0.5);
-  return conversion_kit::around_point_spheres(m, [&](const Mesh& x) { return dual(checkerboard(dual(x), p)); });
+  require_range("dual-checkerboard", "thickness", p.thickness, 0.0, 0.5);
+  return around_point_spheres(m, [&](const Mesh& x) { return dual(checkerboard(dual(x), p)); });
 }
 
 Mesh pentagon_preserving(const Mesh& m, const PentagonPreservingParams& p) {
-  conversion_kit::check_range("pentagon-preserving", "scale", p.scale, 0.0, 1.0);
-  const DenseMesh d = conversion_kit::dense_view(m);
+  require_range("pentagon-preserving", "scale", p.scale, 0.0, 1.0);
+  const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, E = d.ne, F = d.nf, C = d.nc;
   const double s = p.scale;
   // Vertices: old [0,V), midpoint M_e = V+e, inner Q_x = V+E+x. Faces: the inner
@@ -217,12 +215,12 @@ Mesh pentagon_preserving(const Mesh& m, const PentagonPreservingParams& p) {
       out.face_material(F + x, d.mat(f));
     }
   }
-  return conversion_kit::finish_scheme(std::move(out), d);
+  return std::move(out).finish(d);
 }
 
 Mesh dual_pentagon_preserving(const Mesh& m, const PentagonPreservingParams& p) {
-  conversion_kit::check_range("dual-pentagon-preserving", "scale", p.scale, 0.0, 1.0);
-  return conversion_kit::around_point_spheres(m, [&](const Mesh& x) { return dual(pentagon_preserving(dual(x), p)); });
+  require_range("dual-pentagon-preserving", "scale", p.scale, 0.0, 1.0);
+  return around_point_spheres(m, [&](const Mesh& x) { return dual(pentagon_preserving(dual(x), p)); });
 }
 
 }  // namespace topmod

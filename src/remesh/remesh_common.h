@@ -1,18 +1,11 @@
 #pragma once
 // Shared machinery of the whole-mesh remeshing schemes.
 //
-// Every scheme here reads its input through a Topology (a dense, read-only copy of
-// the input's connectivity) and writes its result straight into a CornerMeshInput
-// whose corners and edge pairings it knows by construction, then calls
-// build_corner_mesh(..., /*check=*/false). No hashing, no per-element allocation:
-// the output runs at memory speed and is checked by validate() in the tests.
-//
-// Dense numbering used by Topology (and by every scheme's output layout):
-//   faces    0..F-1 in storage order of the input,
-//   corners  0..N-1, face by face, each face's corners consecutive in face order
-//            starting from its first corner (so next(k) is k+1 except at the end),
-//   vertices 0..V-1 in storage order,
-//   edges    0..E-1 in order of their lower dense corner (the "primary" side).
+// Two ways to read the input and write the result:
+//   - the dense view and corner-layout output of remesh/dense_mesh.h (included here),
+//     used by every scheme except the fastest subdivision steps;
+//   - the mesh's own records (RecordView below), read in place and written as final
+//     Mesh records, for the subdivision steps.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -22,87 +15,12 @@
 #include "dlfl/geometry.h"
 #include "dlfl/memory.h"
 #include "dlfl/mesh.h"
+#include "remesh/dense_mesh.h"
 
 namespace topmod {
 
-struct Topology {
-  uint32_t V = 0, E = 0, F = 0, N = 0;  // N = number of corners = 2E
-  std::vector<uint32_t> face_offset;    // F+1: face f owns corners [face_offset[f], face_offset[f+1])
-  std::vector<uint32_t> corner_vertex;  // N
-  std::vector<uint32_t> corner_mate;    // N: the corner starting the other side of the edge
-  std::vector<uint32_t> corner_face;    // N
-  std::vector<uint32_t> corner_edge;    // N
-  std::vector<uint32_t> edge_corner;    // E: the primary (lower) corner of each edge
-  std::vector<uint32_t> vertex_corner;  // V: some corner at the vertex
-  std::vector<Vec3> positions;          // V
-  std::vector<Vec2> texcoords;          // N when the input has texture coordinates, else empty
-  std::vector<uint32_t> face_material;  // F when the input has materials, else empty
-  std::vector<std::string> material_names;
-
-  bool has_texcoords() const { return !texcoords.empty(); }
-  uint32_t degree(uint32_t f) const { return face_offset[f + 1] - face_offset[f]; }
-  uint32_t next(uint32_t k) const {
-    const uint32_t f = corner_face[k];
-    return k + 1 == face_offset[f + 1] ? face_offset[f] : k + 1;
-  }
-  uint32_t prev(uint32_t k) const {
-    const uint32_t f = corner_face[k];
-    return k == face_offset[f] ? face_offset[f + 1] - 1 : k - 1;
-  }
-  uint32_t mate(uint32_t k) const { return corner_mate[k]; }
-  // Rotation about a vertex: the same direction as Mesh::next_around_vertex.
-  uint32_t next_around(uint32_t k) const { return corner_mate[prev(k)]; }
-  uint32_t prev_around(uint32_t k) const { return next(corner_mate[k]); }
-  const Vec3& pos_of_corner(uint32_t k) const { return positions[corner_vertex[k]]; }
-};
-
-// Reads a mesh into dense form. A point-sphere (isolated vertex) is refused with an
-// InvalidInput naming `scheme` and the vertex: the schemes are defined for closed
-// surfaces. Texture coordinates and materials are copied when the mesh has them.
-Topology make_topology(const Mesh& mesh, const std::string& scheme);
-
-// Per-vertex valences (number of corners at each vertex; a self-loop counts twice).
-std::vector<uint32_t> vertex_valences(const Topology& t);
-
-// Face centroids C(f) (vertex average) and, when the input is textured, the
-// matching average texture coordinate of each face's corners.
-std::vector<Vec3> face_centroids(const Topology& t);
-std::vector<Vec2> face_texcoord_centroids(const Topology& t);
-
-// For a layout that lists each vertex's corners as a consecutive block, walking the
-// rotation: offsets (V+1, the prefix sums of `per_corner` * valence) and, for each
-// input corner, its position in its vertex's walk (starting at vertex_corner[v])
-// when `forward`, or in the reverse walk (prev_around) otherwise.
-struct VertexBlocks {
-  std::vector<uint32_t> offset;    // V+1
-  std::vector<uint32_t> position;  // N
-  std::vector<uint32_t> order;     // N: the corners of all vertices, block by block, in walk order
-};
-VertexBlocks vertex_blocks(const Topology& t, bool forward);
-
-// Starts an output: copies material names when the input has materials and reserves
-// the arrays exactly.
-CornerMeshInput begin_output(const Topology& t, size_t vertices, size_t faces, size_t corners);
-
-// Throws InvalidInput when some face has fewer than `min_degree` corners.
-void require_min_degree(const Topology& t, uint32_t min_degree, const std::string& scheme, const std::string& why);
-
-// Checks that a parameter lies in [lo, hi], else InvalidInput naming it and its range.
-void require_range(const std::string& scheme, const std::string& name, double value, double lo, double hi);
-
-// Splits every edge into `pieces` equal parts (operators.md 1.6 applied to every
-// edge): V + (pieces-1)E vertices, pieces*E edges, every face's degree times pieces.
-// New corners' texture coordinates are interpolated along the edge. pieces >= 1.
-Mesh split_all_edges(const Mesh& mesh, uint32_t pieces);
-
-// Removes the 2-corner faces marked in `remove` by gluing their two sides' mates
-// together (the two edges of each 2-gon become one). Chains of adjacent 2-gons
-// collapse to one edge; a 2-gon whose two sides are each other's mate is kept.
-// Renumbers faces and corners; vertices are unchanged.
-void collapse_digons(CornerMeshInput& out, const std::vector<uint8_t>& remove);
-
 // ---- direct output of mesh records (the subdivision steps) ------------------------------
-// The fastest schemes skip Topology and CornerMeshInput: they read the input's own records
+// The fastest schemes skip DenseMesh and CornerMeshInput: they read the input's own records
 // and write the output's Mesh::CornerRecord / FaceRecord arrays in final order, then hand
 // them to adopt_mesh_arrays(). On a compact mesh every index is already dense (corners,
 // faces and vertices numbered by slot; a face's corners need not be consecutive).
@@ -122,7 +40,7 @@ struct RecordView {
 };
 
 // A view of `mesh`, or of a compacted copy of it kept in `storage` when it has dead slots.
-// Refuses a point-sphere like make_topology() does.
+// Refuses a point-sphere (InvalidInput naming the scheme and the vertex).
 RecordView record_view(const Mesh& mesh, Mesh& storage, const std::string& scheme);
 
 // Dense edge numbers per corner: edges in order of their primary corner. The builders make

@@ -1,5 +1,7 @@
 #include "remesh/scheme_registry.h"
 
+#include "remesh/dense_mesh.h"
+
 namespace topmod {
 
 void add_remesh_scheme(Registry& reg, const std::string& name, const std::string& group,
@@ -15,14 +17,17 @@ void add_remesh_scheme(Registry& reg, const std::string& name, const std::string
   s.aliases = std::move(aliases);
   s.run = [scheme](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
     const long levels = v.get_int("levels");
-    // Work on a copy so that a refusal or a cancel at any level leaves the mesh as it was.
-    Mesh cur = m;
-    for (long i = 0; i < levels; ++i) {
-      ctx.report(double(i) / double(levels));
-      cur = scheme(cur, v);
-    }
+    // Work on a copy so that a refusal or a cancel at any level leaves the mesh as it was;
+    // point-spheres are set aside for all levels and put back after the last.
+    m = around_point_spheres(m, [&](const Mesh& surface) {
+      Mesh cur = surface;
+      for (long i = 0; i < levels; ++i) {
+        ctx.report(double(i) / double(levels));
+        cur = scheme(cur, v);
+      }
+      return cur;
+    });
     ctx.report(1.0);
-    m = std::move(cur);
     OperatorResult r;
     r.message = std::to_string(m.num_vertices()) + " vertices, " + std::to_string(m.num_edges()) + " edges, " +
                 std::to_string(m.num_faces()) + " faces";

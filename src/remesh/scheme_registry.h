@@ -2,6 +2,17 @@
 // How a remeshing scheme becomes a registry entry: category "Remeshing", its
 // catalogue group, a `levels` parameter (1..10) that repeats it with progress and
 // cancellation between levels, and a message with the result's counts.
+//
+// Point-spheres (isolated vertices) in the input: every scheme of the catalogue leaves
+// them as they are and remeshes the rest. docs/operators.md gives its counts for closed
+// surfaces without point-spheres; a point-sphere is a component of its own (one vertex,
+// one face, no edge), and a subdivision of a mesh with an isolated vertex is expected to
+// subdivide the surface around it, not to refuse it. Each point-sphere keeps its
+// position, texture coordinate and material, and comes after the remeshed part (the
+// result's last vertices and faces, in their input order). The entry applies the rule
+// itself, for every level, so it holds whatever the scheme function does; the
+// corner-layout schemes (remesh/dense_mesh.h), dual and the composites built on them
+// also pass point-spheres through when called directly.
 #include <functional>
 #include <string>
 #include <vector>

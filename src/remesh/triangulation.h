@@ -1,5 +1,6 @@
 #pragma once
-// Conversions to triangle meshes (operators.md 4.2, 4.3, 4.5). Each returns a new mesh.
+// Conversions to triangle meshes (operators.md 4.2, 4.3, 4.5). Each returns a new mesh;
+// point-spheres are passed through unchanged (see scheme_registry.h).
 //
 //     +-------+          +-------+
 //     |       |          | \   / |      stellate: every face fanned from a new vertex

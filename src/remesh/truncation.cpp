@@ -11,70 +11,70 @@ namespace topmod {
 // a_c -> a_(next_around c).
 Mesh vertex_truncation(const Mesh& mesh, const VertexTruncationParams& params) {
   require_range("vertex-truncation", "offset", params.offset, 0.0, 0.5);
-  const Topology t = make_topology(mesh, "vertex-truncation");
+  const DenseMesh t = dense_view(mesh);
   if (params.offset == 0.0) return mesh;
   if (params.offset == 0.5) return simplest(mesh);
   const double o = params.offset;
-  const size_t N = t.N;
+  const size_t N = t.nc;
   const VertexBlocks b = vertex_blocks(t, true);
-  CornerMeshInput out = begin_output(t, N, size_t(t.F) + t.V, 3 * N);
-  auto vf = [&](uint32_t c) { return uint32_t(2 * N + b.offset[t.corner_vertex[c]] + b.position[c]); };
-  for (uint32_t k = 0; k < t.N; ++k) {
-    const uint32_t m = t.corner_mate[k], nx = t.next(k);
-    out.positions[k] = lerp(t.pos_of_corner(k), t.pos_of_corner(nx), o);
+  CornerMeshInput out = begin_output(t, N, size_t(t.nf) + t.nv, 3 * N);
+  auto vf = [&](uint32_t c) { return uint32_t(2 * N + b.offset[t.vt[c]] + b.position[c]); };
+  for (uint32_t k = 0; k < t.nc; ++k) {
+    const uint32_t m = t.mt[k], nx = t.nx[k];
+    out.positions[k] = lerp(t.p(k), t.p(nx), o);
     out.corner_vertex[2 * k] = k;
     out.corner_mate[2 * k] = 2 * m;
     out.corner_vertex[2 * k + 1] = m;
     out.corner_mate[2 * k + 1] = vf(nx);
     out.corner_vertex[vf(nx)] = nx;
     out.corner_mate[vf(nx)] = 2 * k + 1;
-    if (t.has_texcoords()) {
-      const Vec2 a = t.texcoords[k], c = t.texcoords[nx];
+    if (t.has_tex) {
+      const Vec2 a = t.tex[k], c = t.tex[nx];
       out.texcoords[2 * k] = a + (c - a) * o;
       out.texcoords[2 * k + 1] = c + (a - c) * o;
-      out.texcoords[vf(nx)] = c + (t.texcoords[t.next(nx)] - c) * o;
+      out.texcoords[vf(nx)] = c + (t.tex[t.nx[nx]] - c) * o;
     }
   }
-  for (uint32_t f = 0; f <= t.F; ++f) out.face_offsets[f] = 2 * t.face_offset[f];
-  for (uint32_t v = 1; v <= t.V; ++v) out.face_offsets[t.F + v] = uint32_t(2 * N + b.offset[v]);
-  if (!t.face_material.empty()) {
-    for (uint32_t f = 0; f < t.F; ++f) out.face_materials[f] = t.face_material[f];
-    for (uint32_t v = 0; v < t.V; ++v) out.face_materials[t.F + v] = t.face_material[t.corner_face[t.vertex_corner[v]]];
+  for (uint32_t f = 0; f <= t.nf; ++f) out.face_offsets[f] = 2 * t.face_begin[f];
+  for (uint32_t v = 1; v <= t.nv; ++v) out.face_offsets[t.nf + v] = uint32_t(2 * N + b.offset[v]);
+  if (t.has_mat) {
+    for (uint32_t f = 0; f < t.nf; ++f) out.face_materials[f] = t.material[f];
+    for (uint32_t v = 0; v < t.nv; ++v) out.face_materials[t.nf + v] = t.material[t.fc[t.vertex_corner[v]]];
   }
-  return build_corner_mesh(std::move(out), false);
+  return finish_output(std::move(out), t);
 }
 
 // Face faces [0,F): corner k at m(e(k)), side -> m(e(nx k)) (mate VF(nx k)).
 // Vertex faces F+v: VF(c) at m(e(c)) for every corner c at v in rotation order, side
 // m(e(c)) -> m(e(next_around c)).
 Mesh simplest(const Mesh& mesh) {
-  const Topology t = make_topology(mesh, "simplest");
-  const size_t N = t.N;
+  const DenseMesh t = dense_view(mesh);
+  const size_t N = t.nc;
   const VertexBlocks b = vertex_blocks(t, true);
-  CornerMeshInput out = begin_output(t, t.E, size_t(t.F) + t.V, 2 * N);
-  for (uint32_t e = 0; e < t.E; ++e) {
+  CornerMeshInput out = begin_output(t, t.ne, size_t(t.nf) + t.nv, 2 * N);
+  for (uint32_t e = 0; e < t.ne; ++e) {
     const uint32_t k = t.edge_corner[e];
-    out.positions[e] = (t.pos_of_corner(k) + t.pos_of_corner(t.corner_mate[k])) * 0.5;
+    out.positions[e] = (t.p(k) + t.p(t.mt[k])) * 0.5;
   }
-  auto vf = [&](uint32_t c) { return uint32_t(N + b.offset[t.corner_vertex[c]] + b.position[c]); };
-  for (uint32_t k = 0; k < t.N; ++k) {
-    const uint32_t nx = t.next(k);
-    out.corner_vertex[k] = t.corner_edge[k];
+  auto vf = [&](uint32_t c) { return uint32_t(N + b.offset[t.vt[c]] + b.position[c]); };
+  for (uint32_t k = 0; k < t.nc; ++k) {
+    const uint32_t nx = t.nx[k];
+    out.corner_vertex[k] = t.ed[k];
     out.corner_mate[k] = vf(nx);
-    out.corner_vertex[vf(nx)] = t.corner_edge[nx];
+    out.corner_vertex[vf(nx)] = t.ed[nx];
     out.corner_mate[vf(nx)] = k;
-    if (t.has_texcoords()) {
-      out.texcoords[k] = (t.texcoords[k] + t.texcoords[nx]) * 0.5;
-      out.texcoords[vf(nx)] = (t.texcoords[nx] + t.texcoords[t.next(nx)]) * 0.5;
+    if (t.has_tex) {
+      out.texcoords[k] = (t.tex[k] + t.tex[nx]) * 0.5;
+      out.texcoords[vf(nx)] = (t.tex[nx] + t.tex[t.nx[nx]]) * 0.5;
     }
   }
-  for (uint32_t f = 0; f <= t.F; ++f) out.face_offsets[f] = t.face_offset[f];
-  for (uint32_t v = 1; v <= t.V; ++v) out.face_offsets[t.F + v] = uint32_t(N + b.offset[v]);
-  if (!t.face_material.empty()) {
-    for (uint32_t f = 0; f < t.F; ++f) out.face_materials[f] = t.face_material[f];
-    for (uint32_t v = 0; v < t.V; ++v) out.face_materials[t.F + v] = t.face_material[t.corner_face[t.vertex_corner[v]]];
+  for (uint32_t f = 0; f <= t.nf; ++f) out.face_offsets[f] = t.face_begin[f];
+  for (uint32_t v = 1; v <= t.nv; ++v) out.face_offsets[t.nf + v] = uint32_t(N + b.offset[v]);
+  if (t.has_mat) {
+    for (uint32_t f = 0; f < t.nf; ++f) out.face_materials[f] = t.material[f];
+    for (uint32_t v = 0; v < t.nv; ++v) out.face_materials[t.nf + v] = t.material[t.fc[t.vertex_corner[v]]];
   }
-  return build_corner_mesh(std::move(out), false);
+  return finish_output(std::move(out), t);
 }
 
 }  // namespace topmod

@@ -1,5 +1,6 @@
 #pragma once
-// Vertex truncations (operators.md 4.9, 4.17). Each returns a new mesh.
+// Vertex truncations (operators.md 4.9, 4.17). Each returns a new mesh; point-spheres
+// are passed through unchanged (see scheme_registry.h).
 //
 //   vertex-truncation (t):          simplest (t = 1/2, "rectification"):
 //        \   |   /                        \   |   /

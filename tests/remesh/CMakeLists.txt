@@ -4,6 +4,7 @@ topmod_test(remesh_tests
     dual_test.cpp
     schemes_test.cpp
     subdivision_test.cpp
+    point_sphere_test.cpp
   LIBS topmod_remesh
 )
 

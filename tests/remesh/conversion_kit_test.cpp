@@ -10,8 +10,6 @@
 namespace topmod::testing {
 namespace {
 
-using conversion_kit::DenseMesh;
-
 TEST(DenseView, MatchesTheMeshAndSkipsDeadSlotsAndPointSpheres) {
   Mesh m = three_hole_plate();
   // Leave dead slots behind: insert an edge and delete it again, delete a point-sphere.
@@ -23,7 +21,7 @@ TEST(DenseView, MatchesTheMeshAndSkipsDeadSlotsAndPointSpheres) {
   m.delete_vertex(ps.vertex);
   m.create_vertex({7, 7, 7});
   ASSERT_VALID(m);
-  const DenseMesh d = conversion_kit::dense_view(m);
+  const DenseMesh d = dense_view(m);
   EXPECT_EQ(d.nv, m.num_vertices() - 1);
   EXPECT_EQ(d.ne, m.num_edges());
   EXPECT_EQ(d.nf, m.num_faces() - 1);
@@ -40,7 +38,7 @@ TEST(DenseView, MatchesTheMeshAndSkipsDeadSlotsAndPointSpheres) {
     EXPECT_NE(d.primary[x], d.primary[d.mt[x]]);
     EXPECT_EQ(d.p(x), m.position(m.vertex(oc)));
     EXPECT_EQ(d.orig_face[d.fc[x]], m.face(oc));
-    EXPECT_EQ(d.orig_corner[d.around(x)], m.next_around_vertex(oc));
+    EXPECT_EQ(d.orig_corner[d.next_around(x)], m.next_around_vertex(oc));
     EXPECT_EQ(d.vt[d.nx[d.mt[x]]], d.vt[x]) << "sides face each other";
   }
   for (uint32_t f2 = 0; f2 < d.nf; ++f2) EXPECT_EQ(d.degree(f2), m.degree(d.orig_face[f2]));
@@ -62,7 +60,7 @@ TEST(FaceCornerGeometry, AgreesWithCornerNormal) {
   int concave = 0, wing = 0;
   for (const Mesh* m : {&lprism, &winged}) {
     ASSERT_VALID(*m);
-    const DenseMesh d = conversion_kit::dense_view(*m);
+    const DenseMesh d = dense_view(*m);
     conversion_kit::FaceCornerGeometry g;
     for (uint32_t f = 0; f < d.nf; ++f) {
       g.compute(d, f);
@@ -108,15 +106,15 @@ TEST(HoneycombMask, EqualsTheDirectSumForEveryDegree) {
   }
 }
 
-TEST(CheckRange, NamesSchemeParameterAndRange) {
+TEST(RequireRange, NamesSchemeParameterAndRange) {
   try {
-    conversion_kit::check_range("checkerboard", "thickness", 0.75, 0.0, 0.5);
+    require_range("checkerboard", "thickness", 0.75, 0.0, 0.5);
     FAIL();
   } catch (const InvalidInput& e) {
     EXPECT_EQ(std::string(e.what()), "checkerboard: parameter 'thickness' = 0.75 is outside its range [0, 0.5]");
   }
-  EXPECT_NO_THROW(conversion_kit::check_range("checkerboard", "thickness", 0.5, 0.0, 0.5));
-  EXPECT_THROW(conversion_kit::check_range("x", "y", std::nan(""), 0.0, 1.0), InvalidInput);
+  EXPECT_NO_THROW(require_range("checkerboard", "thickness", 0.5, 0.0, 0.5));
+  EXPECT_THROW(require_range("x", "y", std::nan(""), 0.0, 1.0), InvalidInput);
 }
 
 }  // namespace
