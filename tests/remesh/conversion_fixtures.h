@@ -1,6 +1,6 @@
 #pragma once
-// Meshes and expected-shape arithmetic shared by the conversion, preservation and
-// miscellaneous scheme tests.
+// Meshes, expected-shape arithmetic and the common checks shared by the conversion,
+// preservation and miscellaneous scheme tests.
 //
 // A Shape is what a scheme's specification (docs/operators.md section 4) predicts
 // about its output: V, E, F, components, genus, and the face-degree and valence
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "dlfl/builder.h"
+#include "dlfl/errors.h"
 #include "dlfl/geometry.h"
 #include "dlfl/mesh.h"
 #include "dlfl/stats.h"
@@ -69,6 +70,17 @@ inline Histogram single(uint32_t key, long count) {
   Histogram h;
   if (count > 0) h[key] = size_t(count);
   return h;
+}
+
+// `in` with new counts and histograms (components and genus kept).
+inline Shape with_counts(const Shape& in, long V, long E, long F, Histogram degrees, Histogram valences) {
+  Shape s = in;
+  s.V = V;
+  s.E = E;
+  s.F = F;
+  s.degrees = std::move(degrees);
+  s.valences = std::move(valences);
+  return s;
 }
 
 // The dual (docs/operators.md 0.5): V' = F, E' = E, F' = V, degrees and valences swap.
@@ -264,6 +276,69 @@ inline void expect_scheme_iterates(const SchemeCase& sc, const std::string& star
     before = after;
     ++level;
   }
+}
+
+// The level test of one scheme of `cases` (found by name): iterated from the cube and
+// from the genus-3 plate past 100k faces.
+inline void expect_scheme_levels(const std::vector<SchemeCase>& cases, const std::string& name) {
+  for (const SchemeCase& sc : cases)
+    if (sc.name == name) {
+      expect_scheme_iterates(sc, "cube", cube_mesh());
+      expect_scheme_iterates(sc, "genus3", three_hole_plate());
+      return;
+    }
+  FAIL() << "no scheme " << name;
+}
+
+// The names of `cases` without the parameter variants (names with a space), one level
+// test each, so that they can run in parallel.
+inline std::vector<std::string> names_without_variants(const std::vector<SchemeCase>& cases) {
+  std::vector<std::string> names;
+  for (const SchemeCase& sc : cases)
+    if (sc.name.find(' ') == std::string::npos) names.push_back(sc.name);
+  return names;
+}
+
+// Expects f() to throw an InvalidInput whose message contains `what`.
+template <class F>
+void expect_invalid_input(F&& f, const std::string& what) {
+  try {
+    f();
+    ADD_FAILURE() << "expected an InvalidInput naming " << what;
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+  }
+}
+
+// The cube with texture coordinate (x, z) of its vertex at every corner.
+inline Mesh cube_textured_by_xz() {
+  Mesh m = cube_mesh();
+  m.enable_texcoords();
+  for (CornerId c : m.corners()) {
+    const Vec3 p = m.position(m.vertex(c));
+    m.set_texcoord(c, {p.x, p.z});
+  }
+  return m;
+}
+
+// On a result of cube_textured_by_xz(): texture coordinates interpolated like the
+// positions, so every corner of a face in the plane y = 1 has texture coordinate (x, z)
+// of its vertex (and there is such a face).
+inline void expect_texcoords_follow_positions_on_top(const Mesh& out) {
+  ASSERT_TRUE(out.has_texcoords());
+  int checked = 0;
+  for (FaceId f : out.faces()) {
+    bool on_top = true;
+    for (CornerId c : out.face_corners(f)) on_top &= std::fabs(out.position(out.vertex(c)).y - 1) < 1e-12;
+    if (!on_top) continue;
+    for (CornerId c : out.face_corners(f)) {
+      const Vec3 p = out.position(out.vertex(c));
+      EXPECT_NEAR(out.texcoord(c).u, p.x, 1e-12);
+      EXPECT_NEAR(out.texcoord(c).v, p.z, 1e-12);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
 }
 
 // A scheme's name as a test name: "dual-1264" -> "dual_1264".

@@ -13,16 +13,6 @@
 namespace topmod::testing {
 namespace {
 
-Shape with_counts(const Shape& in, long V, long E, long F, Histogram degrees, Histogram valences) {
-  Shape s = in;
-  s.V = V;
-  s.E = E;
-  s.F = F;
-  s.degrees = std::move(degrees);
-  s.valences = std::move(valences);
-  return s;
-}
-
 // 4.6: V' = V+F+2E, E' = 9E, F' = 6E; old vertices 4d (2d after the first
 // stellation, then one more edge per incident triangle), centroids 2n, second-level
 // apexes 3.
@@ -98,23 +88,10 @@ TEST(Conversion, KeepsOutwardOrientation) {
 class ConversionLevels : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ConversionLevels, IterateFromCubeAndGenus3PastOneHundredThousandFaces) {
-  for (const SchemeCase& sc : conversion_cases())
-    if (sc.name == GetParam()) {
-      expect_scheme_iterates(sc, "cube", cube_mesh());
-      expect_scheme_iterates(sc, "genus3", three_hole_plate());
-      return;
-    }
-  FAIL() << "no scheme " << GetParam();
+  expect_scheme_levels(conversion_cases(), GetParam());
 }
 
-std::vector<std::string> conversion_cases_without_variants() {
-  std::vector<std::string> names;
-  for (const SchemeCase& sc : conversion_cases())
-    if (sc.name.find(' ') == std::string::npos) names.push_back(sc.name);
-  return names;
-}
-
-INSTANTIATE_TEST_SUITE_P(EveryScheme, ConversionLevels, ::testing::ValuesIn(conversion_cases_without_variants()),
+INSTANTIATE_TEST_SUITE_P(EveryScheme, ConversionLevels, ::testing::ValuesIn(names_without_variants(conversion_cases())),
                          scheme_test_name);
 
 // The cube examples of docs/operators.md.
@@ -225,47 +202,17 @@ TEST(CubicPentagonalization, IsTwoDualsOfPentagonalization) {
 
 TEST(Conversion, ParametersOutOfRangeAreRefused) {
   const Mesh cube = cube_mesh();
-  auto expect_refusal = [](auto&& f, const std::string& what) {
-    try {
-      f();
-      ADD_FAILURE() << "expected an InvalidInput naming " << what;
-    } catch (const InvalidInput& e) {
-      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-    }
-  };
-  expect_refusal([&] { double_stellate(cube, {1.5}); }, "'offset'");
-  expect_refusal([&] { double_stellate(cube, {-0.1}); }, "[0, 1]");
-  expect_refusal([&] { dual_twelve_six_four(cube, {2.0}); }, "'scale'");
-  expect_refusal([&] { twelve_six_four(cube, {-1.0}); }, "'scale'");
-  expect_refusal([&] { pentagonalization(cube, {1.01}); }, "'offset'");
-  expect_refusal([&] { dual_pentagonalization(cube, {-1}); }, "'offset'");
+  expect_invalid_input([&] { double_stellate(cube, {1.5}); }, "'offset'");
+  expect_invalid_input([&] { double_stellate(cube, {-0.1}); }, "[0, 1]");
+  expect_invalid_input([&] { dual_twelve_six_four(cube, {2.0}); }, "'scale'");
+  expect_invalid_input([&] { twelve_six_four(cube, {-1.0}); }, "'scale'");
+  expect_invalid_input([&] { pentagonalization(cube, {1.01}); }, "'offset'");
+  expect_invalid_input([&] { dual_pentagonalization(cube, {-1}); }, "'offset'");
 }
 
 TEST(Conversion, TextureCoordinatesAreInterpolated) {
-  Mesh m = cube_mesh();
-  m.enable_texcoords();
-  // Texture coordinate of a corner: (x, z) of its vertex, so interpolated texture
-  // coordinates must equal (x, z) of interpolated positions on faces y = +-1.
-  for (CornerId c : m.corners()) {
-    const Vec3 p = m.position(m.vertex(c));
-    m.set_texcoord(c, {p.x, p.z});
-  }
-  for (const Mesh& out : {pentagonalization(m), double_stellate(m), dual_twelve_six_four(m)}) {
-    ASSERT_TRUE(out.has_texcoords());
-    int checked = 0;
-    for (FaceId f : out.faces()) {
-      bool on_top = true;
-      for (CornerId c : out.face_corners(f)) on_top &= std::fabs(out.position(out.vertex(c)).y - 1) < 1e-12;
-      if (!on_top) continue;
-      for (CornerId c : out.face_corners(f)) {
-        const Vec3 p = out.position(out.vertex(c));
-        EXPECT_NEAR(out.texcoord(c).u, p.x, 1e-12);
-        EXPECT_NEAR(out.texcoord(c).v, p.z, 1e-12);
-        ++checked;
-      }
-    }
-    EXPECT_GT(checked, 0);
-  }
+  const Mesh m = cube_textured_by_xz();
+  for (const Mesh& out : {pentagonalization(m), double_stellate(m), dual_twelve_six_four(m)}) expect_texcoords_follow_positions_on_top(out);
 }
 
 TEST(Conversion, PointSpheresPassThrough) {

@@ -11,16 +11,6 @@
 namespace topmod::testing {
 namespace {
 
-Shape with_counts(const Shape& in, long V, long E, long F, Histogram degrees, Histogram valences) {
-  Shape s = in;
-  s.V = V;
-  s.E = E;
-  s.F = F;
-  s.degrees = std::move(degrees);
-  s.valences = std::move(valences);
-  return s;
-}
-
 // 4.6 variant: 3E quads; old vertices 2d (one second-level apex per fan triangle at
 // the vertex), first-level apexes n, second-level apexes 3.
 Shape double_stellate_misc_shape(const Shape& s) {
@@ -62,23 +52,10 @@ TEST(MiscSchemes, KeepsOutwardOrientation) {
 class MiscSchemesLevels : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(MiscSchemesLevels, IterateFromCubeAndGenus3PastOneHundredThousandFaces) {
-  for (const SchemeCase& sc : misc_cases())
-    if (sc.name == GetParam()) {
-      expect_scheme_iterates(sc, "cube", cube_mesh());
-      expect_scheme_iterates(sc, "genus3", three_hole_plate());
-      return;
-    }
-  FAIL() << "no scheme " << GetParam();
+  expect_scheme_levels(misc_cases(), GetParam());
 }
 
-std::vector<std::string> misc_cases_without_variants() {
-  std::vector<std::string> names;
-  for (const SchemeCase& sc : misc_cases())
-    if (sc.name.find(' ') == std::string::npos) names.push_back(sc.name);
-  return names;
-}
-
-INSTANTIATE_TEST_SUITE_P(EveryScheme, MiscSchemesLevels, ::testing::ValuesIn(misc_cases_without_variants()),
+INSTANTIATE_TEST_SUITE_P(EveryScheme, MiscSchemesLevels, ::testing::ValuesIn(names_without_variants(misc_cases())),
                          scheme_test_name);
 
 TEST(MiscSchemes, CubeExamples) {
@@ -145,28 +122,8 @@ TEST(MiscSchemes, ParametersOutOfRangeAreRefused) {
 }
 
 TEST(MiscSchemes, TextureCoordinatesAreInterpolated) {
-  Mesh m = cube_mesh();
-  m.enable_texcoords();
-  for (CornerId c : m.corners()) {
-    const Vec3 p = m.position(m.vertex(c));
-    m.set_texcoord(c, {p.x, p.z});
-  }
-  for (const Mesh& out : {double_stellate_misc(m), fractal(m, {0.0})}) {
-    ASSERT_TRUE(out.has_texcoords());
-    int checked = 0;
-    for (FaceId f : out.faces()) {
-      bool on_top = true;
-      for (CornerId c : out.face_corners(f)) on_top &= std::fabs(out.position(out.vertex(c)).y - 1) < 1e-12;
-      if (!on_top) continue;
-      for (CornerId c : out.face_corners(f)) {
-        const Vec3 p = out.position(out.vertex(c));
-        EXPECT_NEAR(out.texcoord(c).u, p.x, 1e-12);
-        EXPECT_NEAR(out.texcoord(c).v, p.z, 1e-12);
-        ++checked;
-      }
-    }
-    EXPECT_GT(checked, 0);
-  }
+  const Mesh m = cube_textured_by_xz();
+  for (const Mesh& out : {double_stellate_misc(m), fractal(m, {0.0})}) expect_texcoords_follow_positions_on_top(out);
 }
 
 }  // namespace

@@ -11,16 +11,6 @@
 namespace topmod::testing {
 namespace {
 
-Shape with_counts(const Shape& in, long V, long E, long F, Histogram degrees, Histogram valences) {
-  Shape s = in;
-  s.V = V;
-  s.E = E;
-  s.F = F;
-  s.degrees = std::move(degrees);
-  s.valences = std::move(valences);
-  return s;
-}
-
 // 4.21 (and 4.22 loop): F central n-gons and 2E corner triangles; old vertices keep
 // their valence, the E midpoints have valence 6.
 Shape loop_style_shape(const Shape& s) {
@@ -107,23 +97,10 @@ TEST(Preservation, KeepsOutwardOrientation) {
 class PreservationLevels : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PreservationLevels, IterateFromCubeAndGenus3PastOneHundredThousandFaces) {
-  for (const SchemeCase& sc : preservation_cases())
-    if (sc.name == GetParam()) {
-      expect_scheme_iterates(sc, "cube", cube_mesh());
-      expect_scheme_iterates(sc, "genus3", three_hole_plate());
-      return;
-    }
-  FAIL() << "no scheme " << GetParam();
+  expect_scheme_levels(preservation_cases(), GetParam());
 }
 
-std::vector<std::string> preservation_cases_without_variants() {
-  std::vector<std::string> names;
-  for (const SchemeCase& sc : preservation_cases())
-    if (sc.name.find(' ') == std::string::npos) names.push_back(sc.name);
-  return names;
-}
-
-INSTANTIATE_TEST_SUITE_P(EveryScheme, PreservationLevels, ::testing::ValuesIn(preservation_cases_without_variants()),
+INSTANTIATE_TEST_SUITE_P(EveryScheme, PreservationLevels, ::testing::ValuesIn(names_without_variants(preservation_cases())),
                          scheme_test_name);
 
 TEST(Preservation, CubeExamples) {
@@ -265,47 +242,19 @@ TEST(PentagonPreserving, InnerFacesAreScaledMidpoints) {
 
 TEST(Preservation, ParametersOutOfRangeAreRefused) {
   const Mesh cube = cube_mesh();
-  auto expect_refusal = [](auto&& f, const std::string& what) {
-    try {
-      f();
-      ADD_FAILURE() << "expected an InvalidInput naming " << what;
-    } catch (const InvalidInput& e) {
-      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-    }
-  };
-  expect_refusal([&] { loop_style(cube, {1.5}); }, "'length'");
-  expect_refusal([&] { dual_loop_style(cube, {-0.5, 0}); }, "'twist'");
-  expect_refusal([&] { dual_loop_style(cube, {0, 2}); }, "'weight'");
-  expect_refusal([&] { dual_hexagon_preserving(cube, {0, 2}); }, "'weight'");
-  expect_refusal([&] { checkerboard(cube, {0.6}); }, "[0, 0.5]");
-  expect_refusal([&] { dual_checkerboard(cube, {-0.1}); }, "'thickness'");
-  expect_refusal([&] { pentagon_preserving(cube, {1.1}); }, "'scale'");
-  expect_refusal([&] { dual_pentagon_preserving(cube, {-1}); }, "'scale'");
+  expect_invalid_input([&] { loop_style(cube, {1.5}); }, "'length'");
+  expect_invalid_input([&] { dual_loop_style(cube, {-0.5, 0}); }, "'twist'");
+  expect_invalid_input([&] { dual_loop_style(cube, {0, 2}); }, "'weight'");
+  expect_invalid_input([&] { dual_hexagon_preserving(cube, {0, 2}); }, "'weight'");
+  expect_invalid_input([&] { checkerboard(cube, {0.6}); }, "[0, 0.5]");
+  expect_invalid_input([&] { dual_checkerboard(cube, {-0.1}); }, "'thickness'");
+  expect_invalid_input([&] { pentagon_preserving(cube, {1.1}); }, "'scale'");
+  expect_invalid_input([&] { dual_pentagon_preserving(cube, {-1}); }, "'scale'");
 }
 
 TEST(Preservation, TextureCoordinatesAreInterpolated) {
-  Mesh m = cube_mesh();
-  m.enable_texcoords();
-  for (CornerId c : m.corners()) {
-    const Vec3 p = m.position(m.vertex(c));
-    m.set_texcoord(c, {p.x, p.z});
-  }
-  for (const Mesh& out : {loop_style(m), dual_loop_style(m), checkerboard(m), pentagon_preserving(m)}) {
-    ASSERT_TRUE(out.has_texcoords());
-    int checked = 0;
-    for (FaceId f : out.faces()) {
-      bool on_top = true;
-      for (CornerId c : out.face_corners(f)) on_top &= std::fabs(out.position(out.vertex(c)).y - 1) < 1e-12;
-      if (!on_top) continue;
-      for (CornerId c : out.face_corners(f)) {
-        const Vec3 p = out.position(out.vertex(c));
-        EXPECT_NEAR(out.texcoord(c).u, p.x, 1e-12);
-        EXPECT_NEAR(out.texcoord(c).v, p.z, 1e-12);
-        ++checked;
-      }
-    }
-    EXPECT_GT(checked, 0);
-  }
+  const Mesh m = cube_textured_by_xz();
+  for (const Mesh& out : {loop_style(m), dual_loop_style(m), checkerboard(m), pentagon_preserving(m)}) expect_texcoords_follow_positions_on_top(out);
 }
 
 TEST(Preservation, CompositesKeepPointSpheres) {
