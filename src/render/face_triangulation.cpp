@@ -114,19 +114,22 @@ void ear_clip(const std::vector<Vec3>& poly, const Vec3& n, std::vector<LocalTri
 bool polygon_is_convex(const std::vector<Vec3>& poly, const Vec3& n) {
   const size_t d = poly.size();
   if (d < 4) return true;
-  const double nl = length(n);
-  if (nl == 0) return false;
-  const Vec3 nu = n / nl;
+  const double nn = dot(n, n);
+  if (!(nn > 0)) return false;
   double winding = 0;
+  Vec3 e1 = poly[0] - poly[d - 1];
+  double l1 = dot(e1, e1);
   for (size_t i = 0; i < d; ++i) {
-    const Vec3& a = poly[i == 0 ? d - 1 : i - 1];
-    const Vec3& p = poly[i];
-    const Vec3& b = poly[i + 1 == d ? 0 : i + 1];
-    const Vec3 e1 = p - a, e2 = b - p;
-    const double s = dot(cross(e1, e2), nu);
-    // A reflex turn beyond rounding: concave.
-    if (s < -1e-9 * length(e1) * length(e2)) return false;
-    if (d >= 5) winding += std::atan2(s, dot(e1, e2));
+    const Vec3 e2 = poly[i + 1 == d ? 0 : i + 1] - poly[i];
+    const double l2 = dot(e2, e2);
+    // s = |n| times the turn's sine times |e1| |e2|. A reflex turn beyond rounding,
+    // s < -1e-9 |n| |e1| |e2|, is tested squared (no square roots: this runs for every
+    // face of every drawn mesh).
+    const double s = dot(cross(e1, e2), n);
+    if (s < 0 && s * s > 1e-18 * nn * l1 * l2) return false;
+    if (d >= 5) winding += std::atan2(s, dot(e1, e2) * std::sqrt(nn));
+    e1 = e2;
+    l1 = l2;
   }
   // Turns all one way but winding twice or more (a pentagram) is not convex either.
   // Quads cannot wind twice with all turns one way.
@@ -155,7 +158,14 @@ bool FaceTriangulator::run(const Mesh& m, FaceId f) {
     points_.push_back(m.position(m.vertex(c)));
   }
   if (corners_.size() < 4) return false;
-  const Vec3 n = newell_normal(points_);
+  Vec3 n;  // Newell's normal, inline
+  for (size_t i = 0, d = points_.size(); i < d; ++i) {
+    const Vec3& a = points_[i];
+    const Vec3& b = points_[i + 1 == d ? 0 : i + 1];
+    n.x += (a.y - b.y) * (a.z + b.z);
+    n.y += (a.z - b.z) * (a.x + b.x);
+    n.z += (a.x - b.x) * (a.y + b.y);
+  }
   if (polygon_is_convex(points_, n)) return false;
   const Vec3 nu = unit(n);
   if (nu == Vec3{}) return false;

@@ -112,36 +112,43 @@ std::vector<Label> layout_labels(const std::vector<LabelAnchor>& anchors, const 
   if (o.max_labels == 0) return out;
   const glm::dmat4 vp = cam.view_projection();
   const glm::dvec3 eye = cam.eye(), forward = cam.forward();
-  for (const LabelAnchor& a : anchors) {
-    const glm::dvec3 p(a.position);
-    const glm::dvec4 clip = vp * glm::dvec4(p, 1.0);
-    // Behind the eye, outside the clip planes or outside the viewport.
-    if (!(clip.w > 0) || std::abs(clip.x) > clip.w || std::abs(clip.y) > clip.w || std::abs(clip.z) > clip.w) continue;
-    if (o.skip_back_facing && a.normal != glm::vec3(0.0f)) {
-      // Facing the eye by more than rounding: a face seen edge-on shows no area, so its
-      // label (and those of edges and vertices seen edge-on) would float on nothing.
-      const glm::dvec3 to_point = cam.orthographic ? forward : glm::normalize(p - eye);
-      if (glm::dot(glm::dvec3(a.normal), to_point) > -1e-6) continue;
-    }
-    const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
-    // The depth is the anchor's moved toward the eye, so that the surface the label
-    // sits on (and what slopes away around it) does not hide it.
-    const glm::dvec3 toward = cam.orthographic ? -forward : glm::normalize(eye - p);
-    const glm::dvec4 lifted = vp * glm::dvec4(p + toward * (0.01 * cam.scene_radius), 1.0);
-    const double z = std::clamp(lifted.w > 0 ? lifted.z / lifted.w : ndc.z, -1.0, 1.0);
-    const glm::dvec3 win{(ndc.x + 1.0) * 0.5 * cam.width, (1.0 - ndc.y) * 0.5 * cam.height, (z + 1.0) * 0.5};
-    out.push_back({a.kind, a.number, win, glm::length(p - eye)});
-  }
   auto nearer = [](const Label& x, const Label& y) {
     if (x.distance != y.distance) return x.distance < y.distance;
     if (x.kind != y.kind) return x.kind < y.kind;
     return x.number < y.number;
   };
-  if (out.size() > o.max_labels) {
-    std::nth_element(out.begin(), out.begin() + std::ptrdiff_t(o.max_labels), out.end(), nearer);
-    out.resize(o.max_labels);
+  // The nearest max_labels so far, as a max-heap on `nearer`: a farther anchor is
+  // dropped before its window position is worked out.
+  for (const LabelAnchor& a : anchors) {
+    const glm::dvec3 p(a.position);
+    const glm::dvec4 clip = vp * glm::dvec4(p, 1.0);
+    // Behind the eye, outside the clip planes or outside the viewport.
+    if (!(clip.w > 0) || std::abs(clip.x) > clip.w || std::abs(clip.y) > clip.w || std::abs(clip.z) > clip.w) continue;
+    const double dist = glm::length(p - eye);
+    Label l{a.kind, a.number, {}, dist};
+    if (out.size() == o.max_labels && !nearer(l, out.front())) continue;
+    if (o.skip_back_facing && a.normal != glm::vec3(0.0f)) {
+      // Facing the eye by more than rounding: a face seen edge-on shows no area, so its
+      // label (and those of edges and vertices seen edge-on) would float on nothing.
+      const glm::dvec3 to_point = cam.orthographic ? forward : (p - eye) / std::max(dist, 1e-300);
+      if (glm::dot(glm::dvec3(a.normal), to_point) > -1e-6) continue;
+    }
+    const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
+    // The depth is the anchor's moved toward the eye, so that the surface the label
+    // sits on (and what slopes away around it) does not hide it.
+    const glm::dvec3 toward = cam.orthographic ? -forward : (eye - p) / std::max(dist, 1e-300);
+    const glm::dvec4 lifted = vp * glm::dvec4(p + toward * (0.01 * cam.scene_radius), 1.0);
+    const double z = std::clamp(lifted.w > 0 ? lifted.z / lifted.w : ndc.z, -1.0, 1.0);
+    l.window = {(ndc.x + 1.0) * 0.5 * cam.width, (1.0 - ndc.y) * 0.5 * cam.height, (z + 1.0) * 0.5};
+    if (out.size() == o.max_labels) {
+      std::pop_heap(out.begin(), out.end(), nearer);
+      out.back() = l;
+    } else {
+      out.push_back(l);
+    }
+    std::push_heap(out.begin(), out.end(), nearer);
   }
-  std::sort(out.begin(), out.end(), nearer);
+  std::sort_heap(out.begin(), out.end(), nearer);
   return out;
 }
 
