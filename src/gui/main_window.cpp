@@ -207,6 +207,7 @@ MainWindow::MainWindow(int W, int H) : Fl_Double_Window(W, H, "TopMod") {
       preview_.reset();
       doc_.move_vertices("move vertices", drag_vertices_, to);
       set_message("moved " + std::to_string(to.size()) + " vertices");
+      if (trace()) std::fprintf(stderr, "moved %zu vertices\n", to.size());
     }
     drag_vertices_.clear();
     refresh_view(true);
