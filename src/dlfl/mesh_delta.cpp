@@ -120,29 +120,28 @@ MeshDelta MeshDelta::between(const Mesh& from, const Mesh& to) {
   return d;
 }
 
-MeshDelta MeshDelta::between_positions(const std::vector<Vec3>& positions_before, const Mesh& now) {
-  if (positions_before.size() != now.positions_.size())
-    throw PreconditionError("mesh delta: " + std::to_string(positions_before.size()) +
-                            " positions before a move, but the mesh has " +
-                            std::to_string(now.positions_.size()) + " vertex slots");
-  View v[kArrays];
-  views(now, v);
-  MeshDelta d;
-  for (int k = 0; k < kArrays; ++k) d.arrays_[k].size_now = d.arrays_[k].size_other = v[k].bytes;
-  d.arrays_[3] = diff({reinterpret_cast<const unsigned char*>(positions_before.data()),
-                       positions_before.size() * sizeof(Vec3)},
-                      v[3]);
+MeshDelta MeshDelta::record(Mesh& shadow, const Mesh& now) {
+  MeshDelta d = between(shadow, now);
+  d.copy_changes(now, shadow);
   return d;
 }
 
+void MeshDelta::check_sizes(const Mesh& m, bool start) const {
+  View v[kArrays];
+  views(m, v);
+  for (int k = 0; k < kArrays; ++k) {
+    const size_t expected = start ? arrays_[k].size_now : arrays_[k].size_other;
+    if (v[k].bytes != expected)
+      throw PreconditionError(std::string("mesh delta: the mesh is not in the state this delta ") +
+                              (start ? "starts from" : "leads to") + " (its " + kArrayNames[k] + " array has " +
+                              std::to_string(v[k].bytes) + " bytes, expected " + std::to_string(expected) + ")");
+  }
+}
+
 void MeshDelta::apply(Mesh& mesh) {
+  check_sizes(mesh, true);
   View v[kArrays];
   views(mesh, v);
-  for (int k = 0; k < kArrays; ++k)
-    if (v[k].bytes != arrays_[k].size_now)
-      throw PreconditionError(std::string("mesh delta: the mesh is not in the state this delta starts from (its ") +
-                              kArrayNames[k] + " array has " + std::to_string(v[k].bytes) + " bytes, expected " +
-                              std::to_string(arrays_[k].size_now) + ")");
 
   // Everything that can throw (allocation) first, so a failure leaves the mesh alone;
   // the swaps after it cannot fail.
@@ -170,13 +169,41 @@ void MeshDelta::apply(Mesh& mesh) {
     if (d.size_now != d.size_other) {
       const size_t common = std::min(d.size_now, d.size_other);
       vec.resize(d.size_other / sizeof(T));  // within the reserved capacity: no allocation
-      if (d.tail.size) std::memcpy(reinterpret_cast<unsigned char*>(vec.data()) + common, d.tail.data.get(), d.tail.size);
+      if (d.tail.size)
+        std::memcpy(reinterpret_cast<unsigned char*>(vec.data()) + common, d.tail.data.get(), d.tail.size);
       d.tail = std::move(new_tails[k]);
       std::swap(d.size_now, d.size_other);
     }
     ++k;
   });
   if (scalars_differ_) swap_scalars(mesh, other_);
+}
+
+void MeshDelta::copy_changes(const Mesh& from, Mesh& to) const {
+  check_sizes(from, true);
+  check_sizes(to, false);
+  View v[kArrays];
+  views(from, v);
+  // Allocations first, as in apply().
+  Scalars s = scalars_differ_ ? scalars_of(from) : Scalars{};
+  int k = 0;
+  visit(to, [&](auto& vec) {
+    using T = typename std::decay_t<decltype(vec)>::value_type;
+    vec.reserve(arrays_[k].size_now / sizeof(T));
+    ++k;
+  });
+  k = 0;
+  visit(to, [&](auto& vec) {
+    using T = typename std::decay_t<decltype(vec)>::value_type;
+    const ArrayDelta& d = arrays_[k];
+    vec.resize(d.size_now / sizeof(T));  // within the reserved capacity
+    unsigned char* p = reinterpret_cast<unsigned char*>(vec.data());
+    for (size_t i = 0; i < d.runs.size(); i += 2) std::memcpy(p + d.runs[i], v[k].data + d.runs[i], d.runs[i + 1]);
+    const size_t common = std::min(d.size_now, d.size_other);
+    if (d.size_now > common) std::memcpy(p + common, v[k].data + common, d.size_now - common);
+    ++k;
+  });
+  if (scalars_differ_) swap_scalars(to, s);
 }
 
 bool MeshDelta::empty() const {

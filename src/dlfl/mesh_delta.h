@@ -16,6 +16,11 @@
 // the mesh's own, so afterwards the delta holds `to`'s side and a second apply() goes
 // forward again: one object serves undo and redo, and holds one side of what changed.
 //
+// A holder that keeps a copy of the present state beside the mesh (an undo history)
+// records a step with record(copy, mesh), which also brings the copy up to date, and
+// follows an apply() with copy_changes(mesh, copy): the copy costs memory once, and no
+// step ever copies a whole mesh.
+//
 // This restores a state that was valid, byte for byte (the same slots, links, free lists
 // and counters: Mesh::operator== holds); it does not go through the four operators, which
 // is why it is the one class besides the builders with access to the arrays. A local edit
@@ -42,10 +47,11 @@ class MeshDelta {
   // the delta is small when they share most of their bytes).
   static MeshDelta between(const Mesh& from, const Mesh& to);
 
-  // The same for an edit that changed positions only: `now` is the mesh after it and
-  // `positions_before` its position array before (same size). Cheaper than between()
-  // since nothing but the positions is compared, and no copy of the mesh is needed.
-  static MeshDelta between_positions(const std::vector<Vec3>& positions_before, const Mesh& now);
+  // between(shadow, now), and `shadow` brought to `now` by writing only what differs:
+  // for a holder that keeps a copy of the present state to compare the next state with
+  // (an undo history), which then never copies a whole mesh. `now` is the state the
+  // delta starts from, `shadow`'s former state the one it leads to.
+  static MeshDelta record(Mesh& shadow, const Mesh& now);
 
   // Takes `mesh` from the state the delta leads away from to the state it leads to, and
   // turns the delta around (apply twice: back where it started). `mesh` must be in that
@@ -53,6 +59,12 @@ class MeshDelta {
   // unchanged. (Only the sizes are checked; a mesh of the right sizes but other contents
   // gets the runs written over it and is then not a valid restore.)
   void apply(Mesh& mesh);
+
+  // Makes `to` equal to `from` by writing `from`'s bytes where this delta says the two
+  // states differ: `from` must be in the state the delta starts from, `to` in the one it
+  // leads to (a copy kept beside a mesh the delta was just applied to, say). O(size of
+  // the delta). PreconditionError, `to` unchanged, when the array sizes say otherwise.
+  void copy_changes(const Mesh& from, Mesh& to) const;
 
   // True when applying changes nothing.
   bool empty() const;
@@ -107,6 +119,9 @@ class MeshDelta {
   template <class M, class F>
   static void visit(M& m, F&& f);
   static Scalars scalars_of(const Mesh& m);
+  // PreconditionError unless m's array sizes are those of the state the delta starts
+  // from (start) or leads to (!start).
+  void check_sizes(const Mesh& m, bool start) const;
   static void swap_scalars(Mesh& m, Scalars& s);
   static ArrayDelta diff(View from, View to);
 

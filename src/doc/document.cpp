@@ -10,7 +10,8 @@ namespace topmod {
 
 Document::Document() = default;
 
-Document::Document(Mesh mesh, std::string file_name) : mesh_(std::move(mesh)), file_name_(std::move(file_name)) {}
+Document::Document(Mesh mesh, std::string file_name)
+    : mesh_(std::move(mesh)), shadow_(mesh_), file_name_(std::move(file_name)) {}
 
 void Document::set_selection(Selection s) {
   s.prune(mesh_);
@@ -85,10 +86,21 @@ Selection selection_from_result(const Mesh& m, const OperatorResult& r, Selectio
 }
 
 OperatorResult Document::apply(const OperatorSpec& spec, const ParamValues& values, const OperatorContext& ctx) {
-  Mesh work = mesh_;
-  OperatorResult r = run_operator(spec, work, values, ctx);  // throws: nothing changed
-  Selection sel = selection_from_result(work, r, selection_.mode);
-  commit(spec.name, std::move(work), std::move(sel));
+  // What run_operator does (run, and on a refusal put the mesh back), with the shadow as
+  // the backup: the operator works on mesh_ itself and no copy of the mesh is made.
+  OperatorResult r;
+  MeshDelta delta;
+  try {
+    r = spec.run(mesh_, values, ctx);
+    delta = MeshDelta::record(shadow_, mesh_);  // strong guarantee: shadow_ unchanged if it throws
+  } catch (...) {
+    mesh_ = shadow_;  // copy assignment into mesh_'s own storage
+    throw;
+  }
+  Selection sel = selection_from_result(mesh_, r, selection_.mode);
+  Selection before = std::move(selection_);
+  selection_ = std::move(sel);
+  push_step(spec.name, std::move(delta), std::move(before));
   return r;
 }
 
@@ -100,7 +112,7 @@ OperatorResult Document::apply(const OperatorSpec& spec, const std::map<std::str
 }
 
 void Document::commit(const std::string& label, Mesh result, Selection selection) {
-  MeshDelta delta = MeshDelta::between(mesh_, result);  // may throw (memory): nothing changed yet
+  MeshDelta delta = MeshDelta::record(shadow_, result);  // may throw (memory): nothing changed then
   Selection before = std::move(selection_);
   mesh_ = std::move(result);
   selection.prune(mesh_);
@@ -113,14 +125,12 @@ void Document::move_vertices(const std::string& label, const std::vector<VertexI
   if (vs.size() != positions.size()) throw InvalidInput(label + ": as many positions as vertices are needed");
   for (VertexId v : vs)
     if (!mesh_.is_alive(v)) throw InvalidInput(label + ": vertex slot " + std::to_string(v.idx) + " does not exist");
-  // Only positions change: compare the position array alone, no copy of the mesh.
-  const std::vector<Vec3> old_positions = mesh_.positions();
   for (size_t i = 0; i < vs.size(); ++i) mesh_.set_position(vs[i], positions[i]);
   MeshDelta delta;
   try {
-    delta = MeshDelta::between_positions(old_positions, mesh_);
+    delta = MeshDelta::record(shadow_, mesh_);
   } catch (...) {
-    for (VertexId v : vs) mesh_.set_position(v, old_positions[v.idx]);
+    for (VertexId v : vs) mesh_.set_position(v, shadow_.position(v));  // the shadow still has them
     throw;
   }
   push_step(label, std::move(delta), selection_);
@@ -130,7 +140,14 @@ bool Document::travel(bool forward) {
   std::deque<Step>& from = forward ? redo_ : undo_;
   std::deque<Step>& to = forward ? undo_ : redo_;
   if (from.empty()) return false;
-  from.back().delta.apply(mesh_);  // throws before changing anything; then holds the way back
+  MeshDelta& delta = from.back().delta;
+  delta.apply(mesh_);  // throws before changing anything; then holds the way back
+  try {
+    delta.copy_changes(mesh_, shadow_);  // throws (memory) before changing anything
+  } catch (...) {
+    delta.apply(mesh_);
+    throw;
+  }
   Step s = std::move(from.back());
   from.pop_back();
   history_bytes_ -= s.bytes;
@@ -154,6 +171,7 @@ std::vector<std::string> Document::open(const std::string& path) {
 }
 
 void Document::reset(Mesh mesh, const std::string& file_name) {
+  shadow_ = mesh;
   mesh_ = std::move(mesh);
   Selection s;
   s.mode = selection_.mode;

@@ -9,6 +9,12 @@
 // mesh. The history holds at most `max_steps` undo steps and `max_bytes` bytes across
 // undo and redo; the oldest steps go first (the most recent undo step, and after an
 // undo the step just undone, always stay).
+//
+// To find what a step changed the document keeps a second copy of the present mesh
+// (the shadow) and compares against it; operators run on the mesh itself, with the
+// shadow as the backup a refusal restores. So a document holds two meshes at rest, but
+// no step copies a whole mesh (running an operator used to make two copies), and the
+// peak during a step is lower than before.
 #include <cstdint>
 #include <deque>
 #include <optional>
@@ -110,6 +116,7 @@ class Document {
   void enforce_limits();
 
   Mesh mesh_;
+  Mesh shadow_;  // == mesh_ between calls: what the next step is compared with
   Selection selection_;
   std::string file_name_;
   std::deque<Step> undo_, redo_;

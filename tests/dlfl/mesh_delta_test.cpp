@@ -115,6 +115,7 @@ TEST(MeshDelta, RandomSequencesUndoToTheStartAndRedoToTheEnd) {
     Mesh m = torus_mesh(6, 5);
     std::mt19937 rng(seed);
     std::vector<Mesh> states{m};
+    Mesh shadow = m;  // follows m through record() and copy_changes()
     std::vector<MeshDelta> deltas;  // deltas[i] takes states[i + 1] to states[i]
     std::vector<std::string> names;
     int compacts = 0, texcoord_toggles = 0;
@@ -124,7 +125,10 @@ TEST(MeshDelta, RandomSequencesUndoToTheStartAndRedoToTheEnd) {
       ASSERT_VALID(m);
       compacts += name == "compact";
       texcoord_toggles += name == "disable-texcoords";
-      deltas.push_back(MeshDelta::between(states.back(), m));
+      deltas.push_back(seed % 2 ? MeshDelta::between(states.back(), m) : MeshDelta::record(shadow, m));
+      if (seed % 2 == 0) {
+        ASSERT_TRUE(shadow == m) << "record() brings the shadow to the present";
+      }
       states.push_back(m);
       names.push_back(name);
     }
@@ -135,10 +139,18 @@ TEST(MeshDelta, RandomSequencesUndoToTheStartAndRedoToTheEnd) {
       deltas[i].apply(m);
       ASSERT_TRUE(m == states[i]) << "seed " << seed << " undoing step " << i << " (" << names[i] << ")";
       ASSERT_VALID(m);
+      if (seed % 2 == 0) {
+        deltas[i].copy_changes(m, shadow);
+        ASSERT_TRUE(shadow == m) << "seed " << seed << " shadow after undoing step " << i;
+      }
     }
     for (size_t i = 0; i < deltas.size(); ++i) {
       deltas[i].apply(m);
       ASSERT_TRUE(m == states[i + 1]) << "seed " << seed << " redoing step " << i << " (" << names[i] << ")";
+      if (seed % 2 == 0) {
+        deltas[i].copy_changes(m, shadow);
+        ASSERT_TRUE(shadow == m) << "seed " << seed << " shadow after redoing step " << i;
+      }
     }
     ASSERT_VALID(m);
   }
@@ -219,22 +231,30 @@ TEST(MeshDelta, MaterialNamesAndBoundaryMarksComeBack) {
   EXPECT_TRUE(m.is_boundary(FaceId(4)));
 }
 
-TEST(MeshDelta, PositionsOnlyDelta) {
+TEST(MeshDelta, RecordKeepsAShadowCopyInStepWithoutCopying) {
   Mesh m = torus_mesh(20, 20);
+  Mesh shadow = m;
   const Mesh before = m;
   m.set_position(VertexId(7), {9, 9, 9});
   m.set_position(VertexId(300), {-1, 2, -3});
-  MeshDelta d = MeshDelta::between_positions(before.positions(), m);
-  // Two positions of 24 bytes, in two runs of one line at most each.
+  MeshDelta d = MeshDelta::record(shadow, m);
+  EXPECT_TRUE(shadow == m);
+  // Two positions of 24 bytes, one run each.
   EXPECT_GE(d.changed_bytes(), 2u);
   EXPECT_LE(d.changed_bytes(), 2 * sizeof(Vec3));
-  MeshDelta full = MeshDelta::between(before, m);
-  EXPECT_EQ(full.changed_bytes(), d.changed_bytes());
   d.apply(m);
   EXPECT_TRUE(m == before);
+  EXPECT_FALSE(shadow == m);
+  d.copy_changes(m, shadow);  // after an apply: the shadow follows the mesh
+  EXPECT_TRUE(shadow == m);
   d.apply(m);
+  d.copy_changes(m, shadow);
   EXPECT_EQ(m.position(VertexId(300)), (Vec3{-1, 2, -3}));
-  EXPECT_THROW(MeshDelta::between_positions(std::vector<Vec3>(3), m), PreconditionError);
+  EXPECT_TRUE(shadow == m);
+  // The shadow must be in the state the delta leads to: here both are at its start.
+  Mesh grown = m;
+  grown.create_vertex({0, 0, 0});
+  EXPECT_THROW(d.copy_changes(m, grown), PreconditionError);
 }
 
 TEST(MeshDelta, ApplyingToAMeshOfOtherSizesIsRefusedAndChangesNothing) {

@@ -249,6 +249,47 @@ TEST(Document, WideRandomSequencesUndoToTheExactStartAndRedoToTheEnd) {
   }
 }
 
+TEST(Document, InterleavedUndoRedoAndNewStepsFollowTheTimeline) {
+  // New steps after undos branch off: the redo side is dropped, and every later delta
+  // is recorded against the state undo went back to.
+  for (uint32_t seed : {21u, 22u}) {
+    Document doc(torus_mesh(5, 4));
+    doc.set_history_limits({512, size_t(1) << 40});
+    std::mt19937 rng(seed);
+    std::vector<Mesh> timeline{doc.mesh()};  // timeline[k]: the mesh after k undoable steps
+    size_t at = 0;
+    int undos = 0, redos = 0, steps = 0;
+    for (int i = 0; i < 300; ++i) {
+      const int what = int(rng() % 4);
+      if (what == 0 && doc.can_undo()) {
+        ASSERT_TRUE(doc.undo());
+        --at, ++undos;
+      } else if (what == 1 && doc.can_redo()) {
+        ASSERT_TRUE(doc.redo());
+        ++at, ++redos;
+      } else {
+        const size_t before = doc.undo_steps();
+        Selection used;
+        wide_random_step(doc, rng, used);
+        if (doc.undo_steps() == before) continue;
+        timeline.resize(++at);
+        timeline.push_back(doc.mesh());
+        ++steps;
+        ASSERT_FALSE(doc.can_redo());
+      }
+      ASSERT_EQ(doc.undo_steps(), at);
+      ASSERT_EQ(doc.redo_steps(), timeline.size() - 1 - at);
+      ASSERT_TRUE(doc.mesh() == timeline[at]) << "seed " << seed << " action " << i;
+    }
+    EXPECT_GT(undos, 30);
+    EXPECT_GT(redos, 10);
+    EXPECT_GT(steps, 30);
+    while (doc.undo()) {
+    }
+    EXPECT_TRUE(doc.mesh() == timeline[0]);
+  }
+}
+
 TEST(Document, UndoRestoresTheSelectionOfItsTime) {
   Document doc(cube_mesh());
   Selection s;
@@ -396,6 +437,27 @@ TEST(Document, RefusedOperationChangesNothing) {
   EXPECT_THROW(doc.apply(op("insert-edge"), std::map<std::string, std::string>{}), InvalidInput);
   EXPECT_TRUE(doc.mesh() == before);
   EXPECT_EQ(doc.undo_steps(), steps);
+}
+
+TEST(Document, CancelledOperationLeavesTheMeshAsItWas) {
+  Document doc(torus_mesh(6, 6));
+  const Mesh start = doc.mesh();
+  // Cancelled after the first of two Catmull-Clark levels: the mesh was already changed
+  // when the operator threw, and must come back.
+  OperatorContext ctx;
+  ctx.progress = [](double f) { return f == 0; };
+  EXPECT_THROW(doc.apply(op("catmull-clark"), {{"levels", "2"}}, ctx), Cancelled);
+  EXPECT_TRUE(doc.mesh() == start);
+  EXPECT_EQ(doc.undo_steps(), 0u);
+  // The next step is recorded against the right state: undo gives back the start.
+  Selection s;
+  s.mode = SelectionMode::Corners;
+  s.corners = {doc.mesh().corner_at(FaceId(0), 0), doc.mesh().corner_at(FaceId(0), 2)};
+  doc.set_selection(s);
+  doc.apply(op("insert-edge"), std::map<std::string, std::string>{});
+  EXPECT_EQ(counts(doc.mesh()), (Counts{36, 73, 37, 1, 1}));
+  ASSERT_TRUE(doc.undo());
+  EXPECT_TRUE(doc.mesh() == start);
 }
 
 TEST(Document, DirtyFollowsTheSavedRevisionThroughUndo) {
