@@ -3,11 +3,14 @@
 // in software rendering (OSMesa llvmpipe, the same renderer as the window).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+#include <ctime>
 #include <random>
 
 #include "dlfl/builder.h"
 #include "mesh_generator.h"
 #include "render/gl.h"
+#include "render/draw_data.h"
 #include "render/offscreen.h"
 #include "render/picking.h"
 
@@ -61,6 +64,57 @@ void BM_PickHover(benchmark::State& st) {
 }
 BENCHMARK(BM_PickHover)->Arg(408)->Unit(benchmark::kMicrosecond);
 
+// After a local edit (split one quad, then join it back, one update each) the hierarchy is
+// refitted to the faces the draw arrays found touched and the next hover pick is cast:
+// refit_pick_us is the refit and the pick per edit (what a rebuild used to cost there:
+// BM_PickBuild); the time column covers the two edits of an iteration.
+// find_ms is the draw arrays' comparison that finds the touched faces, done for the
+// renderer anyway.
+void BM_PickRefitAfterEdit(benchmark::State& st) {
+  Mesh m = grid(int(st.range(0)));
+  MeshDrawData data;
+  data.update(m);
+  PickBvh bvh(m);
+  const Camera cam = view_of(m, 1280, 800);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> x(0, 1280), y(0, 800);
+  std::uniform_int_distribution<uint32_t> face(0, uint32_t(m.face_capacity() - 1));
+  double find_s = 0, refit_s = 0;
+  size_t rebuilds = 0, edits = 0, hits = 0;
+  for (auto _ : st) {
+    st.PauseTiming();
+    FaceId f(face(rng));
+    while (!m.is_alive(f) || m.degree(f) != 4) f = FaceId(face(rng));
+    const CornerId c0 = m.first_corner(f);
+    const InsertEdgeResult e = m.insert_edge(c0, m.next(m.next(c0)));
+    auto t0 = std::chrono::steady_clock::now();
+    data.update(m);
+    find_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    st.ResumeTiming();
+    t0 = std::chrono::steady_clock::now();
+    rebuilds += bvh.refit(m, data.touched_faces());
+    hits += bvh.cast(m, cam.ray(x(rng), y(rng))).hit;
+    refit_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    st.PauseTiming();
+    m.delete_edge(e.edge);
+    t0 = std::chrono::steady_clock::now();
+    data.update(m);
+    find_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    st.ResumeTiming();
+    t0 = std::chrono::steady_clock::now();
+    rebuilds += bvh.refit(m, data.touched_faces());
+    hits += bvh.cast(m, cam.ray(x(rng), y(rng))).hit;
+    refit_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    edits += 2;
+  }
+  st.counters["refit_pick_us"] = 1e6 * refit_s / double(edits);
+  st.counters["find_ms"] = 1e3 * find_s / double(edits);
+  st.counters["rebuilds"] = double(rebuilds);
+  st.counters["edits"] = double(edits);
+  st.counters["faces"] = double(m.num_faces());
+}
+BENCHMARK(BM_PickRefitAfterEdit)->Arg(408)->Unit(benchmark::kMicrosecond)->Iterations(200);
+
 // A local edit (split one quad, then join it back) on the 1M-face mesh, and the renderer's
 // buffers brought up to date on the GPU (OSMesa): bytes uploaded per update.
 void BM_LocalEditUpload(benchmark::State& st) {
@@ -96,9 +150,18 @@ void BM_LocalEditUpload(benchmark::State& st) {
 }
 BENCHMARK(BM_LocalEditUpload)->Arg(408)->Unit(benchmark::kMillisecond);
 
-// One orbit frame: the camera turns a little, the mesh is drawn (flat faces, with edges
-// when the second argument is 1, back faces culled when the third is) and finished, at
-// 1024x768.
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// One orbit frame: the camera turns a little, the mesh is drawn in flat mode with the
+// default style and finished, at 1024x768. `frame` 0 is a full frame (faces and edges),
+// 1 an interactive one (what the window draws while the view moves: faces only, back
+// faces culled). `cull` 1 overrides the style: full frames culled, interactive ones not.
+// cpu_all_ms is the CPU time of every thread per frame (llvmpipe rasterises on worker
+// threads); the benchmark's own CPU column is the calling thread only.
 void BM_OrbitFrame(benchmark::State& st) {
   const Mesh& m = grid(int(st.range(0)));
   OffscreenContext ctx(1024, 768, 1);
@@ -109,25 +172,35 @@ void BM_OrbitFrame(benchmark::State& st) {
     st.SkipWithError(err.c_str());
     return;
   }
+  const FrameKind kind = st.range(1) ? FrameKind::Interactive : FrameKind::Full;
   RenderStyle style;
-  style.show_edges = st.range(1) != 0;
-  style.cull_back_faces = st.range(2) != 0;
+  if (st.range(2)) style.cull = kind == FrameKind::Full ? CullMode::Always : CullMode::Never;
   r.set_style(style);
   r.sync(m);
   Camera cam = view_of(m, 1024, 768);
   // llvmpipe compiles shaders on their first draw: keep that out of the frame times.
-  r.draw(cam);
+  r.draw(cam, kind);
   glFinish();
+  const double cpu0 = process_cpu_seconds();
   for (auto _ : st) {
     cam.orbit(4, 1);
-    r.draw(cam);
+    r.draw(cam, kind);
     glFinish();
   }
+  st.counters["cpu_all_ms"] = 1e3 * (process_cpu_seconds() - cpu0) / double(st.iterations());
   st.counters["faces"] = double(m.num_faces());
   st.counters["fps"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
   r.release();
 }
-BENCHMARK(BM_OrbitFrame)->ArgsProduct({{129}, {1, 0}, {0, 1}})->ArgNames({"grid", "edges", "cull"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_OrbitFrame)
+    ->Args({129, 0, 0})
+    ->Args({129, 1, 0})
+    ->Args({129, 0, 1})
+    ->Args({129, 1, 1})
+    ->ArgNames({"grid", "interactive", "cull_flip"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
 
 }  // namespace
 }  // namespace topmod

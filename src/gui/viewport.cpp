@@ -16,13 +16,28 @@ Viewport::Viewport(int x, int y, int w, int h) : Fl_Gl_Window(x, y, w, h) {
   camera_.orthographic = false;
 }
 
+Viewport::~Viewport() { Fl::remove_timeout(still_timeout, this); }
+
 void Viewport::show_mesh(const Mesh* mesh, bool changed) {
-  if (mesh != mesh_ || changed) {
-    mesh_dirty_ = true;
-    bvh_dirty_ = true;
-  }
+  // Another mesh (a preview, the document back) is compared with the one shown like an
+  // edit: the draw arrays find the slots that differ, the hierarchy refits those faces.
+  if (mesh != mesh_ || changed) mesh_dirty_ = true;
   mesh_ = mesh;
   redraw();
+}
+
+void Viewport::update_mesh_data() {
+  if (!mesh_ || !mesh_dirty_) return;
+  const DrawUpdateStats u = renderer_.update_data(*mesh_);
+  mesh_dirty_ = false;
+  upload_pending_ = true;
+  if (u.full) {
+    bvh_rebuild_ = true;
+    bvh_touched_.clear();
+  } else if (!bvh_rebuild_) {
+    const auto& t = renderer_.data().touched_faces();
+    bvh_touched_.insert(bvh_touched_.end(), t.begin(), t.end());
+  }
 }
 
 void Viewport::set_highlight(const Highlight& h) {
@@ -54,11 +69,33 @@ void Viewport::set_view(ViewPreset v) {
 }
 
 const PickBvh& Viewport::bvh() {
-  if (bvh_dirty_ && mesh_) {
+  if (!mesh_) return bvh_;
+  update_mesh_data();
+  if (bvh_rebuild_) {
     bvh_.build(*mesh_);
-    bvh_dirty_ = false;
+    bvh_rebuild_ = false;
+  } else if (!bvh_touched_.empty()) {
+    bvh_.refit(*mesh_, bvh_touched_);
   }
+  bvh_touched_.clear();
   return bvh_;
+}
+
+bool Viewport::view_moving() const {
+  if (!interactive_frames_) return false;
+  return drag_ == Drag::Orbit || drag_ == Drag::Pan || drag_ == Drag::Dolly || wheel_active_;
+}
+
+void Viewport::still_timeout(void* self) {
+  auto* v = static_cast<Viewport*>(self);
+  v->wheel_active_ = false;
+  v->redraw();  // the full frame
+}
+
+void Viewport::wheel_moved() {
+  wheel_active_ = true;
+  Fl::remove_timeout(still_timeout, this);
+  Fl::add_timeout(kStillDelay, still_timeout, this);
 }
 
 PickHit Viewport::pick(int x, int y) {
@@ -77,6 +114,8 @@ void Viewport::draw() {
       gl_failed_ = true;
       return;
     }
+    // init() emptied the draw arrays: the next update is a full one (and rebuilds the
+    // pick hierarchy).
     mesh_dirty_ = true;
     highlight_dirty_ = true;
     style_dirty_ = true;
@@ -89,15 +128,21 @@ void Viewport::draw() {
   }
   camera_.width = pixel_w();
   camera_.height = pixel_h();
-  if (mesh_ && (mesh_dirty_ || highlight_dirty_)) {
+  if (mesh_) {
+    // One comparison with the mesh per change (a pick may have done it already); a
+    // hover that only moves the highlight compares nothing.
+    update_mesh_data();
     if (highlight_dirty_) {
-      renderer_.sync(*mesh_);
       renderer_.set_highlight(*mesh_, highlight_);
+      highlight_dirty_ = false;
+      upload_pending_ = true;
     }
-    renderer_.sync(*mesh_);
-    mesh_dirty_ = highlight_dirty_ = false;
+    if (upload_pending_) {
+      renderer_.upload_changes(*mesh_);
+      upload_pending_ = false;
+    }
   }
-  renderer_.draw(camera_);
+  renderer_.draw(camera_, view_moving() ? FrameKind::Interactive : FrameKind::Full);
   if (drag_ == Drag::Select && moved_) {
     // No fixed-function GL in a core context: the rubber band is drawn by FLTK after
     // the swap would be ideal; a scissored clear of a 1-pixel frame does the job.
@@ -204,6 +249,7 @@ int Viewport::handle(int event) {
       camera_.width = w();
       camera_.height = h();
       camera_.zoom_toward(ex + 0.5, ey + 0.5, std::pow(1.12, Fl::event_dy()));
+      wheel_moved();
       redraw();
       return 1;
     }

@@ -21,6 +21,7 @@ enum class CameraPreset { Maya, Blender };  // Alt + left/middle/right, or middl
 class Viewport : public Fl_Gl_Window {
  public:
   Viewport(int x, int y, int w, int h);
+  ~Viewport() override;
 
   // The mesh shown (the document's or a preview); `changed` when its contents differ
   // from the last one shown, so buffers and the pick hierarchy are brought up to date.
@@ -37,7 +38,19 @@ class Viewport : public Fl_Gl_Window {
 
   // Picks at window coordinates; the mesh shown must be current.
   PickHit pick(int x, int y);
+  // The pick hierarchy of the mesh shown, refitted to the faces changed since the last
+  // pick (rebuilt only when the draw arrays were, or when refits have piled up).
   const PickBvh& bvh();
+
+  // While an orbit, pan or dolly drag is under way, or a wheel zoom happened in the last
+  // kStillDelay seconds, the viewport draws interactive frames (FrameKind::Interactive:
+  // no edge lines, back faces culled; see RenderStyle) and a full frame once the view is
+  // still. Off: every frame is a full one (a preference for fast hardware).
+  void set_interactive_frames(bool on) { interactive_frames_ = on; }
+  bool interactive_frames() const { return interactive_frames_; }
+  static constexpr double kStillDelay = 0.2;
+  // Whether the frame being drawn now is an interactive one.
+  bool view_moving() const;
 
   // What the viewport reports to the application.
   std::function<void(const PickHit&, bool shift)> on_click;
@@ -59,6 +72,11 @@ class Viewport : public Fl_Gl_Window {
 
  private:
   bool camera_gesture(int button, int state) const;
+  // The CPU side of bringing the draw arrays up to date (no GL); the faces it finds
+  // changed are queued for the pick hierarchy.
+  void update_mesh_data();
+  void wheel_moved();
+  static void still_timeout(void* self);
   glm::dvec3 view_plane_offset(int x0, int y0, int x1, int y1) const;
 
   Renderer renderer_;
@@ -66,9 +84,13 @@ class Viewport : public Fl_Gl_Window {
   bool style_dirty_ = true;
   Camera camera_;
   const Mesh* mesh_ = nullptr;
-  bool mesh_dirty_ = true;
-  bool bvh_dirty_ = true;
+  bool mesh_dirty_ = true;      // the mesh may differ from what the draw arrays hold
+  bool upload_pending_ = false;  // the draw arrays hold changes not yet on the GPU
+  bool bvh_rebuild_ = true;      // the hierarchy must be built from scratch
+  std::vector<uint32_t> bvh_touched_;  // faces to refit before the next pick
   PickBvh bvh_;
+  bool interactive_frames_ = true;
+  bool wheel_active_ = false;  // a wheel zoom less than kStillDelay ago
   Highlight highlight_;
   bool highlight_dirty_ = false;
   CameraPreset preset_ = CameraPreset::Maya;

@@ -221,6 +221,7 @@ DrawUpdateStats MeshDrawData::update(const Mesh& m) {
   const size_t oc = shadow_corners_.size(), of = shadow_faces_.size(), ov = shadow_positions_.size();
   const size_t nc = m.corner_capacity(), nf = m.face_capacity(), nv = m.vertex_capacity();
   if (!built_ || nc < oc || nf < of || nv < ov || m.has_texcoords() != has_texcoords_) {
+    touched_faces_.clear();
     full_rebuild(m);
     stats.full = true;
     stats.corner_slots = nc;
@@ -307,10 +308,12 @@ DrawUpdateStats MeshDrawData::update(const Mesh& m) {
     shadow_vertex_corner_[v] = vcorner[v];
     moved.push_back(v);
   }
+  touched_faces_.clear();
   for (uint32_t v : moved) {
     normal_vertices.push_back(v);
     if (!m.is_alive(VertexId(v)) || m.is_point_sphere(VertexId(v))) continue;
     for (CornerId c : m.vertex_corners(VertexId(v))) {
+      touched_faces_.push_back(m.face(c).idx);
       for (CornerId k : m.face_corners(m.face(c))) normal_vertices.push_back(m.vertex(k).idx);
       // A moved corner can make its face concave (or convex again): re-triangulate.
       if (m.degree(m.face(c)) >= 4) dirty_faces.push_back(m.face(c).idx);
@@ -319,6 +322,9 @@ DrawUpdateStats MeshDrawData::update(const Mesh& m) {
 
   std::sort(dirty_faces.begin(), dirty_faces.end());
   dirty_faces.erase(std::unique(dirty_faces.begin(), dirty_faces.end()), dirty_faces.end());
+  touched_faces_.insert(touched_faces_.end(), dirty_faces.begin(), dirty_faces.end());
+  std::sort(touched_faces_.begin(), touched_faces_.end());
+  touched_faces_.erase(std::unique(touched_faces_.begin(), touched_faces_.end()), touched_faces_.end());
   for (uint32_t f : dirty_faces) {
     if (m.is_alive(FaceId(f))) {
       write_face(m, FaceId(f));

@@ -87,6 +87,10 @@ class MeshDrawData {
   const std::vector<uint8_t>& edge_states() const { return edge_states_; }
   const std::vector<uint8_t>& vertex_states() const { return vertex_states_; }
   bool has_texcoords() const { return has_texcoords_; }
+  // The face slots (sorted) whose corners or vertex positions the last update() found
+  // changed: faces that are new, gone, reshaped or moved. Empty after a full rebuild
+  // (DrawUpdateStats::full), which stands for every face. What the pick hierarchy refits.
+  const std::vector<uint32_t>& touched_faces() const { return touched_faces_; }
 
   const Highlight& highlight() const { return highlight_; }
 
@@ -136,6 +140,8 @@ class MeshDrawData {
   std::vector<uint32_t> shadow_vertex_corner_;
   std::vector<Vec3> shadow_positions_;
   std::vector<Vec2> shadow_texcoords_;
+
+  std::vector<uint32_t> touched_faces_;
 
   Highlight highlight_;
   // Slots rewritten since take_changes(); `full_` when everything was.

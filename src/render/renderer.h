@@ -7,6 +7,7 @@
 //
 // Every call needs the GL context it was initialised in to be current.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,12 +16,22 @@
 #include "dlfl/mesh.h"
 #include "render/camera.h"
 #include "render/draw_data.h"
+#include "render/image.h"
+#include "render/label_layer.h"
 
 namespace topmod {
 
 enum class ShadeMode { Smooth, Flat, Wire, Textured };
 // "smooth", "flat", "wire" (or "wireframe"), "textured"; false when unknown.
 bool parse_shade_mode(const std::string& name, ShadeMode* out);
+
+enum class CullMode { Never, WhileMoving, Always };
+
+// A full frame is the exact picture; an interactive frame is what the window draws while
+// an orbit, pan or dolly is under way: cheaper (no edge lines, no face normals or
+// centroids, back faces culled, see RenderStyle), and followed by a full frame once the
+// view is still.
+enum class FrameKind { Full, Interactive };
 
 struct RenderStyle {
   ShadeMode mode = ShadeMode::Flat;
@@ -30,10 +41,15 @@ struct RenderStyle {
   bool show_centroids = false;
   bool show_axes = false;
   bool show_grid = false;
-  // Skips back-facing triangles: about half the fill cost of a closed mesh seen from
-  // outside, but hides the back colour where a mesh intersects itself, is inside out or
-  // is cut by the near plane. Off unless a caller knows its meshes allow it.
-  bool cull_back_faces = false;
+  // Skipping back-facing triangles saves about a third of a frame in software rendering
+  // and changes nothing on a closed, embedded, outward mesh seen from outside (every
+  // back face is behind a front face). It does change the picture where a mesh
+  // intersects itself, is inside out or is cut by the near plane (the back colour goes
+  // missing), so by default only frames drawn while the view moves cull.
+  CullMode cull = CullMode::WhileMoving;
+  // Frames drawn while the view moves (FrameKind::Interactive) leave the edge lines out
+  // (selected and hovered edges still show), unless this is set.
+  bool edges_while_moving = false;
   float point_size = 7.0f;
   glm::vec3 background{0.20f, 0.21f, 0.24f};
   glm::vec3 face_color{0.74f, 0.77f, 0.82f};
@@ -43,6 +59,17 @@ struct RenderStyle {
   glm::vec3 selected_color{1.00f, 0.55f, 0.10f};
   glm::vec3 hover_color{0.25f, 0.85f, 1.00f};
   glm::vec3 corner_color{0.95f, 0.15f, 0.60f};
+  // Textured mode samples this image (texture_image.h: the material's map_Kd) with the
+  // mesh's texture coordinates, v = 0 at the image's bottom row; without one it draws a
+  // checker pattern of the coordinates. Shared, so copying a style copies no pixels.
+  std::shared_ptr<const Image> texture;
+  // Element numbers as text labels (labels.h): Display > Show IDs.
+  bool show_ids = false;
+  bool show_vertex_ids = true, show_edge_ids = true, show_face_ids = true;
+  bool id_prefixes = false;  // "v3", "e7", "f1" rather than the bare numbers
+  size_t max_ids = 2000;     // the nearest ones in view
+  int id_scale = 2;          // screen pixels per font pixel (the font is 5 x 7)
+  LabelColors id_colors;
 };
 
 struct UploadStats {
@@ -65,8 +92,16 @@ class Renderer {
   // Frees the GL objects (with the context current).
   void release();
 
-  // Brings the GPU buffers in line with the mesh, uploading only what changed.
+  // Brings the GPU buffers in line with the mesh, uploading only what changed:
+  // update_data() then upload_changes().
   UploadStats sync(const Mesh& mesh);
+  // The CPU half of sync(): compares the mesh with the one seen last and rewrites the
+  // slots that changed (no GL calls, so it may run without a current context, e.g. for
+  // a pick before the next frame). data().touched_faces() lists the faces it found.
+  DrawUpdateStats update_data(const Mesh& mesh);
+  // The GL half: uploads what update_data() and set_highlight() rewrote since the last
+  // upload, and the overlays that depend on the mesh.
+  UploadStats upload_changes(const Mesh& mesh);
   // Forgets what was uploaded: the next sync uploads everything (a new mesh).
   void invalidate() { data_.reset(); }
   void set_highlight(const Mesh& mesh, const Highlight& h);
@@ -76,7 +111,7 @@ class Renderer {
   const RenderStyle& style() const { return style_; }
 
   // Draws into the current framebuffer, of size cam.width x cam.height.
-  void draw(const Camera& cam);
+  void draw(const Camera& cam, FrameKind kind = FrameKind::Full);
 
   const MeshDrawData& data() const { return data_; }
   const UploadStats& last_upload() const { return last_upload_; }
@@ -93,6 +128,7 @@ class Renderer {
               const SlotRanges& ranges, UploadStats& st);
   void rebuild_overlays(const Mesh& mesh);
   void rebuild_corner_points(const Mesh& mesh);
+  void sync_texture();  // uploads style_.texture when it is not the one on the GPU
 
   MeshDrawData data_;
   RenderStyle style_;
@@ -106,11 +142,39 @@ class Renderer {
   unsigned vbo_overlay_ = 0;
   size_t draw_corners_ = 0, draw_triangles_ = 0, draw_lines_ = 0, draw_vertices_ = 0;
 
-  // Overlay lines and points: position + colour, 6 floats a vertex.
-  std::vector<float> overlay_lines_, overlay_points_, corner_points_;
+  // Uniform locations, looked up once at init.
+  struct FaceUniforms {
+    int mvp = -1, view = -1, mode = -1, ortho = -1, front = -1, back = -1, selected = -1, hover = -1, states = -1;
+  };
+  struct ColorUniforms {
+    int mvp = -1, size = -1, show_all = -1, color = -1, selected = -1, hover = -1, states = -1;
+  };
+  struct LineUniforms {
+    int mvp = -1, size = -1, bias = -1, round = -1;
+  };
+  void draw_faces(unsigned program, const FaceUniforms& u, const Camera& cam, bool cull, bool offset);
+
+  unsigned program_flat_ = 0;
+  FaceUniforms u_faces_, u_flat_;
+  ColorUniforms u_edges_, u_points_;
+  LineUniforms u_lines_;
+  DrawUpdateStats pending_;  // what update_data() rewrote since the last upload
+
+  // Overlay vertices: position + colour, 6 floats each. Guides (axes, grid) and face
+  // normals are lines, centroids and corners points; highlight_lines_ are the selected
+  // and hovered edges, drawn on their own in interactive frames (which leave out the
+  // edge lines).
+  std::vector<float> overlay_lines_, overlay_normals_, overlay_points_, corner_points_, highlight_lines_;
   bool overlay_dirty_ = true;
   bool overlay_uploaded_ = false;  // vbo_overlay_ holds the current overlays
   Bounds bounds_;
+
+  // Element-number labels and the textured mode's image.
+  LabelLayer labels_;
+  LabelOptions labels_for_;  // the kinds the label anchors were built for
+  unsigned texture_ = 0;
+  int u_image_ = -1;
+  std::shared_ptr<const Image> texture_uploaded_;
 };
 
 }  // namespace topmod

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 
 #include "render/offscreen.h"
@@ -134,6 +135,116 @@ TEST(Offscreen, ParsesImageSizes) {
   EXPECT_FALSE(parse_image_size("640", &w, &h));
   EXPECT_FALSE(parse_image_size("0x10", &w, &h));
   EXPECT_FALSE(parse_image_size("10x", &w, &h));
+}
+
+
+// Draws one frame of `kind` with a fresh renderer into a single-sample framebuffer.
+Image draw_frame(const Mesh& m, const Camera& cam, const RenderStyle& style, FrameKind kind,
+                 const Highlight* h = nullptr) {
+  OffscreenContext ctx(cam.width, cam.height, 1);
+  ctx.bind();
+  Renderer r;
+  std::string err;
+  if (!r.init(&err)) throw Error(err);
+  r.set_style(style);
+  r.sync(m);
+  if (h) {
+    r.set_highlight(m, *h);
+    r.sync(m);
+  }
+  r.draw(cam, kind);
+  Image img = ctx.read();
+  r.release();
+  return img;
+}
+
+bool near_color(const uint8_t* p, const glm::vec3& c, int tol) {
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(int(p[k]) - int(std::lround(c[k] * 255))) > tol) return false;
+  return true;
+}
+
+size_t count_color(const Image& img, const glm::vec3& c, int tol) {
+  size_t n = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) n += near_color(img.pixel(x, y), c, tol) ? 1 : 0;
+  return n;
+}
+
+Camera iso_camera(const Mesh& m) {
+  RenderOptions o;
+  o.width = 240;
+  o.height = 180;
+  o.view = ViewPreset::Iso;
+  return offscreen_camera(m, o);
+}
+
+TEST(OffscreenFrames, AnInteractiveFrameIsTheFacesOnlyFrame) {
+  // A closed, embedded torus seen from outside: the first face along any ray from the
+  // eye is a front face, so culling the back faces changes no pixel; the interactive
+  // frame also leaves the edges out, so it equals a full frame without edges.
+  Mesh m = torus_mesh(16, 10, 2.0, 0.75);
+  const Camera cam = iso_camera(m);
+  RenderStyle style;  // edges on, culling while moving
+  RenderStyle no_edges = style;
+  no_edges.show_edges = false;
+  no_edges.cull = CullMode::Never;
+  const Image full = draw_frame(m, cam, style, FrameKind::Full);
+  const Image moving = draw_frame(m, cam, style, FrameKind::Interactive);
+  const Image faces = draw_frame(m, cam, no_edges, FrameKind::Full);
+  ASSERT_EQ(moving.rgba.size(), faces.rgba.size());
+  size_t differ = 0;
+  for (size_t i = 0; i < faces.rgba.size(); i += 4)
+    differ += std::memcmp(&moving.rgba[i], &faces.rgba[i], 3) != 0 ? 1 : 0;
+  EXPECT_LE(differ, 3u);  // at most a pixel centre exactly on a silhouette edge
+  // The full frame has edge-coloured pixels; the interactive one none.
+  EXPECT_GT(count_color(full, style.edge_color, 8), 500u);
+  EXPECT_EQ(count_color(moving, style.edge_color, 8), 0u);
+}
+
+TEST(OffscreenFrames, InteractiveFramesKeepTheSelectedEdges) {
+  Mesh m = cube_mesh();
+  RenderOptions o = front_options(ShadeMode::Flat);
+  const Camera cam = offscreen_camera(m, o);
+  Highlight h;
+  // The front face's top edge, between vertices 0 (1,1,1) and 3 (-1,1,1).
+  for (EdgeId e : m.edges()) {
+    const VertexId a = m.edge_vertex(e, 0), b = m.edge_vertex(e, 1);
+    if ((a == VertexId(0) && b == VertexId(3)) || (a == VertexId(3) && b == VertexId(0))) h.edges.push_back(e);
+  }
+  ASSERT_EQ(h.edges.size(), 1u);
+  RenderStyle style;
+  const Image moving = draw_frame(m, cam, style, FrameKind::Interactive, &h);
+  const Image plain = draw_frame(m, cam, style, FrameKind::Interactive);
+  const size_t selected = count_color(moving, style.selected_color, 10);
+  // Along the edge's projected length: well over half its pixels.
+  const double len = cam.project({1, 1, 1}).x - cam.project({-1, 1, 1}).x;
+  EXPECT_GT(double(selected), 0.6 * len);
+  EXPECT_EQ(count_color(plain, style.selected_color, 10), 0u);
+}
+
+TEST(OffscreenFrames, CullingHidesTheInsideSoFullFramesDoNotCullByDefault) {
+  // The eye inside the cube: every face it sees is a back face, drawn in the back colour
+  // by a full frame, culled away when culling is forced on.
+  Mesh m = cube_mesh();
+  Camera cam;
+  cam.width = 160;
+  cam.height = 120;
+  cam.scene_radius = 2.0;
+  cam.distance = 0.3;  // the eye at (0, 0, 0.3), looking at the face z = -1 from inside
+  RenderStyle style;
+  style.show_edges = false;
+  const Image full = draw_frame(m, cam, style, FrameKind::Full);
+  const uint8_t* c = full.pixel(80, 60);
+  EXPECT_GT(int(c[0]), int(c[2]) + 20);  // the reddish back colour
+  EXPECT_FALSE(is_background(full, 80, 60, style));
+  style.cull = CullMode::Always;
+  const Image culled = draw_frame(m, cam, style, FrameKind::Full);
+  EXPECT_TRUE(is_background(culled, 80, 60, style));
+  // While moving, the default culls too: the inside view is one that culling changes.
+  style.cull = CullMode::WhileMoving;
+  EXPECT_TRUE(is_background(draw_frame(m, cam, style, FrameKind::Interactive), 80, 60, style));
+  EXPECT_FALSE(is_background(draw_frame(m, cam, style, FrameKind::Full), 80, 60, style));
 }
 
 }  // namespace
