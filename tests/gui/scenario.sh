@@ -31,21 +31,15 @@ fail() {
   exit 1
 }
 
-# A free display: no lock file and no socket.
+# Xvfb picks a free display itself and writes its number to fd 3 once it accepts
+# connections (-displayfd), so scripts run in parallel never share or steal one.
+Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
+xvfb_pid=$!
 display=""
-for n in $(seq 91 160); do
-  if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then
-    Xvfb ":$n" -screen 0 1280x1024x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
-    xvfb_pid=$!
-    for _ in $(seq 50); do
-      if DISPLAY=":$n" xdotool getdisplaygeometry >/dev/null 2>&1; then display=":$n"; break; fi
-      if ! kill -0 "$xvfb_pid" 2>/dev/null; then break; fi
-      sleep 0.1
-    done
-    [ -n "$display" ] && break
-    kill "$xvfb_pid" 2>/dev/null || true
-    xvfb_pid=""
-  fi
+for _ in $(seq 200); do
+  if [ -s "$work/display" ] && grep -q "^[0-9][0-9]*$" "$work/display"; then display=":$(cat "$work/display")"; break; fi
+  kill -0 "$xvfb_pid" 2>/dev/null || break
+  sleep 0.1
 done
 [ -n "$display" ] || fail "could not start Xvfb on any display"
 export DISPLAY=$display
