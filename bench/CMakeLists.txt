@@ -21,6 +21,7 @@ topmod_bench(io_bench SOURCES io_bench.cpp LIBS topmod_io)
 topmod_bench(remesh_bench SOURCES remesh_bench.cpp LIBS topmod_remesh)
 topmod_bench(remesh_conversion_bench SOURCES remesh_conversion_bench.cpp LIBS topmod_remesh)
 topmod_bench(highgenus_bench SOURCES highgenus_bench.cpp LIBS topmod_highgenus)
+topmod_bench(doc_bench SOURCES doc_bench.cpp LIBS topmod_doc)
 
 if(TARGET topmod_render_offscreen)
   topmod_bench(gui_bench SOURCES gui_bench.cpp LIBS topmod_render_offscreen)

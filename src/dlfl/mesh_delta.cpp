@@ -13,6 +13,12 @@ namespace {
 constexpr const char* kArrayNames[] = {"corner",        "face",          "vertex-corner", "position",
                                        "texcoord",      "normal",        "face-material", "face-boundary",
                                        "free-vertex",   "free-face",     "free-corner"};
+// Makes room for n elements the way push_back does (doubling), so a copy that follows a
+// growing mesh one step at a time reallocates now and then, not on every step.
+template <class T>
+void grow(std::vector<T>& v, size_t n) {
+  if (n > v.capacity()) v.reserve(std::max(n, 2 * v.capacity()));
+}
 }  // namespace
 
 template <class M, class F>
@@ -152,7 +158,7 @@ void MeshDelta::apply(Mesh& mesh) {
     ArrayDelta& d = arrays_[k];
     const size_t common = std::min(d.size_now, d.size_other);
     if (d.size_now > common) new_tails[k] = Buffer(v[k].data + common, d.size_now - common);
-    vec.reserve(d.size_other / sizeof(T));
+    grow(vec, d.size_other / sizeof(T));
     ++k;
   });
 
@@ -189,7 +195,7 @@ void MeshDelta::copy_changes(const Mesh& from, Mesh& to) const {
   int k = 0;
   visit(to, [&](auto& vec) {
     using T = typename std::decay_t<decltype(vec)>::value_type;
-    vec.reserve(arrays_[k].size_now / sizeof(T));
+    grow(vec, arrays_[k].size_now / sizeof(T));
     ++k;
   });
   k = 0;

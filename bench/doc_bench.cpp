@@ -1,0 +1,203 @@
+// Benchmarks of the undo history (docs/performance.md, "Modeler", "Undo history"), on
+// cube:408 (998,784 quads):
+//
+//   BM_MeshCopy             one copy of the mesh: what an undo step held before deltas
+//                           (and Document::apply made two of per operator)
+//   BM_LocalEditDelta       MeshDelta::between(before, after) of one face split (an edge
+//                           from corner 0 to corner 2 of a quad): the compare and the store
+//   BM_LocalEditRecord      MeshDelta::record(shadow, after), what Document does per step:
+//                           the same plus bringing the shadow copy up to date
+//   BM_LocalEditApply       applying that delta (an undo), then again (a redo)
+//   BM_Document64LocalEdits 64 insert-edge steps through Document::apply, as the GUI runs
+//                           them (picks in the selection, selection -> parameters, registry
+//                           operator in place, record); time per step and the history's
+//                           bytes after the 64
+//   BM_SelectionToParams    the part of such a step before the operator runs: the picks
+//                           turned into insert-edge's parameters (selection_arguments, by
+//                           rank) and parsed back (parse_params), both O(slots)
+//   BM_RemeshDelta          the delta of a whole-mesh step (dual, 1M faces to 1M faces):
+//                           between(), its bytes, and applying it back and forth
+//
+// Counters: mesh_MB (Mesh::memory_bytes of the starting mesh), changed_bytes and
+// delta_bytes (MeshDelta::changed_bytes / memory_bytes, both sides where they differ),
+// history_bytes (Document::history_bytes). Every benchmark runs Iterations(1) per
+// repetition except the short ones; wall and CPU time are both reported.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "app/operator_table.h"
+#include "dlfl/builder.h"
+#include "dlfl/mesh_delta.h"
+#include "doc/document.h"
+#include "mesh_generator.h"
+
+namespace {
+
+using namespace topmod;
+
+const Mesh& base_mesh() {
+  static const Mesh m = build_polygon_mesh(bench::generate_mesh("cube:408"));
+  return m;
+}
+
+// The base mesh with one quad split (face 1000, corner 0 to corner 2).
+const Mesh& split_mesh() {
+  static const Mesh m = [] {
+    Mesh r = base_mesh();
+    const FaceId f(1000);
+    r.insert_edge(r.corner_at(f, 0), r.corner_at(f, 2));
+    return r;
+  }();
+  return m;
+}
+
+const OperatorSpec& op(const char* name) {
+  const OperatorSpec* s = operator_registry().find(name);
+  if (!s) throw std::runtime_error(std::string("no operator ") + name);
+  return *s;
+}
+
+const Mesh& dual_mesh() {
+  static const Mesh m = [] {
+    Mesh r = base_mesh();
+    const OperatorSpec& d = op("dual");
+    run_operator(d, r, parse_params(d, r, {}));
+    return r;
+  }();
+  return m;
+}
+
+void BM_MeshCopy(benchmark::State& state) {
+  const Mesh& m = base_mesh();
+  for (auto _ : state) {
+    Mesh copy = m;
+    benchmark::DoNotOptimize(copy);
+  }
+  state.counters["mesh_MB"] = double(m.memory_bytes()) / 1e6;
+}
+
+void BM_LocalEditDelta(benchmark::State& state) {
+  const Mesh& before = base_mesh();
+  const Mesh& after = split_mesh();
+  size_t changed = 0, held = 0;
+  for (auto _ : state) {
+    MeshDelta d = MeshDelta::between(before, after);
+    changed = d.changed_bytes();
+    held = d.memory_bytes();
+    benchmark::DoNotOptimize(d);
+  }
+  state.counters["changed_bytes"] = double(changed);
+  state.counters["delta_bytes"] = double(held);
+}
+
+void BM_LocalEditRecord(benchmark::State& state) {
+  const Mesh& before = base_mesh();
+  const Mesh& after = split_mesh();
+  Mesh shadow = before;
+  size_t changed = 0;
+  for (auto _ : state) {
+    MeshDelta d = MeshDelta::record(shadow, after);
+    changed = d.changed_bytes();
+    state.PauseTiming();
+    d.apply(shadow);  // back to `before` for the next round (a few bytes)
+    state.ResumeTiming();
+  }
+  if (!(shadow == before)) state.SkipWithError("the shadow did not follow");
+  state.counters["changed_bytes"] = double(changed);
+}
+
+void BM_LocalEditApply(benchmark::State& state) {
+  Mesh m = split_mesh();
+  MeshDelta d = MeshDelta::between(base_mesh(), m);
+  for (auto _ : state) {
+    d.apply(m);  // undo
+    d.apply(m);  // redo
+  }
+  if (!(m == split_mesh())) state.SkipWithError("apply did not come back to the split mesh");
+  state.counters["delta_bytes"] = double(d.memory_bytes());
+}
+
+void BM_Document64LocalEdits(benchmark::State& state) {
+  size_t history = 0;
+  double max_step_ms = 0, total_ms = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    Document doc(base_mesh());
+    state.ResumeTiming();
+    for (uint32_t i = 0; i < 64; ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      Selection s;
+      s.mode = SelectionMode::Corners;
+      const FaceId f(i * 15000);
+      s.corners = {doc.mesh().corner_at(f, 0), doc.mesh().corner_at(f, 2)};
+      doc.set_selection(s);
+      doc.apply(op("insert-edge"), std::map<std::string, std::string>{});
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      max_step_ms = std::max(max_step_ms, ms);
+      total_ms += ms;
+    }
+    history = doc.history_bytes();
+    if (doc.undo_steps() != 64) state.SkipWithError("not 64 undo steps");
+    state.PauseTiming();
+    // Undo all 64 back to the start (checked, untimed).
+    while (doc.undo()) {
+    }
+    if (!(doc.mesh() == base_mesh())) state.SkipWithError("undo did not restore the start");
+    state.ResumeTiming();
+  }
+  state.counters["history_bytes"] = double(history);
+  state.counters["ms_per_step_wall"] = total_ms / (64.0 * double(state.iterations()));
+  state.counters["max_step_ms_wall"] = max_step_ms;
+}
+
+void BM_SelectionToParams(benchmark::State& state) {
+  const Mesh& m = base_mesh();
+  Selection s;
+  s.mode = SelectionMode::Corners;
+  const FaceId f(600000);
+  s.corners = {m.corner_at(f, 0), m.corner_at(f, 2)};
+  const OperatorSpec& spec = op("insert-edge");
+  for (auto _ : state) {
+    ParamValues v = parse_params(spec, m, selection_arguments(spec, m, s));
+    benchmark::DoNotOptimize(v);
+  }
+}
+
+void BM_RemeshDelta(benchmark::State& state) {
+  const Mesh& before = base_mesh();
+  const Mesh& after = dual_mesh();
+  size_t changed = 0, held = 0;
+  double apply_ms = 0;
+  for (auto _ : state) {
+    MeshDelta d = MeshDelta::between(before, after);
+    changed = d.changed_bytes();
+    held = d.memory_bytes();
+    state.PauseTiming();
+    Mesh m = after;
+    const auto t0 = std::chrono::steady_clock::now();
+    d.apply(m);  // undo
+    d.apply(m);  // redo
+    apply_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / 2;
+    if (!(m == after)) state.SkipWithError("apply did not come back to the dual");
+    state.ResumeTiming();
+  }
+  state.counters["changed_bytes"] = double(changed);
+  state.counters["delta_bytes"] = double(held);
+  state.counters["faces_after"] = double(after.num_faces());
+  state.counters["apply_ms_wall"] = apply_ms;
+}
+
+BENCHMARK(BM_MeshCopy)->Unit(benchmark::kMillisecond)->Iterations(5)->Repetitions(3)->ReportAggregatesOnly(false);
+BENCHMARK(BM_LocalEditDelta)->Unit(benchmark::kMillisecond)->Iterations(10)->Repetitions(3);
+BENCHMARK(BM_LocalEditRecord)->Unit(benchmark::kMillisecond)->Iterations(10)->Repetitions(3);
+BENCHMARK(BM_LocalEditApply)->Unit(benchmark::kMicrosecond)->Iterations(100)->Repetitions(3);
+BENCHMARK(BM_Document64LocalEdits)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+BENCHMARK(BM_SelectionToParams)->Unit(benchmark::kMillisecond)->Iterations(10)->Repetitions(3);
+BENCHMARK(BM_RemeshDelta)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();
