@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "dlfl/geometry.h"
-#include "remesh/conversion_fixtures.h"
+#include "remesh/scheme_fixtures.h"
 
 namespace topmod::testing {
 namespace {
@@ -88,21 +88,10 @@ TEST(HoneycombMask, EqualsTheDirectSumForEveryDegree) {
     std::vector<Vec3> q;
     mask.apply(m, q);
     ASSERT_EQ(q.size(), n);
-    for (size_t i = 0; i < n; ++i) {
-      Vec3 want;
-      if (n == 1) {
-        want = m[0];
-      } else {
-        const double a = 1 / std::sqrt(2.0) - 0.25 + 5.0 / (4.0 * double(n));
-        for (size_t j = 0; j < n; ++j) {
-          const double w = i == j ? a
-                                  : (1 - a) * (3 + 2 * std::cos(2 * M_PI * (double(i) - double(j)) / double(n))) /
-                                        (3 * double(n) - 5);
-          want += m[j] * w;
-        }
-      }
-      EXPECT_NEAR(distance(q[i], want), 0.0, 1e-12) << "n = " << n << ", i = " << i;
-    }
+    // n = 1 is the identity; otherwise the weights of 4.8 summed term by term.
+    const std::vector<Vec3> want = n == 1 ? m : honeycomb_direct(m);
+    for (size_t i = 0; i < n; ++i)
+      EXPECT_NEAR(distance(q[i], want[i]), 0.0, 1e-12) << "n = " << n << ", i = " << i;
   }
 }
 

@@ -5,7 +5,7 @@
 #include "dlfl/errors.h"
 #include "ops/registry.h"
 #include "remesh/conversion.h"
-#include "remesh/conversion_fixtures.h"
+#include "remesh/scheme_fixtures.h"
 
 namespace topmod::testing {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "dlfl/errors.h"
 #include "dlfl/geometry.h"
-#include "remesh/conversion_fixtures.h"
+#include "remesh/scheme_fixtures.h"
 #include "remesh/dual.h"
 
 namespace topmod::testing {
@@ -74,25 +74,7 @@ std::vector<SchemeCase> conversion_cases() {
   };
 }
 
-TEST(Conversion, ExactShapeOnEveryFixtureMesh) {
-  const auto meshes = scheme_fixture();
-  for (const SchemeCase& sc : conversion_cases())
-    for (const NamedMesh& nm : meshes) expect_scheme_shape(sc, nm);
-}
-
-TEST(Conversion, KeepsOutwardOrientation) {
-  for (const SchemeCase& sc : conversion_cases()) expect_scheme_keeps_orientation(sc);
-}
-
-// One test per scheme (parameter variants left out), so that they can run in parallel.
-class ConversionLevels : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(ConversionLevels, IterateFromCubeAndGenus3PastOneHundredThousandFaces) {
-  expect_scheme_levels(conversion_cases(), GetParam());
-}
-
-INSTANTIATE_TEST_SUITE_P(EveryScheme, ConversionLevels, ::testing::ValuesIn(names_without_variants(conversion_cases())),
-                         scheme_test_name);
+TOPMOD_SCHEME_FAMILY_TESTS(Conversion, conversion_cases);
 
 // The cube examples of docs/operators.md.
 TEST(Conversion, CubeExamples) {

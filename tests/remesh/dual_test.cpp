@@ -4,7 +4,7 @@
 #include "dlfl/builder.h"
 #include "dlfl/geometry.h"
 #include "remesh/dual.h"
-#include "support/mesh_fixtures.h"
+#include "remesh/scheme_fixtures.h"
 
 namespace topmod::testing {
 namespace {
@@ -65,15 +65,6 @@ std::vector<std::vector<std::pair<uint32_t, uint32_t>>> numbered_connectivity(co
   return out;
 }
 
-// One vertex, two self-loops a, b and one face (a b a^-1 b^-1): the one-vertex torus.
-Mesh one_vertex_torus() {
-  CornerMeshInput in;
-  in.positions = {{0, 0, 0}};
-  in.face_offsets = {0, 4};
-  in.corner_vertex = {0, 0, 0, 0};
-  in.corner_mate = {2, 3, 0, 1};
-  return build_corner_mesh(std::move(in));
-}
 // One vertex, one self-loop between two 1-gons (a sphere); its dual is a lone edge.
 Mesh loop_sphere() {
   CornerMeshInput in;

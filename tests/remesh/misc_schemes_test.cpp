@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "dlfl/errors.h"
-#include "remesh/conversion_fixtures.h"
+#include "remesh/scheme_fixtures.h"
 
 namespace topmod::testing {
 namespace {
@@ -38,25 +38,7 @@ std::vector<SchemeCase> misc_cases() {
   };
 }
 
-TEST(MiscSchemes, ExactShapeOnEveryFixtureMesh) {
-  const auto meshes = scheme_fixture();
-  for (const SchemeCase& sc : misc_cases())
-    for (const NamedMesh& nm : meshes) expect_scheme_shape(sc, nm);
-}
-
-TEST(MiscSchemes, KeepsOutwardOrientation) {
-  for (const SchemeCase& sc : misc_cases()) expect_scheme_keeps_orientation(sc);
-}
-
-// One test per scheme (parameter variants left out), so that they can run in parallel.
-class MiscSchemesLevels : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(MiscSchemesLevels, IterateFromCubeAndGenus3PastOneHundredThousandFaces) {
-  expect_scheme_levels(misc_cases(), GetParam());
-}
-
-INSTANTIATE_TEST_SUITE_P(EveryScheme, MiscSchemesLevels, ::testing::ValuesIn(names_without_variants(misc_cases())),
-                         scheme_test_name);
+TOPMOD_SCHEME_FAMILY_TESTS(MiscSchemes, misc_cases);
 
 TEST(MiscSchemes, CubeExamples) {
   EXPECT_EQ(counts(double_stellate_misc(cube_mesh())), (Counts{38, 72, 36, 1, 0}));

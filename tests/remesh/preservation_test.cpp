@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "dlfl/errors.h"
-#include "remesh/conversion_fixtures.h"
+#include "remesh/scheme_fixtures.h"
 
 namespace topmod::testing {
 namespace {
@@ -83,25 +83,7 @@ std::vector<SchemeCase> preservation_cases() {
   };
 }
 
-TEST(Preservation, ExactShapeOnEveryFixtureMesh) {
-  const auto meshes = scheme_fixture();
-  for (const SchemeCase& sc : preservation_cases())
-    for (const NamedMesh& nm : meshes) expect_scheme_shape(sc, nm);
-}
-
-TEST(Preservation, KeepsOutwardOrientation) {
-  for (const SchemeCase& sc : preservation_cases()) expect_scheme_keeps_orientation(sc);
-}
-
-// One test per scheme (parameter variants left out), so that they can run in parallel.
-class PreservationLevels : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(PreservationLevels, IterateFromCubeAndGenus3PastOneHundredThousandFaces) {
-  expect_scheme_levels(preservation_cases(), GetParam());
-}
-
-INSTANTIATE_TEST_SUITE_P(EveryScheme, PreservationLevels, ::testing::ValuesIn(names_without_variants(preservation_cases())),
-                         scheme_test_name);
+TOPMOD_SCHEME_FAMILY_TESTS(Preservation, preservation_cases);
 
 TEST(Preservation, CubeExamples) {
   const Mesh cube = cube_mesh();
@@ -155,21 +137,6 @@ TEST(LoopStyle, OldVerticesBlendTowardTheirMidpoints) {
   EXPECT_EQ(valence_at(out, {1, 1, 0}), 6u);
   const Mesh kept = loop_style(cube_mesh());
   EXPECT_EQ(valence_at(kept, {1, 1, 1}), 3u);
-}
-
-// The honeycomb mask of 4.8 written out term by term, O(n^2).
-std::vector<Vec3> honeycomb_direct(const std::vector<Vec3>& m) {
-  const size_t n = m.size();
-  const double a = 1 / std::sqrt(2.0) - 0.25 + 5.0 / (4.0 * double(n));
-  std::vector<Vec3> q(n);
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < n; ++j) {
-      const double w =
-          i == j ? a
-                 : (1 - a) * (3 + 2 * std::cos(2 * M_PI * (double(i) - double(j)) / double(n))) / (3 * double(n) - 5);
-      q[i] += m[j] * w;
-    }
-  return q;
 }
 
 TEST(DualLoopStyle, InnerPointsAreTheHoneycombMaskOfTheTwistedPoints) {

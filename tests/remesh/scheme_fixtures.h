@@ -1,6 +1,6 @@
 #pragma once
-// Meshes, expected-shape arithmetic and the common checks shared by the conversion,
-// preservation and miscellaneous scheme tests.
+// Meshes, expected-shape arithmetic and the common checks shared by the tests of the
+// remeshing schemes (tests/remesh).
 //
 // A Shape is what a scheme's specification (docs/operators.md section 4) predicts
 // about its output: V, E, F, components, genus, and the face-degree and valence
@@ -341,6 +341,40 @@ inline void expect_texcoords_follow_positions_on_top(const Mesh& out) {
   EXPECT_GT(checked, 0);
 }
 
+// The tests every family of SchemeCases has: Family.ExactShapeOnEveryFixtureMesh,
+// Family.KeepsOutwardOrientation and one FamilyLevels test per scheme (parameter
+// variants left out), so that the level tests can run in parallel.
+#define TOPMOD_SCHEME_FAMILY_TESTS(Family, cases)                                                      \
+  TEST(Family, ExactShapeOnEveryFixtureMesh) {                                                         \
+    const auto meshes = scheme_fixture();                                                              \
+    for (const SchemeCase& sc : cases())                                                               \
+      for (const NamedMesh& nm : meshes) expect_scheme_shape(sc, nm);                                  \
+  }                                                                                                    \
+  TEST(Family, KeepsOutwardOrientation) {                                                              \
+    for (const SchemeCase& sc : cases()) expect_scheme_keeps_orientation(sc);                          \
+  }                                                                                                    \
+  class Family##Levels : public ::testing::TestWithParam<std::string> {};                             \
+  TEST_P(Family##Levels, IterateFromCubeAndGenus3PastOneHundredThousandFaces) {                        \
+    expect_scheme_levels(cases(), GetParam());                                                         \
+  }                                                                                                    \
+  INSTANTIATE_TEST_SUITE_P(EveryScheme, Family##Levels, ::testing::ValuesIn(names_without_variants(cases())), \
+                           scheme_test_name)
+
+// The honeycomb mask of docs/operators.md 4.8 written out term by term, O(n^2) (n >= 2).
+inline std::vector<Vec3> honeycomb_direct(const std::vector<Vec3>& m) {
+  const size_t n = m.size();
+  const double a = 1 / std::sqrt(2.0) - 0.25 + 5.0 / (4.0 * double(n));
+  std::vector<Vec3> q(n);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j) {
+      const double w =
+          i == j ? a
+                 : (1 - a) * (3 + 2 * std::cos(2 * M_PI * (double(i) - double(j)) / double(n))) / (3 * double(n) - 5);
+      q[i] += m[j] * w;
+    }
+  return q;
+}
+
 // A scheme's name as a test name: "dual-1264" -> "dual_1264".
 inline std::string scheme_test_name(const ::testing::TestParamInfo<std::string>& p) {
   std::string n;
@@ -360,6 +394,57 @@ inline uint32_t valence_at(const Mesh& m, const Vec3& p, double tol = 1e-9) {
   for (VertexId v : m.vertices())
     if (distance(m.position(v), p) < tol) return m.valence(v);
   return 0;
+}
+
+// ---- expected shapes of the subdivision-family schemes ------------------------------
+// Derived from the formulas of docs/operators.md section 4 as functions of the input's
+// counts and histograms (never from a scheme's output).
+
+using Hist = Histogram;
+
+struct Expected {
+  long V = 0, E = 0, F = 0;
+  Hist degrees, valences;
+};
+
+inline void add(Hist& h, uint32_t key, size_t n) {
+  if (n) h[key] += n;
+}
+inline void add(Hist& h, const Hist& o) {
+  for (auto [k, n] : o) add(h, k, n);
+}
+inline std::string text(const Hist& h) {
+  std::string s = "{";
+  for (auto [k, n] : h) s += " " + std::to_string(k) + ":" + std::to_string(n);
+  return s + " }";
+}
+
+// compute_stats() of a mesh, remembered for the last mesh asked about (the iterated
+// tests ask for the same big mesh's statistics several times).
+inline const MeshStats& stats_of(const Mesh& m) {
+  thread_local const Mesh* last = nullptr;
+  thread_local size_t v = 0, e = 0, f = 0;
+  thread_local MeshStats s;
+  if (last != &m || v != m.num_vertices() || e != m.num_edges() || f != m.num_faces()) {
+    s = compute_stats(m);
+    last = &m;
+    v = m.num_vertices(), e = m.num_edges(), f = m.num_faces();
+  }
+  return s;
+}
+
+// Checks validity, counts, histograms, and unchanged genus and components.
+inline void expect_shape(const Mesh& in, const Mesh& out, const Expected& x, const std::string& what) {
+  SCOPED_TRACE(what);
+  ASSERT_VALID(out);
+  const MeshStats a = stats_of(in), b = compute_stats(out);
+  EXPECT_EQ(long(b.vertices), x.V);
+  EXPECT_EQ(long(b.edges), x.E);
+  EXPECT_EQ(long(b.faces), x.F);
+  EXPECT_EQ(b.genus, a.genus);
+  EXPECT_EQ(b.components, a.components);
+  EXPECT_EQ(b.face_degrees, x.degrees) << "got " << text(b.face_degrees) << " expected " << text(x.degrees);
+  EXPECT_EQ(b.valences, x.valences) << "got " << text(b.valences) << " expected " << text(x.valences);
 }
 
 }  // namespace topmod::testing

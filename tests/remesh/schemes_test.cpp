@@ -13,7 +13,7 @@
 #include "remesh/subdivision.h"
 #include "remesh/triangulation.h"
 #include "remesh/truncation.h"
-#include "scheme_expect.h"
+#include "remesh/scheme_fixtures.h"
 
 namespace topmod::testing {
 namespace {
@@ -103,7 +103,7 @@ std::vector<Scheme> schemes() {
   auto sqrt3_shape = [](const Mesh& m) {  // 4.4, 4.2: triangles, old d_v, centroid 2n_f
     const In i = in_of(m);
     Expected x{i.V + i.F, 3 * i.E, 2 * i.E, {{3, size_t(2 * i.E)}}, i.Val};
-    add(x.valences, map_keys(i.D, [](uint32_t n) { return 2 * n; }));
+    add(x.valences, remap(i.D, [](uint32_t n) { return 2 * n; }));
     return x;
   };
   s.push_back({"sqrt3", sqrt3, sqrt3_shape});
@@ -111,7 +111,7 @@ std::vector<Scheme> schemes() {
   s.push_back({"root3", root3, sqrt3_shape, 2});
   s.push_back({"stellate", stellate, [](const Mesh& m) {  // 4.5: old 2d_v, centroid n_f
                  const In i = in_of(m);
-                 Expected x{i.V + i.F, 3 * i.E, 2 * i.E, {{3, size_t(2 * i.E)}}, map_keys(i.Val, [](uint32_t d) {
+                 Expected x{i.V + i.F, 3 * i.E, 2 * i.E, {{3, size_t(2 * i.E)}}, remap(i.Val, [](uint32_t d) {
                               return 2 * d;
                             })};
                  add(x.valences, i.D);
@@ -142,7 +142,7 @@ std::vector<Scheme> schemes() {
   s.push_back({"honeycomb", honeycomb, [](const Mesh& m) {  // 4.8
                  const In i = in_of(m);
                  Expected x{2 * i.E, 3 * i.E, i.F + i.V, i.D, {{3, size_t(2 * i.E)}}};
-                 add(x.degrees, map_keys(i.Val, [](uint32_t d) { return 2 * d; }));
+                 add(x.degrees, remap(i.Val, [](uint32_t d) { return 2 * d; }));
                  return x;
                }});
   s.push_back(
@@ -150,7 +150,7 @@ std::vector<Scheme> schemes() {
        [](const Mesh& m) {  // 4.9
          const In i = in_of(m);
          Expected x{
-             2 * i.E, 3 * i.E, i.F + i.V, map_keys(i.D, [](uint32_t n) { return 2 * n; }), {{3, size_t(2 * i.E)}}};
+             2 * i.E, 3 * i.E, i.F + i.V, remap(i.D, [](uint32_t n) { return 2 * n; }), {{3, size_t(2 * i.E)}}};
          add(x.degrees, i.Val);
          return x;
        }});
@@ -169,7 +169,7 @@ std::vector<Scheme> schemes() {
                [](const Mesh& m) { return face_copy(in_of(m)); }, 3});
   s.push_back({"doo-sabin-bc", doo_sabin_bc, [](const Mesh& m) {  // 4.30
                  const In i = in_of(m);
-                 Expected x{4 * i.E, 7 * i.E, i.F + i.V + 2 * i.E, map_keys(i.D, [](uint32_t n) { return 2 * n; }), {}};
+                 Expected x{4 * i.E, 7 * i.E, i.F + i.V + 2 * i.E, remap(i.D, [](uint32_t n) { return 2 * n; }), {}};
                  add(x.degrees, 4, size_t(2 * i.E));
                  add(x.degrees, i.Val);
                  // Points of the midpoints' (removed) 2-gon vertex faces lose an edge.
@@ -181,15 +181,15 @@ std::vector<Scheme> schemes() {
       {"doo-sabin-bc-new", [](const Mesh& m) { return doo_sabin_bc_new(m); },
        [](const Mesh& m) {  // 4.31: inner 2n_f-gons, two pentagons per edge
          const In i = in_of(m);
-         Expected x{i.V + 4 * i.E, 7 * i.E, i.F + 2 * i.E, map_keys(i.D, [](uint32_t n) { return 2 * n; }), i.Val};
+         Expected x{i.V + 4 * i.E, 7 * i.E, i.F + 2 * i.E, remap(i.D, [](uint32_t n) { return 2 * n; }), i.Val};
          add(x.degrees, 5, size_t(2 * i.E));
          add(x.valences, 3, size_t(4 * i.E));
          return x;
        }});
   s.push_back({"dome", [](const Mesh& m) { return dome(m); }, [](const Mesh& m) {  // 4.32
                  const In i = in_of(m);
-                 Expected x{i.V + 59 * i.E, 116 * i.E, i.F + 56 * i.E, map_keys(i.D, [](uint32_t n) { return 4 * n; }),
-                            map_keys(i.Val, [](uint32_t d) { return 2 * d; })};
+                 Expected x{i.V + 59 * i.E, 116 * i.E, i.F + 56 * i.E, remap(i.D, [](uint32_t n) { return 4 * n; }),
+                            remap(i.Val, [](uint32_t d) { return 2 * d; })};
                  add(x.degrees, 4, size_t(56 * i.E));
                  // Edge-split points and rings 1..6 have valence 4, the cap ring 3.
                  add(x.valences, 4, size_t(3 * i.E + 6 * 4 * 2 * i.E));
@@ -199,11 +199,7 @@ std::vector<Scheme> schemes() {
   return s;
 }
 
-struct Fixture {
-  std::string name;
-  Mesh mesh;
-};
-std::vector<Fixture> fixtures() {
+std::vector<NamedMesh> fixtures() {
   return {
       {"cube", cube_mesh()},     {"tetrahedron", tetrahedron_mesh()},         {"torus", torus_mesh()},
       {"genus3", genus3_mesh()}, {"hexagonal prism", hexagonal_prism_mesh()}, {"cube with a 2-gon", digon_cube_mesh()}};
@@ -219,7 +215,7 @@ TEST(Fixtures, NewMeshesHaveTheirShape) {
 
 TEST(Schemes, ExactShapeOnEveryFixture) {
   for (const Scheme& s : schemes())
-    for (const Fixture& fx : fixtures()) {
+    for (const NamedMesh& fx : fixtures()) {
       const std::string what = s.name + " on " + fx.name;
       const Mesh before = fx.mesh;
       if (has_degree_below(fx.mesh, s.min_degree)) {
@@ -233,7 +229,7 @@ TEST(Schemes, ExactShapeOnEveryFixture) {
 }
 
 TEST(Schemes, ConversionsProduceWhatTheyPromise) {
-  for (const Fixture& fx : fixtures()) {
+  for (const NamedMesh& fx : fixtures()) {
     SCOPED_TRACE(fx.name);
     auto all_degrees = [](const Mesh& m, uint32_t d) {
       for (FaceId f : m.faces())
@@ -302,7 +298,7 @@ TEST(Schemes, CatmullClarkTwiceOnTheCube) {
 // schemes that stop growing, such as triangulate on a triangle mesh, stop after three).
 TEST(Schemes, IteratedStaysValidAndExact) {
   for (const Scheme& s : schemes()) {
-    for (const Fixture& fx : {Fixture{"cube", cube_mesh()}, Fixture{"genus3", genus3_mesh()}}) {
+    for (const NamedMesh& fx : {NamedMesh{"cube", cube_mesh()}, NamedMesh{"genus3", genus3_mesh()}}) {
       Mesh m = fx.mesh;
       int level = 0;
       size_t largest = m.num_faces();
