@@ -9,4 +9,5 @@ topmod_test(render_tests
     face_triangulation_test.cpp
     labels_test.cpp
     texture_image_test.cpp
+    display_features_test.cpp
   LIBS topmod_render_offscreen topmod_ops)
