@@ -10,9 +10,9 @@ namespace topmod {
 
 namespace {
 // In the order of MeshDelta::visit, for error messages.
-constexpr const char* kArrayNames[] = {"corner",        "face",          "vertex-corner", "position",
-                                       "texcoord",      "normal",        "face-material", "face-boundary",
-                                       "free-vertex",   "free-face",     "free-corner"};
+constexpr const char* kArrayNames[] = {"corner",      "face",      "vertex-corner", "position",
+                                       "texcoord",    "normal",    "face-material", "face-boundary",
+                                       "free-vertex", "free-face", "free-corner"};
 // Makes room for n elements the way push_back does (doubling), so a copy that follows a
 // growing mesh one step at a time reallocates now and then, not on every step.
 template <class T>
@@ -43,14 +43,13 @@ void MeshDelta::views(const Mesh& m, View (&out)[kArrays]) {
     // Byte copies are exact copies only for these; padding would make memcmp see
     // differences that operator== does not (none of the records has any).
     static_assert(std::is_trivially_copyable_v<T> &&
-                  (std::has_unique_object_representations_v<T> || std::is_same_v<T, Vec3> ||
-                   std::is_same_v<T, Vec2>));
+                  (std::has_unique_object_representations_v<T> || std::is_same_v<T, Vec3> || std::is_same_v<T, Vec2>));
     out[k++] = {reinterpret_cast<const unsigned char*>(v.data()), v.size() * sizeof(T)};
   });
 }
 
 MeshDelta::Scalars MeshDelta::scalars_of(const Mesh& m) {
-  return {m.has_texcoords_, m.has_normals_, m.num_vertices_, m.num_edges_,
+  return {m.has_texcoords_, m.has_normals_, m.num_vertices_,  m.num_edges_,
           m.num_faces_,     m.num_corners_, m.material_names_};
 }
 

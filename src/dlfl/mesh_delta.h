@@ -87,14 +87,20 @@ class MeshDelta {
     size_t size = 0;
     Buffer() = default;
     explicit Buffer(size_t n) : data(n ? new unsigned char[n] : nullptr), size(n) {}
-    Buffer(const unsigned char* from, size_t n) : Buffer(n) { if (n) std::memcpy(data.get(), from, n); }
+    Buffer(const unsigned char* from, size_t n) : Buffer(n) {
+      if (n) std::memcpy(data.get(), from, n);
+    }
     Buffer(const Buffer& o) : Buffer(o.data.get(), o.size) {}
     Buffer(Buffer&&) noexcept = default;
-    Buffer& operator=(Buffer o) noexcept { data = std::move(o.data); size = o.size; return *this; }
+    Buffer& operator=(Buffer o) noexcept {
+      data = std::move(o.data);
+      size = o.size;
+      return *this;
+    }
   };
   struct ArrayDelta {
-    size_t size_now = 0;    // byte size in the state apply() starts from
-    size_t size_other = 0;  // byte size in the state apply() leads to
+    size_t size_now = 0;         // byte size in the state apply() starts from
+    size_t size_other = 0;       // byte size in the state apply() leads to
     std::vector<uint64_t> runs;  // offset, length, offset, length, ... (ascending, disjoint)
     Buffer bytes;                // the other state's bytes of the runs, back to back
     Buffer tail;                 // the other state's bytes in [min of the sizes, size_other)

@@ -40,7 +40,9 @@ std::string random_change(Mesh& m, std::mt19937& rng) {
     return "delete-edge";
   }
   switch (kind) {
-    case 10: m.create_vertex({double(rng() % 7), 0.5, -1}); return "create-vertex";
+    case 10:
+      m.create_vertex({double(rng() % 7), 0.5, -1});
+      return "create-vertex";
     case 11:
       for (VertexId v : m.vertices())
         if (m.is_point_sphere(v)) {
@@ -48,7 +50,9 @@ std::string random_change(Mesh& m, std::mt19937& rng) {
           return "delete-vertex";
         }
       return "none";
-    case 12: m.set_position(random_live<VertexId>(m, rng, m.vertex_capacity()), {0.25, double(rng() % 9), 3}); return "move";
+    case 12:
+      m.set_position(random_live<VertexId>(m, rng, m.vertex_capacity()), {0.25, double(rng() % 9), 3});
+      return "move";
     case 13:
       if (m.has_texcoords()) {
         if (rng() % 3 == 0) {
@@ -69,8 +73,12 @@ std::string random_change(Mesh& m, std::mt19937& rng) {
       m.set_material(random_live<FaceId>(m, rng, m.face_capacity()), mat);
       return "material";
     }
-    case 16: m.set_boundary(random_live<FaceId>(m, rng, m.face_capacity()), rng() % 2 == 0); return "boundary";
-    case 17: m.set_first_corner(random_live<CornerId>(m, rng, m.corner_capacity())); return "reorder";
+    case 16:
+      m.set_boundary(random_live<FaceId>(m, rng, m.face_capacity()), rng() % 2 == 0);
+      return "boundary";
+    case 17:
+      m.set_first_corner(random_live<CornerId>(m, rng, m.corner_capacity()));
+      return "reorder";
     case 18:
       if (rng() % 3 != 0) return "none";
       m.compact();  // shrinks every array and empties the free lists
@@ -115,7 +123,7 @@ TEST(MeshDelta, RandomSequencesUndoToTheStartAndRedoToTheEnd) {
     Mesh m = torus_mesh(6, 5);
     std::mt19937 rng(seed);
     std::vector<Mesh> states{m};
-    Mesh shadow = m;  // follows m through record() and copy_changes()
+    Mesh shadow = m;                // follows m through record() and copy_changes()
     std::vector<MeshDelta> deltas;  // deltas[i] takes states[i + 1] to states[i]
     std::vector<std::string> names;
     int compacts = 0, texcoord_toggles = 0;
@@ -174,7 +182,8 @@ TEST(MeshDelta, ALocalEditCostsWhatItTouchedNotTheMesh) {
   // Turned around, the delta holds the appended slots of `after`: 2 corner records,
   // 1 face record, at least.
   EXPECT_GE(d.changed_bytes(), 2 * sizeof(Mesh::CornerRecord) + sizeof(Mesh::FaceRecord));
-  EXPECT_LE(d.changed_bytes(), 10 * 2 * MeshDelta::kLineBytes + 2 * sizeof(Mesh::CornerRecord) + sizeof(Mesh::FaceRecord));
+  EXPECT_LE(d.changed_bytes(),
+            10 * 2 * MeshDelta::kLineBytes + 2 * sizeof(Mesh::CornerRecord) + sizeof(Mesh::FaceRecord));
 }
 
 TEST(MeshDelta, EnablingTexcoordsHoldsTheNewArrayOnlyOnTheWayForward) {
