@@ -9,7 +9,7 @@
 // differing byte, and keeps `from`'s bytes of those runs, `from`'s tail where its array is
 // longer, the array sizes, the counters and the material names.
 //
-//     from:  [....AAAA..........BB......]          delta: runs (8, "AAAA"), (22, "BB"),
+//     from:  [....AAAA..........BB......]          delta: runs (4, "AAAA"), (18, "BB"),
 //     to:    [....aaaa..........bb......cc]                sizes 26 <-> 28, no tail
 //
 // apply(mesh) takes a mesh equal to `to` back to `from` by swapping the kept bytes with
