@@ -26,6 +26,7 @@
 #include "dlfl/validate.h"
 #include "io/mesh_io.h"
 #include "render/offscreen.h"  // --render
+#include "render/texture_image.h"  // --render --mode textured
 #include "texture/cli_texture.h"  // --texture, --synthesize-tiles
 
 namespace topmod {
@@ -49,6 +50,8 @@ const char* const kUsage =
     "  --list-ops            list every operator with its parameters; --json for JSON\n"
     "  --render OUT.png      draw the result off screen (OSMesa) into a PNG, with\n"
     "     [--view front|back|left|right|side|top|bottom|iso] [--size WxH] [--mode smooth|flat|wire|textured]\n"
+    "     [--ids]  (textured: the image of --texture, of the output, or of INPUT's .mtl map_Kd;\n"
+    "               --ids: vertex, edge and face numbers drawn as labels)\n"
     "  --texture IMAGE       the image the output's texture coordinates use (.obj: map_Kd of a .mtl\n"
     "                        written beside it; .gltf: referred to; .glb: embedded); after tile-texture\n"
     "                        without --texture, an atlas is made beside the output (OUTPUT_atlas.png)\n"
@@ -78,6 +81,7 @@ struct Options {
   bool ascii = false;
   // --render and its options (the off-screen renderer of src/render).
   std::string render, render_view, render_size, render_mode;
+  bool render_ids = false;
 };
 
 // One entry per flag: a new flag (say --render) is one more entry here and one more
@@ -122,6 +126,7 @@ const std::vector<Flag>& flags() {
       {{"--view"}, "VIEW", [](Options& o, const std::string& v) { o.render_view = v; }},
       {{"--size"}, "WxH", [](Options& o, const std::string& v) { o.render_size = v; }},
       {{"--mode"}, "MODE", [](Options& o, const std::string& v) { o.render_mode = v; }},
+      {{"--ids"}, nullptr, [](Options& o, const std::string&) { o.render_ids = true; }},
   };
   return table;
 }
@@ -352,6 +357,7 @@ int run(int argc, char** argv) {
 
   Timings timings;
   Mesh mesh;
+  std::string input_mtllib;  // for --render --mode textured
 
   // The source: a file, a primitive or nothing (an empty mesh).
   auto t0 = Clock::now();
@@ -362,6 +368,7 @@ int run(int argc, char** argv) {
       ReadResult r = read_mesh(opt.input, ro);
       warn(r.warnings);
       mesh = std::move(r.mesh);
+      input_mtllib = r.mtllib;
     } catch (const Error& e) {
       // IoError, or anything else a reader lets through: the file is bad.
       throw UsageError(e.what());
@@ -392,12 +399,14 @@ int run(int argc, char** argv) {
     timings.ops.push_back(ms_since(t0));
   }
 
+  std::string output_image;  // the image the written output refers to, if any
   if (!opt.output.empty()) {
     t0 = Clock::now();
     try {
       WriteOptions wo;
       wo.ascii = opt.ascii;
       wo.texture_image = texturing.image_for(opt.output, opt.texture, mesh);  // may write an atlas
+      output_image = wo.texture_image;
       warn(write_mesh(opt.output, mesh, wo));
     } catch (const Error& e) {
       throw UsageError(e.what());
@@ -408,12 +417,32 @@ int run(int argc, char** argv) {
   // ---- off-screen rendering of the result ----
   if (!opt.render.empty()) {
     try {
-      render_to_png(mesh, parse_render_options(opt.render_view, opt.render_size, opt.render_mode), opt.render);
+      RenderOptions ro = parse_render_options(opt.render_view, opt.render_size, opt.render_mode);
+      ro.style.show_ids = opt.render_ids;
+      if (ro.style.mode == ShadeMode::Textured) {
+        // The image: --texture, else the one the output refers to (relative to its
+        // folder), else INPUT's material library; without one, a checker and a note.
+        const size_t slash = opt.output.find_last_of('/');
+        std::string image = opt.texture;
+        if (image.empty() && !output_image.empty())
+          image = output_image[0] == '/' || slash == std::string::npos ? output_image
+                                                                       : opt.output.substr(0, slash + 1) + output_image;
+        if (!image.empty()) {
+          ro.style.texture = std::make_shared<const Image>(read_texture_image(image));
+        } else {
+          MeshTexture t;
+          if (!opt.input.empty()) t = load_mesh_texture(mesh, opt.input, input_mtllib);
+          else t.message = "textured display: no image (give --texture IMAGE); showing a checker pattern instead";
+          ro.style.texture = t.image;
+          if (!t.image) std::cerr << "topmod-cli: " << t.message << "\n";
+        }
+      }
+      render_to_png(mesh, ro, opt.render);
     } catch (const Error& e) {
       throw UsageError(e.what());
     }
-  } else if (!opt.render_view.empty() || !opt.render_size.empty() || !opt.render_mode.empty()) {
-    throw UsageError("--view, --size and --mode go with --render OUT.png");
+  } else if (!opt.render_view.empty() || !opt.render_size.empty() || !opt.render_mode.empty() || opt.render_ids) {
+    throw UsageError("--view, --size, --mode and --ids go with --render OUT.png");
   }
 
   if (opt.stats) std::cout << stats_json(mesh, opt.time ? &timings : nullptr, "", 0);

@@ -11,6 +11,8 @@
 
 #include "app/operator_table.h"
 #include "cli/json_value.h"
+#include "render/labels.h"    // the default label colours (header only)
+#include "texture/image.h"    // reading --render's PNG back
 
 namespace topmod::testing {
 namespace {
@@ -586,6 +588,84 @@ TEST_F(Cli, ListOpsNamesEveryOperator) {
     EXPECT_EQ(n["min"].integer(), 1);
     EXPECT_EQ(n["max"].integer(), 64);
   }
+}
+
+// ---- --render --mode textured and --ids ----
+
+// The cube with per-corner texture coordinates and a material whose map_Kd is a solid
+// PNG of `rgb`, written beside it.
+void write_textured_cube(const std::string& dir, const std::string& mtl_line, const uint8_t rgb[3]) {
+  RgbaImage img(8, 8);
+  for (size_t i = 0; i < img.rgba.size(); i += 4) {
+    img.rgba[i] = rgb[0];
+    img.rgba[i + 1] = rgb[1];
+    img.rgba[i + 2] = rgb[2];
+    img.rgba[i + 3] = 255;
+  }
+  write_image(dir + "/skin.png", img);
+  std::ofstream(dir + "/skin.mtl") << "newmtl skin\nKd 1 1 1\nmap_Kd skin.png\n";
+  std::ofstream obj(dir + "/cube.obj");
+  obj << mtl_line << "v 1 1 1\nv 1 1 -1\nv -1 1 -1\nv -1 1 1\nv 1 -1 1\nv 1 -1 -1\nv -1 -1 -1\nv -1 -1 1\n"
+      << "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl skin\n";
+  for (const auto& f : kCubeFaces) {
+    obj << "f";
+    for (int k = 0; k < 4; ++k) obj << " " << f[size_t(k)] + 1 << "/" << k + 1;
+    obj << "\n";
+  }
+}
+
+TEST_F(Cli, RenderTexturedSamplesTheInputsMaterialImage) {
+  const uint8_t rgb[3] = {200, 60, 30};
+  write_textured_cube(dir_, "mtllib skin.mtl\n", rgb);
+  const std::string png = path("shot.png");
+  Result r = run("'" + path("cube.obj") + "' --render '" + png + "' --view front --size 200x160 --mode textured");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const RgbaImage shot = read_image(png);
+  ASSERT_EQ(shot.width, 200);
+  // The middle of the front face: the image's colour times the face's lighting, one
+  // factor on all channels (plus a small grey specular): red far above green above blue.
+  const uint8_t* p = shot.pixel(100, 80);
+  EXPECT_GT(p[0], 150);
+  EXPECT_NEAR(double(p[1] - p[2]), (60 - 30) * p[0] / 200.0, 12) << int(p[0]) << " " << int(p[1]) << " " << int(p[2]);
+  EXPECT_NEAR(double(p[0] - p[1]), (200 - 60) * p[0] / 200.0, 25);
+
+  // Without a material library: a checker pattern, and a note that says why.
+  write_textured_cube(dir_, "", rgb);
+  r = run("'" + path("cube.obj") + "' --render '" + png + "' --view front --size 200x160 --mode textured");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("no material library"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("checker"), std::string::npos) << r.err;
+  const uint8_t* q = read_image(png).pixel(100, 80);
+  EXPECT_LT(std::abs(int(q[0]) - int(q[2])), 30);  // greyish: the face colour, not the image's
+
+  // --texture names the image outright; an unreadable one is a usage error naming it.
+  r = run("'" + path("cube.obj") + "' --render '" + png + "' --mode textured --texture '" + path("none.png") + "'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find(path("none.png")), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, RenderIdsDrawsElementNumbers) {
+  const std::string on = path("ids.png"), off = path("plain.png");
+  ASSERT_EQ(run(cube() + " --render '" + on + "' --view front --size 200x160 --ids").code, 0);
+  ASSERT_EQ(run(cube() + " --render '" + off + "' --view front --size 200x160").code, 0);
+  const glm::vec3 face = LabelColors{}.face * 255.0f;
+  auto label_pixels = [&](const RgbaImage& img) {
+    int n = 0;
+    for (int y = 68; y < 92; ++y)
+      for (int x = 88; x < 112; ++x) {
+        const uint8_t* p = img.pixel(x, y);
+        n += std::abs(p[0] - face.r) <= 4 && std::abs(p[1] - face.g) <= 4 && std::abs(p[2] - face.b) <= 4;
+      }
+    return n;
+  };
+  // The front face's number at the image centre: at least 7 font pixels of 2 x 2.
+  EXPECT_GE(label_pixels(read_image(on)), 28);
+  EXPECT_EQ(label_pixels(read_image(off)), 0);
+  // --ids belongs to --render.
+  Result r = run(cube() + " --ids");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--ids"), std::string::npos) << r.err;
 }
 
 }  // namespace
