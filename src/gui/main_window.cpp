@@ -395,6 +395,9 @@ bool MainWindow::open_file(const std::string& path) {
       }
       view_->set_style(style_);
       set_message("opened " + path + note);
+      if (trace())
+        std::fprintf(stderr, "opened %s V=%zu E=%zu F=%zu\n", path.c_str(), doc_.mesh().num_vertices(),
+                     doc_.mesh().num_edges(), doc_.mesh().num_faces());
     } catch (const Error& e) {
       set_message(e.what(), true);
       std::fprintf(stderr, "topmod: %s\n", e.what());

@@ -17,3 +17,16 @@ if(TARGET topmod AND TARGET topmod-cli)
     set_tests_properties(${test_name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS gui)
   endforeach()
 endif()
+
+# Drag and drop end to end: a small XDND source (xdotool cannot drop) drops URIs on the
+# window. Needs Xlib, which FLTK links anyway.
+find_package(X11)
+if(TARGET topmod AND TARGET topmod-cli AND X11_FOUND)
+  add_executable(xdnd_drop xdnd_drop.c)
+  target_include_directories(xdnd_drop SYSTEM PRIVATE ${X11_INCLUDE_DIR})
+  target_link_libraries(xdnd_drop PRIVATE ${X11_LIBRARIES})
+  add_dependencies(topmod xdnd_drop)
+  add_test(NAME gui_drop
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/drop.sh $<TARGET_FILE:topmod> $<TARGET_FILE:topmod-cli> $<TARGET_FILE:xdnd_drop>)
+  set_tests_properties(gui_drop PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS gui)
+endif()

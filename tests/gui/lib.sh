@@ -24,7 +24,11 @@ gui_setup() {
   xvfb_pid=$!
   display=""
   for _ in $(seq 200); do
-    if [ -s "$work/display" ] && grep -q "^[0-9][0-9]*$" "$work/display"; then display=":$(cat "$work/display")"; break; fi
+    if [ -s "$work/display" ] && grep -q "^[0-9][0-9]*$" "$work/display" &&
+       DISPLAY=":$(cat "$work/display")" xdotool getdisplaygeometry >/dev/null 2>&1; then
+      display=":$(cat "$work/display")"
+      break
+    fi
     kill -0 "$xvfb_pid" 2>/dev/null || break
     sleep 0.1
   done
