@@ -16,46 +16,40 @@ namespace topmod {
 
 namespace {
 
-ParamSpec num(std::string name, ParamType t, std::string desc, std::string def, double lo, double hi) {
-  ParamSpec p;
-  p.name = std::move(name);
-  p.type = t;
-  p.description = std::move(desc);
-  p.default_value = std::move(def);
-  p.min = lo;
-  p.max = hi;
-  return p;
+using Run = std::function<OperatorResult(Mesh&, const ParamValues&, const OperatorContext&)>;
+
+// Shorthands for the tables below: registry.h's ranged() and param() with the type
+// in the name.
+ParamSpec dbl(const std::string& name, const std::string& desc, const std::string& def, double lo, double hi) {
+  return ranged(name, ParamType::Double, desc, def, lo, hi);
 }
-ParamSpec dbl(std::string name, std::string desc, std::string def, double lo, double hi) {
-  return num(std::move(name), ParamType::Double, std::move(desc), std::move(def), lo, hi);
+ParamSpec integer(const std::string& name, const std::string& desc, const std::string& def, double lo, double hi) {
+  return ranged(name, ParamType::Int, desc, def, lo, hi);
 }
-ParamSpec integer(std::string name, std::string desc, std::string def, double lo, double hi) {
-  return num(std::move(name), ParamType::Int, std::move(desc), std::move(def), lo, hi);
+ParamSpec flag(const std::string& name, const std::string& desc, const std::string& def) {
+  return param(name, ParamType::Bool, desc, def);
 }
-ParamSpec flag(std::string name, std::string desc, std::string def) {
-  ParamSpec p;
-  p.name = std::move(name);
-  p.type = ParamType::Bool;
-  p.description = std::move(desc);
-  p.default_value = std::move(def);
-  return p;
+
+// An entry of the "High genus" category.
+OperatorSpec spec(std::string name, std::string desc, std::vector<ParamSpec> params, Run run) {
+  OperatorSpec s;
+  s.name = std::move(name);
+  s.category = "High genus";
+  s.description = std::move(desc);
+  s.params = std::move(params);
+  s.run = std::move(run);
+  return s;
 }
-ParamSpec corner(std::string name, std::string face_key, std::string desc) {
-  ParamSpec p;
-  p.name = std::move(name);
-  p.type = ParamType::Corner;
-  p.face_key = std::move(face_key);
-  p.description = std::move(desc);
-  p.required = true;
-  return p;
+
+std::vector<ParamSpec> joined(std::vector<ParamSpec> a, const std::vector<ParamSpec>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
 }
-ParamSpec element(std::string name, ParamType t, std::string desc, bool required) {
-  ParamSpec p;
-  p.name = std::move(name);
-  p.type = t;
-  p.description = std::move(desc);
-  p.required = required;
-  return p;
+
+// The two picked corners every corner-matched handle starts from.
+std::vector<ParamSpec> handle_corners() {
+  return {corner_param("c1", "f1", "a corner of the first face"),
+          corner_param("c2", "f2", "a corner of the second face")};
 }
 
 std::vector<ParamSpec> scherk_params() {
@@ -112,272 +106,208 @@ std::vector<FaceId> punch_list(const Mesh& m, const ParamValues& v) {
 }  // namespace
 
 void register_highgenus_operators(Registry& reg) {
-  const std::string cat = "High genus";
-  {
-    OperatorSpec s;
-    s.name = "create-torus";
-    s.category = cat;
-    s.description = "A torus of S bridged cross-sections, with twists, triangulation or Scherk-Collins holes";
-    s.creates_mesh = true;
-    s.params = {integer("segments", "cross-sections round the core circle", "8", 3, 100),
-                dbl("radius", "radius of the core circle", "4", 0.01, 10),
-                integer("section-vertices", "vertices of each cross-section", "8", 3, 64),
-                dbl("section-radius", "radius of the cross-section", "2", 0.1, 5),
-                dbl("rotation", "rotation of the cross-section (degrees)", "0", 0, 360),
-                integer("twists", "full twists", "0", 0, 10),
-                integer("partial-twists", "partial twists in steps of 1/m turn (0..m-1)", "0", 0, 63),
-                flag("triangulate", "split every quad into two triangles", "false")};
-    for (auto& p : scherk_params()) s.params.push_back(p);
-    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-      CreateTorusParams p;
-      p.segments = int(v.get_int("segments"));
-      p.radius = v.get_double("radius");
-      p.section_vertices = int(v.get_int("section-vertices"));
-      p.section_radius = v.get_double("section-radius");
-      p.rotation_degrees = v.get_double("rotation");
-      p.twists = int(v.get_int("twists"));
-      p.partial_twists = int(v.get_int("partial-twists"));
-      p.triangulate = v.get_bool("triangulate");
-      p.scherk_collins = v.get_bool("scherk-collins");
-      p.scherk = scherk_values(v);
-      auto t = create_torus(p);
-      m = std::move(t.mesh);
-      return genus_message(m, "torus");
-    };
-    reg.add(std::move(s));
-  }
-  auto pinch_params = [](double center_lo) {
-    return std::vector<ParamSpec>{integer("segments", "bands of the handle", "10", 1, 100),
-                                  dbl("pinch", "scale of the ring at the pinch centre", "1", -1, 10),
-                                  dbl("pinch-center", "where along the handle the pinch is", "0.5", center_lo, 1),
-                                  dbl("pinch-width", "exponent of the pinch profile", "1", 0.001, 10)};
-  };
-  {
-    OperatorSpec s;
-    s.name = "add-handle";
-    s.category = cat;
-    s.description = "A straight handle between two faces; the picked corners fix the correspondence";
-    s.params = {corner("c1", "f1", "a corner of the first face"), corner("c2", "f2", "a corner of the second face")};
-    for (auto& p : pinch_params(0.1)) s.params.push_back(p);
-    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-      HandleParams p;
-      p.segments = int(v.get_int("segments"));
-      p.pinch = v.get_double("pinch");
-      p.pinch_center = v.get_double("pinch-center");
-      p.pinch_width = v.get_double("pinch-width");
-      return handle_result(m, add_handle(m, v.get_corner("c1").corner, v.get_corner("c2").corner, p));
-    };
-    reg.add(std::move(s));
-  }
-  {
-    OperatorSpec s;
-    s.name = "add-handle-closest";
-    s.category = cat;
-    s.description = "A straight handle between two faces, matched at their closest corners";
-    s.params = {element("f1", ParamType::Face, "the first face", true), element("f2", ParamType::Face, "the second face", true),
-                integer("segments", "bands of the handle", "10", 1, 100)};
-    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-      ClosestHandleParams p;
-      p.segments = int(v.get_int("segments"));
-      return handle_result(m, add_handle_closest(m, v.get_face("f1"), v.get_face("f2"), p));
-    };
-    reg.add(std::move(s));
-  }
-  {
-    OperatorSpec s;
-    s.name = "add-handle-hermite";
-    s.category = cat;
-    s.description = "A curved handle along a Hermite curve, the faces' shapes interpolated";
-    s.params = {corner("c1", "f1", "a corner of the first face"),
-                corner("c2", "f2", "a corner of the second face"),
-                integer("segments", "bands of the handle", "10", 1, 100),
-                dbl("weight1", "tangent length at the first face", "25", -100, 100),
-                dbl("weight2", "tangent length at the second face (when not symmetric)", "25", -100, 100),
-                flag("symmetric", "use weight1 at both ends", "true"),
-                integer("extra-twists", "full turns of the correspondence", "0", 0, 100),
-                dbl("pinch", "scale of the ring at the pinch centre", "1", -1, 10),
-                dbl("pinch-center", "where along the handle the pinch is", "0.5", 0.001, 0.999),
-                dbl("bubble", "exponent of the pinch profile", "1", 0.001, 10),
-                flag("triangulate", "triangulate the bands", "false"),
-                dbl("normal-twist", "turns the end directions toward or away from each other", "0", -1, 1),
-                dbl("bend-angle", "faces pointing away from each other: angle the ends bend by (degrees)", "60", 0.001, 89.999)};
-    ParamSpec bend = element("bend-direction", ParamType::Vec3, "faces pointing away from each other: direction to bend toward", false);
-    s.params.push_back(bend);
-    for (auto& p : scherk_params()) s.params.push_back(p);
-    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-      HermiteHandleParams p;
-      p.segments = int(v.get_int("segments"));
-      p.weight1 = v.get_double("weight1");
-      p.weight2 = v.get_double("weight2");
-      p.symmetric = v.get_bool("symmetric");
-      p.extra_twists = int(v.get_int("extra-twists"));
-      p.pinch = v.get_double("pinch");
-      p.pinch_center = v.get_double("pinch-center");
-      p.bubble = v.get_double("bubble");
-      p.triangulate = v.get_bool("triangulate");
-      p.normal_twist = v.get_double("normal-twist");
-      p.bend_angle = v.get_double("bend-angle");
-      if (v.given("bend-direction")) p.bend_direction = v.get_vec3("bend-direction");
-      p.scherk_collins = v.get_bool("scherk-collins");
-      p.scherk = scherk_values(v);
-      return handle_result(m, add_handle_hermite(m, v.get_corner("c1").corner, v.get_corner("c2").corner, p));
-    };
-    reg.add(std::move(s));
-  }
-  {
-    OperatorSpec s;
-    s.name = "add-handle-bezier";
-    s.category = cat;
-    s.description = "A curved handle where every vertex pair follows its own cubic curve (equal degrees)";
-    s.params = {corner("c1", "f1", "a corner of the first face"), corner("c2", "f2", "a corner of the second face"),
-                integer("segments", "bands of the handle", "10", 1, 100),
-                dbl("weight1", "tangent length at the first face", "25", -100, 100),
-                dbl("weight2", "tangent length at the second face", "25", -100, 100)};
-    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-      BezierHandleParams p;
-      p.segments = int(v.get_int("segments"));
-      p.weight1 = v.get_double("weight1");
-      p.weight2 = v.get_double("weight2");
-      return handle_result(m, add_handle_bezier(m, v.get_corner("c1").corner, v.get_corner("c2").corner, p));
-    };
-    reg.add(std::move(s));
-  }
+  OperatorSpec torus =
+      spec("create-torus", "A torus of S bridged cross-sections, with twists, triangulation or Scherk-Collins holes",
+           joined({integer("segments", "cross-sections round the core circle", "8", 3, 100),
+                   dbl("radius", "radius of the core circle", "4", 0.01, 10),
+                   integer("section-vertices", "vertices of each cross-section", "8", 3, 64),
+                   dbl("section-radius", "radius of the cross-section", "2", 0.1, 5),
+                   dbl("rotation", "rotation of the cross-section (degrees)", "0", 0, 360),
+                   integer("twists", "full twists", "0", 0, 10),
+                   integer("partial-twists", "partial twists in steps of 1/m turn (0..m-1)", "0", 0, 63),
+                   flag("triangulate", "split every quad into two triangles", "false")},
+                  scherk_params()),
+           [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+             CreateTorusParams p;
+             p.segments = int(v.get_int("segments"));
+             p.radius = v.get_double("radius");
+             p.section_vertices = int(v.get_int("section-vertices"));
+             p.section_radius = v.get_double("section-radius");
+             p.rotation_degrees = v.get_double("rotation");
+             p.twists = int(v.get_int("twists"));
+             p.partial_twists = int(v.get_int("partial-twists"));
+             p.triangulate = v.get_bool("triangulate");
+             p.scherk_collins = v.get_bool("scherk-collins");
+             p.scherk = scherk_values(v);
+             auto t = create_torus(p);
+             m = std::move(t.mesh);
+             return genus_message(m, "torus");
+           });
+  torus.creates_mesh = true;
+  reg.add(std::move(torus));
+
+  const ParamSpec segments = integer("segments", "bands of the handle", "10", 1, 100);
+  const ParamSpec pinch = dbl("pinch", "scale of the ring at the pinch centre", "1", -1, 10);
+  const ParamSpec weight1 = dbl("weight1", "tangent length at the first face", "25", -100, 100);
+  reg.add(spec("add-handle", "A straight handle between two faces; the picked corners fix the correspondence",
+               joined(handle_corners(),
+                      {segments, pinch, dbl("pinch-center", "where along the handle the pinch is", "0.5", 0.1, 1),
+                       dbl("pinch-width", "exponent of the pinch profile", "1", 0.001, 10)}),
+               [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+                 HandleParams p;
+                 p.segments = int(v.get_int("segments"));
+                 p.pinch = v.get_double("pinch");
+                 p.pinch_center = v.get_double("pinch-center");
+                 p.pinch_width = v.get_double("pinch-width");
+                 return handle_result(m, add_handle(m, v.get_corner("c1").corner, v.get_corner("c2").corner, p));
+               }));
+  reg.add(spec("add-handle-closest", "A straight handle between two faces, matched at their closest corners",
+               {param("f1", ParamType::Face, "the first face", "", true),
+                param("f2", ParamType::Face, "the second face", "", true), segments},
+               [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+                 ClosestHandleParams p;
+                 p.segments = int(v.get_int("segments"));
+                 return handle_result(m, add_handle_closest(m, v.get_face("f1"), v.get_face("f2"), p));
+               }));
+  reg.add(
+      spec("add-handle-hermite", "A curved handle along a Hermite curve, the faces' shapes interpolated",
+           joined(joined(handle_corners(),
+                         {segments, weight1,
+                          dbl("weight2", "tangent length at the second face (when not symmetric)", "25", -100, 100),
+                          flag("symmetric", "use weight1 at both ends", "true"),
+                          integer("extra-twists", "full turns of the correspondence", "0", 0, 100), pinch,
+                          dbl("pinch-center", "where along the handle the pinch is", "0.5", 0.001, 0.999),
+                          dbl("bubble", "exponent of the pinch profile", "1", 0.001, 10),
+                          flag("triangulate", "triangulate the bands", "false"),
+                          dbl("normal-twist", "turns the end directions toward or away from each other", "0", -1, 1),
+                          dbl("bend-angle", "faces pointing away from each other: angle the ends bend by (degrees)",
+                              "60", 0.001, 89.999),
+                          param("bend-direction", ParamType::Vec3,
+                                "faces pointing away from each other: direction to bend toward")}),
+                  scherk_params()),
+           [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+             HermiteHandleParams p;
+             p.segments = int(v.get_int("segments"));
+             p.weight1 = v.get_double("weight1");
+             p.weight2 = v.get_double("weight2");
+             p.symmetric = v.get_bool("symmetric");
+             p.extra_twists = int(v.get_int("extra-twists"));
+             p.pinch = v.get_double("pinch");
+             p.pinch_center = v.get_double("pinch-center");
+             p.bubble = v.get_double("bubble");
+             p.triangulate = v.get_bool("triangulate");
+             p.normal_twist = v.get_double("normal-twist");
+             p.bend_angle = v.get_double("bend-angle");
+             if (v.given("bend-direction")) p.bend_direction = v.get_vec3("bend-direction");
+             p.scherk_collins = v.get_bool("scherk-collins");
+             p.scherk = scherk_values(v);
+             return handle_result(m, add_handle_hermite(m, v.get_corner("c1").corner, v.get_corner("c2").corner, p));
+           }));
+  reg.add(spec("add-handle-bezier",
+               "A curved handle where every vertex pair follows its own cubic curve (equal degrees)",
+               joined(handle_corners(),
+                      {segments, weight1, dbl("weight2", "tangent length at the second face", "25", -100, 100)}),
+               [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+                 BezierHandleParams p;
+                 p.segments = int(v.get_int("segments"));
+                 p.weight1 = v.get_double("weight1");
+                 p.weight2 = v.get_double("weight2");
+                 return handle_result(m, add_handle_bezier(m, v.get_corner("c1").corner, v.get_corner("c2").corner, p));
+               }));
+
+  // The two rinds differ in their amount parameter (and which operator it feeds).
   auto rind_spec = [&](std::string name, std::string desc, ParamSpec amount, bool scaling) {
-    OperatorSpec s;
-    s.name = std::move(name);
-    s.category = cat;
-    s.description = std::move(desc);
-    s.params = {amount, element("faces", ParamType::Faces, "faces to punch through the rind", false),
-                element("same-degree-as", ParamType::Face, "also punch every face of this face's degree", false),
-                flag("cleanup", "remove the walls between tunnels through adjacent faces", "true")};
-    s.run = [scaling](Mesh& m, const ParamValues& v, const OperatorContext&) {
-      const std::vector<FaceId> faces = punch_list(m, v);
-      RindResult r;
-      if (scaling) {
-        RindScalingParams p;
-        p.scale = v.get_double("scale");
-        p.cleanup = v.get_bool("cleanup");
-        r = rind_scaling(m, faces, p);
-      } else {
-        RindThicknessParams p;
-        p.thickness = v.get_double("thickness");
-        p.cleanup = v.get_bool("cleanup");
-        r = rind_thickness(m, faces, p);
-      }
-      OperatorResult res;
-      if (!r.applied) {
-        res.message = "the value 0 leaves the mesh unchanged";
-        return res;
-      }
-      res.faces = r.tunnel_faces;
-      res.message = std::to_string(faces.size()) + " tunnel(s), genus " + std::to_string(genus(m));
-      return res;
-    };
-    reg.add(std::move(s));
+    reg.add(spec(std::move(name), std::move(desc),
+                 {amount, param("faces", ParamType::Faces, "faces to punch through the rind"),
+                  param("same-degree-as", ParamType::Face, "also punch every face of this face's degree"),
+                  flag("cleanup", "remove the walls between tunnels through adjacent faces", "true")},
+                 [scaling](Mesh& m, const ParamValues& v, const OperatorContext&) {
+                   const std::vector<FaceId> faces = punch_list(m, v);
+                   RindResult r;
+                   if (scaling) {
+                     RindScalingParams p;
+                     p.scale = v.get_double("scale");
+                     p.cleanup = v.get_bool("cleanup");
+                     r = rind_scaling(m, faces, p);
+                   } else {
+                     RindThicknessParams p;
+                     p.thickness = v.get_double("thickness");
+                     p.cleanup = v.get_bool("cleanup");
+                     r = rind_thickness(m, faces, p);
+                   }
+                   OperatorResult res;
+                   if (!r.applied) {
+                     res.message = "the value 0 leaves the mesh unchanged";
+                     return res;
+                   }
+                   res.faces = r.tunnel_faces;
+                   res.message = std::to_string(faces.size()) + " tunnel(s), genus " + std::to_string(genus(m));
+                   return res;
+                 }));
   };
   rind_spec("rind-scaling", "An inner (or outer) scaled copy as a rind, punched through at the given faces",
             dbl("scale", "scale of the copy (< 0: the original grows by -1/s); 0 does nothing", "0.9", -1, 1), true);
-  rind_spec("rind-thickness", "A rind of uniform thickness along the vertex normals, punched through at the given faces",
+  rind_spec("rind-thickness",
+            "A rind of uniform thickness along the vertex normals, punched through at the given faces",
             dbl("thickness", "thickness (> 0 inside, < 0 outside); 0 does nothing", "0.5", -1, 1), false);
-  {
-    OperatorSpec s;
-    s.name = "wireframe";
-    s.category = cat;
-    s.description = "Every edge a beam, every face an opening";
-    s.params = {dbl("thickness", "beam width and depth", "0.25", 0, 1),
-                flag("split-valence2", "split valence-2 vertices of the face-copy mesh", "true")};
-    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-      wireframe(m, {v.get_double("thickness"), v.get_bool("split-valence2")});
-      return genus_message(m, "wireframe");
-    };
-    reg.add(std::move(s));
-  }
-  {
-    OperatorSpec s;
-    s.name = "wireframe2";
-    s.category = cat;
-    s.description = "Wireframe with beam depth and width set apart";
-    s.params = {dbl("thickness", "beam depth", "0.25", 0, 1), dbl("width", "beam width", "0.25", 0, 1),
-                flag("split-valence2", "split valence-2 vertices of the face-copy mesh", "true")};
-    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-      wireframe2(m, {v.get_double("thickness"), v.get_double("width"), v.get_bool("split-valence2")});
-      return genus_message(m, "wireframe2");
-    };
-    reg.add(std::move(s));
-  }
-  {
-    OperatorSpec s;
-    s.name = "columns";
-    s.category = cat;
-    s.description = "Round struts along the edges joined at the vertices";
-    s.params = {dbl("thickness", "strut radius", "0.25", 0, 1), integer("segments", "sides of a strut", "4", 3, 100)};
-    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-      columns(m, {v.get_double("thickness"), int(v.get_int("segments"))});
-      return genus_message(m, "columns");
-    };
-    reg.add(std::move(s));
-  }
-  {
-    OperatorSpec s;
-    s.name = "sierpinski";
-    s.category = cat;
-    s.description = "Sierpinski construction: every vertex a corner pyramid touching its neighbours";
-    s.params = {integer("levels", "levels to apply", "1", 1, 6)};
-    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
-      SierpinskiParams p;
-      for (long i = 0; i < v.get_int("levels"); ++i) {
-        ctx.report(double(i) / double(v.get_int("levels")));
-        sierpinski(m, p);
-      }
-      return genus_message(m, "sierpinski");
-    };
-    reg.add(std::move(s));
-  }
-  {
-    OperatorSpec s;
-    s.name = "menger-sponge";
-    s.category = cat;
-    s.description = "Menger-like sponge: a tunnel through every face into an inner shell";
-    s.params = {dbl("thickness", "inset and depth", "0.67", 0.01, 1),
-                dbl("collapse-threshold", "inner edges shorter than this times the thickness collapse", "0", 0, 10),
-                flag("fractional", "thickness as a fraction of the edge lengths (needed to iterate)", "false")};
-    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-      menger_sponge(m, {v.get_double("thickness"), v.get_double("collapse-threshold"), v.get_bool("fractional")});
-      return genus_message(m, "menger sponge");
-    };
-    reg.add(std::move(s));
-  }
-  {
-    OperatorSpec s;
-    s.name = "multi-face-handle";
-    s.category = cat;
-    s.description = "One junction joining three or more faces: a convex hull bridged to each, or quads between their closest edges";
-    ParamSpec method;
-    method.name = "method";
-    method.type = ParamType::Choice;
-    method.description = "convex-hull: bridge every face to a hull of their points; closest-edge: join nearest facing edges";
-    method.default_value = "convex-hull";
-    method.choices = {"convex-hull", "closest-edge"};
-    s.params = {element("faces", ParamType::Faces, "the faces to join (at least 3)", true), method,
-                dbl("scale", "convex-hull: scale of the hull points about their mean", "1", 0, 5),
-                dbl("extrude-distance", "convex-hull: how far each face's points move along its normal", "0.5", -2, 2),
-                flag("use-max-offsets", "convex-hull: move each face as far as it can go without crossing the others", "false")};
-    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-      MultiFaceHandleParams p;
-      p.method = v.get_string("method") == "closest-edge" ? MultiFaceHandleMethod::ClosestEdge : MultiFaceHandleMethod::ConvexHull;
-      p.scale = v.get_double("scale");
-      p.extrude_distance = v.get_double("extrude-distance");
-      p.use_max_offsets = v.get_bool("use-max-offsets");
-      const MultiFaceHandleResult r = multi_face_handle(m, v.get_faces("faces"), p);
-      OperatorResult res = genus_message(m, "multi-face handle");
-      res.message += ", " + std::to_string(r.connections) + " connection(s)";
-      if (!r.unpaired.empty()) res.message += ", " + std::to_string(r.unpaired.size()) + " face(s) with no hull face opposite";
-      res.faces = r.faces;
-      res.edges = r.edges;
-      return res;
-    };
-    reg.add(std::move(s));
-  }
+
+  const ParamSpec split_valence2 = flag("split-valence2", "split valence-2 vertices of the face-copy mesh", "true");
+  reg.add(spec("wireframe", "Every edge a beam, every face an opening",
+               {dbl("thickness", "beam width and depth", "0.25", 0, 1), split_valence2},
+               [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+                 wireframe(m, {v.get_double("thickness"), v.get_bool("split-valence2")});
+                 return genus_message(m, "wireframe");
+               }));
+  reg.add(spec("wireframe2", "Wireframe with beam depth and width set apart",
+               {dbl("thickness", "beam depth", "0.25", 0, 1), dbl("width", "beam width", "0.25", 0, 1), split_valence2},
+               [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+                 wireframe2(m, {v.get_double("thickness"), v.get_double("width"), v.get_bool("split-valence2")});
+                 return genus_message(m, "wireframe2");
+               }));
+  reg.add(spec("columns", "Round struts along the edges joined at the vertices",
+               {dbl("thickness", "strut radius", "0.25", 0, 1), integer("segments", "sides of a strut", "4", 3, 100)},
+               [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+                 columns(m, {v.get_double("thickness"), int(v.get_int("segments"))});
+                 return genus_message(m, "columns");
+               }));
+  reg.add(spec("sierpinski", "Sierpinski construction: every vertex a corner pyramid touching its neighbours",
+               {integer("levels", "levels to apply", "1", 1, 6)},
+               [](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
+                 SierpinskiParams p;
+                 for (long i = 0; i < v.get_int("levels"); ++i) {
+                   ctx.report(double(i) / double(v.get_int("levels")));
+                   sierpinski(m, p);
+                 }
+                 return genus_message(m, "sierpinski");
+               }));
+  reg.add(spec(
+      "menger-sponge", "Menger-like sponge: a tunnel through every face into an inner shell",
+      {dbl("thickness", "inset and depth", "0.67", 0.01, 1),
+       dbl("collapse-threshold", "inner edges shorter than this times the thickness collapse", "0", 0, 10),
+       flag("fractional", "thickness as a fraction of the edge lengths (needed to iterate)", "false")},
+      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        menger_sponge(m, {v.get_double("thickness"), v.get_double("collapse-threshold"), v.get_bool("fractional")});
+        return genus_message(m, "menger sponge");
+      }));
+
+  ParamSpec method = param("method", ParamType::Choice,
+                           "convex-hull: bridge every face to a hull of their points; closest-edge: join nearest "
+                           "facing edges",
+                           "convex-hull");
+  method.choices = {"convex-hull", "closest-edge"};
+  reg.add(spec(
+      "multi-face-handle",
+      "One junction joining three or more faces: a convex hull bridged to each, or quads between their closest edges",
+      {param("faces", ParamType::Faces, "the faces to join (at least 3)", "", true), method,
+       dbl("scale", "convex-hull: scale of the hull points about their mean", "1", 0, 5),
+       dbl("extrude-distance", "convex-hull: how far each face's points move along its normal", "0.5", -2, 2),
+       flag("use-max-offsets", "convex-hull: move each face as far as it can go without crossing the others", "false")},
+      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        MultiFaceHandleParams p;
+        p.method = v.get_string("method") == "closest-edge" ? MultiFaceHandleMethod::ClosestEdge
+                                                            : MultiFaceHandleMethod::ConvexHull;
+        p.scale = v.get_double("scale");
+        p.extrude_distance = v.get_double("extrude-distance");
+        p.use_max_offsets = v.get_bool("use-max-offsets");
+        const MultiFaceHandleResult r = multi_face_handle(m, v.get_faces("faces"), p);
+        OperatorResult res = genus_message(m, "multi-face handle");
+        res.message += ", " + std::to_string(r.connections) + " connection(s)";
+        if (!r.unpaired.empty())
+          res.message += ", " + std::to_string(r.unpaired.size()) + " face(s) with no hull face opposite";
+        res.faces = r.faces;
+        res.edges = r.edges;
+        return res;
+      }));
 }
 
 }  // namespace topmod

@@ -182,13 +182,31 @@ CutResult run_cuts(Mesh& m, const std::vector<PlannedCut>& cuts, bool global) {
 
 void check_cut_params(const std::string& op, const CutParams& p) { check_range(op, "offset", p.offset, 0, 2); }
 
-// A plane whose seed is not strictly on its positive side cuts nothing off: refuse.
-void require_seed(const std::string& op, const Mesh& m, const PlannedCut& c, const std::string& what) {
-  if (length(c.plane.n) < 0.5) refuse(op, what + " has no normal (degenerate)");
-  if (!(c.plane.delta(m.position(c.seed)) > c.plane.eps))
+// Adds the cut of element `what` by `plane` from `seed`. A plane whose seed is not
+// strictly on its positive side cuts nothing off: refuse.
+void plan_cut(std::vector<PlannedCut>& cuts, const std::string& op, const Mesh& m, const Plane& plane, VertexId seed,
+              const std::string& what) {
+  if (length(plane.n) < 0.5) refuse(op, what + " has no normal (degenerate)");
+  if (!(plane.delta(m.position(seed)) > plane.eps))
     refuse(op,
            "the cutting plane of " + what + " cuts nothing off (the offset is too small or the element is concave)");
+  cuts.push_back({plane, seed});
 }
+
+// The point through which an element's cutting plane passes: the mean, over the edges
+// leaving the element, of the point `offset` of the way along each from the element.
+struct OffsetMean {
+  explicit OffsetMean(double t) : offset(t) {}
+  double offset;
+  Vec3 sum;
+  int count = 0;
+  // The edge of corner c, walked from c's vertex.
+  void add(const Mesh& m, CornerId c) {
+    sum += lerp(m.position(m.vertex(c)), m.position(m.vertex(m.next(c))), offset);
+    ++count;
+  }
+  Vec3 mean() const { return sum / double(count); }
+};
 
 }  // namespace
 
@@ -200,19 +218,13 @@ CutResult cut_edges(Mesh& m, const std::vector<EdgeId>& edges, const CutParams& 
   for (EdgeId e : edges) {
     if (m.is_self_loop(e)) refuse(op, name_of(m, e) + " is a self-loop");
     const VertexId v1 = m.edge_vertex(e, 0), v2 = m.edge_vertex(e, 1);
-    Vec3 sum;
-    int k = 0;
+    OffsetMean at(p.offset);
     for (VertexId v : {v1, v2})
-      for (CornerId c : m.vertex_corners(v)) {
-        if (m.edge(c) == e) continue;
-        sum += lerp(m.position(v), m.position(m.vertex(m.next(c))), p.offset);
-        ++k;
-      }
-    if (k == 0) refuse(op, name_of(m, e) + " has no other edges at its ends");
+      for (CornerId c : m.vertex_corners(v))
+        if (m.edge(c) != e) at.add(m, c);
+    if (at.count == 0) refuse(op, name_of(m, e) + " has no other edges at its ends");
     const Vec3 n = face_normal(m, m.face(m.side(e, 0))) + face_normal(m, m.face(m.side(e, 1)));
-    PlannedCut c{make_plane(n, sum / double(k)), v1};
-    require_seed(op, m, c, name_of(m, e));
-    cuts.push_back(c);
+    plan_cut(cuts, op, m, make_plane(n, at.mean()), v1, name_of(m, e));
   }
   return run_cuts(m, cuts, p.global);
 }
@@ -224,15 +236,9 @@ CutResult cut_vertices(Mesh& m, const std::vector<VertexId>& vertices, const Cut
   std::vector<PlannedCut> cuts;
   for (VertexId v : vertices) {
     if (m.is_point_sphere(v)) refuse(op, name_of(m, v) + " is isolated (it has no edges)");
-    Vec3 sum;
-    int k = 0;
-    for (CornerId c : m.vertex_corners(v)) {
-      sum += lerp(m.position(v), m.position(m.vertex(m.next(c))), p.offset);
-      ++k;
-    }
-    PlannedCut c{make_plane(vertex_normal(m, v), sum / double(k)), v};
-    require_seed(op, m, c, name_of(m, v));
-    cuts.push_back(c);
+    OffsetMean at(p.offset);
+    for (CornerId c : m.vertex_corners(v)) at.add(m, c);
+    plan_cut(cuts, op, m, make_plane(vertex_normal(m, v), at.mean()), v, name_of(m, v));
   }
   return run_cuts(m, cuts, p.global);
 }
@@ -243,20 +249,14 @@ CutResult cut_faces(Mesh& m, const std::vector<FaceId>& faces, const CutParams& 
   local::require_faces(m, faces, op);
   std::vector<PlannedCut> cuts;
   for (FaceId f : faces) {
-    Vec3 sum;
-    int k = 0;
-    for (CornerId fc : m.face_corners(f)) {
-      const VertexId v = m.vertex(fc);
-      for (CornerId c : m.vertex_corners(v)) {
-        if (m.face(c) == f || m.face(m.mate(c)) == f) continue;  // an edge bounding f
-        sum += lerp(m.position(v), m.position(m.vertex(m.next(c))), p.offset);
-        ++k;
-      }
-    }
-    if (k == 0) refuse(op, name_of(m, f) + " has no edges leaving it");
+    OffsetMean at(p.offset);
+    for (CornerId fc : m.face_corners(f))
+      for (CornerId c : m.vertex_corners(m.vertex(fc)))
+        if (m.face(c) != f && m.face(m.mate(c)) != f) at.add(m, c);  // not an edge bounding f
+    if (at.count == 0) refuse(op, name_of(m, f) + " has no edges leaving it");
     const Vec3 n = face_normal(m, f);
     if (length(n) < 0.5) refuse(op, name_of(m, f) + " has no normal (degenerate)");
-    Plane pl = make_plane(n, sum / double(k));
+    Plane pl = make_plane(n, at.mean());
     VertexId seed;
     double best = 0;
     for (CornerId fc : m.face_corners(f)) {
@@ -266,9 +266,7 @@ CutResult cut_faces(Mesh& m, const std::vector<FaceId>& faces, const CutParams& 
         seed = m.vertex(fc);
       }
     }
-    PlannedCut c{pl, seed};
-    require_seed(op, m, c, name_of(m, f));
-    cuts.push_back(c);
+    plan_cut(cuts, op, m, pl, seed, name_of(m, f));
   }
   return run_cuts(m, cuts, p.global);
 }
@@ -287,18 +285,24 @@ struct HullFace {
 
 uint64_t key(uint32_t a, uint32_t b) { return (uint64_t(a) << 32) | b; }
 
-}  // namespace
-
-std::vector<std::array<uint32_t, 3>> convex_hull_triangles(const std::vector<Vec3>& pts) {
-  const std::string op = "convex-hull";
-  const size_t np = pts.size();
-  if (np < 4) refuse(op, "needs at least 4 points (the mesh has " + std::to_string(np) + ")");
+// The axis-aligned box of the points (at least one): {low corner, high corner}.
+std::pair<Vec3, Vec3> bounds(const std::vector<Vec3>& pts) {
   Vec3 lo = pts[0], hi = pts[0];
   for (const Vec3& p : pts)
     for (int i = 0; i < 3; ++i) {
       lo[i] = std::min(lo[i], p[i]);
       hi[i] = std::max(hi[i], p[i]);
     }
+  return {lo, hi};
+}
+
+}  // namespace
+
+std::vector<std::array<uint32_t, 3>> convex_hull_triangles(const std::vector<Vec3>& pts) {
+  const std::string op = "convex-hull";
+  const size_t np = pts.size();
+  if (np < 4) refuse(op, "needs at least 4 points (the mesh has " + std::to_string(np) + ")");
+  const auto [lo, hi] = bounds(pts);
   const double scale = std::max(length(hi - lo), 1e-300);
   const double eps = 1e-10 * scale;
 
@@ -464,12 +468,7 @@ void dual_convex_hull(Mesh& m) {
   const Mesh hull = convex_hull_mesh(pts);
   std::vector<std::pair<Vec3, Vec3>> planes;  // normal, point
   for (VertexId w : hull.vertices()) planes.push_back({vertex_normal(hull, w), hull.position(w)});
-  Vec3 lo = pts[0], hi = pts[0];
-  for (const Vec3& p : pts)
-    for (int i = 0; i < 3; ++i) {
-      lo[i] = std::min(lo[i], p[i]);
-      hi[i] = std::max(hi[i], p[i]);
-    }
+  const auto [lo, hi] = bounds(pts);
   const Vec3 c = (lo + hi) * 0.5;
   double h = 0;
   for (int i = 0; i < 3; ++i) h = std::max(h, (hi[i] - lo[i]) * 0.5);
@@ -511,20 +510,21 @@ void register_conical_operators(Registry& reg) {
     res.message = std::to_string(r.cuts) + " cut(s)" + (r.skipped ? ", " + std::to_string(r.skipped) + " skipped" : "");
     return res;
   };
+  auto cut_params = [](const ParamValues& v) { return CutParams{v.get_double("offset"), v.get_bool("global")}; };
   add("cut-edges", "Chamfer edges by planes",
       {param("edges", ParamType::Edges, "the edges (or all)", "", true), offset, global},
-      [result](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        return result(cut_edges(m, v.get_edges("edges"), {v.get_double("offset"), v.get_bool("global")}));
+      [=](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        return result(cut_edges(m, v.get_edges("edges"), cut_params(v)));
       });
   add("cut-vertices", "Truncate vertices by planes",
       {param("vertices", ParamType::Vertices, "the vertices (or all)", "", true), offset, global},
-      [result](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        return result(cut_vertices(m, v.get_vertices("vertices"), {v.get_double("offset"), v.get_bool("global")}));
+      [=](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        return result(cut_vertices(m, v.get_vertices("vertices"), cut_params(v)));
       });
   add("cut-faces", "Cut a slab off faces by planes parallel to them",
       {param("faces", ParamType::Faces, "the faces (or all)", "", true), offset, global},
-      [result](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        return result(cut_faces(m, v.get_faces("faces"), {v.get_double("offset"), v.get_bool("global")}));
+      [=](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        return result(cut_faces(m, v.get_faces("faces"), cut_params(v)));
       });
   add("convex-hull", "Replace the mesh by the convex hull of its vertices (triangles)", {},
       [](Mesh& m, const ParamValues&, const OperatorContext&) {

@@ -41,6 +41,11 @@ void rotate_about(std::vector<Vec3>& q, const Vec3& c, const Vec3& axis, double 
   for (Vec3& x : q) x = c + rotate(x - c, axis, radians);
 }
 
+template <class T>
+void append(std::vector<T>& to, const std::vector<T>& from) {
+  to.insert(to.end(), from.begin(), from.end());
+}
+
 struct StepResult {
   FaceId cap;
   std::vector<CornerId> cap_corners;  // corner of q_i in the cap
@@ -59,6 +64,23 @@ StepResult extrude_step(Mesh& m, FaceId f, const std::vector<Vec3>& q, bool tria
   r.vertices = sheet.vertices;
   r.sides = b.faces;
   m.set_first_corner(sheet.front_corners[0]);
+  return r;
+}
+
+// Everything a step made is part of the extrusion's result.
+void record(ExtrudeResult& r, const StepResult& st) {
+  append(r.side_faces, st.sides);
+  append(r.vertices, st.vertices);
+}
+
+// The extrusions' outer loop: `segments` steps on one face, each on the cap the one
+// before left. step(cap, k, r) makes step k on `cap`, records what it made in r and
+// returns the new cap, which the last step leaves as the top face.
+template <class Step>
+ExtrudeResult repeat_steps(FaceId f, int segments, const Step& step) {
+  ExtrudeResult r;
+  for (int k = 0; k < segments; ++k) f = step(f, k, r);
+  r.top_face = f;
   return r;
 }
 
@@ -131,13 +153,11 @@ void linear_handle(Mesh& m, FaceId fa, FaceId fb, const ScherkCollinsParams& sc,
     for (uint32_t k = 0; k < n; ++k) ring[k] = lerp(P[k], Q[k], t);
     scale_about_mean(ring, pinch_scale(t, sc));
     auto sheet = make_sheet(m, ring);
-    auto br = bridge(m, cur, sheet.back_corners[0]);
-    made.insert(made.end(), br.faces.begin(), br.faces.end());
-    made_v.insert(made_v.end(), sheet.vertices.begin(), sheet.vertices.end());
+    append(made, bridge(m, cur, sheet.back_corners[0]).faces);
+    append(made_v, sheet.vertices);
     cur = sheet.front_corners[0];
   }
-  auto br = bridge(m, cur, b0);
-  made.insert(made.end(), br.faces.begin(), br.faces.end());
+  append(made, bridge(m, cur, b0).faces);
 }
 
 // operators.md 2.9 on one band of quads H_0..H_(n-1) (n even).
@@ -160,6 +180,8 @@ struct Frame {
   std::vector<Vec3> p;
   Vec3 c, n;
   double mean_edge = 0;
+  // p[i + d], the index taken round the face (d >= -n).
+  const Vec3& at(size_t i, long d) const { return p[(i + size_t(long(p.size()) + d)) % p.size()]; }
 };
 Frame frame_of(const Mesh& m, FaceId f) {
   Frame fr;
@@ -170,6 +192,25 @@ Frame frame_of(const Mesh& m, FaceId f) {
   for (size_t i = 0; i < k; ++i) fr.mean_edge += distance(fr.p[i], fr.p[(i + 1) % k]);
   fr.mean_edge /= double(k);
   return fr;
+}
+
+// The ranges shared by the cubical and octahedral extrusions (operators.md 2.1, 2.3).
+template <class Params>
+void check_prism_params(const std::string& op, const Params& p) {
+  check_range(op, "length", p.length, -100, 100);
+  check_range(op, "rotation", p.rotation_degrees, 0, 360);
+  check_range(op, "scale", p.scale, 0, 10);
+  check_int_range(op, "segments", p.segments, 1, 50);
+}
+
+// The ranges shared by the dodecahedral and icosahedral extrusions (operators.md 2.6, 2.7).
+template <class Params>
+void check_polyhedral_params(const std::string& op, const Params& p) {
+  check_range(op, "angle", p.angle_degrees, 0, 180);
+  check_range(op, "length1", p.length1, 0, 100);
+  check_range(op, "length2", p.length2, 0, 100);
+  check_range(op, "length3", p.length3, 0, 100);
+  check_int_range(op, "segments", p.segments, 1, 50);
 }
 
 }  // namespace
@@ -188,10 +229,7 @@ bool can_extrude(const Mesh& m, FaceId f) { return why_not_extrude(m, f).empty()
 
 std::vector<ExtrudeResult> extrude_cubical(Mesh& m, const std::vector<FaceId>& faces, const CubicalExtrudeParams& p) {
   const std::string op = "extrude-cubical";
-  check_range(op, "length", p.length, -100, 100);
-  check_range(op, "rotation", p.rotation_degrees, 0, 360);
-  check_range(op, "scale", p.scale, 0, 10);
-  check_int_range(op, "segments", p.segments, 1, 50);
+  check_prism_params(op, p);
   if (p.scherk_collins) {
     check_scherk(p.sc, op);
     if (p.triangulate) refuse(op, "scherk-collins and triangulate exclude each other");
@@ -203,24 +241,18 @@ std::vector<ExtrudeResult> extrude_cubical(Mesh& m, const std::vector<FaceId>& f
         refuse(op, "scherk-collins needs faces of even degree; " + name_of(m, f) + " has " +
                        std::to_string(m.degree(f)) + " corners");
   std::vector<ExtrudeResult> out;
-  for (FaceId f0 : faces) {
-    ExtrudeResult r;
-    FaceId f = f0;
-    for (int k = 0; k < p.segments; ++k) {
-      Frame fr = frame_of(m, f);
+  for (FaceId f : faces)
+    out.push_back(repeat_steps(f, p.segments, [&](FaceId cap, int k, ExtrudeResult& r) {
+      Frame fr = frame_of(m, cap);
       std::vector<Vec3> q = fr.p;
       scale_about_mean(q, p.scale);
       rotate_about(q, fr.c, fr.n, p.rotation_degrees * kDeg);
       for (Vec3& x : q) x += fr.n * p.length;
-      auto st = extrude_step(m, f, q, p.triangulate);
-      r.side_faces.insert(r.side_faces.end(), st.sides.begin(), st.sides.end());
-      r.vertices.insert(r.vertices.end(), st.vertices.begin(), st.vertices.end());
+      auto st = extrude_step(m, cap, q, p.triangulate);
+      record(r, st);
       if (p.scherk_collins) r.handles += scherk_collins_band(m, st.sides, k * p.sc.hole_twist, p.sc, r);
-      f = st.cap;
-    }
-    r.top_face = f;
-    out.push_back(std::move(r));
-  }
+      return st.cap;
+    }));
   return out;
 }
 
@@ -256,18 +288,12 @@ std::vector<ExtrudeResult> extrude_doo_sabin(Mesh& m, const std::vector<FaceId>&
   check_int_range(op, "segments", p.segments, 1, 50);
   require_extrudable(m, faces, op);
   std::vector<ExtrudeResult> out;
-  for (FaceId f0 : faces) {
-    ExtrudeResult r;
-    FaceId f = f0;
-    for (int k = 0; k < p.segments; ++k) {
-      auto st = extrude_step(m, f, doo_sabin_points(frame_of(m, f), p.length, p.twist, p.scale), false);
-      r.side_faces.insert(r.side_faces.end(), st.sides.begin(), st.sides.end());
-      r.vertices.insert(r.vertices.end(), st.vertices.begin(), st.vertices.end());
-      f = st.cap;
-    }
-    r.top_face = f;
-    out.push_back(std::move(r));
-  }
+  for (FaceId f : faces)
+    out.push_back(repeat_steps(f, p.segments, [&](FaceId cap, int, ExtrudeResult& r) {
+      auto st = extrude_step(m, cap, doo_sabin_points(frame_of(m, cap), p.length, p.twist, p.scale), false);
+      record(r, st);
+      return st.cap;
+    }));
   return out;
 }
 
@@ -291,32 +317,24 @@ StepResult octahedral_step(Mesh& m, FaceId f, double length, double scale, doubl
 std::vector<ExtrudeResult> extrude_octahedral(Mesh& m, const std::vector<FaceId>& faces,
                                               const OctahedralExtrudeParams& p) {
   const std::string op = "extrude-octahedral";
-  check_range(op, "length", p.length, -100, 100);
-  check_range(op, "rotation", p.rotation_degrees, 0, 360);
-  check_range(op, "scale", p.scale, 0, 10);
-  check_int_range(op, "segments", p.segments, 1, 50);
+  check_prism_params(op, p);
   require_extrudable(m, faces, op);
   std::vector<ExtrudeResult> out;
-  for (FaceId f0 : faces) {
-    ExtrudeResult r;
-    FaceId f = f0;
-    for (int k = 0; k < p.segments; ++k) {
-      const std::vector<EdgeId> flat = face_edges(m, f);
-      auto st = octahedral_step(m, f, p.length, p.scale, p.rotation_degrees * kDeg);
-      r.vertices.insert(r.vertices.end(), st.vertices.begin(), st.vertices.end());
+  for (FaceId f : faces)
+    out.push_back(repeat_steps(f, p.segments, [&](FaceId cap, int, ExtrudeResult& r) {
+      const std::vector<EdgeId> flat = face_edges(m, cap);
+      auto st = octahedral_step(m, cap, p.length, p.scale, p.rotation_degrees * kDeg);
+      append(r.vertices, st.vertices);
       if (p.mesh_flat_edges) {
         // Each edge triangle (p_i p_i+1 q_i) merges with the face beyond the old edge;
         // the vertex triangles (q_i-1 p_i q_i) stay.
         delete_edges(m, flat);
         for (size_t i = 1; i < st.sides.size(); i += 2) r.side_faces.push_back(st.sides[i]);
       } else {
-        r.side_faces.insert(r.side_faces.end(), st.sides.begin(), st.sides.end());
+        append(r.side_faces, st.sides);
       }
-      f = st.cap;
-    }
-    r.top_face = f;
-    out.push_back(std::move(r));
-  }
+      return st.cap;
+    }));
   return out;
 }
 
@@ -349,7 +367,7 @@ std::vector<ExtrudeResult> double_stellate_faces(Mesh& m, const std::vector<Face
     for (FaceId t : first.faces) {
       auto second = fan(m, t, centroid(m, t));
       r.vertices.push_back(second.apex);
-      r.side_faces.insert(r.side_faces.end(), second.faces.begin(), second.faces.end());
+      append(r.side_faces, second.faces);
     }
     m.set_position(first.apex, m.position(first.apex) + n * p.length);
     out.push_back(std::move(r));
@@ -375,27 +393,26 @@ DodecaRings dodecahedral_points(const Frame& fr, const DodecahedralExtrudeParams
   const auto& b = fr.p;
   const Vec3 N = fr.n;
   const double L = fr.mean_edge, alpha = -p.angle_degrees * kDeg;
-  auto at = [&](size_t i, long d) { return b[(i + n + size_t(d + long(n))) % n]; };
   // Tilted outward normal of edge i (b_i -> b_i+1).
   std::vector<Vec3> fe(n);
-  for (size_t i = 0; i < n; ++i) fe[i] = tilt(cross(unit(at(i, 1) - b[i]), N), N, alpha);
+  for (size_t i = 0; i < n; ++i) fe[i] = tilt(cross(unit(fr.at(i, 1) - b[i]), N), N, alpha);
   DodecaRings r;
   r.r1.resize(n);
   r.r2.resize(n);
   r.r3.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    const Vec3 ep = unit(at(i, -1) - b[i]), en = unit(at(i, 1) - b[i]);
+    const Vec3 ep = unit(fr.at(i, -1) - b[i]), en = unit(fr.at(i, 1) - b[i]);
     const Vec3 fn = tilt(cross(en, N), N, alpha), fp = tilt(cross(N, ep), N, alpha);
     r.r1[i] = b[i] + unit(cross(fp, fn)) * (p.length1 * L);
   }
   const double cos54 = std::cos(54 * kDeg);
   for (size_t i = 0; i < n; ++i) {
-    const Vec3 u = unit(at(i, 1) - b[i]);
+    const Vec3 u = unit(fr.at(i, 1) - b[i]);
     r.r2[i] = (r.r1[i] + r.r1[(i + 1) % n]) * 0.5 + unit(cross(fe[i], u)) * (p.length2 * L * cos54);
   }
   for (size_t i = 0; i < n; ++i) {
     // The original squares length3; kept so that its files' parameters give its shapes.
-    const double h = (distance(at(i, -1), b[i]) + distance(at(i, 1), b[i])) / 2 * p.length3 * p.length3;
+    const double h = (distance(fr.at(i, -1), b[i]) + distance(fr.at(i, 1), b[i])) / 2 * p.length3 * p.length3;
     const size_t ip = (i + n - 1) % n, in = (i + 1) % n;
     const Vec3 A = unit(cross(unit(r.r2[i] - r.r1[i]), unit(r.r2[ip] - r.r1[i])));
     const Vec3 B = unit(cross(unit(r.r2[in] - r.r1[in]), unit(r.r2[i] - r.r1[in])));
@@ -409,39 +426,32 @@ DodecaRings dodecahedral_points(const Frame& fr, const DodecahedralExtrudeParams
 std::vector<ExtrudeResult> extrude_dodecahedral(Mesh& m, const std::vector<FaceId>& faces,
                                                 const DodecahedralExtrudeParams& p) {
   const std::string op = "extrude-dodecahedral";
-  check_range(op, "angle", p.angle_degrees, 0, 180);
-  check_range(op, "length1", p.length1, 0, 100);
-  check_range(op, "length2", p.length2, 0, 100);
-  check_range(op, "length3", p.length3, 0, 100);
-  check_int_range(op, "segments", p.segments, 1, 50);
+  check_polyhedral_params(op, p);
   require_extrudable(m, faces, op);
   std::vector<ExtrudeResult> out;
-  for (FaceId f0 : faces) {
-    ExtrudeResult r;
-    FaceId f = f0;
-    for (int k = 0; k < p.segments; ++k) {
-      const std::vector<EdgeId> previous_cap = face_edges(m, f);
-      const DodecaRings rings = dodecahedral_points(frame_of(m, f), p);
-      auto s1 = extrude_step(m, f, rings.r1, false);
+  for (FaceId f : faces) {
+    ExtrudeResult result = repeat_steps(f, p.segments, [&](FaceId cap, int k, ExtrudeResult& r) {
+      const std::vector<EdgeId> previous_cap = face_edges(m, cap);
+      const DodecaRings rings = dodecahedral_points(frame_of(m, cap), p);
+      auto s1 = extrude_step(m, cap, rings.r1, false);
       const std::vector<EdgeId> poly1 = face_edges(m, s1.cap);
       auto s2 = extrude_step(m, s1.cap, rings.r2, true);
       const std::vector<EdgeId> poly2 = face_edges(m, s2.cap);
       auto s3 = extrude_step(m, s2.cap, rings.r3, false);
       // Quad + triangle over each R1 edge: a lower pentagon; triangle + quad over
       // each R2 edge: an upper pentagon.
-      for (FaceId x : delete_edges(m, poly1)) r.side_faces.push_back(x);
-      for (FaceId x : delete_edges(m, poly2)) r.side_faces.push_back(x);
+      append(r.side_faces, delete_edges(m, poly1));
+      append(r.side_faces, delete_edges(m, poly2));
       if (p.hexagonalize && k > 0) delete_edges(m, previous_cap);
-      for (auto* s : {&s1, &s2, &s3}) r.vertices.insert(r.vertices.end(), s->vertices.begin(), s->vertices.end());
-      f = s3.cap;
-    }
+      for (auto* s : {&s1, &s2, &s3}) append(r.vertices, s->vertices);
+      return s3.cap;
+    });
     // Faces merged away by hexagonalize are no longer alive.
     std::vector<FaceId> alive;
-    for (FaceId x : r.side_faces)
+    for (FaceId x : result.side_faces)
       if (m.is_alive(x)) alive.push_back(x);
-    r.side_faces = alive;
-    r.top_face = f;
-    out.push_back(std::move(r));
+    result.side_faces = alive;
+    out.push_back(std::move(result));
   }
   return out;
 }
@@ -460,19 +470,18 @@ IcosaRings icosahedral_points(const Frame& fr, const IcosahedralExtrudeParams& p
   const Vec3 N = fr.n;
   const double L = fr.mean_edge, alpha = -p.angle_degrees * kDeg;
   const double ca = std::cos(alpha), sa = std::sin(alpha);
-  auto at = [&](size_t i, long d) { return b[(i + n + size_t(d + long(n))) % n]; };
   IcosaRings r;
   r.m.resize(n);
   r.s.resize(n);
   r.t.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    const Vec3 u = unit(at(i, 1) - b[i]);
+    const Vec3 u = unit(fr.at(i, 1) - b[i]);
     const Vec3 fn = tilt(cross(u, N), N, alpha);
-    r.m[i] = b[i] + (at(i, 1) - b[i]) * 0.5 + unit(cross(fn, u)) * (p.length1 * L * std::sqrt(3.0) / 2);
+    r.m[i] = b[i] + (fr.at(i, 1) - b[i]) * 0.5 + unit(cross(fn, u)) * (p.length1 * L * std::sqrt(3.0) / 2);
   }
   for (size_t i = 0; i < n; ++i) {
     const size_t ip = (i + n - 1) % n;
-    const Vec3 ep = unit(at(i, -1) - b[i]), en = unit(at(i, 1) - b[i]);
+    const Vec3 ep = unit(fr.at(i, -1) - b[i]), en = unit(fr.at(i, 1) - b[i]);
     const Vec3 fn = -tilt(cross(en, N), N, alpha), fp = -tilt(cross(N, ep), N, alpha);
     const Vec3 F2 = unit(unit(cross(r.m[i] - b[i], fn)) * ca + fn * sa);
     const Vec3 P2 = unit(unit(cross(fp, r.m[ip] - b[i])) * ca + fp * sa);
@@ -487,7 +496,7 @@ IcosaRings icosahedral_points(const Frame& fr, const IcosahedralExtrudeParams& p
   for (size_t i = 0; i < n; ++i) {
     const size_t ip = (i + n - 1) % n;
     const Vec3 a = unit(r.s[ip] - r.m[i]), c = unit(r.s[i] - r.m[i]);
-    const Vec3 x = unit(at(i, 1) - r.m[i]), y = unit(b[i] - r.m[i]);
+    const Vec3 x = unit(fr.at(i, 1) - r.m[i]), y = unit(b[i] - r.m[i]);
     const Vec3 fp = -unit(cross(a, y)), fn = -unit(cross(x, c));
     const Vec3 F2 = unit(unit(cross(c, fn)) * ca + fn * sa);
     const Vec3 P2 = unit(unit(cross(fp, a)) * ca + fp * sa);
@@ -501,19 +510,13 @@ IcosaRings icosahedral_points(const Frame& fr, const IcosahedralExtrudeParams& p
 std::vector<ExtrudeResult> extrude_icosahedral(Mesh& m, const std::vector<FaceId>& faces,
                                                const IcosahedralExtrudeParams& p) {
   const std::string op = "extrude-icosahedral";
-  check_range(op, "angle", p.angle_degrees, 0, 180);
-  check_range(op, "length1", p.length1, 0, 100);
-  check_range(op, "length2", p.length2, 0, 100);
-  check_range(op, "length3", p.length3, 0, 100);
-  check_int_range(op, "segments", p.segments, 1, 50);
+  check_polyhedral_params(op, p);
   require_extrudable(m, faces, op);
   std::vector<ExtrudeResult> out;
-  for (FaceId f0 : faces) {
-    ExtrudeResult r;
-    FaceId f = f0;
-    for (int k = 0; k < p.segments; ++k) {
-      const IcosaRings rings = icosahedral_points(frame_of(m, f), p);
-      auto s1 = extrude_step(m, f, rings.m, true);
+  for (FaceId f : faces)
+    out.push_back(repeat_steps(f, p.segments, [&](FaceId cap, int, ExtrudeResult& r) {
+      const IcosaRings rings = icosahedral_points(frame_of(m, cap), p);
+      auto s1 = extrude_step(m, cap, rings.m, true);
       // Triangles (b_i b_i+1 m_i) stay; the triangles (m_i-1 b_i m_i) become pentagons.
       for (size_t i = 0; i < s1.sides.size(); i += 2) r.side_faces.push_back(s1.sides[i]);
       const std::vector<EdgeId> poly = face_edges(m, s1.cap);
@@ -523,16 +526,13 @@ std::vector<ExtrudeResult> extrude_icosahedral(Mesh& m, const std::vector<FaceId
       const std::vector<FaceId> pentagons = delete_edges(m, poly);
       for (size_t i = 0; i < pentagons.size(); ++i) {
         auto fr = fan(m, pentagons[i], rings.s[i]);
-        r.side_faces.insert(r.side_faces.end(), fr.faces.begin(), fr.faces.end());
+        append(r.side_faces, fr.faces);
         r.vertices.push_back(fr.apex);
       }
-      r.vertices.insert(r.vertices.end(), s1.vertices.begin(), s1.vertices.end());
-      r.vertices.insert(r.vertices.end(), s2.vertices.begin(), s2.vertices.end());
-      f = s2.cap;
-    }
-    r.top_face = f;
-    out.push_back(std::move(r));
-  }
+      append(r.vertices, s1.vertices);
+      append(r.vertices, s2.vertices);
+      return s2.cap;
+    }));
   return out;
 }
 
@@ -547,20 +547,20 @@ std::vector<ExtrudeResult> extrude_dome(Mesh& m, const std::vector<FaceId>& face
   static const double kLength[5] = {0.3, 0.18, 0.10, 0.05, 0.025};
   static const double kScale[5] = {1.7, 1.6, 1.4, 1.2, 1.1};
   std::vector<ExtrudeResult> out;
-  for (FaceId f0 : faces) {
-    ExtrudeResult r;
-    FaceId f = f0;
-    for (int k = 0; k < 5; ++k) {
-      auto q = doo_sabin_points(frame_of(m, f), kLength[k] * p.height, p.twist / 5, kScale[k] * p.scale);
-      auto st = extrude_step(m, f, q, false);
-      r.side_faces.insert(r.side_faces.end(), st.sides.begin(), st.sides.end());
-      r.vertices.insert(r.vertices.end(), st.vertices.begin(), st.vertices.end());
-      f = st.cap;
-    }
-    auto fr = fan(m, f, centroid(m, f) + face_normal(m, f) * (0.01 * p.height));
-    r.side_faces.insert(r.side_faces.end(), fr.faces.begin(), fr.faces.end());
-    r.vertices.push_back(fr.apex);
-    out.push_back(std::move(r));
+  for (FaceId f : faces) {
+    ExtrudeResult result = repeat_steps(f, 5, [&](FaceId cap, int k, ExtrudeResult& r) {
+      auto q = doo_sabin_points(frame_of(m, cap), kLength[k] * p.height, p.twist / 5, kScale[k] * p.scale);
+      auto st = extrude_step(m, cap, q, false);
+      record(r, st);
+      return st.cap;
+    });
+    // The last cap is fanned to a low apex: a dome has no top face.
+    const FaceId top = result.top_face;
+    result.top_face = FaceId();
+    auto fr = fan(m, top, centroid(m, top) + face_normal(m, top) * (0.01 * p.height));
+    append(result.side_faces, fr.faces);
+    result.vertices.push_back(fr.apex);
+    out.push_back(std::move(result));
   }
   return out;
 }
@@ -579,6 +579,29 @@ OperatorResult collect(const std::vector<ExtrudeResult>& rs) {
   }
   if (handles) res.message = std::to_string(handles) + " Scherk-Collins hole(s) added";
   return res;
+}
+
+// The values of the parameters check_prism_params() checks.
+template <class Params>
+Params prism_values(const ParamValues& v) {
+  Params p;
+  p.length = v.get_double("length");
+  p.rotation_degrees = v.get_double("rotation");
+  p.scale = v.get_double("scale");
+  p.segments = int(v.get_int("segments"));
+  return p;
+}
+
+// The values of the parameters check_polyhedral_params() checks.
+template <class Params>
+Params polyhedral_values(const ParamValues& v) {
+  Params p;
+  p.angle_degrees = v.get_double("angle");
+  p.length1 = v.get_double("length1");
+  p.length2 = v.get_double("length2");
+  p.length3 = v.get_double("length3");
+  p.segments = int(v.get_int("segments"));
+  return p;
 }
 
 }  // namespace
@@ -608,11 +631,7 @@ void register_extrusion_operators(Registry& reg) {
        ranged("pinch-center", ParamType::Double, "Scherk-Collins: where along a hole the pinch is", "0.5", 0.1, 1),
        ranged("pinch-width", ParamType::Double, "Scherk-Collins: pinch exponent", "1", 0.001, 10)},
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        CubicalExtrudeParams p;
-        p.length = v.get_double("length");
-        p.rotation_degrees = v.get_double("rotation");
-        p.scale = v.get_double("scale");
-        p.segments = int(v.get_int("segments"));
+        auto p = prism_values<CubicalExtrudeParams>(v);
         p.triangulate = v.get_bool("triangulate-new-faces");
         p.scherk_collins = v.get_bool("scherk-collins");
         p.sc.pinch = v.get_double("pinch");
@@ -634,11 +653,7 @@ void register_extrusion_operators(Registry& reg) {
       {length, rotation, scale, segments,
        param("mesh-flat-edges", ParamType::Bool, "merge each edge triangle with the face beyond", "false")},
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        OctahedralExtrudeParams p;
-        p.length = v.get_double("length");
-        p.rotation_degrees = v.get_double("rotation");
-        p.scale = v.get_double("scale");
-        p.segments = int(v.get_int("segments"));
+        auto p = prism_values<OctahedralExtrudeParams>(v);
         p.mesh_flat_edges = v.get_bool("mesh-flat-edges");
         return collect(extrude_octahedral(m, v.get_faces("faces"), p));
       });
@@ -657,12 +672,7 @@ void register_extrusion_operators(Registry& reg) {
        ranged("length3", ParamType::Double, "third length (used squared)", "1", 0, 100), segments,
        param("hexagonalize", ParamType::Bool, "merge consecutive rings (segments >= 2)", "false")},
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        DodecahedralExtrudeParams p;
-        p.angle_degrees = v.get_double("angle");
-        p.length1 = v.get_double("length1");
-        p.length2 = v.get_double("length2");
-        p.length3 = v.get_double("length3");
-        p.segments = int(v.get_int("segments"));
+        auto p = polyhedral_values<DodecahedralExtrudeParams>(v);
         p.hexagonalize = v.get_bool("hexagonalize");
         return collect(extrude_dodecahedral(m, v.get_faces("faces"), p));
       });
@@ -671,13 +681,7 @@ void register_extrusion_operators(Registry& reg) {
        ranged("length2", ParamType::Double, "second length", "0.7", 0, 100),
        ranged("length3", ParamType::Double, "third length", "0.8", 0, 100), segments},
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        IcosahedralExtrudeParams p;
-        p.angle_degrees = v.get_double("angle");
-        p.length1 = v.get_double("length1");
-        p.length2 = v.get_double("length2");
-        p.length3 = v.get_double("length3");
-        p.segments = int(v.get_int("segments"));
-        return collect(extrude_icosahedral(m, v.get_faces("faces"), p));
+        return collect(extrude_icosahedral(m, v.get_faces("faces"), polyhedral_values<IcosahedralExtrudeParams>(v)));
       });
   add("extrude-dome", "Five Doo-Sabin steps and a low apex: a dome on faces",
       {ranged("height", ParamType::Double, "dome height", "1", -10, 100),
