@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "render/face_triangulation.h"
+
 namespace topmod {
 
 namespace {
@@ -74,6 +76,18 @@ double point_segment_distance(const glm::dvec3& p, const glm::dvec3& a, const gl
 
 double intersect_face(const Mesh& mesh, FaceId f, const Ray& ray) {
   if (mesh.degree(f) < 3) return -1;
+  // A concave face is tested as the triangles the renderer draws for it (ear clipping),
+  // so a click in its notch picks what is seen there, not the face.
+  thread_local FaceTriangulator tri;
+  if (mesh.degree(f) >= 4 && tri.run(mesh, f)) {
+    double best = -1;
+    const auto pos = [&](uint32_t i) { return to_glm(mesh.position(mesh.vertex(CornerId(tri.corners()[i])))); };
+    for (const LocalTriangle& t : tri.triangles()) {
+      const double d = intersect_triangle(ray, pos(t[0]), pos(t[1]), pos(t[2]));
+      if (d >= 0 && (best < 0 || d < best)) best = d;
+    }
+    return best;
+  }
   const CornerId c0 = mesh.first_corner(f);
   const glm::dvec3 a = to_glm(mesh.position(mesh.vertex(c0)));
   double best = -1;

@@ -1,7 +1,8 @@
 #pragma once
 // Picking by a ray cast against the mesh: a bounding-volume hierarchy over the faces
-// (median splits on the longest axis), each face tested as the fan of triangles from its
-// first corner. A hover pick on a 1M-face mesh costs microseconds, not a redraw.
+// (median splits on the longest axis), each face tested as the triangles the renderer
+// draws for it (the fan from its first corner, or ear clipping for a concave face,
+// face_triangulation.h). A hover pick on a 1M-face mesh costs microseconds, not a redraw.
 //
 // From the hit face and point come the other pick targets: the face's corner whose
 // vertex is nearest the hit point (a *corner*: what insert-edge and handles take), the
@@ -85,8 +86,8 @@ class PickBvh {
   size_t removed_ = 0;     // of those, dropped since
 };
 
-// The ray's first hit on one face (triangulated as a fan from its first corner);
-// returns the distance, or a negative number when it misses.
+// The ray's first hit on one face (triangulated as the renderer draws it); returns the
+// distance, or a negative number when it misses.
 double intersect_face(const Mesh& mesh, FaceId f, const Ray& ray);
 
 // Completes a hit on `face` at `point`: nearest corner, its vertex, nearest edge.

@@ -12,6 +12,7 @@
 #include "dlfl/validate.h"
 #include "ops/extrude.h"
 #include "render/draw_data.h"
+#include "render/face_triangulation.h"
 #include "render/picking.h"
 #include "support/mesh_fixtures.h"
 
@@ -116,6 +117,40 @@ TEST(Picking, HierarchyAgreesWithBruteForce) {
     }
   }
   EXPECT_GT(hits, 100);  // the rays aim near the torus: most must hit for the test to mean anything
+}
+
+TEST(Picking, AConcaveFaceIsHitWhereItIsDrawnAndNotInItsNotch) {
+  // An L-shaped sheet (the hexagon and its reverse), the first corner at (2, 0), from
+  // which the fan would reach into the notch x, y in (1, 2): the fan triangle
+  // ((2,0), (1,1), (1,2)) holds (1.2, 1.3). The renderer ear-clips the face instead.
+  Mesh m = make_mesh({{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}},
+                     {{1, 2, 3, 4, 5, 0}, {0, 5, 4, 3, 2, 1}});
+  EXPECT_VALID(m);
+  ASSERT_EQ(m.vertex(m.first_corner(FaceId(0))), VertexId(1));
+  FaceTriangulator tri;
+  ASSERT_TRUE(tri.run(m, FaceId(0)));  // concave: not the fan
+  // (1.2, 1.3) is inside the fan triangle: on the inner side of each of its edges.
+  auto side = [](double ax, double ay, double bx, double by, double px, double py) {
+    return (bx - ax) * (py - ay) - (by - ay) * (px - ax);
+  };
+  ASSERT_LT(side(2, 0, 1, 1, 1.2, 1.3), 0);  // the triangle winds clockwise
+  ASSERT_LT(side(1, 1, 1, 2, 1.2, 1.3), 0);
+  ASSERT_LT(side(1, 2, 2, 0, 1.2, 1.3), 0);
+  PickBvh bvh(m);
+  auto down = [](double x, double y) {
+    Ray r;
+    r.origin = {x, y, 5};
+    r.direction = {0, 0, -1};
+    return r;
+  };
+  EXPECT_FALSE(bvh.cast(m, down(1.2, 1.3)).hit);
+  EXPECT_FALSE(bvh.cast(m, down(1.5, 1.5)).hit);
+  for (auto [x, y] : {std::pair{0.5, 0.5}, {1.5, 0.5}, {0.5, 1.5}, {0.9, 1.9}}) {
+    const PickHit h = bvh.cast(m, down(x, y));
+    ASSERT_TRUE(h.hit) << x << "," << y;
+    EXPECT_NEAR(h.t, 5.0, 1e-12);
+    EXPECT_TRUE(h.face == FaceId(0) || h.face == FaceId(1));  // the two sides lie in one plane
+  }
 }
 
 TEST(Picking, RectangleSelectsTheVisibleFacesInside) {
