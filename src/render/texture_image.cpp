@@ -154,7 +154,9 @@ std::string find_diffuse_map(std::string_view text, const std::vector<std::strin
   return "";
 }
 
-MeshTexture load_mesh_texture(const Mesh& mesh, const std::string& mesh_path, const std::string& mtllib) {
+namespace {
+
+MeshTexture find_mesh_texture(const Mesh& mesh, const std::string& mesh_path, const std::string& mtllib) {
   MeshTexture t;
   const std::string checker = "; showing a checker pattern instead";
   if (mtllib.empty()) {
@@ -192,7 +194,17 @@ MeshTexture load_mesh_texture(const Mesh& mesh, const std::string& mesh_path, co
   }
   t.message = "textured display: " + t.image_path + " (" + std::to_string(t.image->width) + "x" +
               std::to_string(t.image->height) + ")";
-  if (!mesh.has_texcoords()) t.message += "; the mesh has no texture coordinates, so it is shaded without it";
+  return t;
+}
+
+}  // namespace
+
+MeshTexture load_mesh_texture(const Mesh& mesh, const std::string& mesh_path, const std::string& mtllib) {
+  MeshTexture t = find_mesh_texture(mesh, mesh_path, mtllib);
+  // Without texture coordinates there is nothing to sample with: say that first.
+  if (!mesh.has_texcoords())
+    t.message = "textured display: " + mesh_path + " has no texture coordinates, so it is shaded without a texture" +
+                (t.image ? " (" + t.image_path + " is ready)" : std::string());
   return t;
 }
 

@@ -37,7 +37,8 @@ struct MeshTexture {
 // The texture of `mesh`, read from `mesh_path` whose material library is `mtllib` (as
 // in ReadResult::mtllib; relative to the mesh's folder). Never throws: a missing
 // library, a library without map_Kd or an unreadable image give a null image and a
-// message saying so.
+// message saying so; a mesh without texture coordinates gets a message saying that
+// (the renderer then shades it smoothly), with the image if there is one.
 MeshTexture load_mesh_texture(const Mesh& mesh, const std::string& mesh_path, const std::string& mtllib);
 
 }  // namespace topmod
