@@ -19,8 +19,9 @@ gui_setup() {
   app_pid=""
   trap gui_cleanup EXIT
   # Xvfb picks a free display itself and writes its number to fd 3 once it accepts
-  # connections (-displayfd), so scripts run in parallel never share or steal one.
-  Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3>"$work/display" >"$work/xvfb.log" 2>&1 &
+  # connections (-displayfd), so scripts run in parallel never share or steal one;
+  # -noreset: no server reset (refusing connections meanwhile) when a client leaves.
+  Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp -noreset 3>"$work/display" >"$work/xvfb.log" 2>&1 &
   xvfb_pid=$!
   display=""
   for _ in $(seq 200); do
