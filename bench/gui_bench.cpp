@@ -159,7 +159,9 @@ double process_cpu_seconds() {
 // One orbit frame: the camera turns a little, the mesh is drawn in flat mode with the
 // default style and finished, at 1024x768. `frame` 0 is a full frame (faces and edges),
 // 1 an interactive one (what the window draws while the view moves: faces only, back
-// faces culled). `cull` 1 overrides the style: full frames culled, interactive ones not.
+// faces culled, at half resolution on llvmpipe). `cull_flip` 1 overrides the style: full
+// frames culled, interactive ones not; `full_res` 1 draws interactive frames at full
+// resolution.
 // cpu_all_ms is the CPU time of every thread per frame (llvmpipe rasterises on worker
 // threads); the benchmark's own CPU column is the calling thread only.
 void BM_OrbitFrame(benchmark::State& st) {
@@ -175,6 +177,7 @@ void BM_OrbitFrame(benchmark::State& st) {
   const FrameKind kind = st.range(1) ? FrameKind::Interactive : FrameKind::Full;
   RenderStyle style;
   if (st.range(2)) style.cull = kind == FrameKind::Full ? CullMode::Always : CullMode::Never;
+  if (st.range(3)) style.moving_resolution = 1.0f;
   r.set_style(style);
   r.sync(m);
   Camera cam = view_of(m, 1024, 768);
@@ -193,11 +196,12 @@ void BM_OrbitFrame(benchmark::State& st) {
   r.release();
 }
 BENCHMARK(BM_OrbitFrame)
-    ->Args({129, 0, 0})
-    ->Args({129, 1, 0})
-    ->Args({129, 0, 1})
-    ->Args({129, 1, 1})
-    ->ArgNames({"grid", "interactive", "cull_flip"})
+    ->Args({129, 0, 0, 0})
+    ->Args({129, 1, 0, 0})
+    ->Args({129, 1, 0, 1})
+    ->Args({129, 0, 1, 0})
+    ->Args({129, 1, 1, 1})
+    ->ArgNames({"grid", "interactive", "cull_flip", "full_res"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(3.0);

@@ -338,6 +338,11 @@ bool Renderer::init(std::string* error) {
     program_faces_ = 0;
     return false;
   }
+  // Software rasterisers (llvmpipe, softpipe) pay per pixel: moving frames go smaller.
+  const char* renderer_name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  const std::string rn = renderer_name ? renderer_name : "";
+  software_ = rn.find("llvmpipe") != std::string::npos || rn.find("softpipe") != std::string::npos ||
+              rn.find("Software") != std::string::npos;
   glGenTextures(1, &texture_);
   u_image_ = glGetUniformLocation(program_faces_, "u_image");
   texture_uploaded_.reset();
@@ -353,6 +358,13 @@ void Renderer::release() {
     *b = {};
   }
   glDeleteBuffers(1, &vbo_overlay_);
+  if (fbo_) {
+    glDeleteFramebuffers(1, &fbo_);
+    glDeleteRenderbuffers(1, &fbo_color_);
+    glDeleteRenderbuffers(1, &fbo_depth_);
+    fbo_ = fbo_color_ = fbo_depth_ = 0;
+    fbo_width_ = fbo_height_ = 0;
+  }
   for (unsigned* t : {&tex_face_states_, &tex_edge_states_, &tex_vertex_states_}) glDeleteTextures(1, t);
   for (unsigned* v : {&vao_faces_, &vao_edges_, &vao_points_, &vao_overlay_}) glDeleteVertexArrays(1, v);
   program_faces_ = program_flat_ = program_edges_ = program_points_ = program_lines_ = 0;
@@ -568,7 +580,56 @@ void Renderer::draw_faces(unsigned program, const FaceUniforms& u, const Camera&
   glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
+float Renderer::moving_scale() const {
+  if (style_.moving_resolution > 0) return std::min(style_.moving_resolution, 1.0f);
+  return software_ ? 0.5f : 1.0f;
+}
+
 void Renderer::draw(const Camera& cam, FrameKind kind) {
+  const float scale = kind == FrameKind::Interactive ? moving_scale() : 1.0f;
+  int target_draw = 0, target_read = 0, samples = 0;
+  if (scale < 1.0f && program_faces_) {
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_draw);
+    glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &target_read);
+    glGetIntegerv(GL_SAMPLES, &samples);  // a scaling blit cannot write a multisampled target
+  }
+  if (scale >= 1.0f || !program_faces_ || samples > 0) {
+    draw_scene(cam, kind, 1.0f);
+    return;
+  }
+  // A moving frame at reduced resolution, scaled up: the rasteriser's share of a software
+  // frame goes with the pixel count.
+  const int w = std::max(1, int(std::lround(cam.width * scale))), h = std::max(1, int(std::lround(cam.height * scale)));
+  if (!fbo_ || w != fbo_width_ || h != fbo_height_) {
+    if (!fbo_) {
+      glGenFramebuffers(1, &fbo_);
+      glGenRenderbuffers(1, &fbo_color_);
+      glGenRenderbuffers(1, &fbo_depth_);
+    }
+    glBindRenderbuffer(GL_RENDERBUFFER, fbo_color_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+    glBindRenderbuffer(GL_RENDERBUFFER, fbo_depth_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, fbo_color_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, fbo_depth_);
+    fbo_width_ = w;
+    fbo_height_ = h;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  Camera small = cam;
+  small.width = w;
+  small.height = h;
+  draw_scene(small, kind, scale);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target_draw));
+  glViewport(0, 0, cam.width, cam.height);
+  glBlitFramebuffer(0, 0, w, h, 0, 0, cam.width, cam.height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(target_read));
+}
+
+void Renderer::draw_scene(const Camera& cam, FrameKind kind, float pixel_scale) {
   glViewport(0, 0, cam.width, cam.height);
   glClearColor(style_.background.x, style_.background.y, style_.background.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -607,7 +668,7 @@ void Renderer::draw(const Camera& cam, FrameKind kind) {
   if (draw_vertices_ && (style_.show_vertices || !hl.vertices.empty() || hl.hover_vertex.valid())) {
     glUseProgram(program_points_);
     glUniformMatrix4fv(u_points_.mvp, 1, GL_FALSE, glm::value_ptr(mvp));
-    glUniform1f(u_points_.size, style_.point_size);
+    glUniform1f(u_points_.size, style_.point_size * pixel_scale);
     glUniform1i(u_points_.show_all, style_.show_vertices ? 1 : 0);
     set_vec3(u_points_.color, style_.vertex_color);
     set_vec3(u_points_.selected, style_.selected_color);
@@ -642,14 +703,16 @@ void Renderer::draw(const Camera& cam, FrameKind kind) {
     if (nn && !moving) glDrawArrays(GL_LINES, GLsizei(ng), GLsizei(nn));
     if (nh && highlight_edges) glDrawArrays(GL_LINES, GLsizei(ng + nn + np + nc), GLsizei(nh));
     glUniform1i(u_lines_.round, 1);
-    glUniform1f(u_lines_.size, style_.point_size * 0.8f);
+    glUniform1f(u_lines_.size, style_.point_size * 0.8f * pixel_scale);
     glUniform1f(u_lines_.bias, 0.002f);
     if (np && !moving) glDrawArrays(GL_POINTS, GLsizei(ng + nn), GLsizei(np));
-    glUniform1f(u_lines_.size, style_.point_size * 1.2f);
+    glUniform1f(u_lines_.size, style_.point_size * 1.2f * pixel_scale);
     glUniform1f(u_lines_.bias, 0.004f);
     if (nc) glDrawArrays(GL_POINTS, GLsizei(ng + nn + np), GLsizei(nc));
   }
-  if (style_.show_ids) labels_.draw(cam, id_label_options(style_), style_.id_scale, style_.id_colors);
+  if (style_.show_ids)
+    labels_.draw(cam, id_label_options(style_), std::max(1, int(std::lround(style_.id_scale * pixel_scale))),
+                 style_.id_colors);
   glBindVertexArray(0);
   glUseProgram(0);
 }

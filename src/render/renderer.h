@@ -50,6 +50,10 @@ struct RenderStyle {
   // Frames drawn while the view moves (FrameKind::Interactive) leave the edge lines out
   // (selected and hovered edges still show), unless this is set.
   bool edges_while_moving = false;
+  // The resolution of interactive frames, as a fraction of the window's (drawn smaller
+  // and scaled up): 0 chooses 0.5 on a software rasteriser, whose cost follows the
+  // pixels, and 1 (full) on a GPU.
+  float moving_resolution = 0.0f;
   float point_size = 7.0f;
   glm::vec3 background{0.20f, 0.21f, 0.24f};
   glm::vec3 face_color{0.74f, 0.77f, 0.82f};
@@ -153,6 +157,13 @@ class Renderer {
     int mvp = -1, size = -1, bias = -1, round = -1;
   };
   void draw_faces(unsigned program, const FaceUniforms& u, const Camera& cam, bool cull, bool offset);
+  // The frame into the bound framebuffer at the camera's size; point sizes scaled.
+  void draw_scene(const Camera& cam, FrameKind kind, float pixel_scale);
+  float moving_scale() const;  // resolution fraction of interactive frames
+
+  bool software_ = false;  // the context rasterises on the CPU
+  unsigned fbo_ = 0, fbo_color_ = 0, fbo_depth_ = 0;  // reduced-resolution moving frames
+  int fbo_width_ = 0, fbo_height_ = 0;
 
   unsigned program_flat_ = 0;
   FaceUniforms u_faces_, u_flat_;

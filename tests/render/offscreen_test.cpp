@@ -186,6 +186,7 @@ TEST(OffscreenFrames, AnInteractiveFrameIsTheFacesOnlyFrame) {
   Mesh m = torus_mesh(16, 10, 2.0, 0.75);
   const Camera cam = iso_camera(m);
   RenderStyle style;  // edges on, culling while moving
+  style.moving_resolution = 1.0f;  // full resolution: the reduced one is tested below
   RenderStyle no_edges = style;
   no_edges.show_edges = false;
   no_edges.cull = CullMode::Never;
@@ -202,6 +203,44 @@ TEST(OffscreenFrames, AnInteractiveFrameIsTheFacesOnlyFrame) {
   EXPECT_EQ(count_color(moving, style.edge_color, 8), 0u);
 }
 
+TEST(OffscreenFrames, AReducedResolutionInteractiveFrameCoversTheSameSilhouette) {
+  // Drawn at half the size and scaled up: the same silhouette to within the coarser
+  // pixels along it, but not the same pixels (else nothing was scaled).
+  Mesh m = torus_mesh(16, 10, 2.0, 0.75);
+  const Camera cam = iso_camera(m);
+  RenderStyle style;
+  style.moving_resolution = 0.5f;
+  RenderStyle no_edges = style;
+  no_edges.show_edges = false;
+  const Image moving = draw_frame(m, cam, style, FrameKind::Interactive);
+  const Image faces = draw_frame(m, cam, no_edges, FrameKind::Full);
+  size_t drawn = 0, silhouette_moved = 0, colour_differs = 0;
+  for (int y = 0; y < cam.height; ++y)
+    for (int x = 0; x < cam.width; ++x) {
+      const bool a = !is_background(moving, x, y, style), b = !is_background(faces, x, y, style);
+      drawn += b ? 1 : 0;
+      silhouette_moved += a != b ? 1 : 0;
+      const uint8_t *p = moving.pixel(x, y), *q = faces.pixel(x, y);
+      colour_differs += std::abs(int(p[0]) - int(q[0])) > 2 ? 1 : 0;
+    }
+  // The outline: drawn pixels of the full-size frame next to a background pixel. A pixel
+  // of the half-size frame spans two of the full one, so the outline moves by at most
+  // about two pixels: at most twice the outline's pixels change sides.
+  size_t outline = 0;
+  for (int y = 1; y + 1 < cam.height; ++y)
+    for (int x = 1; x + 1 < cam.width; ++x) {
+      if (is_background(faces, x, y, style)) continue;
+      const bool edge = is_background(faces, x - 1, y, style) || is_background(faces, x + 1, y, style) ||
+                        is_background(faces, x, y - 1, style) || is_background(faces, x, y + 1, style);
+      outline += edge ? 1 : 0;
+    }
+  EXPECT_GT(drawn, 3000u);
+  EXPECT_GT(outline, 200u);
+  EXPECT_GT(silhouette_moved, 0u);
+  EXPECT_LE(silhouette_moved, 2 * outline);
+  EXPECT_GT(colour_differs, 100u);
+}
+
 TEST(OffscreenFrames, InteractiveFramesKeepTheSelectedEdges) {
   Mesh m = cube_mesh();
   RenderOptions o = front_options(ShadeMode::Flat);
@@ -214,6 +253,7 @@ TEST(OffscreenFrames, InteractiveFramesKeepTheSelectedEdges) {
   }
   ASSERT_EQ(h.edges.size(), 1u);
   RenderStyle style;
+  style.moving_resolution = 1.0f;
   const Image moving = draw_frame(m, cam, style, FrameKind::Interactive, &h);
   const Image plain = draw_frame(m, cam, style, FrameKind::Interactive);
   const size_t selected = count_color(moving, style.selected_color, 10);
@@ -243,6 +283,7 @@ TEST(OffscreenFrames, CullingHidesTheInsideSoFullFramesDoNotCullByDefault) {
   EXPECT_TRUE(is_background(culled, 80, 60, style));
   // While moving, the default culls too: the inside view is one that culling changes.
   style.cull = CullMode::WhileMoving;
+  style.moving_resolution = 1.0f;
   EXPECT_TRUE(is_background(draw_frame(m, cam, style, FrameKind::Interactive), 80, 60, style));
   EXPECT_FALSE(is_background(draw_frame(m, cam, style, FrameKind::Full), 80, 60, style));
 }
