@@ -37,6 +37,11 @@ void Viewport::update_mesh_data() {
   } else if (!bvh_rebuild_) {
     const auto& t = renderer_.data().touched_faces();
     bvh_touched_.insert(bvh_touched_.end(), t.begin(), t.end());
+    // Edits that touched much of the mesh before any pick: one build instead.
+    if (bvh_touched_.size() > mesh_->face_capacity() / 2 + 64) {
+      bvh_rebuild_ = true;
+      bvh_touched_.clear();
+    }
   }
 }
 
