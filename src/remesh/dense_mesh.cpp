@@ -29,21 +29,46 @@ DenseMesh dense_view(const Mesh& m) {
   const auto& fr = m.face_records();
   const auto& vc = m.vertex_corner_records();
   const auto& positions = m.positions();
-  std::vector<uint32_t> corner_map(m.corner_capacity(), kNone);
-  std::vector<uint32_t> vertex_map(m.vertex_capacity(), kNone);
   d.has_tex = m.has_texcoords();
   d.has_mat = m.has_materials();
   if (d.has_mat) d.material_names = m.material_names();
 
-  // Vertices in slot order, point-spheres set aside (they are met again as faces).
-  d.pos.reserve(m.num_vertices());
-  for (uint32_t v = 0; v < vc.size(); ++v) {
-    if (vc[v] == kNone || cr[vc[v]].mate == kNone) continue;
-    vertex_map[v] = d.nv++;
-    d.pos.push_back(positions[v]);
+  // Vertices in slot order, point-spheres set aside (they are met again as faces). The
+  // numbering is the identity when there are neither dead vertex slots nor point-spheres
+  // (found from the face records: a scan of the corners per vertex would be a random
+  // access per vertex).
+  const bool spheres = has_point_spheres(m);
+  const bool identity = !spheres && m.free_vertices().empty();
+  std::vector<uint32_t> vertex_map;
+  if (identity) {
+    d.nv = uint32_t(m.num_vertices());
+    d.pos.assign(positions.begin(), positions.begin() + d.nv);
+  } else {
+    vertex_map.assign(m.vertex_capacity(), kNone);
+    std::vector<uint8_t> sphere(spheres ? m.vertex_capacity() : 0, 0);
+    if (spheres)
+      for (const Mesh::FaceRecord& f : fr)
+        if (f.first != kNone && f.size == 1 && cr[f.first].mate == kNone) sphere[cr[f.first].vertex] = 1;
+    d.pos.reserve(m.num_vertices());
+    for (uint32_t v = 0; v < vc.size(); ++v) {
+      if (vc[v] == kNone || (spheres && sphere[v])) continue;
+      vertex_map[v] = d.nv++;
+      d.pos.push_back(positions[v]);
+    }
   }
 
-  // Faces in slot order; corners face by face from each face's first corner.
+  // Faces in slot order; corners face by face from each face's first corner. When the
+  // input already stores them so (a compact mesh made by a builder, e.g. every scheme's
+  // output), dense corner numbers are slot numbers and no corner map is needed.
+  bool in_order = !spheres && m.is_compact();
+  for (uint32_t f = 0, k = 0; in_order && f < fr.size(); ++f) {
+    const uint32_t first = fr[f].first, end = k + fr[f].size;
+    in_order = first == k;
+    for (; in_order && k + 1 < end; ++k) in_order = cr[k].next == k + 1;
+    in_order = in_order && cr[k].next == first;
+    ++k;
+  }
+  std::vector<uint32_t> corner_map(in_order ? 0 : m.corner_capacity(), kNone);
   const size_t nc = m.num_corners();
   d.face_begin.reserve(m.num_faces() + 1);
   d.face_begin.push_back(0);
@@ -71,8 +96,8 @@ DenseMesh dense_view(const Mesh& m) {
     const uint32_t b = x;
     uint32_t c = first;
     for (uint32_t k = 0; k < n; ++k, ++x) {
-      corner_map[c] = x;
-      d.vt[x] = vertex_map[cr[c].vertex];
+      if (!in_order) corner_map[c] = x;
+      d.vt[x] = identity ? cr[c].vertex : vertex_map[cr[c].vertex];
       d.fc[x] = df;
       d.nx[x] = x + 1;
       d.pv[x] = x - 1;
@@ -88,7 +113,8 @@ DenseMesh dense_view(const Mesh& m) {
   d.vt.resize(x), d.fc.resize(x), d.nx.resize(x), d.pv.resize(x), d.orig_corner.resize(x);
   if (d.has_tex) d.tex.resize(x);
 
-  // Mates and edges: an edge is numbered at its primary side, in dense corner order.
+  // Mates and edges: an edge is numbered at its primary side, in dense corner order (and
+  // the number written to both sides at once: no second pass through the mates).
   d.mt.resize(x);
   d.ed.resize(x);
   d.primary.resize(x);
@@ -96,16 +122,15 @@ DenseMesh dense_view(const Mesh& m) {
   d.vertex_corner.assign(d.nv, kNone);
   for (uint32_t y = 0; y < x; ++y) {
     const uint32_t mate = cr[d.orig_corner[y].idx].mate;
-    d.mt[y] = corner_map[mate & Mesh::kIndexMask];
+    const uint32_t my = in_order ? mate & Mesh::kIndexMask : corner_map[mate & Mesh::kIndexMask];
+    d.mt[y] = my;
     d.primary[y] = (mate & Mesh::kPrimaryBit) ? 1 : 0;
     if (d.primary[y]) {
-      d.ed[y] = d.ne++;
+      d.ed[y] = d.ed[my] = d.ne++;
       d.edge_corner.push_back(y);
     }
-    if (d.vertex_corner[d.vt[y]] == kNone) d.vertex_corner[d.vt[y]] = y;
   }
-  for (uint32_t y = 0; y < x; ++y)
-    if (!d.primary[y]) d.ed[y] = d.ed[d.mt[y]];
+  for (uint32_t y = x; y-- > 0;) d.vertex_corner[d.vt[y]] = y;  // the lowest corner wins
   return d;
 }
 
