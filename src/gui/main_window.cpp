@@ -47,6 +47,19 @@ double now_seconds() {
 
 bool trace() { return std::getenv("TOPMOD_TRACE") != nullptr; }
 
+// How long an operation runs before the progress bar and the Cancel button show (and
+// events are looked at): short operations should not flash them. TOPMOD_PROGRESS_DELAY
+// (seconds) changes it, for tests that cancel at once.
+double progress_delay() {
+  static const double d = [] {
+    const char* e = std::getenv("TOPMOD_PROGRESS_DELAY");
+    char* end = nullptr;
+    const double v = e ? std::strtod(e, &end) : 0.0;
+    return e && end != e && v >= 0 ? v : 0.15;
+  }();
+  return d;
+}
+
 // The material library a mesh file names (`mtllib` of OBJ and .dlfl), from the head of
 // the file where writers put it; empty when none.
 std::string mtllib_of(const std::string& path) {
@@ -168,7 +181,10 @@ MainWindow::MainWindow(int W, int H) : Fl_Double_Window(W, H, "TopMod") {
   progress_->maximum(100);
   progress_->hide();
   cancel_ = new Fl_Button(w - 80, h - kStatusH + 2, 75, kStatusH - 4, "Cancel");
-  cancel_->callback([](Fl_Widget*, void*) { g_main->cancel_requested_ = true; });
+  cancel_->callback([](Fl_Widget*, void*) {
+    g_main->cancel_requested_ = true;
+    if (trace()) std::fprintf(stderr, "cancel requested\n");
+  });
   cancel_->hide();
   end();
   resizable(view_);
@@ -1053,9 +1069,9 @@ OperatorContext MainWindow::progress_context() {
   progress_started_ = now_seconds();
   OperatorContext ctx;
   ctx.progress = [this](double f) {
-    if (!progress_shown_ && now_seconds() - progress_started_ > 0.15) {
+    if (!progress_shown_ && now_seconds() - progress_started_ >= progress_delay()) {
       progress_shown_ = true;
-      if (trace()) std::fprintf(stderr, "progress shown\n");
+      if (trace()) std::fprintf(stderr, "progress shown at %.3f\n", f);
       progress_->show();
       cancel_->show();
       menu_->deactivate();
@@ -1065,6 +1081,7 @@ OperatorContext MainWindow::progress_context() {
     if (progress_shown_) {
       progress_->value(float(f * 100));
       Fl::check();
+      if (trace()) std::fprintf(stderr, "progress %.3f%s\n", f, cancel_requested_ ? " cancel" : "");
     }
     return !cancel_requested_;
   };
@@ -1224,6 +1241,7 @@ int MainWindow::handle(int event) {
     // the Cancel button works, everything else waits.
     if ((event == FL_SHORTCUT || event == FL_KEYBOARD) && Fl::event_key() == FL_Escape) {
       cancel_requested_ = true;
+      if (trace()) std::fprintf(stderr, "cancel requested\n");
       return 1;
     }
     if (event == FL_SHORTCUT || event == FL_KEYBOARD || event == FL_PASTE || (event >= FL_DND_ENTER && event <= FL_DND_RELEASE))

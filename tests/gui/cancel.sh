@@ -10,29 +10,40 @@ gui_setup "$@"
 
 "$CLI" --primitive torus -o torus.dlfl
 [ "$(counts torus.dlfl)" = "64 128 64" ] || fail "the torus primitive is not 64/128/64"
-start_app torus.dlfl
-
+# The bar shows at the first progress report (TOPMOD_PROGRESS_DELAY=0), so that the
+# cancel lands while the levels run whatever the speed of the machine: the operator
+# looks at events between levels, and the last level alone can be quicker than a poll.
+# run_long N WHAT: opens the long tool, then repeats WHAT every 30 ms until the log has
+# N cancels (or the preview completed, or 10 s passed).
 run_long() {
+  local n=$1 what=$2
   key F3
   local dlg
   dlg=$(wait_window "^Tool by name")
   type_in "$dlg" "catmull-clark levels=8"
-  key_in "$dlg" Return
-  wait_gone "$dlg"
-  wait_log "^progress shown" "$1" 30
+  xdotool mousemove --window "$dlg" 20 10 key Return
+  for _ in $(seq 330); do
+    [ "$(grep -c "^cancelled catmull-clark" "$log" || true)" -ge "$n" ] && break
+    grep -q "^preview catmull-clark" "$log" && break
+    if [ "$what" = esc ]; then
+      xdotool mousemove --window "$wid" "$cx" "$cy" key Escape
+    else
+      # The Cancel button in the status bar (the window is 1000 x 700; the button
+      # spans x 920..995, y 676..698); while it is hidden, the click lands on the
+      # status bar and does nothing.
+      xdotool mousemove --window "$wid" 957 687 click 1
+    fi
+    sleep 0.03
+  done
+  wait_log "^cancelled catmull-clark" "$n" 60
+  wait_log "^progress shown" "$n" 5
 }
 
-# Esc while it runs.
-run_long 1
-xdotool mousemove --window "$wid" "$cx" "$cy" key Escape
-wait_log "^cancelled catmull-clark" 1 60
-key Escape  # closes the tool
-
-# The Cancel button in the status bar (the window is 1000 x 700; the button spans
-# x 920..995, y 676..698).
-run_long 2
-xdotool mousemove --window "$wid" 957 687 click 1
-wait_log "^cancelled catmull-clark" 2 60
+export TOPMOD_PROGRESS_DELAY=0
+start_app torus.dlfl
+run_long 1 esc
+key Escape  # closes the tool (or, if an Esc above already did, clears the selection)
+run_long 2 button
 key Escape
 
 grep -q "^preview catmull-clark" "$log" && fail "a cancelled preview completed"
