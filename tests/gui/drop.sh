@@ -19,9 +19,12 @@ rx=$((X + cx)) ry=$((Y + cy))
 # drop TEXT: drops TEXT on the viewport; a window that has only just appeared may not
 # answer XDND yet, so a refused drop is tried again (for up to about 20 s).
 drop() {
+  local rc=0
   for _ in $(seq 10); do
-    "$DROP" "$wid" "$rx" "$ry" "$1" 2>>"$work/drop.log" && return 0
+    "$DROP" "$wid" "$rx" "$ry" "$1" 2>>"$work/drop.log" && return 0 || rc=$?
+    [ "$rc" = 1 ] || break  # refused: try again; anything else is final
   done
+  sed 's/^/xdnd_drop: /' "$work/drop.log" | sort | uniq -c >&2
   return 1
 }
 

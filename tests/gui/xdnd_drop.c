@@ -36,7 +36,9 @@ static void send_client(Window target, Window source, Atom type, long l1, long l
 static int next_event(XEvent* e, double seconds) {
   struct timeval end, now;
   gettimeofday(&end, NULL);
-  end.tv_sec += (long)seconds;
+  long usec = end.tv_usec + (long)(seconds * 1e6);
+  end.tv_sec += usec / 1000000;
+  end.tv_usec = usec % 1000000;
   for (;;) {
     if (XPending(dpy)) {
       XNextEvent(dpy, e);
@@ -91,7 +93,7 @@ int main(int argc, char** argv) {
   XSetSelectionOwner(dpy, a_selection, source, CurrentTime);
   int accepted = 0;
   for (int tries = 0; tries < 8 && !accepted; ++tries) {
-    /* Enter again on every try: a target that is still starting up may have missed it. */
+    /* Enter again on every try, in case the target missed it. */
     send_client(target, source, a_enter, 4L << 24, (long)a_uri_list, 0, 0);
     send_client(target, source, a_position, 0, (x << 16) | (y & 0xffff), CurrentTime, (long)a_action_copy);
     XEvent e;
