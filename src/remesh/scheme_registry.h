@@ -10,9 +10,11 @@
 // subdivide the surface around it, not to refuse it. Each point-sphere keeps its
 // position, texture coordinate and material, and comes after the remeshed part (the
 // result's last vertices and faces, in their input order). The entry applies the rule
-// itself, for every level, so it holds whatever the scheme function does; the
-// corner-layout schemes (remesh/dense_mesh.h), dual and the composites built on them
-// also pass point-spheres through when called directly.
+// itself, around all levels, so it holds whatever the scheme function does. Called
+// directly, the corner-layout schemes (remesh/dense_mesh.h), dual, doo-sabin and the
+// composites built on them pass point-spheres through as well; the record-writing
+// subdivision steps of subdivision.h (catmull-clark, linear-vertex-insertion, loop,
+// sqrt3, dual-vertex-truncation) refuse them there (InvalidInput naming the vertex).
 #include <functional>
 #include <string>
 #include <vector>
