@@ -323,7 +323,11 @@ void MainWindow::build_menus() {
   add("Display/Interactive Frames While Moving", 0, [](MainWindow* m) { m->action_toggle("interactive"); },
       tog | (view_->interactive_frames() ? FL_MENU_VALUE : 0));
   add("Display/Edges While Moving", 0, [](MainWindow* m) { m->action_toggle("edges moving"); },
-      tog | FL_MENU_DIVIDER | (style_.edges_while_moving ? FL_MENU_VALUE : 0));
+      tog | (style_.edges_while_moving ? FL_MENU_VALUE : 0));
+  auto res = [this](float r) { return FL_MENU_RADIO | (style_.moving_resolution == r ? FL_MENU_VALUE : 0); };
+  add("Display/Resolution While Moving/Automatic", 0, [](MainWindow* m) { m->action_moving_resolution(0.0f); }, res(0.0f));
+  add("Display/Resolution While Moving/Half", 0, [](MainWindow* m) { m->action_moving_resolution(0.5f); }, res(0.5f));
+  add("Display/Resolution While Moving/Full", 0, [](MainWindow* m) { m->action_moving_resolution(1.0f); }, res(1.0f) | FL_MENU_DIVIDER);
   add("Display/Front View", '1', [](MainWindow* m) { m->action_view(ViewPreset::Front); });
   add("Display/Side View", '3', [](MainWindow* m) { m->action_view(ViewPreset::Right); });
   add("Display/Top View", '7', [](MainWindow* m) { m->action_view(ViewPreset::Top); });
@@ -612,6 +616,12 @@ void MainWindow::action_toggle(const char* what) {
              : w == "axes" ? &style_.show_axes : w == "ids" ? &style_.show_ids
              : w == "edges moving" ? &style_.edges_while_moving : &style_.show_grid;
   *flag = !*flag;
+  view_->set_style(style_);
+  save_preferences();
+}
+
+void MainWindow::action_moving_resolution(float r) {
+  style_.moving_resolution = r;
   view_->set_style(style_);
   save_preferences();
 }
@@ -1332,6 +1342,9 @@ void MainWindow::load_preferences() {
   get_flag("edges_while_moving", style_.edges_while_moving);
   int cull = int(style_.cull), interactive = 1;
   p.get("cull", cull, cull);
+  float moving_resolution = style_.moving_resolution;
+  p.get("moving_resolution", moving_resolution, moving_resolution);
+  style_.moving_resolution = moving_resolution == 0.5f || moving_resolution == 1.0f ? moving_resolution : 0.0f;
   p.get("interactive_frames", interactive, 1);
   style_.cull = CullMode(std::clamp(cull, 0, 2));
   view_->set_interactive_frames(interactive != 0);
@@ -1371,6 +1384,7 @@ void MainWindow::save_preferences() {
   p.set("show_ids", int(style_.show_ids));
   p.set("edges_while_moving", int(style_.edges_while_moving));
   p.set("cull", int(style_.cull));
+  p.set("moving_resolution", style_.moving_resolution);
   p.set("interactive_frames", int(view_->interactive_frames()));
   for (int ix = 0; ix < 8; ++ix) p.set(("recent" + std::to_string(ix)).c_str(), size_t(ix) < recent_.size() ? recent_[size_t(ix)].c_str() : "");
   p.flush();

@@ -57,6 +57,7 @@ class MainWindow : public Fl_Double_Window {
   void action_toggle(const char* what);
   void action_view(ViewPreset v);
   void action_cull(CullMode c);
+  void action_moving_resolution(float fraction);  // 0: automatic
   void action_texture_image();
   void action_clear_texture();
   void action_frame_selection();
