@@ -11,10 +11,8 @@
 // position, texture coordinate and material, and comes after the remeshed part (the
 // result's last vertices and faces, in their input order). The entry applies the rule
 // itself, around all levels, so it holds whatever the scheme function does. Called
-// directly, the corner-layout schemes (remesh/dense_mesh.h), dual, doo-sabin and the
-// composites built on them pass point-spheres through as well; the record-writing
-// subdivision steps of subdivision.h (catmull-clark, linear-vertex-insertion, loop,
-// sqrt3, dual-vertex-truncation) refuse them there (InvalidInput naming the vertex).
+// directly, every scheme function passes point-spheres through in the same way (the
+// record-writing steps of subdivision.h set them aside with around_point_spheres).
 #include <functional>
 #include <string>
 #include <vector>

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "remesh/dense_mesh.h"
 #include "remesh/remesh_common.h"
 
 namespace topmod {
@@ -337,20 +338,33 @@ Mesh sqrt3_impl(const Mesh& mesh, bool smooth, const char* name) {
   return adopt_mesh_arrays(std::move(out), false);
 }
 
-}  // namespace
+// Point-spheres pass through (scheme_registry.h): the record-writing steps above see
+// only the surface, and the isolated vertices are put back after it.
+Mesh surface_step(const Mesh& mesh, Mesh (*step)(const Mesh&)) {
+  return has_point_spheres(mesh) ? around_point_spheres(mesh, step) : step(mesh);
+}
 
-Mesh linear_vertex_insertion(const Mesh& mesh) { return quad_split(mesh, false, "linear-vertex-insertion"); }
-
-Mesh catmull_clark(const Mesh& mesh) { return quad_split(mesh, true, "catmull-clark"); }
-
-Mesh loop(const Mesh& mesh) {
+Mesh loop_step(const Mesh& mesh) {
   Mesh storage;
   const RecordView in = record_view(mesh, storage, "loop");
   require_output_size("loop", 4 * size_t(in.N));
   return loop_impl(in);
 }
 
-Mesh dual_vertex_truncation(const Mesh& mesh) { return sqrt3_impl(mesh, false, "dual-vertex-truncation"); }
-Mesh sqrt3(const Mesh& mesh) { return sqrt3_impl(mesh, true, "sqrt3"); }
+}  // namespace
+
+Mesh linear_vertex_insertion(const Mesh& mesh) {
+  return surface_step(mesh, [](const Mesh& m) { return quad_split(m, false, "linear-vertex-insertion"); });
+}
+Mesh catmull_clark(const Mesh& mesh) {
+  return surface_step(mesh, [](const Mesh& m) { return quad_split(m, true, "catmull-clark"); });
+}
+Mesh loop(const Mesh& mesh) { return surface_step(mesh, loop_step); }
+Mesh dual_vertex_truncation(const Mesh& mesh) {
+  return surface_step(mesh, [](const Mesh& m) { return sqrt3_impl(m, false, "dual-vertex-truncation"); });
+}
+Mesh sqrt3(const Mesh& mesh) {
+  return surface_step(mesh, [](const Mesh& m) { return sqrt3_impl(m, true, "sqrt3"); });
+}
 
 }  // namespace topmod

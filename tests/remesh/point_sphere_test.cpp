@@ -16,6 +16,7 @@
 #include "remesh/misc_schemes.h"
 #include "remesh/preservation.h"
 #include "remesh/remesh_operators.h"
+#include "remesh/subdivision.h"
 #include "remesh/triangulation.h"
 #include "remesh/truncation.h"
 #include "support/mesh_fixtures.h"
@@ -163,15 +164,18 @@ TEST(PointSpheres, OnlyPointSpheresAreReturnedUnchanged) {
   }
 }
 
-// The scheme functions themselves (outside the registry) follow the same rule, except
-// the subdivision steps of remesh/subdivision.h (catmull-clark, linear-vertex-insertion,
-// loop, sqrt3, dual-vertex-truncation), which the registry entry shields.
+// The scheme functions themselves (outside the registry) follow the same rule.
 TEST(PointSpheres, SchemeFunctionsPassThemThrough) {
   using Fn = std::function<Mesh(const Mesh&)>;
   const std::vector<std::pair<std::string, Fn>> fns = {
       {"dual", [](const Mesh& m) { return dual(m); }},
       {"dual fast", [](const Mesh& m) { return dual(m, {.fast = true}); }},
       {"root3", root3},
+      {"catmull-clark", catmull_clark},
+      {"linear-vertex-insertion", linear_vertex_insertion},
+      {"loop", loop},
+      {"sqrt3", sqrt3},
+      {"dual-vertex-truncation", dual_vertex_truncation},
       {"triangulate", triangulate},
       {"stellate", stellate},
       {"honeycomb", honeycomb},
