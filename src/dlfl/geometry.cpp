@@ -73,15 +73,24 @@ bool is_convex_quad(const std::vector<Vec3>& poly, const Vec3& nw) {
 
 }  // namespace
 
+namespace {
+// One side a -> b of Newell's sum.
+inline void add_newell_side(Vec3& n, const Vec3& a, const Vec3& b) {
+  n.x += (a.y - b.y) * (a.z + b.z);
+  n.y += (a.z - b.z) * (a.x + b.x);
+  n.z += (a.x - b.x) * (a.y + b.y);
+}
+}  // namespace
+
 Vec3 newell_normal(const std::vector<Vec3>& p) {
   Vec3 n;
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Vec3& a = p[i];
-    const Vec3& b = p[(i + 1) % p.size()];
-    n.x += (a.y - b.y) * (a.z + b.z);
-    n.y += (a.z - b.z) * (a.x + b.x);
-    n.z += (a.x - b.x) * (a.y + b.y);
-  }
+  for (size_t i = 0; i < p.size(); ++i) add_newell_side(n, p[i], p[(i + 1) % p.size()]);
+  return n;
+}
+
+Vec3 newell_normal(const Mesh& m, FaceId f) {
+  Vec3 n;
+  for (CornerId c : m.face_corners(f)) add_newell_side(n, m.position(m.vertex(c)), m.position(m.vertex(m.next(c))));
   return n;
 }
 

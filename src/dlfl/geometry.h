@@ -32,8 +32,10 @@ struct PolygonCornerNormals {
 void polygon_corner_normals(const std::vector<Vec3>& poly, PolygonCornerNormals& out);
 // Normalised mean of the polygon's corner normals (the face normal of section 0.3).
 Vec3 polygon_normal(const std::vector<Vec3>& poly);
-// Newell's normal: twice the vector area of the polygon.
+// Newell's normal: twice the vector area of the polygon (area-weighted, unnormalised).
 Vec3 newell_normal(const std::vector<Vec3>& poly);
+// The same for a face of the mesh, without copying its positions.
+Vec3 newell_normal(const Mesh& m, FaceId f);
 
 // Positions of a face's corners in order.
 std::vector<Vec3> face_positions(const Mesh& m, FaceId f);

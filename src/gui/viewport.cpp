@@ -130,6 +130,7 @@ void Viewport::draw() {
   if (style_dirty_) {
     renderer_.set_style(pending_style_);
     style_dirty_ = false;
+    upload_pending_ = true;  // overlays that depend on the style (IDs, normals) are built there
   }
   camera_.width = pixel_w();
   camera_.height = pixel_h();
@@ -256,28 +257,6 @@ int Viewport::handle(int event) {
       camera_.zoom_toward(ex + 0.5, ey + 0.5, std::pow(1.12, Fl::event_dy()));
       wheel_moved();
       redraw();
-      return 1;
-    }
-    case FL_DND_ENTER:
-    case FL_DND_DRAG:
-    case FL_DND_RELEASE:
-    case FL_DND_LEAVE:
-      return 1;
-    case FL_PASTE: {
-      // A dropped file arrives as one or more URIs or paths, one a line.
-      std::string text(Fl::event_text(), Fl::event_length());
-      std::string first = text.substr(0, text.find_first_of("\r\n"));
-      if (first.rfind("file://", 0) == 0) first = first.substr(7);
-      std::string path;
-      for (size_t ix = 0; ix < first.size(); ++ix) {
-        if (first[ix] == '%' && ix + 2 < first.size()) {
-          path += char(std::strtol(first.substr(ix + 1, 2).c_str(), nullptr, 16));
-          ix += 2;
-        } else {
-          path += first[ix];
-        }
-      }
-      if (!path.empty() && on_drop) on_drop(path);
       return 1;
     }
     default:

@@ -56,7 +56,6 @@ class Viewport : public Fl_Gl_Window {
   std::function<void(const PickHit&, bool shift)> on_click;
   std::function<void(double x0, double y0, double x1, double y1, bool shift)> on_rectangle;
   std::function<void(const PickHit&)> on_hover;
-  std::function<void(const std::string& path)> on_drop;
   // Dragging selected vertices: start (returns false to refuse), move by a world offset, end.
   std::function<bool(const PickHit&)> on_drag_start;
   std::function<void(const glm::dvec3& offset)> on_drag_move;

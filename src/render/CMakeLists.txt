@@ -17,6 +17,7 @@ add_library(topmod_render STATIC
   texture_image.cpp
   labels.cpp
   label_layer.cpp
+  gl_program.cpp
 )
 target_link_libraries(topmod_render PUBLIC topmod_dlfl)
 target_include_directories(topmod_render SYSTEM PUBLIC ${GLM_INCLUDE_DIR} PRIVATE ${STB_INCLUDE_DIR})

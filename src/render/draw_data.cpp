@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "dlfl/geometry.h"
 #include "render/face_triangulation.h"
 
 namespace topmod {
@@ -33,23 +34,6 @@ size_t MeshDrawData::Changes::bytes() const {
          face_states.slots() + edge_states.slots() + vertex_states.slots() +
          (3 * draw_triangles.slots() + 2 * draw_lines.slots()) * sizeof(uint32_t);
 }
-
-namespace {
-
-// Newell's normal: area-weighted, so summing it over a vertex's faces weights big faces more.
-Vec3 newell_normal(const Mesh& m, FaceId f) {
-  Vec3 n;
-  for (CornerId c : m.face_corners(f)) {
-    const Vec3& a = m.position(m.vertex(c));
-    const Vec3& b = m.position(m.vertex(m.next(c)));
-    n.x += (a.y - b.y) * (a.z + b.z);
-    n.y += (a.z - b.z) * (a.x + b.x);
-    n.z += (a.x - b.x) * (a.y + b.y);
-  }
-  return n;
-}
-
-}  // namespace
 
 template <int K>
 void MeshDrawData::CompactList<K>::sync(uint32_t c, const uint32_t* src, bool record) {
@@ -167,6 +151,7 @@ void MeshDrawData::write_vertex(const Mesh& m, uint32_t vi) {
   }
   Vec3 n;
   if (!m.is_point_sphere(v))
+    // Newell's normal is area-weighted, so big faces count more.
     for (CornerId c : m.vertex_corners(v)) n += newell_normal(m, m.face(c));
   n = unit(n);
   if (n == Vec3{}) n = {0, 0, 1};

@@ -1,6 +1,7 @@
 #include "render/label_layer.h"
 
 #include "render/gl.h"
+#include "render/gl_program.h"
 
 namespace topmod {
 
@@ -32,47 +33,13 @@ void main() {
 }
 )";
 
-unsigned compile(unsigned kind, const char* src, std::string* log) {
-  unsigned s = glCreateShader(kind);
-  glShaderSource(s, 1, &src, nullptr);
-  glCompileShader(s);
-  int ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char buf[2048];
-    glGetShaderInfoLog(s, sizeof buf, nullptr, buf);
-    if (log) *log += buf;
-    glDeleteShader(s);
-    return 0;
-  }
-  return s;
-}
-
 }  // namespace
 
 bool LabelLayer::init(std::string* error) {
   std::string log;
-  const unsigned vs = compile(GL_VERTEX_SHADER, kLabelVs, &log), fs = compile(GL_FRAGMENT_SHADER, kLabelFs, &log);
-  if (!vs || !fs) {
-    if (vs) glDeleteShader(vs);
-    if (fs) glDeleteShader(fs);
+  program_ = link_program(kLabelVs, kLabelFs, &log);
+  if (!program_) {
     if (error) *error = "label shader: " + log;
-    return false;
-  }
-  program_ = glCreateProgram();
-  glAttachShader(program_, vs);
-  glAttachShader(program_, fs);
-  glLinkProgram(program_);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  int ok = 0;
-  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char buf[2048];
-    glGetProgramInfoLog(program_, sizeof buf, nullptr, buf);
-    if (error) *error = std::string("label shader: ") + buf;
-    glDeleteProgram(program_);
-    program_ = 0;
     return false;
   }
   u_viewport_ = glGetUniformLocation(program_, "u_viewport");

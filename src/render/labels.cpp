@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dlfl/geometry.h"
+
 namespace topmod {
 
 namespace {
@@ -47,17 +49,6 @@ const uint8_t* cell_rows(int cell) {
 
 glm::vec3 to_glm(const Vec3& v) { return {float(v.x), float(v.y), float(v.z)}; }
 
-Vec3 face_newell(const Mesh& m, FaceId f) {
-  Vec3 n;
-  for (CornerId c : m.face_corners(f)) {
-    const Vec3& a = m.position(m.vertex(c));
-    const Vec3& b = m.position(m.vertex(m.next(c)));
-    n.x += (a.y - b.y) * (a.z + b.z);
-    n.y += (a.z - b.z) * (a.x + b.x);
-    n.z += (a.x - b.x) * (a.y + b.y);
-  }
-  return n;
-}
 
 }  // namespace
 
@@ -76,7 +67,7 @@ std::vector<LabelAnchor> label_anchors(const Mesh& m, const LabelOptions& o) {
   std::vector<LabelAnchor> out;
   // Unit face normals by face slot, shared by the vertex, edge and face anchors.
   std::vector<Vec3> fn(m.face_capacity());
-  for (FaceId f : m.faces()) fn[f.idx] = unit(face_newell(m, f));
+  for (FaceId f : m.faces()) fn[f.idx] = unit(newell_normal(m, f));
   if (o.vertices) {
     uint32_t rank = 0;
     for (VertexId v : m.vertices()) {

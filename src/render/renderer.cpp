@@ -4,6 +4,7 @@
 
 #include "dlfl/geometry.h"
 #include "render/gl.h"
+#include "render/gl_program.h"
 
 namespace topmod {
 
@@ -171,43 +172,6 @@ void main() {
   o_color = vec4(v_color, 1.0);
 }
 )";
-
-unsigned compile(unsigned kind, const char* src, std::string* log) {
-  unsigned s = glCreateShader(kind);
-  glShaderSource(s, 1, &src, nullptr);
-  glCompileShader(s);
-  int ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char buf[4096];
-    glGetShaderInfoLog(s, sizeof buf, nullptr, buf);
-    if (log) *log += buf;
-    glDeleteShader(s);
-    return 0;
-  }
-  return s;
-}
-
-unsigned link_program(const char* vs, const char* fs, std::string* log) {
-  unsigned v = compile(GL_VERTEX_SHADER, vs, log), f = compile(GL_FRAGMENT_SHADER, fs, log);
-  if (!v || !f) return 0;
-  unsigned p = glCreateProgram();
-  glAttachShader(p, v);
-  glAttachShader(p, f);
-  glLinkProgram(p);
-  glDeleteShader(v);
-  glDeleteShader(f);
-  int ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char buf[4096];
-    glGetProgramInfoLog(p, sizeof buf, nullptr, buf);
-    if (log) *log += buf;
-    glDeleteProgram(p);
-    return 0;
-  }
-  return p;
-}
 
 void set_vec3(int loc, const glm::vec3& v) { glUniform3fv(loc, 1, glm::value_ptr(v)); }
 
