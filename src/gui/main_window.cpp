@@ -310,8 +310,15 @@ void MainWindow::build_menus() {
   add("Display/Show Face Centroids", 0, [](MainWindow* m) { m->action_toggle("centroids"); }, tog | (style_.show_centroids ? FL_MENU_VALUE : 0));
   add("Display/Show Axes", 0, [](MainWindow* m) { m->action_toggle("axes"); }, tog | (style_.show_axes ? FL_MENU_VALUE : 0));
   add("Display/Show Grid", 0, [](MainWindow* m) { m->action_toggle("grid"); }, tog | (style_.show_grid ? FL_MENU_VALUE : 0));
-  add("Display/Show IDs", 0, [](MainWindow* m) { m->action_toggle("ids"); },
-      tog | FL_MENU_DIVIDER | (style_.show_ids ? FL_MENU_VALUE : 0));
+  add("Display/Show IDs", 0, [](MainWindow* m) { m->action_toggle("ids"); }, tog | (style_.show_ids ? FL_MENU_VALUE : 0));
+  add("Display/ID Labels/Vertices", 0, [](MainWindow* m) { m->action_toggle("ids vertices"); },
+      tog | (style_.show_vertex_ids ? FL_MENU_VALUE : 0));
+  add("Display/ID Labels/Edges", 0, [](MainWindow* m) { m->action_toggle("ids edges"); },
+      tog | (style_.show_edge_ids ? FL_MENU_VALUE : 0));
+  add("Display/ID Labels/Faces", 0, [](MainWindow* m) { m->action_toggle("ids faces"); },
+      tog | (style_.show_face_ids ? FL_MENU_VALUE : 0));
+  add("Display/ID Labels/With Prefixes (v3, e7, f1)", 0, [](MainWindow* m) { m->action_toggle("ids prefixes"); },
+      tog | FL_MENU_DIVIDER | (style_.id_prefixes ? FL_MENU_VALUE : 0));
   add("Display/Texture Image...", 0, [](MainWindow* m) { m->action_texture_image(); });
   add("Display/No Texture Image (checker)", 0, [](MainWindow* m) { m->action_clear_texture(); }, FL_MENU_DIVIDER);
   add("Display/Back Faces/Always Drawn", 0, [](MainWindow* m) { m->action_cull(CullMode::Never); },
@@ -614,6 +621,8 @@ void MainWindow::action_toggle(const char* what) {
   bool* flag = w == "edges" ? &style_.show_edges : w == "vertices" ? &style_.show_vertices
              : w == "normals" ? &style_.show_normals : w == "centroids" ? &style_.show_centroids
              : w == "axes" ? &style_.show_axes : w == "ids" ? &style_.show_ids
+             : w == "ids vertices" ? &style_.show_vertex_ids : w == "ids edges" ? &style_.show_edge_ids
+             : w == "ids faces" ? &style_.show_face_ids : w == "ids prefixes" ? &style_.id_prefixes
              : w == "edges moving" ? &style_.edges_while_moving : &style_.show_grid;
   *flag = !*flag;
   view_->set_style(style_);
@@ -1339,6 +1348,10 @@ void MainWindow::load_preferences() {
   get_flag("show_axes", style_.show_axes);
   get_flag("show_grid", style_.show_grid);
   get_flag("show_ids", style_.show_ids);
+  get_flag("show_vertex_ids", style_.show_vertex_ids);
+  get_flag("show_edge_ids", style_.show_edge_ids);
+  get_flag("show_face_ids", style_.show_face_ids);
+  get_flag("id_prefixes", style_.id_prefixes);
   get_flag("edges_while_moving", style_.edges_while_moving);
   int cull = int(style_.cull), interactive = 1;
   p.get("cull", cull, cull);
@@ -1382,6 +1395,10 @@ void MainWindow::save_preferences() {
   p.set("show_axes", int(style_.show_axes));
   p.set("show_grid", int(style_.show_grid));
   p.set("show_ids", int(style_.show_ids));
+  p.set("show_vertex_ids", int(style_.show_vertex_ids));
+  p.set("show_edge_ids", int(style_.show_edge_ids));
+  p.set("show_face_ids", int(style_.show_face_ids));
+  p.set("id_prefixes", int(style_.id_prefixes));
   p.set("edges_while_moving", int(style_.edges_while_moving));
   p.set("cull", int(style_.cull));
   p.set("moving_resolution", style_.moving_resolution);
