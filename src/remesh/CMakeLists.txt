@@ -15,6 +15,7 @@ add_library(topmod_remesh STATIC
   triangulation.cpp
   remesh_operators.cpp
   scheme_registry.cpp
+  step_progress.cpp
 )
 target_link_libraries(topmod_remesh PUBLIC topmod_ops)
 topmod_warnings(topmod_remesh)

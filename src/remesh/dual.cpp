@@ -1,6 +1,7 @@
 #include "remesh/dual.h"
 
 #include "remesh/remesh_common.h"
+#include "remesh/step_progress.h"
 #include "remesh/subdivision.h"
 
 namespace topmod {
@@ -115,15 +116,24 @@ Mesh dual_accurate(const Mesh& mesh) {
   const uint32_t V = in.V, E = in.E;
   // Old vertices [0,V), edge points [V,V+E), face points after; the quad of input corner
   // k has its corner 4k+2 at the face point (linear_vertex_insertion's numbering).
-  Mesh m = linear_vertex_insertion(mesh);
+  Mesh m = [&] {
+    StepProgressPart part(0, 0.1);
+    return linear_vertex_insertion(mesh);
+  }();
   std::vector<EdgeId> doomed;
   for (EdgeId e : m.edges())
     if (m.edge_vertex(e, 0).idx < V || m.edge_vertex(e, 1).idx < V) doomed.push_back(e);
-  for (EdgeId e : doomed) m.delete_edge(e, true);
+  for (size_t i = 0; i < doomed.size(); ++i) {
+    step_progress(i, doomed.size(), 0.1, 0.8);
+    m.delete_edge(doomed[i], true);
+  }
   // Corners at face points survive the deletions: 4k+2 now lies in the face of vertex(k).
   std::vector<uint32_t> owner(m.face_capacity(), Mesh::kNone);
   for (uint32_t v = 0; v < V; ++v) owner[m.face(CornerId(4 * in.vc[v] + 2)).idx] = v;
-  for (uint32_t x = V; x < V + E; ++x) dissolve_valence2(m, VertexId(x), owner);
+  for (uint32_t x = V; x < V + E; ++x) {
+    step_progress(x - V, E, 0.8, 1);
+    dissolve_valence2(m, VertexId(x), owner);
+  }
   const Mesh::CompactMap map = m.compact();
   std::vector<uint32_t> compact_owner(m.num_faces());
   std::vector<uint8_t> seen(V, 0);

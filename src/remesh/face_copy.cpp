@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "remesh/remesh_common.h"
+#include "remesh/step_progress.h"
 
 namespace topmod {
 
@@ -142,6 +143,7 @@ MeshArrays face_copy_records(const RecordView& in, const std::vector<uint32_t>& 
   reserve_output(out.corners, 4 * size_t(N));
   // Face faces: every face-face corner is below its quad mate, so primary.
   for (uint32_t k = 0; k < N; ++k) {
+    step_progress(k, N, 0, 0.5);
     const Mesh::CornerRecord& c = cr[k];
     const uint32_t m = N + 4 * eid[k] + ((c.mate & kPrimary) ? 0 : 2);
     out.corners.push_back({k, c.face, c.next, c.prev, m | kPrimary});
@@ -149,6 +151,7 @@ MeshArrays face_copy_records(const RecordView& in, const std::vector<uint32_t>& 
   // Edge quads (q_(nx k), q_k, q_(nx j), q_j), k the primary side, j its mate; each side
   // is above its face-face mate and below its vertex-face mate.
   for (uint32_t k = 0; k < N; ++k) {
+    step_progress(k, N, 0.5, 1);
     const Mesh::CornerRecord& c = cr[k];
     if (!(c.mate & kPrimary)) continue;
     const uint32_t j = c.mate & kIndex, nk = c.next, nj = cr[j].next;

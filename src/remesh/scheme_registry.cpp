@@ -1,6 +1,9 @@
 #include "remesh/scheme_registry.h"
 
+#include <algorithm>
+
 #include "remesh/dense_mesh.h"
+#include "remesh/step_progress.h"
 
 namespace topmod {
 
@@ -23,6 +26,14 @@ void add_remesh_scheme(Registry& reg, const std::string& name, const std::string
       Mesh cur = surface;
       for (long i = 0; i < levels; ++i) {
         ctx.report(double(i) / double(levels));
+        // Inside the step too (remesh/step_progress.h), never going back: a scheme made of
+        // others may start a part's count again.
+        double done = 0;
+        const std::function<void(double)> within = [&](double f) {
+          done = std::max(done, f);
+          ctx.report((double(i) + done) / double(levels));
+        };
+        StepProgressScope scope(within);
         cur = scheme(cur, v);
       }
       return cur;

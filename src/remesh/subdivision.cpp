@@ -5,6 +5,7 @@
 
 #include "remesh/dense_mesh.h"
 #include "remesh/remesh_common.h"
+#include "remesh/step_progress.h"
 
 namespace topmod {
 
@@ -101,6 +102,7 @@ Mesh quad_split(const Mesh& mesh, bool smooth, const char* name) {
   uint32_t e = 0;
   bool late = false;
   for (uint32_t k = 0; k < N; ++k) {
+    step_progress(k, N, 0, 0.5);
     prefetch_mate(in, k);
     const Mesh::CornerRecord& c = cr[k];
     if (smooth) {
@@ -129,6 +131,7 @@ Mesh quad_split(const Mesh& mesh, bool smooth, const char* name) {
   }
   reserve_output(out.corners, 4 * size_t(N));
   for (uint32_t k = 0; k < N; ++k) {
+    step_progress(k, N, 0.5, 1);
     prefetch_mate(in, k);
     const Mesh::CornerRecord& c = cr[k];
     const uint32_t o = 4 * k;
@@ -181,6 +184,7 @@ Mesh loop_impl(const RecordView& in) {
   uint32_t e = 0;
   bool late = false;
   for (uint32_t k = 0; k < N; ++k) {
+    step_progress(k, N, 0, 0.3);
     const Mesh::CornerRecord& c = cr[k];
     uint32_t id = 0;
     if (c.mate & kPrimary) {
@@ -213,6 +217,7 @@ Mesh loop_impl(const RecordView& in) {
   std::vector<Vec3> sum(V);
   std::vector<uint32_t> d(V, 0);
   for (uint32_t k = 0; k < N; ++k) {
+    step_progress(k, N, 0.3, 1);
     prefetch_mate(in, k);
     const Mesh::CornerRecord& c = cr[k];
     const Mesh::CornerRecord& m = cr[c.mate & kIndex];
@@ -284,6 +289,7 @@ Mesh sqrt3_impl(const Mesh& mesh, bool smooth, const char* name) {
   std::vector<Vec3> sum(smooth ? V : 0);
   std::vector<uint32_t> d(smooth ? V : 0, 0);
   for (uint32_t k = 0; k < N; ++k) {
+    step_progress(k, N);
     prefetch_mate(in, k);
     const Mesh::CornerRecord& c = cr[k];
     const uint32_t m = c.mate & kIndex, o = 3 * k;
