@@ -22,6 +22,7 @@ class LabelLayer {
   // Forgets the anchors (labels turned off): the memory goes.
   void clear();
   bool has_anchors() const { return anchors_valid_; }
+  size_t anchor_count() const { return anchors_valid_ ? anchors_.size() : 0; }
 
   // Lays the labels out (again, when the camera, the anchors or the options changed)
   // and draws them over the current framebuffer, depth-tested.

@@ -674,7 +674,10 @@ void Renderer::draw_scene(const Camera& cam, FrameKind kind, float pixel_scale) 
     glUniform1f(u_lines_.bias, 0.004f);
     if (nc) glDrawArrays(GL_POINTS, GLsizei(ng + nn + np), GLsizei(nc));
   }
-  if (style_.show_ids)
+  // Laying labels out costs about 40 ns per anchor on every camera change: moving frames
+  // of a big mesh (over 200k anchors, some 8 ms) leave them out until the view is still.
+  constexpr size_t kMovingLabelAnchors = 200000;
+  if (style_.show_ids && (!moving || labels_.anchor_count() <= kMovingLabelAnchors))
     labels_.draw(cam, id_label_options(style_), std::max(1, int(std::lround(style_.id_scale * pixel_scale))),
                  style_.id_colors);
   glBindVertexArray(0);

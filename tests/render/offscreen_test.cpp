@@ -288,5 +288,25 @@ TEST(OffscreenFrames, CullingHidesTheInsideSoFullFramesDoNotCullByDefault) {
   EXPECT_FALSE(is_background(draw_frame(m, cam, style, FrameKind::Full), 80, 60, style));
 }
 
+// ID labels: moving frames keep them on a small mesh and leave them out on a big one
+// (over 200k anchors), whose layout would cost milliseconds on every camera change.
+TEST(OffscreenFrames, MovingFramesDropIdLabelsOnlyOnBigMeshes) {
+  RenderStyle style;
+  style.show_ids = true;
+  style.moving_resolution = 1.0f;
+  const LabelColors ink = style.id_colors;
+  auto label_pixels = [&](const Image& img) {
+    return count_color(img, ink.vertex, 4) + count_color(img, ink.edge, 4) + count_color(img, ink.face, 4);
+  };
+  const Mesh small = torus_mesh(16, 10, 2.0, 0.75);  // V + E + F = 640 anchors
+  const Camera small_cam = iso_camera(small);
+  EXPECT_GT(label_pixels(draw_frame(small, small_cam, style, FrameKind::Full)), 100u);
+  EXPECT_GT(label_pixels(draw_frame(small, small_cam, style, FrameKind::Interactive)), 100u);
+  const Mesh big = torus_mesh(300, 200, 2.0, 0.75);  // 60,000 faces: 240,000 anchors
+  const Camera big_cam = iso_camera(big);
+  EXPECT_GT(label_pixels(draw_frame(big, big_cam, style, FrameKind::Full)), 100u);
+  EXPECT_EQ(label_pixels(draw_frame(big, big_cam, style, FrameKind::Interactive)), 0u);
+}
+
 }  // namespace
 }  // namespace topmod::testing
