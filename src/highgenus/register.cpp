@@ -18,18 +18,6 @@ namespace {
 
 using Run = std::function<OperatorResult(Mesh&, const ParamValues&, const OperatorContext&)>;
 
-// Shorthands for the tables below: registry.h's ranged() and param() with the type
-// in the name.
-ParamSpec dbl(const std::string& name, const std::string& desc, const std::string& def, double lo, double hi) {
-  return ranged(name, ParamType::Double, desc, def, lo, hi);
-}
-ParamSpec integer(const std::string& name, const std::string& desc, const std::string& def, double lo, double hi) {
-  return ranged(name, ParamType::Int, desc, def, lo, hi);
-}
-ParamSpec flag(const std::string& name, const std::string& desc, const std::string& def) {
-  return param(name, ParamType::Bool, desc, def);
-}
-
 // An entry of the "High genus" category.
 OperatorSpec spec(std::string name, std::string desc, std::vector<ParamSpec> params, Run run) {
   OperatorSpec s;
@@ -53,15 +41,15 @@ std::vector<ParamSpec> handle_corners() {
 }
 
 std::vector<ParamSpec> scherk_params() {
-  return {flag("scherk-collins", "Scherk-Collins holes across every band (needs an even ring size)", "false"),
-          dbl("sc-pinch", "Scherk-Collins: pinch of the hole handles", "1", -1, 10),
-          dbl("sc-pinch-center", "Scherk-Collins: pinch centre", "0.5", 0.1, 1),
-          dbl("sc-pinch-width", "Scherk-Collins: pinch width (exponent)", "1", 0.001, 10),
-          integer("sc-segments", "Scherk-Collins: segments of each hole handle", "2", 1, 100),
-          integer("sc-init-skip", "Scherk-Collins: first quad paired", "1", 0, 100),
-          integer("sc-skip", "Scherk-Collins: quads skipped between holes", "0", 0, 100),
-          integer("sc-hole-twist", "Scherk-Collins: twist added from band to band", "1", 0, 100),
-          integer("sc-segment-skip", "Scherk-Collins: bands skipped between holed bands", "0", 0, 100)};
+  return {bool_param("scherk-collins", "Scherk-Collins holes across every band (needs an even ring size)", "false"),
+          double_param("sc-pinch", "Scherk-Collins: pinch of the hole handles", "1", -1, 10),
+          double_param("sc-pinch-center", "Scherk-Collins: pinch centre", "0.5", 0.1, 1),
+          double_param("sc-pinch-width", "Scherk-Collins: pinch width (exponent)", "1", 0.001, 10),
+          int_param("sc-segments", "Scherk-Collins: segments of each hole handle", "2", 1, 100),
+          int_param("sc-init-skip", "Scherk-Collins: first quad paired", "1", 0, 100),
+          int_param("sc-skip", "Scherk-Collins: quads skipped between holes", "0", 0, 100),
+          int_param("sc-hole-twist", "Scherk-Collins: twist added from band to band", "1", 0, 100),
+          int_param("sc-segment-skip", "Scherk-Collins: bands skipped between holed bands", "0", 0, 100)};
 }
 ScherkCollinsParams scherk_values(const ParamValues& v) {
   ScherkCollinsParams s;
@@ -108,14 +96,14 @@ std::vector<FaceId> punch_list(const Mesh& m, const ParamValues& v) {
 void register_highgenus_operators(Registry& reg) {
   OperatorSpec torus =
       spec("create-torus", "A torus of S bridged cross-sections, with twists, triangulation or Scherk-Collins holes",
-           joined({integer("segments", "cross-sections round the core circle", "8", 3, 100),
-                   dbl("radius", "radius of the core circle", "4", 0.01, 10),
-                   integer("section-vertices", "vertices of each cross-section", "8", 3, 64),
-                   dbl("section-radius", "radius of the cross-section", "2", 0.1, 5),
-                   dbl("rotation", "rotation of the cross-section (degrees)", "0", 0, 360),
-                   integer("twists", "full twists", "0", 0, 10),
-                   integer("partial-twists", "partial twists in steps of 1/m turn (0..m-1)", "0", 0, 63),
-                   flag("triangulate", "split every quad into two triangles", "false")},
+           joined({int_param("segments", "cross-sections round the core circle", "8", 3, 100),
+                   double_param("radius", "radius of the core circle", "4", 0.01, 10),
+                   int_param("section-vertices", "vertices of each cross-section", "8", 3, 64),
+                   double_param("section-radius", "radius of the cross-section", "2", 0.1, 5),
+                   double_param("rotation", "rotation of the cross-section (degrees)", "0", 0, 360),
+                   int_param("twists", "full twists", "0", 0, 10),
+                   int_param("partial-twists", "partial twists in steps of 1/m turn (0..m-1)", "0", 0, 63),
+                   bool_param("triangulate", "split every quad into two triangles", "false")},
                   scherk_params()),
            [](Mesh& m, const ParamValues& v, const OperatorContext&) {
              CreateTorusParams p;
@@ -136,13 +124,13 @@ void register_highgenus_operators(Registry& reg) {
   torus.creates_mesh = true;
   reg.add(std::move(torus));
 
-  const ParamSpec segments = integer("segments", "bands of the handle", "10", 1, 100);
-  const ParamSpec pinch = dbl("pinch", "scale of the ring at the pinch centre", "1", -1, 10);
-  const ParamSpec weight1 = dbl("weight1", "tangent length at the first face", "25", -100, 100);
+  const ParamSpec segments = int_param("segments", "bands of the handle", "10", 1, 100);
+  const ParamSpec pinch = double_param("pinch", "scale of the ring at the pinch centre", "1", -1, 10);
+  const ParamSpec weight1 = double_param("weight1", "tangent length at the first face", "25", -100, 100);
   reg.add(spec("add-handle", "A straight handle between two faces; the picked corners fix the correspondence",
                joined(handle_corners(),
-                      {segments, pinch, dbl("pinch-center", "where along the handle the pinch is", "0.5", 0.1, 1),
-                       dbl("pinch-width", "exponent of the pinch profile", "1", 0.001, 10)}),
+                      {segments, pinch, double_param("pinch-center", "where along the handle the pinch is", "0.5", 0.1, 1),
+                       double_param("pinch-width", "exponent of the pinch profile", "1", 0.001, 10)}),
                [](Mesh& m, const ParamValues& v, const OperatorContext&) {
                  HandleParams p;
                  p.segments = int(v.get_int("segments"));
@@ -163,14 +151,14 @@ void register_highgenus_operators(Registry& reg) {
       spec("add-handle-hermite", "A curved handle along a Hermite curve, the faces' shapes interpolated",
            joined(joined(handle_corners(),
                          {segments, weight1,
-                          dbl("weight2", "tangent length at the second face (when not symmetric)", "25", -100, 100),
-                          flag("symmetric", "use weight1 at both ends", "true"),
-                          integer("extra-twists", "full turns of the correspondence", "0", 0, 100), pinch,
-                          dbl("pinch-center", "where along the handle the pinch is", "0.5", 0.001, 0.999),
-                          dbl("bubble", "exponent of the pinch profile", "1", 0.001, 10),
-                          flag("triangulate", "triangulate the bands", "false"),
-                          dbl("normal-twist", "turns the end directions toward or away from each other", "0", -1, 1),
-                          dbl("bend-angle", "faces pointing away from each other: angle the ends bend by (degrees)",
+                          double_param("weight2", "tangent length at the second face (when not symmetric)", "25", -100, 100),
+                          bool_param("symmetric", "use weight1 at both ends", "true"),
+                          int_param("extra-twists", "full turns of the correspondence", "0", 0, 100), pinch,
+                          double_param("pinch-center", "where along the handle the pinch is", "0.5", 0.001, 0.999),
+                          double_param("bubble", "exponent of the pinch profile", "1", 0.001, 10),
+                          bool_param("triangulate", "triangulate the bands", "false"),
+                          double_param("normal-twist", "turns the end directions toward or away from each other", "0", -1, 1),
+                          double_param("bend-angle", "faces pointing away from each other: angle the ends bend by (degrees)",
                               "60", 0.001, 89.999),
                           param("bend-direction", ParamType::Vec3,
                                 "faces pointing away from each other: direction to bend toward")}),
@@ -196,7 +184,7 @@ void register_highgenus_operators(Registry& reg) {
   reg.add(spec("add-handle-bezier",
                "A curved handle where every vertex pair follows its own cubic curve (equal degrees)",
                joined(handle_corners(),
-                      {segments, weight1, dbl("weight2", "tangent length at the second face", "25", -100, 100)}),
+                      {segments, weight1, double_param("weight2", "tangent length at the second face", "25", -100, 100)}),
                [](Mesh& m, const ParamValues& v, const OperatorContext&) {
                  BezierHandleParams p;
                  p.segments = int(v.get_int("segments"));
@@ -210,7 +198,7 @@ void register_highgenus_operators(Registry& reg) {
     reg.add(spec(std::move(name), std::move(desc),
                  {amount, param("faces", ParamType::Faces, "faces to punch through the rind"),
                   param("same-degree-as", ParamType::Face, "also punch every face of this face's degree"),
-                  flag("cleanup", "remove the walls between tunnels through adjacent faces", "true")},
+                  bool_param("cleanup", "remove the walls between tunnels through adjacent faces", "true")},
                  [scaling](Mesh& m, const ParamValues& v, const OperatorContext&) {
                    const std::vector<FaceId> faces = punch_list(m, v);
                    RindResult r;
@@ -236,32 +224,32 @@ void register_highgenus_operators(Registry& reg) {
                  }));
   };
   rind_spec("rind-scaling", "An inner (or outer) scaled copy as a rind, punched through at the given faces",
-            dbl("scale", "scale of the copy (< 0: the original grows by -1/s); 0 does nothing", "0.9", -1, 1), true);
+            double_param("scale", "scale of the copy (< 0: the original grows by -1/s); 0 does nothing", "0.9", -1, 1), true);
   rind_spec("rind-thickness",
             "A rind of uniform thickness along the vertex normals, punched through at the given faces",
-            dbl("thickness", "thickness (> 0 inside, < 0 outside); 0 does nothing", "0.5", -1, 1), false);
+            double_param("thickness", "thickness (> 0 inside, < 0 outside); 0 does nothing", "0.5", -1, 1), false);
 
-  const ParamSpec split_valence2 = flag("split-valence2", "split valence-2 vertices of the face-copy mesh", "true");
+  const ParamSpec split_valence2 = bool_param("split-valence2", "split valence-2 vertices of the face-copy mesh", "true");
   reg.add(spec("wireframe", "Every edge a beam, every face an opening",
-               {dbl("thickness", "beam width and depth", "0.25", 0, 1), split_valence2},
+               {double_param("thickness", "beam width and depth", "0.25", 0, 1), split_valence2},
                [](Mesh& m, const ParamValues& v, const OperatorContext&) {
                  wireframe(m, {v.get_double("thickness"), v.get_bool("split-valence2")});
                  return genus_message(m, "wireframe");
                }));
   reg.add(spec("wireframe2", "Wireframe with beam depth and width set apart",
-               {dbl("thickness", "beam depth", "0.25", 0, 1), dbl("width", "beam width", "0.25", 0, 1), split_valence2},
+               {double_param("thickness", "beam depth", "0.25", 0, 1), double_param("width", "beam width", "0.25", 0, 1), split_valence2},
                [](Mesh& m, const ParamValues& v, const OperatorContext&) {
                  wireframe2(m, {v.get_double("thickness"), v.get_double("width"), v.get_bool("split-valence2")});
                  return genus_message(m, "wireframe2");
                }));
   reg.add(spec("columns", "Round struts along the edges joined at the vertices",
-               {dbl("thickness", "strut radius", "0.25", 0, 1), integer("segments", "sides of a strut", "4", 3, 100)},
+               {double_param("thickness", "strut radius", "0.25", 0, 1), int_param("segments", "sides of a strut", "4", 3, 100)},
                [](Mesh& m, const ParamValues& v, const OperatorContext&) {
                  columns(m, {v.get_double("thickness"), int(v.get_int("segments"))});
                  return genus_message(m, "columns");
                }));
   reg.add(spec("sierpinski", "Sierpinski construction: every vertex a corner pyramid touching its neighbours",
-               {integer("levels", "levels to apply", "1", 1, 6)},
+               {int_param("levels", "levels to apply", "1", 1, 6)},
                [](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
                  SierpinskiParams p;
                  for (long i = 0; i < v.get_int("levels"); ++i) {
@@ -272,9 +260,9 @@ void register_highgenus_operators(Registry& reg) {
                }));
   reg.add(spec(
       "menger-sponge", "Menger-like sponge: a tunnel through every face into an inner shell",
-      {dbl("thickness", "inset and depth", "0.67", 0.01, 1),
-       dbl("collapse-threshold", "inner edges shorter than this times the thickness collapse", "0", 0, 10),
-       flag("fractional", "thickness as a fraction of the edge lengths (needed to iterate)", "false")},
+      {double_param("thickness", "inset and depth", "0.67", 0.01, 1),
+       double_param("collapse-threshold", "inner edges shorter than this times the thickness collapse", "0", 0, 10),
+       bool_param("fractional", "thickness as a fraction of the edge lengths (needed to iterate)", "false")},
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
         menger_sponge(m, {v.get_double("thickness"), v.get_double("collapse-threshold"), v.get_bool("fractional")});
         return genus_message(m, "menger sponge");
@@ -289,9 +277,9 @@ void register_highgenus_operators(Registry& reg) {
       "multi-face-handle",
       "One junction joining three or more faces: a convex hull bridged to each, or quads between their closest edges",
       {param("faces", ParamType::Faces, "the faces to join (at least 3)", "", true), method,
-       dbl("scale", "convex-hull: scale of the hull points about their mean", "1", 0, 5),
-       dbl("extrude-distance", "convex-hull: how far each face's points move along its normal", "0.5", -2, 2),
-       flag("use-max-offsets", "convex-hull: move each face as far as it can go without crossing the others", "false")},
+       double_param("scale", "convex-hull: scale of the hull points about their mean", "1", 0, 5),
+       double_param("extrude-distance", "convex-hull: how far each face's points move along its normal", "0.5", -2, 2),
+       bool_param("use-max-offsets", "convex-hull: move each face as far as it can go without crossing the others", "false")},
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
         MultiFaceHandleParams p;
         p.method = v.get_string("method") == "closest-edge" ? MultiFaceHandleMethod::ClosestEdge

@@ -383,16 +383,6 @@ Mesh make_torus(const TorusParams& p) {
 
 namespace {
 
-ParamSpec int_param(const std::string& name, const std::string& desc, long def, long lo, long hi) {
-  return ranged(name, ParamType::Int, desc, std::to_string(def), double(lo), double(hi));
-}
-ParamSpec double_param(const std::string& name, const std::string& desc, const std::string& def, double lo, double hi) {
-  return ranged(name, ParamType::Double, desc, def, lo, hi);
-}
-ParamSpec bool_param(const std::string& name, const std::string& desc, const std::string& def) {
-  return param(name, ParamType::Bool, desc, def);
-}
-
 void add_primitive(Registry& reg, std::string name, std::string desc, std::vector<ParamSpec> params,
                    std::function<Mesh(const ParamValues&)> make, std::vector<std::string> aliases = {}) {
   OperatorSpec s;
@@ -433,11 +423,11 @@ void register_primitive_operators(Registry& reg) {
   add_primitive(reg, "soccer-ball", "Truncated icosahedron: 12 pentagons, 20 hexagons (60/90/32)", {},
                 [](const ParamValues&) { return make_soccer_ball(); }, {"truncated-icosahedron"});
   add_primitive(reg, "spherical-cube", "Cube of n x n quads a side on the unit sphere (n=4: 98/192/96)",
-                {int_param("n", "quads along each side of a cube face", 4, 1, 64)}, [](const ParamValues& v) {
+                {int_param("n", "quads along each side of a cube face", "4", 1, 64)}, [](const ParamValues& v) {
                   return make_spherical_cube({.n = int(v.get_int("n"))});
                 });
-  const std::vector<ParamSpec> hk{int_param("h", "Goldberg-Coxeter class: first lattice step", 3, 0, 32),
-                                  int_param("k", "Goldberg-Coxeter class: second lattice step (h + k >= 1)", 3, 0, 32)};
+  const std::vector<ParamSpec> hk{int_param("h", "Goldberg-Coxeter class: first lattice step", "3", 0, 32),
+                                  int_param("k", "Goldberg-Coxeter class: second lattice step (h + k >= 1)", "3", 0, 32)};
   add_primitive(reg, "geodesic-dome", "Geodesic sphere of class (h,k) on the icosahedron ((3,3): 272/810/540)", hk,
                 [](const ParamValues& v) {
                   return make_geodesic_dome({.h = int(v.get_int("h")), .k = int(v.get_int("k"))});
@@ -449,13 +439,13 @@ void register_primitive_operators(Registry& reg) {
                 },
                 {"buckyball"});
   add_primitive(reg, "torus", "Torus of segments x cross-section-vertices quads, genus 1 (8 x 8: 64/128/64)",
-                {int_param("segments", "number of cross-sections around the core circle", 8, 3, 100),
+                {int_param("segments", "number of cross-sections around the core circle", "8", 3, 100),
                  double_param("radius", "radius of the core circle", "4", 0.01, 10),
-                 int_param("cross-section-vertices", "vertices of each cross-section", 8, 3, 64),
+                 int_param("cross-section-vertices", "vertices of each cross-section", "8", 3, 64),
                  double_param("cross-section-radius", "radius of the cross-section", "2", 0.1, 5),
                  double_param("rotation", "rotation of the cross-section, in degrees", "0", 0, 360),
-                 int_param("twists", "full twists of the cross-section around the core circle", 0, 0, 10),
-                 int_param("partial-twists", "extra twist in steps of 1/m turn (0..cross-section-vertices - 1)", 0, 0, 63),
+                 int_param("twists", "full twists of the cross-section around the core circle", "0", 0, 10),
+                 int_param("partial-twists", "extra twist in steps of 1/m turn (0..cross-section-vertices - 1)", "0", 0, 63),
                  bool_param("triangulate", "split every quad into two triangles", "false")},
                 [](const ParamValues& v) {
                   TorusParams p;

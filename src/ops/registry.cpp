@@ -46,6 +46,20 @@ ParamSpec ranged(const std::string& name, ParamType type, const std::string& des
   return p;
 }
 
+ParamSpec double_param(const std::string& name, const std::string& description, const std::string& default_value,
+                       double min, double max) {
+  return ranged(name, ParamType::Double, description, default_value, min, max);
+}
+
+ParamSpec int_param(const std::string& name, const std::string& description, const std::string& default_value,
+                    double min, double max) {
+  return ranged(name, ParamType::Int, description, default_value, min, max);
+}
+
+ParamSpec bool_param(const std::string& name, const std::string& description, const std::string& default_value) {
+  return param(name, ParamType::Bool, description, default_value);
+}
+
 ParamSpec corner_param(const std::string& name, const std::string& face_key, const std::string& description) {
   ParamSpec p = param(name, ParamType::Corner, description, "", true);
   p.face_key = face_key;

@@ -57,6 +57,12 @@ ParamSpec ranged(const std::string& name, ParamType type, const std::string& des
                  const std::string& default_value, double min, double max);
 // A required corner picked as `face_key`=face, `name`=corner.
 ParamSpec corner_param(const std::string& name, const std::string& face_key, const std::string& description);
+// The same with the type in the name, for the registration tables.
+ParamSpec double_param(const std::string& name, const std::string& description, const std::string& default_value,
+                       double min, double max);
+ParamSpec int_param(const std::string& name, const std::string& description, const std::string& default_value,
+                    double min, double max);
+ParamSpec bool_param(const std::string& name, const std::string& description, const std::string& default_value);
 
 // A corner picked as (face, index of the corner walking the face from its first corner).
 struct CornerPick {

@@ -10,25 +10,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-ParamSpec integer(std::string name, std::string desc, std::string def, double lo, double hi) {
-  ParamSpec p;
-  p.name = std::move(name);
-  p.type = ParamType::Int;
-  p.description = std::move(desc);
-  p.default_value = std::move(def);
-  p.min = lo;
-  p.max = hi;
-  return p;
-}
-
 // The parameters of --synthesize-tiles, checked like an operator's.
 const OperatorSpec& synthesize_spec() {
   static const OperatorSpec spec = [] {
     OperatorSpec s;
     s.name = "synthesize-tiles";
-    s.params = {integer("n", "tiling number: even, 2..8", "2", 2, 8),
-                integer("seed", "where the edge patches come from", "1", 0, 4294967295.0),
-                integer("tile", "texels per tile side (0: automatic)", "0", 0, 512)};
+    s.params = {int_param("n", "tiling number: even, 2..8", "2", 2, 8),
+                int_param("seed", "where the edge patches come from", "1", 0, 4294967295.0),
+                int_param("tile", "texels per tile side (0: automatic)", "0", 0, 512)};
     return s;
   }();
   return spec;

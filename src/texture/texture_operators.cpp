@@ -8,18 +8,7 @@ namespace topmod {
 
 namespace {
 
-ParamSpec integer(std::string name, std::string desc, std::string def, double lo, double hi) {
-  ParamSpec p;
-  p.name = std::move(name);
-  p.type = ParamType::Int;
-  p.description = std::move(desc);
-  p.default_value = std::move(def);
-  p.min = lo;
-  p.max = hi;
-  return p;
-}
-
-ParamSpec seed_param() { return integer("seed", "seed of the random choices (the same seed, the same result)", "1", 0, 4294967295.0); }
+ParamSpec seed_param() { return int_param("seed", "seed of the random choices (the same seed, the same result)", "1", 0, 4294967295.0); }
 
 }  // namespace
 
@@ -29,7 +18,7 @@ void register_texture_operators(Registry& reg) {
     s.name = "tile-texture";
     s.category = "Texture";
     s.description = "seamless texture coordinates into an n^2 x n^2 tile atlas (quad meshes)";
-    s.params = {integer("n", "tiling number: even, 2..8", "2", 2, 8), seed_param()};
+    s.params = {int_param("n", "tiling number: even, 2..8", "2", 2, 8), seed_param()};
     s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
       TileTextureParams p;
       p.n = int(v.get_int("n"));
