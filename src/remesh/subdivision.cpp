@@ -344,12 +344,6 @@ Mesh sqrt3_impl(const Mesh& mesh, bool smooth, const char* name) {
   return adopt_mesh_arrays(std::move(out), false);
 }
 
-// Point-spheres pass through (scheme_registry.h): the record-writing steps above see
-// only the surface, and the isolated vertices are put back after it.
-Mesh surface_step(const Mesh& mesh, Mesh (*step)(const Mesh&)) {
-  return has_point_spheres(mesh) ? around_point_spheres(mesh, step) : step(mesh);
-}
-
 Mesh loop_step(const Mesh& mesh) {
   Mesh storage;
   const RecordView in = record_view(mesh, storage, "loop");
@@ -359,18 +353,20 @@ Mesh loop_step(const Mesh& mesh) {
 
 }  // namespace
 
+// Point-spheres pass through (scheme_registry.h): the record-writing steps above see only
+// the surface, and around_point_spheres puts the isolated vertices back after it.
 Mesh linear_vertex_insertion(const Mesh& mesh) {
-  return surface_step(mesh, [](const Mesh& m) { return quad_split(m, false, "linear-vertex-insertion"); });
+  return around_point_spheres(mesh, [](const Mesh& m) { return quad_split(m, false, "linear-vertex-insertion"); });
 }
 Mesh catmull_clark(const Mesh& mesh) {
-  return surface_step(mesh, [](const Mesh& m) { return quad_split(m, true, "catmull-clark"); });
+  return around_point_spheres(mesh, [](const Mesh& m) { return quad_split(m, true, "catmull-clark"); });
 }
-Mesh loop(const Mesh& mesh) { return surface_step(mesh, loop_step); }
+Mesh loop(const Mesh& mesh) { return around_point_spheres(mesh, loop_step); }
 Mesh dual_vertex_truncation(const Mesh& mesh) {
-  return surface_step(mesh, [](const Mesh& m) { return sqrt3_impl(m, false, "dual-vertex-truncation"); });
+  return around_point_spheres(mesh, [](const Mesh& m) { return sqrt3_impl(m, false, "dual-vertex-truncation"); });
 }
 Mesh sqrt3(const Mesh& mesh) {
-  return surface_step(mesh, [](const Mesh& m) { return sqrt3_impl(m, true, "sqrt3"); });
+  return around_point_spheres(mesh, [](const Mesh& m) { return sqrt3_impl(m, true, "sqrt3"); });
 }
 
 }  // namespace topmod
