@@ -56,6 +56,10 @@ struct WriteOptions {
   bool ascii = false;  // STL and PLY: ASCII instead of binary
 };
 
+// The extension of the file name in `path` ("x/a.OBJ" -> ".obj"; "" when it has none),
+// lower-cased, as the readers and writers below choose by it.
+std::string lower_extension(const std::string& path);
+
 // Reads by extension (.obj, .off, .dlfl, and .gltf, .glb, .stl: io/export.h;
 // case-insensitive). Throws IoError.
 ReadResult read_mesh(const std::string& path, const ReadOptions& options = {});

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "io/mesh_io.h"
 #include "texture/image.h"
 
 namespace topmod {
@@ -21,12 +22,6 @@ const OperatorSpec& synthesize_spec() {
     return s;
   }();
   return spec;
-}
-
-std::string lower_extension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = char(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-  return ext;
 }
 
 }  // namespace
