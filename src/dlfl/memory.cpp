@@ -11,14 +11,18 @@
 
 namespace topmod {
 
-void advise_huge_pages(const void* data, size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
+AddressRange whole_huge_pages(const void* data, size_t bytes) {
   constexpr uintptr_t kHuge = uintptr_t(2) << 20;
-  if (bytes < 2 * kHuge) return;
-  // Only whole huge pages inside the array: the hint must not touch a neighbour's memory.
+  if (bytes < 2 * kHuge) return {};
   const uintptr_t b = (reinterpret_cast<uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
   const uintptr_t e = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(kHuge - 1);
-  if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);  // failure is harmless
+  return e > b ? AddressRange{b, e} : AddressRange{};
+}
+
+void advise_huge_pages(const void* data, size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  const AddressRange r = whole_huge_pages(data, bytes);
+  if (r.end > r.begin) ::madvise(reinterpret_cast<void*>(r.begin), r.end - r.begin, MADV_HUGEPAGE);  // failure is harmless
 #else
   (void)data;
   (void)bytes;

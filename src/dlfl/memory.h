@@ -13,12 +13,21 @@
 //     memory stays with the process, up to a cap, so the next step of an interactive
 //     session, of `levels=N` or of a pipeline reuses pages that are already mapped.
 #include <cstddef>
+#include <cstdint>
 
 namespace topmod {
 
 // Asks the kernel to back [data, data + bytes) with transparent huge pages (Linux, when
 // the system leaves them to madvise). Arrays under 4 MB are left alone.
 void advise_huge_pages(const void* data, size_t bytes);
+
+// The part of [data, data + bytes) that advise_huge_pages hands to the kernel: the whole
+// 2 MB pages inside it (never a byte outside, which may belong to a neighbour), empty
+// (begin == end) for an array under 4 MB.
+struct AddressRange {
+  uintptr_t begin = 0, end = 0;
+};
+AddressRange whole_huge_pages(const void* data, size_t bytes);
 
 // Keeps up to `keep_bytes` of freed memory mapped in the process instead of returning it
 // to the system at once (glibc: large blocks from the heap, trim threshold raised).

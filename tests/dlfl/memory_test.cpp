@@ -38,12 +38,26 @@ TEST(RetainFreedMemory, BigBlocksComeFromTheHeapAndStayForReuse) {
 }
 #endif
 
-TEST(AdviseHugePages, IsOnlyAHint) {
-  // Any range, aligned or not, big or small, must be accepted and leave the data alone.
+TEST(AdviseHugePages, AdvisesOnlyWholeHugePagesInsideTheArray) {
+  constexpr uintptr_t kHuge = uintptr_t(2) << 20;
+  const auto at = [](uintptr_t a) { return reinterpret_cast<const void*>(a); };
+  // Aligned: all of it.
+  AddressRange r = whole_huge_pages(at(8 * kHuge), 3 * kHuge);
+  EXPECT_EQ(r.begin, 8 * kHuge);
+  EXPECT_EQ(r.end, 11 * kHuge);
+  // Unaligned at both ends: the pages strictly inside, never the partial ones.
+  r = whole_huge_pages(at(8 * kHuge + 1), 3 * kHuge);
+  EXPECT_EQ(r.begin, 9 * kHuge);
+  EXPECT_EQ(r.end, 11 * kHuge);
+  r = whole_huge_pages(at(8 * kHuge + 4096), 4 * kHuge - 8192);
+  EXPECT_EQ(r.begin, 9 * kHuge);
+  EXPECT_EQ(r.end, 11 * kHuge);
+  // Under 4 MB, or no whole page inside: nothing.
+  r = whole_huge_pages(at(8 * kHuge), 2 * kHuge - 1);
+  EXPECT_EQ(r.begin, r.end);
+  // Calling it on real memory leaves the data alone.
   std::vector<uint8_t> data((size_t(9) << 20) + 123, 7);
   advise_huge_pages(data.data() + 1, data.size() - 1);
-  advise_huge_pages(data.data(), 100);
-  advise_huge_pages(nullptr, 0);
   for (size_t i = 0; i < data.size(); i += 4096) ASSERT_EQ(data[i], 7);
 }
 

@@ -19,17 +19,11 @@
 #include "remesh/subdivision.h"
 #include "remesh/triangulation.h"
 #include "remesh/truncation.h"
+#include "remesh_registry.h"
 #include "support/mesh_fixtures.h"
 
 namespace topmod::testing {
 namespace {
-
-Registry remesh_registry() {
-  Registry reg;
-  register_remesh_subdivision_operators(reg);
-  register_remesh_conversion_operators(reg);
-  return reg;
-}
 
 // The cube's vertices and faces in the order of cube_mesh(), with a point-sphere at
 // (5, 6, 7) stored before them (vertex 0, face 0) or after them.

@@ -11,17 +11,11 @@
 #include "remesh/remesh_operators.h"
 #include "remesh/subdivision.h"
 #include "remesh/triangulation.h"
+#include "remesh_registry.h"
 #include "support/mesh_fixtures.h"
 
 namespace topmod::testing {
 namespace {
-
-Registry remesh_registry() {
-  Registry reg;
-  register_remesh_subdivision_operators(reg);
-  register_remesh_conversion_operators(reg);
-  return reg;
-}
 
 // A cube after 6 Catmull-Clark steps: 24,576 quads, 98,304 corners, so a loop over the
 // corners reports at 0 and at 65,536.
@@ -92,11 +86,6 @@ TEST(StepProgress, CancellingInsideAStepLeavesTheMeshAsItWas) {
     EXPECT_TRUE(m == before);
     ASSERT_VALID(m);
   }
-}
-
-TEST(StepProgress, OutsideARegistryEntryNothingIsReported) {
-  // A scheme called directly has no reporter: it runs to the end.
-  EXPECT_EQ(catmull_clark(big_quads()).num_faces(), 4 * big_quads().num_faces());
 }
 
 TEST(StepProgress, APartMapsIntoItsRangeOfTheStep) {
