@@ -86,26 +86,24 @@ void BM_PickRefitAfterEdit(benchmark::State& st) {
     FaceId f(face(rng));
     while (!m.is_alive(f) || m.degree(f) != 4) f = FaceId(face(rng));
     const CornerId c0 = m.first_corner(f);
+    // After an edit (timing paused): the draw data finds the touched faces (timed apart),
+    // then the timed part, the refit and the next pick (timing left running).
+    const auto after_edit = [&] {
+      auto t0 = std::chrono::steady_clock::now();
+      data.update(m);
+      find_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      st.ResumeTiming();
+      t0 = std::chrono::steady_clock::now();
+      rebuilds += bvh.refit(m, data.touched_faces());
+      hits += bvh.cast(m, cam.ray(x(rng), y(rng))).hit;
+      refit_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      ++edits;
+    };
     const InsertEdgeResult e = m.insert_edge(c0, m.next(m.next(c0)));
-    auto t0 = std::chrono::steady_clock::now();
-    data.update(m);
-    find_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    st.ResumeTiming();
-    t0 = std::chrono::steady_clock::now();
-    rebuilds += bvh.refit(m, data.touched_faces());
-    hits += bvh.cast(m, cam.ray(x(rng), y(rng))).hit;
-    refit_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    after_edit();
     st.PauseTiming();
     m.delete_edge(e.edge);
-    t0 = std::chrono::steady_clock::now();
-    data.update(m);
-    find_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    st.ResumeTiming();
-    t0 = std::chrono::steady_clock::now();
-    rebuilds += bvh.refit(m, data.touched_faces());
-    hits += bvh.cast(m, cam.ray(x(rng), y(rng))).hit;
-    refit_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    edits += 2;
+    after_edit();
   }
   st.counters["refit_pick_us"] = 1e6 * refit_s / double(edits);
   st.counters["find_ms"] = 1e3 * find_s / double(edits);
