@@ -556,21 +556,17 @@ void MainWindow::update_recent(const std::string& path) {
 
 // ---- edit -------------------------------------------------------------------------------------
 
-void MainWindow::action_undo() {
-  cancel_tool();
-  const std::string label = doc_.undo_label();
-  if (doc_.undo()) set_message("undid " + label);
-  else set_message("nothing to undo");
-  if (trace()) std::fprintf(stderr, "undo %s\n", label.c_str());
-  refresh_view(true);
-}
+void MainWindow::action_undo() { travel_history(false); }
 
-void MainWindow::action_redo() {
+void MainWindow::action_redo() { travel_history(true); }
+
+void MainWindow::travel_history(bool forward) {
   cancel_tool();
-  const std::string label = doc_.redo_label();
-  if (doc_.redo()) set_message("redid " + label);
-  else set_message("nothing to redo");
-  if (trace()) std::fprintf(stderr, "redo %s\n", label.c_str());
+  const std::string label = forward ? doc_.redo_label() : doc_.undo_label();
+  const bool done = forward ? doc_.redo() : doc_.undo();
+  if (done) set_message((forward ? "redid " : "undid ") + label);
+  else set_message(forward ? "nothing to redo" : "nothing to undo");
+  if (trace()) std::fprintf(stderr, "%s %s\n", forward ? "redo" : "undo", label.c_str());
   refresh_view(true);
 }
 

@@ -51,6 +51,7 @@ class MainWindow : public Fl_Double_Window {
   void action_quit();
   void action_undo();
   void action_redo();
+  void travel_history(bool forward);  // undo (false) or redo (true), with the status message
   void action_delete_selected();
   void action_preferences();
   void action_shade(ShadeMode m);
