@@ -12,7 +12,7 @@ namespace topmod {
 // that may.
 class MeshBuilderAccess {
  public:
-  static void assign(Mesh& m, std::vector<Mesh::CornerRecord> corners, std::vector<Mesh::FaceRecord> faces,
+  static void assign(Mesh& m, RecordArray<Mesh::CornerRecord> corners, RecordArray<Mesh::FaceRecord> faces,
                      std::vector<uint32_t> vertex_corner, std::vector<Vec3> positions, size_t num_edges) {
     m.num_corners_ = corners.size();
     m.num_faces_ = faces.size();
@@ -219,8 +219,8 @@ void reorient_faces(Corners& k, std::vector<uint8_t>& flipped, size_t* count, co
 // general path then builds or refuses it, so every repair and every message comes
 // from one place. Where it succeeds it gives exactly what the general path gives.
 struct ClosedBuild {
-  std::vector<Mesh::CornerRecord> corners;
-  std::vector<Mesh::FaceRecord> faces;
+  RecordArray<Mesh::CornerRecord> corners;
+  RecordArray<Mesh::FaceRecord> faces;
   std::vector<uint32_t> vertex_corner;
 };
 
@@ -243,7 +243,7 @@ bool build_closed_manifold(const PolygonMeshInput& in, size_t num_vertices, Clos
   std::vector<uint32_t> fill(start.begin(), start.end() - 1);
 
   // Corner records (mates still unset; corner c is entry c of the input) and the rows.
-  std::vector<Mesh::CornerRecord>& corners = out.corners;
+  RecordArray<Mesh::CornerRecord>& corners = out.corners;
   corners.reserve(n);
   out.faces.reserve(F);
   for (uint32_t f = 0; f < F; ++f) {
@@ -479,8 +479,8 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
     }
   }
   const uint32_t FT = uint32_t(offsets.size() - 1);
-  std::vector<Mesh::CornerRecord> corners(n_total);
-  std::vector<Mesh::FaceRecord> faces(FT);
+  RecordArray<Mesh::CornerRecord> corners(n_total);
+  RecordArray<Mesh::FaceRecord> faces(FT);
   for (uint32_t f = 0; f < FT; ++f) {
     const uint32_t b = offsets[f], e = offsets[f + 1];
     faces[f] = {b, e - b};
@@ -551,8 +551,8 @@ Mesh build_corner_mesh(CornerMeshInput in, bool check) {
   if (in.corner_mate.size() != NC) throw BuildError("corner mates do not match the corners");
   if (NC >= Mesh::kIndexMask) throw BuildError("too many corners");
   const uint32_t F = uint32_t(in.face_offsets.size() - 1);
-  std::vector<Mesh::CornerRecord> corners(NC);
-  std::vector<Mesh::FaceRecord> faces(F);
+  RecordArray<Mesh::CornerRecord> corners(NC);
+  RecordArray<Mesh::FaceRecord> faces(F);
   size_t num_edges = 0;
   for (uint32_t f = 0; f < F; ++f) {
     const uint32_t b = in.face_offsets[f], e = in.face_offsets[f + 1];

@@ -91,8 +91,8 @@ Mesh build_corner_mesh(CornerMeshInput in, bool check = true);
 // storage form (a remeshing scheme writing its output in final order). Every slot is live:
 // corners [0, corners.size()), faces, vertices [0, positions.size()).
 struct MeshArrays {
-  std::vector<Mesh::CornerRecord> corners;  // next/prev/face/vertex and mate | kPrimaryBit
-  std::vector<Mesh::FaceRecord> faces;
+  RecordArray<Mesh::CornerRecord> corners;  // next/prev/face/vertex and mate | kPrimaryBit
+  RecordArray<Mesh::FaceRecord> faces;
   std::vector<uint32_t> vertex_corner;      // one per vertex: a corner at it
   std::vector<Vec3> positions;              // one per vertex
   std::vector<Vec2> texcoords;              // empty, or one per corner

@@ -421,7 +421,7 @@ Mesh::CompactMap Mesh::compact() {
   map.corners = build_map(corners_.size(), [&](uint32_t i) { return corners_[i].face != kNone; });
   if (is_compact()) return map;
 
-  std::vector<CornerRecord> corners(num_corners_);
+  RecordArray<CornerRecord> corners(num_corners_);
   std::vector<Vec2> tex(has_texcoords_ ? num_corners_ : 0);
   std::vector<Vec3> nor(has_normals_ ? num_corners_ : 0);
   for (uint32_t i = 0; i < corners_.size(); ++i) {
@@ -436,7 +436,7 @@ Mesh::CompactMap Mesh::compact() {
     if (has_texcoords_) tex[map.corners[i]] = texcoords_[i];
     if (has_normals_) nor[map.corners[i]] = normals_[i];
   }
-  std::vector<FaceRecord> faces(num_faces_);
+  RecordArray<FaceRecord> faces(num_faces_);
   std::vector<uint32_t> mats(face_material_.empty() ? 0 : num_faces_);
   std::vector<uint8_t> bnd(face_boundary_.empty() ? 0 : num_faces_);
   for (uint32_t i = 0; i < faces_.size(); ++i) {

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "dlfl/record_array.h"
 #include "dlfl/handles.h"
 #include "dlfl/vec.h"
 
@@ -295,8 +296,8 @@ class Mesh {
     uint32_t first, size;
     bool operator==(const FaceRecord&) const = default;
   };
-  const std::vector<CornerRecord>& corner_records() const { return corners_; }
-  const std::vector<FaceRecord>& face_records() const { return faces_; }
+  const RecordArray<CornerRecord>& corner_records() const { return corners_; }
+  const RecordArray<FaceRecord>& face_records() const { return faces_; }
   const std::vector<uint32_t>& vertex_corner_records() const { return vertex_corner_; }
   const std::vector<Vec3>& positions() const { return positions_; }
   const std::vector<Vec2>& texcoord_records() const { return texcoords_; }
@@ -327,8 +328,8 @@ class Mesh {
   // returns how many corners were visited and whether `watch` was among them.
   uint32_t assign_face(uint32_t from, uint32_t to, uint32_t f, uint32_t watch, bool* saw_watch);
 
-  std::vector<CornerRecord> corners_;
-  std::vector<FaceRecord> faces_;
+  RecordArray<CornerRecord> corners_;
+  RecordArray<FaceRecord> faces_;
   std::vector<uint32_t> vertex_corner_;  // any corner of the vertex
   std::vector<Vec3> positions_;
 

@@ -15,8 +15,8 @@ constexpr const char* kArrayNames[] = {"corner",      "face",      "vertex-corne
                                        "free-vertex", "free-face", "free-corner"};
 // Makes room for n elements the way push_back does (doubling), so a copy that follows a
 // growing mesh one step at a time reallocates now and then, not on every step.
-template <class T>
-void grow(std::vector<T>& v, size_t n) {
+template <class T, class A>
+void grow(std::vector<T, A>& v, size_t n) {
   if (n > v.capacity()) v.reserve(std::max(n, 2 * v.capacity()));
 }
 }  // namespace

@@ -313,7 +313,7 @@ void io_detail::write_obj(ChunkWriter& out, const Mesh& mesh, const WriteOptions
   const VertexNumbers vnum(mesh);
   const bool tex = options.texcoords && mesh.has_texcoords();
   const bool nrm = options.normals && mesh.has_normals();
-  const std::vector<Mesh::FaceRecord>& faces = mesh.face_records();
+  const RecordArray<Mesh::FaceRecord>& faces = mesh.face_records();
   const Mesh::CornerRecord* corners = mesh.corner_records().data();
 
   auto written = [&](FaceId f) { return !mesh.is_boundary(f) && !mesh.is_point_sphere(f); };

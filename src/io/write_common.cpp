@@ -85,7 +85,7 @@ ExactnessReport ExactnessScan::report() const {
 
 ExactnessReport exactness_report(const Mesh& m) {
   ExactnessScan scan(m);
-  const std::vector<Mesh::FaceRecord>& faces = m.face_records();
+  const RecordArray<Mesh::FaceRecord>& faces = m.face_records();
   for (uint32_t f = 0; f < faces.size(); ++f)
     if (faces[f].first != Mesh::kNone) scan.face(f);
   return scan.report();

@@ -53,7 +53,7 @@ std::vector<uint32_t> edge_numbers(const RecordView& in) {
   return eid;
 }
 
-void fix_late_edge_numbers(const RecordView& in, std::vector<uint32_t>& eid) {
+void fix_late_edge_numbers(const RecordView& in, std::span<uint32_t> eid) {
   for (uint32_t k = 0; k < in.N; ++k)
     if (!in.primary(k) && in.mate(k) > k) eid[k] = eid[in.mate(k)];
 }

@@ -8,6 +8,7 @@
 //     Mesh records, for the subdivision steps.
 #include <cstdint>
 #include <string>
+#include <span>
 #include <vector>
 
 #include "dlfl/builder.h"
@@ -48,16 +49,26 @@ RecordView record_view(const Mesh& mesh, Mesh& storage, const std::string& schem
 // come before its primary: a one-pass numbering leaves such sides for
 // fix_late_edge_numbers() (edge_numbers() does both).
 std::vector<uint32_t> edge_numbers(const RecordView& in);
-void fix_late_edge_numbers(const RecordView& in, std::vector<uint32_t>& eid);
+void fix_late_edge_numbers(const RecordView& in, std::span<uint32_t> eid);
 
 // Throws InvalidInput when an output of `corners` corners does not fit the mesh's indices.
 void require_output_size(const std::string& scheme, size_t corners);
 
 // Reserves an output array of n elements (filled by push_back, never zero-filled first).
-template <class T>
-void reserve_output(std::vector<T>& v, size_t n) {
+template <class T, class A>
+void reserve_output(std::vector<T, A>& v, size_t n) {
   v.reserve(n);
   advise_huge_pages(v.data(), n * sizeof(T));
+}
+
+// Sizes an output array to n elements and returns the first, for a step that writes every
+// one of them in place. A RecordArray of plain records is not zeroed first (the point:
+// a step's output is 100 MB that would be written twice); a std::vector is.
+template <class T, class A>
+T* sized_output(std::vector<T, A>& v, size_t n) {
+  reserve_output(v, n);
+  v.resize(n);
+  return v.data();
 }
 
 // Copies the material names of the input into an output, when it has materials.

@@ -1,5 +1,6 @@
 #include "remesh/subdivision.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -129,20 +130,20 @@ Mesh quad_split(const Mesh& mesh, bool smooth, const char* name) {
       p[v] = p[v] / (dv * dv) + in.pos[v] * ((dv - 2) / dv);
     }
   }
-  reserve_output(out.corners, 4 * size_t(N));
+  Mesh::CornerRecord* oc = sized_output(out.corners, 4 * size_t(N));
   for (uint32_t k = 0; k < N; ++k) {
     step_progress(k, N, 0.5, 1);
     prefetch_mate(in, k);
     const Mesh::CornerRecord& c = cr[k];
     const uint32_t o = 4 * k;
     const uint32_t m = c.mate & kIndex, pv = c.prev;
-    out.corners.push_back(corner(o, c.vertex, k, o + 1, o + 3, 4 * cr[m].next + 3));
-    out.corners.push_back(corner(o + 1, eb + eid[k], k, o + 2, o, 4 * c.next + 2));
-    out.corners.push_back(corner(o + 2, fb + c.face, k, o + 3, o + 1, 4 * pv + 1));
-    out.corners.push_back(corner(o + 3, eb + eid[pv], k, o, o + 2, 4 * (cr[pv].mate & kIndex)));
+    oc[o] = corner(o, c.vertex, k, o + 1, o + 3, 4 * cr[m].next + 3);
+    oc[o + 1] = corner(o + 1, eb + eid[k], k, o + 2, o, 4 * c.next + 2);
+    oc[o + 2] = corner(o + 2, fb + c.face, k, o + 3, o + 1, 4 * pv + 1);
+    oc[o + 3] = corner(o + 3, eb + eid[pv], k, o, o + 2, 4 * (cr[pv].mate & kIndex));
   }
-  reserve_output(out.faces, N);
-  for (uint32_t k = 0; k < N; ++k) out.faces.push_back({4 * k, 4});
+  Mesh::FaceRecord* of = sized_output(out.faces, N);
+  for (uint32_t k = 0; k < N; ++k) of[k] = {4 * k, 4};
   if (in.tex) {
     const std::vector<Vec2> fc = texcoord_centroids(in);
     reserve_output(out.texcoords, 4 * size_t(N));
@@ -175,12 +176,13 @@ Mesh loop_impl(const RecordView& in) {
   const Mesh::CornerRecord* cr = in.cr;
   MeshArrays out;
   out.num_edges = 2 * size_t(N);
-  reserve_output(out.corners, 4 * size_t(N));
-  reserve_output(out.vertex_corner, size_t(V) + E);
-  for (uint32_t v = 0; v < V; ++v) out.vertex_corner.push_back(N + 3 * in.vc[v]);
+  // Every record below is written exactly once, in place (RecordArray: sizing them does
+  // not zero them first).
+  Mesh::CornerRecord* oc = sized_output(out.corners, 4 * size_t(N));
+  uint32_t* ovc = sized_output(out.vertex_corner, size_t(V) + E);
+  for (uint32_t v = 0; v < V; ++v) ovc[v] = N + 3 * in.vc[v];
   // Pass 1: edge numbers and the central polygons (a sequential read and write).
-  std::vector<uint32_t> eid;
-  eid.reserve(N);
+  RecordArray<uint32_t> eid(N);
   uint32_t e = 0;
   bool late = false;
   for (uint32_t k = 0; k < N; ++k) {
@@ -188,19 +190,20 @@ Mesh loop_impl(const RecordView& in) {
     const Mesh::CornerRecord& c = cr[k];
     uint32_t id = 0;
     if (c.mate & kPrimary) {
+      ovc[V + e] = k;
       id = e++;
-      out.vertex_corner.push_back(k);
     } else if (c.mate < k) {
       id = eid[c.mate];
     } else {
       late = true;  // numbered once its primary side is
     }
-    eid.push_back(id);
-    out.corners.push_back(corner(k, V + id, c.face, c.next, c.prev, N + 3 * c.next + 1));
+    eid[k] = id;
+    // Its mate, a corner triangle's side, is numbered above N > k: this side is primary.
+    oc[k] = {V + id, c.face, c.next, c.prev, (N + 3 * c.next + 1) | kPrimary};
   }
   if (late) {
     fix_late_edge_numbers(in, eid);
-    for (uint32_t k = 0; k < N; ++k) out.corners[k].vertex = V + eid[k];
+    for (uint32_t k = 0; k < N; ++k) oc[k].vertex = V + eid[k];
   }
   // On an all-triangle mesh (the usual input) the two far corners of a side are the same
   // corner, so an edge point needs neither the second far corner nor its face walk.
@@ -222,9 +225,9 @@ Mesh loop_impl(const RecordView& in) {
     const Mesh::CornerRecord& c = cr[k];
     const Mesh::CornerRecord& m = cr[c.mate & kIndex];
     const uint32_t o = N + 3 * k, pv = c.prev, face = F + k;
-    out.corners.push_back(corner(o, c.vertex, face, o + 1, o + 2, N + 3 * m.next + 2));
-    out.corners.push_back(corner(o + 1, V + eid[k], face, o + 2, o, pv));
-    out.corners.push_back(corner(o + 2, V + eid[pv], face, o, o + 1, N + 3 * (cr[pv].mate & kIndex)));
+    oc[o] = corner(o, c.vertex, face, o + 1, o + 2, N + 3 * m.next + 2);
+    oc[o + 1] = {V + eid[k], face, o + 2, o, pv};  // its mate, central corner pv < N <= o
+    oc[o + 2] = corner(o + 2, V + eid[pv], face, o, o + 1, N + 3 * (cr[pv].mate & kIndex));
     if (c.mate & kPrimary) {
       const Vec3& a = in.pos[c.vertex];
       const Vec3& b = in.pos[m.vertex];
@@ -247,9 +250,9 @@ Mesh loop_impl(const RecordView& in) {
     const double beta = (5.0 / 8.0 - c * c) / dv;
     pos[v] = in.pos[v] * (1 - dv * beta) + sum[v] * beta;
   }
-  reserve_output(out.faces, size_t(F) + N);
-  for (uint32_t f = 0; f < F; ++f) out.faces.push_back(in.fr[f]);
-  for (uint32_t k = 0; k < N; ++k) out.faces.push_back({N + 3 * k, 3});
+  Mesh::FaceRecord* of = sized_output(out.faces, size_t(F) + N);
+  std::copy(in.fr, in.fr + F, of);
+  for (uint32_t k = 0; k < N; ++k) of[F + k] = {N + 3 * k, 3};
   if (in.tex) {
     reserve_output(out.texcoords, 4 * size_t(N));
     for (uint32_t k = 0; k < N; ++k) out.texcoords.push_back((in.tex[k] + in.tex[cr[k].next]) * 0.5);
@@ -285,7 +288,7 @@ Mesh sqrt3_impl(const Mesh& mesh, bool smooth, const char* name) {
   const Mesh::CornerRecord* cr = in.cr;
   MeshArrays out;
   out.num_edges = 3 * size_t(N) / 2;
-  reserve_output(out.corners, 3 * size_t(N));
+  Mesh::CornerRecord* oc = sized_output(out.corners, 3 * size_t(N));
   std::vector<Vec3> sum(smooth ? V : 0);
   std::vector<uint32_t> d(smooth ? V : 0, 0);
   for (uint32_t k = 0; k < N; ++k) {
@@ -294,9 +297,9 @@ Mesh sqrt3_impl(const Mesh& mesh, bool smooth, const char* name) {
     const Mesh::CornerRecord& c = cr[k];
     const uint32_t m = c.mate & kIndex, o = 3 * k;
     const Mesh::CornerRecord& cm = cr[m];
-    out.corners.push_back(corner(o, c.vertex, k, o + 1, o + 2, 3 * cm.next + 2));
-    out.corners.push_back(corner(o + 1, V + cm.face, k, o + 2, o, 3 * m + 1));
-    out.corners.push_back(corner(o + 2, V + c.face, k, o, o + 1, 3 * (cr[c.prev].mate & kIndex)));
+    oc[o] = corner(o, c.vertex, k, o + 1, o + 2, 3 * cm.next + 2);
+    oc[o + 1] = corner(o + 1, V + cm.face, k, o + 2, o, 3 * m + 1);
+    oc[o + 2] = corner(o + 2, V + c.face, k, o, o + 1, 3 * (cr[c.prev].mate & kIndex));
     if (smooth) {
       sum[c.vertex] += in.pos[cm.vertex];  // the neighbour across k's side: vertex(nx k)
       ++d[c.vertex];
@@ -322,8 +325,8 @@ Mesh sqrt3_impl(const Mesh& mesh, bool smooth, const char* name) {
     for (uint32_t i = 0; i < in.fr[f].size; ++i, k = cr[k].next) c += in.pos[cr[k].vertex];
     pos.push_back(c / double(in.fr[f].size));
   }
-  reserve_output(out.faces, N);
-  for (uint32_t k = 0; k < N; ++k) out.faces.push_back({3 * k, 3});
+  Mesh::FaceRecord* of = sized_output(out.faces, N);
+  for (uint32_t k = 0; k < N; ++k) of[k] = {3 * k, 3};
   reserve_output(out.vertex_corner, size_t(V) + F);
   for (uint32_t v = 0; v < V; ++v) out.vertex_corner.push_back(3 * in.vc[v]);
   for (uint32_t f = 0; f < F; ++f) out.vertex_corner.push_back(3 * in.fr[f].first + 2);

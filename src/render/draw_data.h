@@ -135,8 +135,8 @@ class MeshDrawData {
   CompactList<2> line_list_;
 
   // The mesh as seen last: what update() compares against.
-  std::vector<Mesh::CornerRecord> shadow_corners_;
-  std::vector<Mesh::FaceRecord> shadow_faces_;
+  RecordArray<Mesh::CornerRecord> shadow_corners_;
+  RecordArray<Mesh::FaceRecord> shadow_faces_;
   std::vector<uint32_t> shadow_vertex_corner_;
   std::vector<Vec3> shadow_positions_;
   std::vector<Vec2> shadow_texcoords_;
