@@ -12,3 +12,9 @@ topmod_test(dlfl_memory_tests
   SOURCES
     memory_test.cpp
   LIBS topmod_dlfl)
+
+# RecordArray's allocator advice is checked on fresh memory, so it too runs alone.
+topmod_test(dlfl_record_array_tests
+  SOURCES
+    record_array_test.cpp
+  LIBS topmod_dlfl)
