@@ -30,7 +30,9 @@ RecordView record_view(const Mesh& mesh, Mesh& storage, const std::string& schem
   in.F = uint32_t(m->num_faces());
   in.N = uint32_t(m->num_corners());
   in.E = uint32_t(m->num_edges());
+  in.all_triangles = true;
   for (uint32_t f = 0; f < in.F; ++f) {
+    in.all_triangles &= in.fr[f].size == 3;
     if (in.fr[f].size == 1 && in.cr[in.fr[f].first].mate == kNone)
       throw InvalidInput(scheme + ": the mesh has an isolated vertex (point-sphere at vertex " +
                          std::to_string(in.cr[in.fr[f].first].vertex) +

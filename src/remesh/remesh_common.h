@@ -34,6 +34,7 @@ struct RecordView {
   const uint32_t* mat = nullptr;  // null when the mesh has no materials
   const std::vector<std::string>* material_names = nullptr;
   uint32_t V = 0, E = 0, F = 0, N = 0;
+  bool all_triangles = false;  // every face has three corners
 
   uint32_t mate(uint32_t k) const { return cr[k].mate & Mesh::kIndexMask; }
   bool primary(uint32_t k) const { return (cr[k].mate & Mesh::kPrimaryBit) != 0; }

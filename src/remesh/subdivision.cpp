@@ -207,8 +207,7 @@ Mesh loop_impl(const RecordView& in) {
   }
   // On an all-triangle mesh (the usual input) the two far corners of a side are the same
   // corner, so an edge point needs neither the second far corner nor its face walk.
-  bool triangles = true;
-  for (uint32_t f = 0; f < F && triangles; ++f) triangles = in.fr[f].size == 3;
+  const bool triangles = in.all_triangles;
   // Pass 2: the corner triangles, the edge points
   // 3/8 (P1 + P2) + 1/16 (far corners pv(c), nx(nx(c)) of both sides), and per edge the
   // neighbour sums and valences of the vertex rule (from the two end positions the edge
