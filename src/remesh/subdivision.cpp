@@ -212,11 +212,13 @@ Mesh loop_impl(const RecordView& in) {
   // 3/8 (P1 + P2) + 1/16 (far corners pv(c), nx(nx(c)) of both sides), and per edge the
   // neighbour sums and valences of the vertex rule (from the two end positions the edge
   // point loads anyway; a self-loop adds its vertex twice, as its two corners would).
-  // Vertex points go first in the output, so their slots are reserved here and filled after.
+  // Vertex points go first in the output, so their slots are reserved here and filled after;
+  // until then they hold the neighbour sums (the edge points are appended within the
+  // reserved capacity, so the slots do not move).
   std::vector<Vec3>& pos = out.positions;
   reserve_output(pos, size_t(V) + E);
   pos.resize(V);
-  std::vector<Vec3> sum(V);
+  Vec3* const sum = pos.data();
   std::vector<uint32_t> d(V, 0);
   for (uint32_t k = 0; k < N; ++k) {
     step_progress(k, N, 0.3, 1);
@@ -247,7 +249,7 @@ Mesh loop_impl(const RecordView& in) {
     const double dv = d[v];
     const double c = 3.0 / 8.0 + cs(d[v]) / 4.0;
     const double beta = (5.0 / 8.0 - c * c) / dv;
-    pos[v] = in.pos[v] * (1 - dv * beta) + sum[v] * beta;
+    pos[v] = in.pos[v] * (1 - dv * beta) + sum[v] * beta;  // sum[v] is pos[v]
   }
   Mesh::FaceRecord* of = sized_output(out.faces, size_t(F) + N);
   std::copy(in.fr, in.fr + F, of);
