@@ -1,5 +1,6 @@
 #include "remesh/face_copy.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -140,13 +141,13 @@ MeshArrays face_copy_records(const RecordView& in, const std::vector<uint32_t>& 
   MeshArrays out;
   out.num_edges = 2 * size_t(N);
   out.positions = std::move(q);
-  reserve_output(out.corners, 4 * size_t(N));
+  Mesh::CornerRecord* oc = sized_output(out.corners, 4 * size_t(N));  // each written once below
   // Face faces: every face-face corner is below its quad mate, so primary.
   for (uint32_t k = 0; k < N; ++k) {
     step_progress(k, N, 0, 0.5);
     const Mesh::CornerRecord& c = cr[k];
     const uint32_t m = N + 4 * eid[k] + ((c.mate & kPrimary) ? 0 : 2);
-    out.corners.push_back({k, c.face, c.next, c.prev, m | kPrimary});
+    oc[k] = {k, c.face, c.next, c.prev, m | kPrimary};
   }
   // Edge quads (q_(nx k), q_k, q_(nx j), q_j), k the primary side, j its mate; each side
   // is above its face-face mate and below its vertex-face mate.
@@ -155,25 +156,25 @@ MeshArrays face_copy_records(const RecordView& in, const std::vector<uint32_t>& 
     const Mesh::CornerRecord& c = cr[k];
     if (!(c.mate & kPrimary)) continue;
     const uint32_t j = c.mate & kIndex, nk = c.next, nj = cr[j].next;
-    const uint32_t o = uint32_t(out.corners.size()), face = F + eid[k];
-    out.corners.push_back({nk, face, o + 1, o + 3, k});
-    out.corners.push_back({k, face, o + 2, o, (3 * N + nj) | kPrimary});
-    out.corners.push_back({nj, face, o + 3, o + 1, j});
-    out.corners.push_back({j, face, o, o + 2, (3 * N + nk) | kPrimary});
+    const uint32_t o = N + 4 * eid[k], face = F + eid[k];  // edges in order of their primary corner
+    oc[o] = {nk, face, o + 1, o + 3, k};
+    oc[o + 1] = {k, face, o + 2, o, (3 * N + nj) | kPrimary};
+    oc[o + 2] = {nj, face, o + 3, o + 1, j};
+    oc[o + 3] = {j, face, o, o + 2, (3 * N + nk) | kPrimary};
   }
   // Vertex faces.
   for (uint32_t x = 0; x < N; ++x) {
     const Mesh::CornerRecord& c = cr[x];
     const uint32_t pv = c.prev;
     const uint32_t m = N + 4 * eid[pv] + ((cr[pv].mate & kPrimary) ? 3 : 1);
-    out.corners.push_back({x, F + E + c.vertex, 3 * N + (cr[pv].mate & kIndex), 3 * N + cr[c.mate & kIndex].next, m});
+    oc[3 * N + x] = {x, F + E + c.vertex, 3 * N + (cr[pv].mate & kIndex), 3 * N + cr[c.mate & kIndex].next, m};
   }
-  reserve_output(out.faces, size_t(F) + E + V);
-  for (uint32_t f = 0; f < F; ++f) out.faces.push_back(in.fr[f]);
-  for (uint32_t e = 0; e < E; ++e) out.faces.push_back({N + 4 * e, 4});
-  for (uint32_t v = 0; v < V; ++v) out.faces.push_back({3 * N + in.vc[v], deg[v]});
-  reserve_output(out.vertex_corner, N);
-  for (uint32_t k = 0; k < N; ++k) out.vertex_corner.push_back(k);
+  Mesh::FaceRecord* of = sized_output(out.faces, size_t(F) + E + V);
+  std::copy(in.fr, in.fr + F, of);
+  for (uint32_t e = 0; e < E; ++e) of[F + e] = {N + 4 * e, 4};
+  for (uint32_t v = 0; v < V; ++v) of[F + E + v] = {3 * N + in.vc[v], deg[v]};
+  uint32_t* ovc = sized_output(out.vertex_corner, N);
+  for (uint32_t k = 0; k < N; ++k) ovc[k] = k;
   if (!tq.empty()) {
     reserve_output(out.texcoords, 4 * size_t(N));
     for (const Mesh::CornerRecord& c : out.corners) out.texcoords.push_back(tq[c.vertex]);
