@@ -27,17 +27,35 @@ inline void prefetch_mate(const RecordView& in, uint32_t k) {
   if (k + kAhead < in.N) __builtin_prefetch(&in.cr[in.cr[k + kAhead].mate & kIndex]);
 }
 
-// cos(2 pi / d), tabled for the common valences.
-struct CosTable {
-  double t[33];
-  CosTable() {
-    for (int d = 1; d < 33; ++d) t[d] = std::cos(2 * std::numbers::pi / d);
-    t[0] = 1;
-  }
-  double operator()(uint32_t d) const { return d < 33 ? t[d] : std::cos(2 * std::numbers::pi / d); }
+// A vertex rule p' = self(d) p + neighbours(d) (sum of the d neighbours), its two weights
+// tabled for the common valences (the same expression either way, so the same bits).
+struct VertexWeights {
+  double self, neighbours;
 };
-const CosTable& cos_table() {
-  static const CosTable table;
+// Loop 1987: beta = (5/8 - (3/8 + cos(2 pi/d)/4)^2)/d; self 1 - d beta, neighbours beta.
+VertexWeights loop_weights(uint32_t d) {
+  const double dv = d;
+  const double c = 3.0 / 8.0 + std::cos(2 * std::numbers::pi / dv) / 4.0;
+  const double beta = (5.0 / 8.0 - c * c) / dv;
+  return {1 - dv * beta, beta};
+}
+// Kobbelt 2000: a = (4 - 2 cos(2 pi/d))/9; self 1 - a, neighbours a/d.
+VertexWeights sqrt3_weights(uint32_t d) {
+  const double a = (4 - 2 * std::cos(2 * std::numbers::pi / d)) / 9;
+  return {1 - a, a / d};
+}
+template <VertexWeights (*Rule)(uint32_t)>
+struct ValenceTable {
+  VertexWeights t[33];
+  ValenceTable() {
+    for (uint32_t d = 1; d < 33; ++d) t[d] = Rule(d);
+    t[0] = {1, 0};  // no neighbours (never seen on a closed surface)
+  }
+  VertexWeights operator()(uint32_t d) const { return d < 33 ? t[d] : Rule(d); }
+};
+template <VertexWeights (*Rule)(uint32_t)>
+const ValenceTable<Rule>& valence_table() {
+  static const ValenceTable<Rule> table;
   return table;
 }
 
@@ -242,14 +260,11 @@ Mesh loop_impl(const RecordView& in) {
       ++d[m.vertex];
     }
   }
-  // Vertex points: (1 - d beta) p + beta * sum of neighbours,
-  // beta = (5/8 - (3/8 + cos(2 pi/d)/4)^2)/d.
-  const CosTable& cs = cos_table();
+  // Vertex points: (1 - d beta) p + beta * sum of neighbours (loop_weights).
+  const auto& weights = valence_table<loop_weights>();
   for (uint32_t v = 0; v < V; ++v) {
-    const double dv = d[v];
-    const double c = 3.0 / 8.0 + cs(d[v]) / 4.0;
-    const double beta = (5.0 / 8.0 - c * c) / dv;
-    pos[v] = in.pos[v] * (1 - dv * beta) + sum[v] * beta;  // sum[v] is pos[v]
+    const VertexWeights w = weights(d[v]);
+    pos[v] = in.pos[v] * w.self + sum[v] * w.neighbours;  // sum[v] is pos[v]
   }
   Mesh::FaceRecord* of = sized_output(out.faces, size_t(F) + N);
   std::copy(in.fr, in.fr + F, of);
@@ -313,11 +328,10 @@ Mesh sqrt3_impl(const Mesh& mesh, bool smooth, const char* name) {
   if (!smooth) {
     pos.insert(pos.end(), in.pos, in.pos + V);
   } else {
-    const CosTable& cs = cos_table();
+    const auto& weights = valence_table<sqrt3_weights>();
     for (uint32_t v = 0; v < V; ++v) {
-      const double dv = d[v];
-      const double a = (4 - 2 * cs(d[v])) / 9;
-      pos.push_back(in.pos[v] * (1 - a) + sum[v] * (a / dv));
+      const VertexWeights w = weights(d[v]);
+      pos.push_back(in.pos[v] * w.self + sum[v] * w.neighbours);
     }
   }
   for (uint32_t f = 0; f < F; ++f) {
