@@ -22,23 +22,29 @@ class MeshBuilderAccess {
     m.faces_ = std::move(faces);
     m.vertex_corner_ = std::move(vertex_corner);
     m.positions_ = std::move(positions);
+    for (MeshArray a : {MeshArray::kCorners, MeshArray::kFaces, MeshArray::kVertexCorners, MeshArray::kPositions})
+      m.log_.mark_all(a);
   }
   static void set_texcoords(Mesh& m, std::vector<Vec2> t) {
     m.has_texcoords_ = true;
     m.texcoords_ = std::move(t);
+    m.log_.mark_all(MeshArray::kTexcoords);
   }
   static void set_normals(Mesh& m, std::vector<Vec3> n) {
     m.has_normals_ = true;
     m.normals_ = std::move(n);
+    m.log_.mark_all(MeshArray::kNormals);
   }
   static void set_materials(Mesh& m, std::vector<uint32_t> mats, std::vector<std::string> names) {
     if (!names.empty()) m.material_names_ = std::move(names);
     bool any = std::any_of(mats.begin(), mats.end(), [](uint32_t x) { return x != 0; });
     if (any) m.face_material_ = std::move(mats);
+    m.log_.mark_all(MeshArray::kFaceMaterials);
   }
   static void set_boundary(Mesh& m, std::vector<uint8_t> b) {
     bool any = std::any_of(b.begin(), b.end(), [](uint8_t x) { return x != 0; });
     if (any) m.face_boundary_ = std::move(b);
+    m.log_.mark_all(MeshArray::kFaceBoundary);
   }
 };
 

@@ -1,6 +1,7 @@
 #include "dlfl/mesh.h"
 
 #include <algorithm>
+#include <atomic>
 #include <string>
 
 #include "dlfl/errors.h"
@@ -9,7 +10,78 @@ namespace topmod {
 
 namespace {
 std::string corner_name(CornerId c) { return "corner " + std::to_string(c.idx); }
+// Histories are numbered across the process, so a sync point never matches another mesh.
+std::atomic<uint64_t> next_history{1};
 }  // namespace
+
+// ---- change log --------------------------------------------------------------------------
+
+MeshChangeLog::MeshChangeLog() : history_(next_history.fetch_add(1, std::memory_order_relaxed)) {}
+
+void MeshChangeLog::mark_everything() {
+  const uint64_t s = ++stamp_;
+  for (Track& t : tracks_) t.all = s;
+}
+
+void MeshChangeLog::grow(Track& t, size_t block) {
+  // resize grows the capacity geometrically: an array growing one element at a time
+  // reallocates its stamps now and then, not per element.
+  t.blocks.resize(block + 1, 0);
+  t.groups.resize((block >> kGroupShift) + 1, 0);
+}
+
+bool MeshChangeLog::changed_since(MeshArray a, uint64_t since, size_t bytes, std::vector<ByteRange>& out) const {
+  out.clear();
+  const Track& t = tracks_[int(a)];
+  if (t.all > since) return false;
+  const size_t nblocks = std::min(t.blocks.size(), (bytes + kBlockBytes - 1) >> kBlockShift);
+  size_t total = 0;
+  for (size_t g = 0; (g << kGroupShift) < nblocks; ++g) {
+    if (t.groups[g] <= since) continue;
+    const size_t end_block = std::min(nblocks, (g + 1) << kGroupShift);
+    for (size_t b = g << kGroupShift; b < end_block; ++b) {
+      if (t.blocks[b] <= since) continue;
+      const size_t lo = b << kBlockShift, hi = std::min(bytes, (b + 1) << kBlockShift);
+      if (!out.empty() && out.back().end == lo) out.back().end = hi;
+      else out.push_back({lo, hi});
+      total += hi - lo;
+    }
+  }
+  // Past half the array a whole comparison costs about the same and reads in order.
+  if (total > bytes / 2) {
+    out.clear();
+    return false;
+  }
+  return true;
+}
+
+size_t MeshChangeLog::memory_bytes() const {
+  size_t n = 0;
+  for (const Track& t : tracks_) n += (t.blocks.capacity() + t.groups.capacity()) * sizeof(uint64_t);
+  return n;
+}
+
+bool Mesh::changed_ranges(MeshArray a, const SyncPoint& since, std::vector<ByteRange>& out) const {
+  if (since.history != log_.history() || since.stamp > log_.stamp()) {
+    out.clear();
+    return false;
+  }
+  size_t bytes = 0;
+  switch (a) {
+    case MeshArray::kCorners: bytes = corners_.size() * sizeof(CornerRecord); break;
+    case MeshArray::kFaces: bytes = faces_.size() * sizeof(FaceRecord); break;
+    case MeshArray::kVertexCorners: bytes = vertex_corner_.size() * sizeof(uint32_t); break;
+    case MeshArray::kPositions: bytes = positions_.size() * sizeof(Vec3); break;
+    case MeshArray::kTexcoords: bytes = texcoords_.size() * sizeof(Vec2); break;
+    case MeshArray::kNormals: bytes = normals_.size() * sizeof(Vec3); break;
+    case MeshArray::kFaceMaterials: bytes = face_material_.size() * sizeof(uint32_t); break;
+    case MeshArray::kFaceBoundary: bytes = face_boundary_.size(); break;
+    case MeshArray::kFreeVertices: bytes = free_vertices_.size() * sizeof(uint32_t); break;
+    case MeshArray::kFreeFaces: bytes = free_faces_.size() * sizeof(uint32_t); break;
+    case MeshArray::kFreeCorners: bytes = free_corners_.size() * sizeof(uint32_t); break;
+  }
+  return log_.changed_since(a, since.stamp, bytes, out);
+}
 
 CornerId Mesh::corner_at(FaceId f, uint32_t c) const {
   CornerId x = first_corner(f);
@@ -33,27 +105,32 @@ void Mesh::enable_texcoords() {
   if (has_texcoords_) return;
   has_texcoords_ = true;
   texcoords_.assign(corners_.size(), Vec2{});
+  log_.mark_all(MeshArray::kTexcoords);
 }
 void Mesh::enable_normals() {
   if (has_normals_) return;
   has_normals_ = true;
   normals_.assign(corners_.size(), Vec3{});
+  log_.mark_all(MeshArray::kNormals);
 }
 void Mesh::disable_texcoords() {
   has_texcoords_ = false;
   std::vector<Vec2>().swap(texcoords_);
+  log_.mark_all(MeshArray::kTexcoords);
 }
 void Mesh::disable_normals() {
   has_normals_ = false;
   std::vector<Vec3>().swap(normals_);
+  log_.mark_all(MeshArray::kNormals);
 }
 
 void Mesh::set_material(FaceId f, uint32_t m) {
   if (face_material_.empty()) {
     if (m == 0) return;
     face_material_.assign(faces_.size(), 0);
+    log_.mark_all(MeshArray::kFaceMaterials);
   }
-  face_material_[f.idx] = m;
+  wmaterial(f.idx) = m;
 }
 
 uint32_t Mesh::add_material(const std::string& name) {
@@ -67,13 +144,14 @@ void Mesh::set_boundary(FaceId f, bool b) {
   if (face_boundary_.empty()) {
     if (!b) return;
     face_boundary_.assign(faces_.size(), 0);
+    log_.mark_all(MeshArray::kFaceBoundary);
   }
-  face_boundary_[f.idx] = b ? 1 : 0;
+  wboundary(f.idx) = b ? 1 : 0;
 }
 
 void Mesh::copy_corner_attributes(uint32_t from, uint32_t to) {
-  if (has_texcoords_) texcoords_[to] = texcoords_[from];
-  if (has_normals_) normals_[to] = normals_[from];
+  if (has_texcoords_) wtexcoord(to) = texcoords_[from];
+  if (has_normals_) wnormal(to) = normals_[from];
 }
 
 // ---- slots -----------------------------------------------------------------------------
@@ -82,12 +160,12 @@ uint32_t Mesh::alloc_vertex(const Vec3& p) {
   ++num_vertices_;
   if (!free_vertices_.empty()) {
     uint32_t v = free_vertices_.back();
-    free_vertices_.pop_back();
-    positions_[v] = p;
+    free_vertices_.pop_back();  // a shorter array: nothing to mark
+    wposition(v) = p;
     return v;
   }
-  positions_.push_back(p);
-  vertex_corner_.push_back(kNone);
+  push(positions_, MeshArray::kPositions, p);
+  push(vertex_corner_, MeshArray::kVertexCorners, kNone);
   return uint32_t(positions_.size() - 1);
 }
 
@@ -99,12 +177,12 @@ uint32_t Mesh::alloc_face() {
     free_faces_.pop_back();
   } else {
     f = uint32_t(faces_.size());
-    faces_.push_back({kNone, 0});
-    if (!face_material_.empty()) face_material_.push_back(0);
-    if (!face_boundary_.empty()) face_boundary_.push_back(0);
+    push(faces_, MeshArray::kFaces, {kNone, 0});
+    if (!face_material_.empty()) push(face_material_, MeshArray::kFaceMaterials, 0);
+    if (!face_boundary_.empty()) push(face_boundary_, MeshArray::kFaceBoundary, 0);
   }
-  if (!face_material_.empty()) face_material_[f] = 0;
-  if (!face_boundary_.empty()) face_boundary_[f] = 0;
+  if (!face_material_.empty()) wmaterial(f) = 0;
+  if (!face_boundary_.empty()) wboundary(f) = 0;
   return f;
 }
 
@@ -115,40 +193,40 @@ uint32_t Mesh::alloc_corner() {
     free_corners_.pop_back();
     return c;
   }
-  corners_.push_back({kNone, kNone, kNone, kNone, kNone});
-  if (has_texcoords_) texcoords_.emplace_back();
-  if (has_normals_) normals_.emplace_back();
+  push(corners_, MeshArray::kCorners, {kNone, kNone, kNone, kNone, kNone});
+  if (has_texcoords_) push(texcoords_, MeshArray::kTexcoords, Vec2{});
+  if (has_normals_) push(normals_, MeshArray::kNormals, Vec3{});
   return uint32_t(corners_.size() - 1);
 }
 
 void Mesh::free_vertex(uint32_t v) {
   --num_vertices_;
-  vertex_corner_[v] = kNone;
-  positions_[v] = Vec3{};
-  free_vertices_.push_back(v);
+  wvertex_corner(v) = kNone;
+  wposition(v) = Vec3{};
+  push(free_vertices_, MeshArray::kFreeVertices, v);
 }
 
 void Mesh::free_face(uint32_t f) {
   --num_faces_;
-  faces_[f] = {kNone, 0};
-  if (!face_material_.empty()) face_material_[f] = 0;
-  if (!face_boundary_.empty()) face_boundary_[f] = 0;
-  free_faces_.push_back(f);
+  wface(f) = {kNone, 0};
+  if (!face_material_.empty()) wmaterial(f) = 0;
+  if (!face_boundary_.empty()) wboundary(f) = 0;
+  push(free_faces_, MeshArray::kFreeFaces, f);
 }
 
 void Mesh::free_corner(uint32_t c) {
   --num_corners_;
-  corners_[c] = {kNone, kNone, kNone, kNone, kNone};
-  if (has_texcoords_) texcoords_[c] = Vec2{};
-  if (has_normals_) normals_[c] = Vec3{};
-  free_corners_.push_back(c);
+  wcorner(c) = {kNone, kNone, kNone, kNone, kNone};
+  if (has_texcoords_) wtexcoord(c) = Vec2{};
+  if (has_normals_) wnormal(c) = Vec3{};
+  push(free_corners_, MeshArray::kFreeCorners, c);
 }
 
 uint32_t Mesh::assign_face(uint32_t from, uint32_t to, uint32_t f, uint32_t watch, bool* saw_watch) {
   uint32_t n = 0;
   uint32_t c = from;
   for (;;) {
-    corners_[c].face = f;
+    wcorner(c).face = f;
     if (c == watch) *saw_watch = true;
     ++n;
     if (c == to) break;
@@ -163,11 +241,11 @@ CreateVertexResult Mesh::create_vertex(const Vec3& p) {
   uint32_t f = alloc_face();
   uint32_t v = alloc_vertex(p);
   uint32_t c = alloc_corner();
-  corners_[c] = {v, f, c, c, kNone};
-  if (has_texcoords_) texcoords_[c] = Vec2{};
-  if (has_normals_) normals_[c] = Vec3{};
-  faces_[f] = {c, 1};
-  vertex_corner_[v] = c;
+  wcorner(c) = {v, f, c, c, kNone};
+  if (has_texcoords_) wtexcoord(c) = Vec2{};
+  if (has_normals_) wnormal(c) = Vec3{};
+  wface(f) = {c, 1};
+  wvertex_corner(v) = c;
   return {VertexId(v), FaceId(f), CornerId(c)};
 }
 
@@ -200,8 +278,8 @@ InsertEdgeResult Mesh::insert_edge(CornerId c1h, CornerId c2h) {
     const uint32_t c1s = alloc_corner();
     const uint32_t c2s = alloc_corner();
     const uint32_t nf = alloc_face();
-    corners_[c1s] = {corners_[c1].vertex, f1, kNone, kNone, kNone};
-    corners_[c2s] = {corners_[c2].vertex, nf, kNone, kNone, kNone};
+    wcorner(c1s) = {corners_[c1].vertex, f1, kNone, kNone, kNone};
+    wcorner(c2s) = {corners_[c2].vertex, nf, kNone, kNone, kNone};
     copy_corner_attributes(c1, c1s);
     copy_corner_attributes(c2, c2s);
     link(p1, c1s);
@@ -212,10 +290,10 @@ InsertEdgeResult Mesh::insert_edge(CornerId c1h, CornerId c2h) {
     bool first_moved = false;
     const uint32_t n_new = assign_face(c1, c2s, nf, faces_[f1].first, &first_moved);
     const uint32_t old_size = faces_[f1].size;
-    faces_[nf] = {c1, n_new};
-    faces_[f1].size = old_size + 2 - n_new;
-    if (first_moved) faces_[f1].first = c2;
-    if (!face_material_.empty()) face_material_[nf] = face_material_[f1];
+    wface(nf) = {c1, n_new};
+    wface(f1).size = old_size + 2 - n_new;
+    if (first_moved) wface(f1).first = c2;
+    if (!face_material_.empty()) wmaterial(nf) = face_material_[f1];
     ++num_edges_;
     r.edge = EdgeId(c1s);
     r.c1_copy = CornerId(c1s);
@@ -234,11 +312,11 @@ InsertEdgeResult Mesh::insert_edge(CornerId c1h, CornerId c2h) {
   const uint32_t c2s = ps2 ? c2 : alloc_corner();
   const uint32_t s1 = faces_[f1].size, s2 = faces_[f2].size;
   if (!ps1) {
-    corners_[c1s] = {corners_[c1].vertex, f1, kNone, kNone, kNone};
+    wcorner(c1s) = {corners_[c1].vertex, f1, kNone, kNone, kNone};
     copy_corner_attributes(c1, c1s);
   }
   if (!ps2) {
-    corners_[c2s] = {corners_[c2].vertex, f1, kNone, kNone, kNone};
+    wcorner(c2s) = {corners_[c2].vertex, f1, kNone, kNone, kNone};
     copy_corner_attributes(c2, c2s);
   }
   if (!ps1) link(p1, c1s);
@@ -248,7 +326,7 @@ InsertEdgeResult Mesh::insert_edge(CornerId c1h, CornerId c2h) {
   set_mates(c1s, c2s);
   bool unused = false;
   assign_face(c2, c2s, f1, kNone, &unused);
-  faces_[f1].size = s1 + s2 + (ps1 ? 0 : 1) + (ps2 ? 0 : 1);
+  wface(f1).size = s1 + s2 + (ps1 ? 0 : 1) + (ps2 ? 0 : 1);
   free_face(f2);
   ++num_edges_;
   r.edge = EdgeId(c1s);
@@ -277,10 +355,9 @@ DeleteEdgeResult Mesh::delete_edge(EdgeId e, bool cleanup) {
   bool keep_a = false, keep_b = false;
   // Re-points a vertex's corner away from the corners being removed.
   auto repoint = [&](uint32_t vtx, uint32_t candidate1, uint32_t candidate2) {
-    uint32_t& vc = vertex_corner_[vtx];
+    const uint32_t vc = vertex_corner_[vtx];
     if (vc != a && vc != b) return;
-    if (candidate1 != a && candidate1 != b) vc = candidate1;
-    else vc = candidate2;
+    wvertex_corner(vtx) = candidate1 != a && candidate1 != b ? candidate1 : candidate2;
   };
 
   if (fa != fb) {
@@ -293,9 +370,10 @@ DeleteEdgeResult Mesh::delete_edge(EdgeId e, bool cleanup) {
     if (mono_a && mono_b) {
       // The lone loop of a one-vertex sphere: only the vertex remains.
       keep_a = true;
-      corners_[a].next = corners_[a].prev = a;
-      corners_[a].mate = kNone;
-      faces_[fa] = {a, 1};
+      CornerRecord& ca = wcorner(a);
+      ca.next = ca.prev = a;
+      ca.mate = kNone;
+      wface(fa) = {a, 1};
     } else {
       uint32_t start;
       if (mono_a) {
@@ -315,7 +393,7 @@ DeleteEdgeResult Mesh::delete_edge(EdgeId e, bool cleanup) {
       }
       uint32_t first = faces_[fa].first;
       if (first == a) first = start;
-      faces_[fa] = {first, sa + sb - 2};
+      wface(fa) = {first, sa + sb - 2};
       repoint(u, nb, na);
       repoint(w, na, nb);
     }
@@ -328,27 +406,29 @@ DeleteEdgeResult Mesh::delete_edge(EdgeId e, bool cleanup) {
     keep_a = y_empty;
     const uint32_t old_first = faces_[fa].first;
     const uint32_t nf = alloc_face();
-    if (!face_material_.empty()) face_material_[nf] = face_material_[fa];
+    if (!face_material_.empty()) wmaterial(nf) = face_material_[fa];
     bool first_in_x = false;
     if (x_empty) {
-      corners_[b].next = corners_[b].prev = b;
-      corners_[b].mate = kNone;
-      corners_[b].face = nf;
-      faces_[nf] = {b, 1};
+      CornerRecord& cb = wcorner(b);
+      cb.next = cb.prev = b;
+      cb.mate = kNone;
+      cb.face = nf;
+      wface(nf) = {b, 1};
     } else {
       link(pb, na);
       uint32_t n = assign_face(na, pb, nf, old_first, &first_in_x);
-      faces_[nf] = {na, n};
+      wface(nf) = {na, n};
     }
     if (y_empty) {
-      corners_[a].next = corners_[a].prev = a;
-      corners_[a].mate = kNone;
-      faces_[fa] = {a, 1};
+      CornerRecord& ca = wcorner(a);
+      ca.next = ca.prev = a;
+      ca.mate = kNone;
+      wface(fa) = {a, 1};
     } else {
       link(pa, nb);
       uint32_t first = old_first;
       if (first_in_x || first == a || first == b) first = nb;
-      faces_[fa] = {first, faces_[fa].size - 2 - faces_[nf].size + (x_empty ? 1 : 0)};
+      wface(fa) = {first, faces_[fa].size - 2 - faces_[nf].size + (x_empty ? 1 : 0)};
     }
     if (!keep_a) repoint(u, nb, na);
     if (!keep_b) repoint(w, na, nb);
@@ -393,7 +473,8 @@ size_t Mesh::memory_bytes() const {
              vertex_corner_.capacity() * sizeof(uint32_t) + positions_.capacity() * sizeof(Vec3) +
              texcoords_.capacity() * sizeof(Vec2) + normals_.capacity() * sizeof(Vec3) +
              face_material_.capacity() * sizeof(uint32_t) + face_boundary_.capacity() +
-             (free_vertices_.capacity() + free_faces_.capacity() + free_corners_.capacity()) * sizeof(uint32_t);
+             (free_vertices_.capacity() + free_faces_.capacity() + free_corners_.capacity()) * sizeof(uint32_t) +
+             log_.memory_bytes();
   return b + sizeof(Mesh);
 }
 
@@ -463,6 +544,7 @@ Mesh::CompactMap Mesh::compact() {
   free_vertices_.clear();
   free_faces_.clear();
   free_corners_.clear();
+  log_.mark_everything();
   return map;
 }
 

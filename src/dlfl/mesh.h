@@ -68,6 +68,100 @@ struct DeleteEdgeResult {
   int point_spheres = 0;
 };
 
+// The arrays a mesh consists of, in the order MeshDelta visits them.
+enum class MeshArray : int {
+  kCorners, kFaces, kVertexCorners, kPositions, kTexcoords, kNormals,
+  kFaceMaterials, kFaceBoundary, kFreeVertices, kFreeFaces, kFreeCorners,
+};
+inline constexpr int kMeshArrays = 11;
+
+// Bytes [begin, end) of one array.
+struct ByteRange {
+  size_t begin = 0, end = 0;
+  bool operator==(const ByteRange&) const = default;
+};
+
+// Where a mesh's arrays changed, so that a holder of a copy (an undo history's shadow,
+// the renderer's arrays) compares only those parts instead of the whole mesh.
+//
+// Each array's bytes are cut into 4 KiB blocks; every write to an element stores a
+// stamp (a counter raised by every write) in the block or blocks the element covers,
+// and in the block's group of 64 blocks (256 KiB), so that finding the changed blocks
+// reads one stamp per group plus the groups that changed. Replacing an array whole
+// stores one stamp for the array instead. A holder remembers Mesh::sync_point() when
+// its copy was last equal to the mesh and later asks which blocks changed since.
+//
+//     blocks:  | 3 | 0 | 0 | 9 | 0 |...     since 5: block 3 changed
+//     groups:  |   9   |   0   |...         (all = 1: not replaced since)
+//
+// A copy of a mesh starts a history of its own (a sync point of another mesh names
+// another history and means "compare everything"); assigning to a mesh keeps its
+// history and marks everything changed.
+class MeshChangeLog {
+ public:
+  static constexpr size_t kBlockShift = 12;  // 4 KiB blocks (MeshDelta::kBlockBytes)
+  static constexpr size_t kBlockBytes = size_t(1) << kBlockShift;
+  static constexpr size_t kGroupShift = 6;   // 64 blocks a group
+
+  MeshChangeLog();
+  MeshChangeLog(const MeshChangeLog&) : MeshChangeLog() {}
+  MeshChangeLog(MeshChangeLog&& o) noexcept : MeshChangeLog() { o.mark_everything(); }
+  MeshChangeLog& operator=(const MeshChangeLog&) noexcept {
+    mark_everything();
+    return *this;
+  }
+  MeshChangeLog& operator=(MeshChangeLog&& o) noexcept {
+    mark_everything();
+    if (&o != this) o.mark_everything();
+    return *this;
+  }
+
+  uint64_t history() const { return history_; }
+  uint64_t stamp() const { return stamp_; }
+
+  // Bytes [begin, end) of array a were (or may have been) written; end > begin.
+  void mark(MeshArray a, size_t begin, size_t end) {
+    const uint64_t s = ++stamp_;
+    Track& t = tracks_[int(a)];
+    const size_t lo = begin >> kBlockShift, hi = (end - 1) >> kBlockShift;
+    if (hi >= t.blocks.size()) grow(t, hi);
+    for (size_t b = lo; b <= hi; ++b) t.blocks[b] = s;
+    for (size_t g = lo >> kGroupShift; g <= hi >> kGroupShift; ++g) t.groups[g] = s;
+  }
+  template <class T>
+  void mark_element(MeshArray a, size_t i) {
+    mark(a, i * sizeof(T), (i + 1) * sizeof(T));
+  }
+  // Makes room for the stamps of an array of `bytes` bytes, so that marking within it
+  // cannot fail (allocate) after the write it marks.
+  void reserve(MeshArray a, size_t bytes) {
+    Track& t = tracks_[int(a)];
+    if (bytes > 0 && ((bytes - 1) >> kBlockShift) >= t.blocks.size()) grow(t, (bytes - 1) >> kBlockShift);
+  }
+  // Array a was replaced whole (or resized in a way not marked element by element).
+  void mark_all(MeshArray a) { tracks_[int(a)].all = ++stamp_; }
+  void mark_everything();
+
+  // The blocks of array a (of `bytes` bytes now) written since stamp `since`, as
+  // block-aligned ranges clipped to `bytes`, ascending, adjacent ones merged, into
+  // `out`. False when the answer is "compare everything": the array was replaced since,
+  // or the changed blocks are more than half of it.
+  bool changed_since(MeshArray a, uint64_t since, size_t bytes, std::vector<ByteRange>& out) const;
+
+  size_t memory_bytes() const;
+
+ private:
+  struct Track {
+    std::vector<uint64_t> blocks, groups;  // stamp of the last write, per block / group
+    uint64_t all = 0;                      // stamp of the last whole replacement
+  };
+  static void grow(Track& t, size_t block);
+
+  uint64_t history_;
+  uint64_t stamp_ = 1;
+  Track tracks_[kMeshArrays];
+};
+
 class Mesh {
  public:
   Mesh() = default;
@@ -133,14 +227,14 @@ class Mesh {
   }
   // Makes c the first corner of its face (no connectivity change: the cycle is the
   // same, only where a walk starts; "reorder-face").
-  void set_first_corner(CornerId c) { faces_[corners_[c.idx].face].first = c.idx; }
+  void set_first_corner(CornerId c) { wface(corners_[c.idx].face).first = c.idx; }
   // The c-th corner walking the face from its first corner (O(c)).
   CornerId corner_at(FaceId f, uint32_t c) const;
 
   // ---- vertices -----------------------------------------------------------------
   CornerId corner(VertexId v) const { return CornerId(vertex_corner_[v.idx]); }
   const Vec3& position(VertexId v) const { return positions_[v.idx]; }
-  void set_position(VertexId v, const Vec3& p) { positions_[v.idx] = p; }
+  void set_position(VertexId v, const Vec3& p) { wposition(v.idx) = p; }
   // Number of edge ends at v (a self-loop counts twice); 0 for a point-sphere.
   uint32_t valence(VertexId v) const;
   bool is_point_sphere(VertexId v) const { return corners_[vertex_corner_[v.idx]].mate == kNone; }
@@ -154,8 +248,8 @@ class Mesh {
   void disable_normals();
   Vec2 texcoord(CornerId c) const { return has_texcoords_ ? texcoords_[c.idx] : Vec2{}; }
   Vec3 normal(CornerId c) const { return has_normals_ ? normals_[c.idx] : Vec3{}; }
-  void set_texcoord(CornerId c, const Vec2& t) { texcoords_[c.idx] = t; }   // needs enable_texcoords()
-  void set_normal(CornerId c, const Vec3& n) { normals_[c.idx] = n; }       // needs enable_normals()
+  void set_texcoord(CornerId c, const Vec2& t) { wtexcoord(c.idx) = t; }   // needs enable_texcoords()
+  void set_normal(CornerId c, const Vec3& n) { wnormal(c.idx) = n; }        // needs enable_normals()
 
   // ---- per-face attributes ----------------------------------------------------------
   // Materials are small indices into a table of names; 0 is the default material
@@ -218,7 +312,22 @@ class Mesh {
   size_t memory_bytes() const;
 
   // Exact equality of storage: the same slots, links, positions, attributes and free lists.
+  // (The change log below is bookkeeping, not state: it is not compared.)
   bool operator==(const Mesh& o) const;
+
+  // ---- change tracking (MeshChangeLog) ------------------------------------------------
+  // A holder of a copy of the mesh's arrays remembers sync_point() when its copy was
+  // equal to them; changed_ranges() then names the block-aligned byte ranges of one
+  // array (as its raw storage below) that may differ from the copy, or returns false:
+  // compare the whole array (another mesh's or a default sync point, the array replaced
+  // since, or much of it changed).
+  struct SyncPoint {
+    uint64_t history = 0, stamp = 0;
+  };
+  SyncPoint sync_point() const { return {log_.history(), log_.stamp()}; }
+  bool changed_ranges(MeshArray a, const SyncPoint& since, std::vector<ByteRange>& out) const;
+  // The number of writes the log has counted (for tests and statistics).
+  uint64_t change_stamp() const { return log_.stamp(); }
 
   // ---- iteration over live elements -------------------------------------------------
   template <class Id>
@@ -318,16 +427,63 @@ class Mesh {
   void free_vertex(uint32_t v);
   void free_face(uint32_t f);
   void free_corner(uint32_t c);
-  void link(uint32_t a, uint32_t b) { corners_[a].next = b; corners_[b].prev = a; }
+  // Writable elements: every write to an array goes through one of these, which marks
+  // the element's block in the change log first.
+  CornerRecord& wcorner(uint32_t c) {
+    log_.mark_element<CornerRecord>(MeshArray::kCorners, c);
+    return corners_[c];
+  }
+  FaceRecord& wface(uint32_t f) {
+    log_.mark_element<FaceRecord>(MeshArray::kFaces, f);
+    return faces_[f];
+  }
+  uint32_t& wvertex_corner(uint32_t v) {
+    log_.mark_element<uint32_t>(MeshArray::kVertexCorners, v);
+    return vertex_corner_[v];
+  }
+  Vec3& wposition(uint32_t v) {
+    log_.mark_element<Vec3>(MeshArray::kPositions, v);
+    return positions_[v];
+  }
+  Vec2& wtexcoord(uint32_t c) {
+    log_.mark_element<Vec2>(MeshArray::kTexcoords, c);
+    return texcoords_[c];
+  }
+  Vec3& wnormal(uint32_t c) {
+    log_.mark_element<Vec3>(MeshArray::kNormals, c);
+    return normals_[c];
+  }
+  uint32_t& wmaterial(uint32_t f) {
+    log_.mark_element<uint32_t>(MeshArray::kFaceMaterials, f);
+    return face_material_[f];
+  }
+  uint8_t& wboundary(uint32_t f) {
+    log_.mark_element<uint8_t>(MeshArray::kFaceBoundary, f);
+    return face_boundary_[f];
+  }
+  // push_back, marking the new element (room for its stamp first: the mark cannot fail).
+  template <class V>
+  void push(V& v, MeshArray a, const typename V::value_type& x) {
+    using T = typename V::value_type;
+    log_.reserve(a, (v.size() + 1) * sizeof(T));
+    v.push_back(x);
+    log_.mark_element<T>(a, v.size() - 1);
+  }
+  void link(uint32_t a, uint32_t b) {
+    wcorner(a).next = b;
+    wcorner(b).prev = a;
+  }
   void set_mates(uint32_t primary, uint32_t other) {
-    corners_[primary].mate = other | kPrimaryBit;
-    corners_[other].mate = primary;
+    wcorner(primary).mate = other | kPrimaryBit;
+    wcorner(other).mate = primary;
   }
   void copy_corner_attributes(uint32_t from, uint32_t to);
   // Sets face f on every corner from `from` up to and including `to` (walking next);
   // returns how many corners were visited and whether `watch` was among them.
   uint32_t assign_face(uint32_t from, uint32_t to, uint32_t f, uint32_t watch, bool* saw_watch);
 
+  // First, so that a copy assignment marks everything before it touches an array.
+  MeshChangeLog log_;
   RecordArray<CornerRecord> corners_;
   RecordArray<FaceRecord> faces_;
   std::vector<uint32_t> vertex_corner_;  // any corner of the vertex

@@ -63,7 +63,7 @@ void MeshDelta::swap_scalars(Mesh& m, Scalars& s) {
   m.material_names_.swap(s.material_names);
 }
 
-MeshDelta::ArrayDelta MeshDelta::diff(View from, View to) {
+MeshDelta::ArrayDelta MeshDelta::diff(View from, View to, const std::vector<ByteRange>* ranges, size_t* compared) {
   ArrayDelta d;
   d.size_now = to.bytes;
   d.size_other = from.bytes;
@@ -83,22 +83,42 @@ MeshDelta::ArrayDelta MeshDelta::diff(View from, View to) {
   };
   constexpr size_t kOpen = ~size_t(0);
   size_t run = kOpen;
-  for (size_t s = 0; s < common; s += kBlockBytes) {
-    const size_t len = std::min(kBlockBytes, common - s);
-    if (std::memcmp(a + s, b + s, len) == 0) {
-      if (run != kOpen) close(run, s), run = kOpen;
-      continue;
-    }
-    for (size_t l = s; l < s + len; l += kLineBytes) {
-      const size_t ll = std::min(kLineBytes, s + len - l);
-      if (std::memcmp(a + l, b + l, ll) != 0) {
-        if (run == kOpen) run = l;
-      } else if (run != kOpen) {
-        close(run, l), run = kOpen;
+  // Compares the blocks of [lo, hi) (lo block-aligned; hi too, or `common`).
+  auto scan = [&](size_t lo, size_t hi) {
+    for (size_t s = lo; s < hi; s += kBlockBytes) {
+      const size_t len = std::min(kBlockBytes, hi - s);
+      if (std::memcmp(a + s, b + s, len) == 0) {
+        if (run != kOpen) close(run, s), run = kOpen;
+        continue;
+      }
+      for (size_t l = s; l < s + len; l += kLineBytes) {
+        const size_t ll = std::min(kLineBytes, s + len - l);
+        if (std::memcmp(a + l, b + l, ll) != 0) {
+          if (run == kOpen) run = l;
+        } else if (run != kOpen) {
+          close(run, l), run = kOpen;
+        }
       }
     }
+  };
+  if (!ranges) {
+    scan(0, common);
+    if (run != kOpen) close(run, common);
+    if (compared) *compared += common;
+  } else {
+    // Blocks outside the ranges are equal: skipping one ends an open run at its start,
+    // as comparing it would.
+    size_t at = 0;  // end of the last range scanned
+    for (const ByteRange& r : *ranges) {
+      const size_t lo = r.begin, hi = std::min(r.end, common);
+      if (lo >= hi) continue;
+      if (run != kOpen && lo != at) close(run, at), run = kOpen;
+      scan(lo, hi);
+      at = hi;
+      if (compared) *compared += hi - lo;
+    }
+    if (run != kOpen) close(run, at);
   }
-  if (run != kOpen) close(run, common);
   d.runs.shrink_to_fit();
 
   d.bytes = Buffer(total);
@@ -131,6 +151,28 @@ MeshDelta MeshDelta::record(Mesh& shadow, const Mesh& now) {
   return d;
 }
 
+MeshDelta MeshDelta::record(Mesh& shadow, const Mesh& now, const Mesh::SyncPoint& since, RecordStats* stats) {
+  View vf[kArrays], vt[kArrays];
+  views(shadow, vf);
+  views(now, vt);
+  MeshDelta d;
+  RecordStats st;
+  std::vector<ByteRange> ranges;
+  for (int k = 0; k < kArrays; ++k) {
+    const bool tracked = now.changed_ranges(MeshArray(k), since, ranges);
+    st.tracked_arrays += tracked;
+    d.arrays_[k] = diff(vf[k], vt[k], tracked ? &ranges : nullptr, &st.compared_bytes);
+  }
+  Scalars sf = scalars_of(shadow);
+  if (!(sf == scalars_of(now))) {
+    d.other_ = std::move(sf);
+    d.scalars_differ_ = true;
+  }
+  d.copy_changes(now, shadow);
+  if (stats) *stats = st;
+  return d;
+}
+
 void MeshDelta::check_sizes(const Mesh& m, bool start) const {
   View v[kArrays];
   views(m, v);
@@ -158,6 +200,7 @@ void MeshDelta::apply(Mesh& mesh) {
     const size_t common = std::min(d.size_now, d.size_other);
     if (d.size_now > common) new_tails[k] = Buffer(v[k].data + common, d.size_now - common);
     grow(vec, d.size_other / sizeof(T));
+    mesh.log_.reserve(MeshArray(k), std::max(d.size_now, d.size_other));  // marking cannot fail then
     ++k;
   });
 
@@ -165,17 +208,21 @@ void MeshDelta::apply(Mesh& mesh) {
   visit(mesh, [&](auto& vec) {
     using T = typename std::decay_t<decltype(vec)>::value_type;
     ArrayDelta& d = arrays_[k];
+    const MeshArray array = MeshArray(k);
     unsigned char* p = reinterpret_cast<unsigned char*>(vec.data());
     unsigned char* q = d.bytes.data.get();
     for (size_t i = 0; i < d.runs.size(); i += 2) {
       std::swap_ranges(p + d.runs[i], p + d.runs[i] + d.runs[i + 1], q);
+      mesh.log_.mark(array, d.runs[i], d.runs[i] + d.runs[i + 1]);
       q += d.runs[i + 1];
     }
     if (d.size_now != d.size_other) {
       const size_t common = std::min(d.size_now, d.size_other);
       vec.resize(d.size_other / sizeof(T));  // within the reserved capacity: no allocation
-      if (d.tail.size)
+      if (d.tail.size) {
         std::memcpy(reinterpret_cast<unsigned char*>(vec.data()) + common, d.tail.data.get(), d.tail.size);
+        mesh.log_.mark(array, common, common + d.tail.size);
+      }
       d.tail = std::move(new_tails[k]);
       std::swap(d.size_now, d.size_other);
     }
@@ -195,20 +242,42 @@ void MeshDelta::copy_changes(const Mesh& from, Mesh& to) const {
   visit(to, [&](auto& vec) {
     using T = typename std::decay_t<decltype(vec)>::value_type;
     grow(vec, arrays_[k].size_now / sizeof(T));
+    to.log_.reserve(MeshArray(k), std::max(arrays_[k].size_now, arrays_[k].size_other));
     ++k;
   });
   k = 0;
   visit(to, [&](auto& vec) {
     using T = typename std::decay_t<decltype(vec)>::value_type;
     const ArrayDelta& d = arrays_[k];
+    const MeshArray array = MeshArray(k);
     vec.resize(d.size_now / sizeof(T));  // within the reserved capacity
     unsigned char* p = reinterpret_cast<unsigned char*>(vec.data());
-    for (size_t i = 0; i < d.runs.size(); i += 2) std::memcpy(p + d.runs[i], v[k].data + d.runs[i], d.runs[i + 1]);
+    for (size_t i = 0; i < d.runs.size(); i += 2) {
+      std::memcpy(p + d.runs[i], v[k].data + d.runs[i], d.runs[i + 1]);
+      to.log_.mark(array, d.runs[i], d.runs[i] + d.runs[i + 1]);
+    }
     const size_t common = std::min(d.size_now, d.size_other);
-    if (d.size_now > common) std::memcpy(p + common, v[k].data + common, d.size_now - common);
+    if (d.size_now > common) {
+      std::memcpy(p + common, v[k].data + common, d.size_now - common);
+      to.log_.mark(array, common, d.size_now);
+    }
     ++k;
   });
   if (scalars_differ_) swap_scalars(to, s);
+}
+
+bool MeshDelta::operator==(const MeshDelta& o) const {
+  if (scalars_differ_ != o.scalars_differ_ || (scalars_differ_ && !(other_ == o.other_))) return false;
+  auto same = [](const Buffer& x, const Buffer& y) {
+    return x.size == y.size && (x.size == 0 || std::memcmp(x.data.get(), y.data.get(), x.size) == 0);
+  };
+  for (int k = 0; k < kArrays; ++k) {
+    const ArrayDelta &x = arrays_[k], &y = o.arrays_[k];
+    if (x.size_now != y.size_now || x.size_other != y.size_other || x.runs != y.runs || !same(x.bytes, y.bytes) ||
+        !same(x.tail, y.tail))
+      return false;
+  }
+  return true;
 }
 
 bool MeshDelta::empty() const {

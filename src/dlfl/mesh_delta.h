@@ -19,7 +19,10 @@
 // A holder that keeps a copy of the present state beside the mesh (an undo history)
 // records a step with record(copy, mesh), which also brings the copy up to date, and
 // follows an apply() with copy_changes(mesh, copy): the copy costs memory once, and no
-// step ever copies a whole mesh.
+// step ever copies a whole mesh. Given the mesh's sync point at which the copy was last
+// equal to it, record() compares only the blocks the mesh's change log (MeshChangeLog in
+// mesh.h) names as written since, and finds the same delta; apply() and copy_changes()
+// mark what they write in their mesh's log like every other write.
 //
 // This restores a state that was valid, byte for byte (the same slots, links, free lists
 // and counters: Mesh::operator== holds); it does not go through the four operators, which
@@ -53,6 +56,18 @@ class MeshDelta {
   // delta starts from, `shadow`'s former state the one it leads to.
   static MeshDelta record(Mesh& shadow, const Mesh& now);
 
+  // The same delta (run for run, byte for byte), comparing only the blocks `now`'s change
+  // log names as written since `since`: the sync point of `now` when `shadow` was last
+  // equal to it (taken right after the previous record() or copy_changes(), or after
+  // copying one to the other). Arrays the log cannot answer for (a sync point of another
+  // mesh, an array replaced whole, many changes) are compared whole. A local edit on a
+  // 1M-face mesh then reads a few KiB instead of 100 MB.
+  struct RecordStats {
+    int tracked_arrays = 0;     // arrays compared only where the log said
+    size_t compared_bytes = 0;  // bytes compared (of both states each)
+  };
+  static MeshDelta record(Mesh& shadow, const Mesh& now, const Mesh::SyncPoint& since, RecordStats* stats = nullptr);
+
   // Takes `mesh` from the state the delta leads away from to the state it leads to, and
   // turns the delta around (apply twice: back where it started). `mesh` must be in that
   // state: when its array sizes say otherwise this is a PreconditionError and `mesh` is
@@ -68,6 +83,8 @@ class MeshDelta {
 
   // True when applying changes nothing.
   bool empty() const;
+  // The same runs, bytes, tails, sizes and scalars.
+  bool operator==(const MeshDelta& o) const;
   // Bytes this delta holds (its buffers and bookkeeping): what a history budget counts.
   size_t memory_bytes() const;
   // Bytes of mesh arrays it would write (runs and tails), without bookkeeping.
@@ -129,7 +146,10 @@ class MeshDelta {
   // from (start) or leads to (!start).
   void check_sizes(const Mesh& m, bool start) const;
   static void swap_scalars(Mesh& m, Scalars& s);
-  static ArrayDelta diff(View from, View to);
+  // Compares everything, or only `ranges` (block-aligned, ascending; the bytes outside
+  // them are known to be equal); adds the bytes compared to *compared.
+  static ArrayDelta diff(View from, View to, const std::vector<ByteRange>* ranges = nullptr,
+                         size_t* compared = nullptr);
 
   ArrayDelta arrays_[kArrays];
   Scalars other_;

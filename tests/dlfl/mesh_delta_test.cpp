@@ -7,7 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <map>
 #include <random>
+#include <set>
 
 #include "dlfl/errors.h"
 #include "support/mesh_fixtures.h"
@@ -282,6 +285,273 @@ TEST(MeshDelta, ApplyingToAMeshOfOtherSizesIsRefusedAndChangesNothing) {
   // The delta is still usable on the right mesh.
   d.apply(b);
   EXPECT_TRUE(b == a);
+}
+
+// ---- the change log -----------------------------------------------------------------------
+
+// One array's bytes, by MeshArray.
+std::pair<const unsigned char*, size_t> array_bytes(const Mesh& m, MeshArray a) {
+  auto of = [](const auto& v) {
+    return std::pair<const unsigned char*, size_t>(reinterpret_cast<const unsigned char*>(v.data()),
+                                                    v.size() * sizeof(v[0]));
+  };
+  switch (a) {
+    case MeshArray::kCorners: return of(m.corner_records());
+    case MeshArray::kFaces: return of(m.face_records());
+    case MeshArray::kVertexCorners: return of(m.vertex_corner_records());
+    case MeshArray::kPositions: return of(m.positions());
+    case MeshArray::kTexcoords: return of(m.texcoord_records());
+    case MeshArray::kNormals: return of(m.normal_records());
+    case MeshArray::kFaceMaterials: return of(m.face_material_records());
+    case MeshArray::kFaceBoundary: return of(m.face_boundary_records());
+    case MeshArray::kFreeVertices: return of(m.free_vertices());
+    case MeshArray::kFreeFaces: return of(m.free_faces());
+    case MeshArray::kFreeCorners: return of(m.free_corners());
+  }
+  return {nullptr, 0};
+}
+
+// Every block (4 KiB of an array, within the length the two have in common) where `now`
+// differs from `then` must be one the log reports changed since `since` (when it
+// reports at all): a block left out would be skipped by every holder of a copy.
+// Returns how many arrays the log answered for.
+int expect_changes_reported(const Mesh& then, const Mesh& now, const Mesh::SyncPoint& since, const std::string& what) {
+  int answered = 0;
+  std::vector<ByteRange> ranges;
+  for (int k = 0; k < kMeshArrays; ++k) {
+    const MeshArray a = MeshArray(k);
+    if (!now.changed_ranges(a, since, ranges)) continue;
+    ++answered;
+    const auto [p, np] = array_bytes(then, a);
+    const auto [q, nq] = array_bytes(now, a);
+    const size_t common = std::min(np, nq);
+    size_t r = 0;
+    for (size_t b = 0; b < common; b += MeshDelta::kBlockBytes) {
+      const size_t len = std::min(MeshDelta::kBlockBytes, common - b);
+      if (std::memcmp(p + b, q + b, len) == 0) continue;
+      while (r < ranges.size() && ranges[r].end <= b) ++r;
+      EXPECT_TRUE(r < ranges.size() && ranges[r].begin <= b)
+          << what << ": array " << k << " changed in the block at byte " << b << " but the log does not say so";
+    }
+  }
+  return answered;
+}
+
+// A mesh of n x n quads on a torus after a few random edits, so its arrays have free
+// slots and several blocks (n = 64: 327 KB of corner records, 80 blocks, 2 groups).
+Mesh edited_torus(int n, uint32_t seed) {
+  Mesh m = torus_mesh(n, n);
+  std::mt19937 rng(seed);
+  for (int i = 0; i < 20; ++i) random_change(m, rng);
+  return m;
+}
+
+// A holder of a copy that brings it up to date every `every` steps, as an undo history
+// (every step) or a view (now and then) does.
+struct Holder {
+  int every;
+  Mesh copy;
+  Mesh::SyncPoint since;
+};
+
+// One random mutation of any kind, including those random_change does not make:
+// assignments, builders, and MeshDelta's own writes (undo and redo through apply and
+// copy_changes on the recorder's shadow).
+struct Recorder {
+  Mesh shadow;
+  Mesh::SyncPoint since;
+  std::vector<MeshDelta> undo, redo;
+};
+
+std::string random_mutation(Mesh& m, Recorder& rec, std::mt19937& rng, const Mesh& other) {
+  const int kind = int(rng() % 40);
+  if (kind == 0) {
+    m = other;  // copy assignment
+    return "copy-assign";
+  }
+  if (kind == 1) {
+    Mesh t = other;
+    t.create_vertex({1, 2, 3});
+    m = std::move(t);  // move assignment
+    return "move-assign";
+  }
+  if (kind == 2) {
+    m = cube_mesh();  // a builder's result
+    return "build";
+  }
+  if (kind < 7 && !rec.undo.empty()) {
+    MeshDelta d = std::move(rec.undo.back());
+    rec.undo.pop_back();
+    d.apply(m);
+    d.copy_changes(m, rec.shadow);
+    rec.since = m.sync_point();
+    rec.redo.push_back(std::move(d));
+    return "undo";
+  }
+  if (kind < 9 && !rec.redo.empty()) {
+    MeshDelta d = std::move(rec.redo.back());
+    rec.redo.pop_back();
+    d.apply(m);
+    d.copy_changes(m, rec.shadow);
+    rec.since = m.sync_point();
+    rec.undo.push_back(std::move(d));
+    return "redo";
+  }
+  return random_change(m, rng);
+}
+
+TEST(MeshChangeLog, EveryWriteIsReportedAndTrackedRecordEqualsTheWholeComparison) {
+  struct Start {
+    std::string name;
+    Mesh mesh;
+  };
+  std::vector<Start> starts;
+  starts.push_back({"torus 64", edited_torus(64, 5)});
+  starts.push_back({"torus 24", edited_torus(24, 6)});
+  starts.push_back({"cube", cube_mesh()});
+  Mesh textured = edited_torus(40, 7);
+  textured.enable_texcoords();
+  textured.enable_normals();
+  textured.set_material(FaceId(3), textured.add_material("red"));
+  textured.set_boundary(FaceId(9), true);
+  starts.push_back({"torus 40 with attributes", textured});
+  size_t tracked_steps = 0, local_steps = 0;
+  std::map<std::string, int> seen;
+  for (size_t si = 0; si < starts.size(); ++si) {
+    std::mt19937 rng(100 + uint32_t(si));
+    Mesh m = starts[si].mesh;
+    const Mesh other = starts[(si + 1) % starts.size()].mesh;
+    Recorder rec{m, m.sync_point(), {}, {}};
+    std::vector<Holder> holders;
+    for (int every : {1, 3, 11}) holders.push_back({every, m, m.sync_point()});
+    // The recorder's shadow is written by record() and copy_changes(): its own log must
+    // say where, for a holder of a copy of it in turn.
+    Holder of_shadow{2, rec.shadow, rec.shadow.sync_point()};
+    for (int step = 0; step < 400; ++step) {
+      const std::string name = random_mutation(m, rec, rng, other);
+      if (name == "none") continue;
+      ++seen[name];
+      const std::string what = starts[si].name + " step " + std::to_string(step) + " (" + name + ")";
+      { SCOPED_TRACE(what); ASSERT_VALID(m); }
+      for (Holder& h : holders) {
+        expect_changes_reported(h.copy, m, h.since, what);
+        if (step % h.every != 0) continue;
+        // The holder catches up: the tracked delta is the whole comparison's.
+        const MeshDelta whole = MeshDelta::between(h.copy, m);
+        MeshDelta::RecordStats st;
+        const MeshDelta tracked = MeshDelta::record(h.copy, m, h.since, &st);
+        ASSERT_TRUE(tracked == whole) << what << ", holder every " << h.every;
+        ASSERT_TRUE(h.copy == m) << what;
+        h.since = m.sync_point();
+        tracked_steps += st.tracked_arrays > 0;
+      }
+      auto check_shadow = [&] {
+        expect_changes_reported(of_shadow.copy, rec.shadow, of_shadow.since, what + ", the recorder's shadow");
+        if (step % of_shadow.every != 0) return;
+        const MeshDelta whole = MeshDelta::between(of_shadow.copy, rec.shadow);
+        ASSERT_TRUE(MeshDelta::record(of_shadow.copy, rec.shadow, of_shadow.since) == whole) << what;
+        of_shadow.since = rec.shadow.sync_point();
+      };
+      if (name == "undo" || name == "redo") {  // the recorder moved with it
+        check_shadow();
+        continue;
+      }
+      // The recorder (an undo history) records every step.
+      const MeshDelta whole = MeshDelta::between(rec.shadow, m);
+      MeshDelta::RecordStats st;
+      MeshDelta d = MeshDelta::record(rec.shadow, m, rec.since, &st);
+      ASSERT_TRUE(d == whole) << what << ", recorder";
+      ASSERT_TRUE(rec.shadow == m) << what;
+      rec.since = m.sync_point();
+      check_shadow();
+      size_t total = 0;
+      for (int k = 0; k < kMeshArrays; ++k) total += array_bytes(m, MeshArray(k)).second;
+      local_steps += st.compared_bytes < total / 4;
+      rec.undo.push_back(std::move(d));
+      rec.redo.clear();
+      if (::testing::Test::HasFailure()) FAIL() << what;
+    }
+  }
+  // Every kind of mutation happened, and the log did let most comparisons stay local.
+  for (const char* k : {"insert-edge", "delete-edge", "create-vertex", "delete-vertex", "move", "texcoord",
+                        "disable-texcoords", "normal", "material", "boundary", "reorder", "compact", "reserve",
+                        "copy-assign", "move-assign", "build", "undo", "redo"})
+    EXPECT_GT(seen[k], 0) << k;
+  EXPECT_GT(tracked_steps, 1000u);
+  EXPECT_GT(local_steps, 500u);
+}
+
+TEST(MeshChangeLog, ALocalEditIsFoundInAFewBlocks) {
+  Mesh m = torus_mesh(100, 100);  // 40,000 corner records: 800 KB, 196 blocks
+  Mesh shadow = m;
+  Mesh::SyncPoint since = m.sync_point();
+  const Mesh before = m;
+  const FaceId f(5000);
+  // The split writes the corners of face 5000 (links and face fields) and the two new
+  // corners, appended at the end: their blocks and no others.
+  std::set<size_t> expected;
+  for (CornerId c : m.face_corners(f)) expected.insert(c.idx * sizeof(Mesh::CornerRecord) / MeshDelta::kBlockBytes);
+  const InsertEdgeResult r = m.insert_edge(m.corner_at(f, 0), m.corner_at(f, 2));
+  for (CornerId c : {r.c1_copy, r.c2_copy}) {
+    expected.insert(c.idx * sizeof(Mesh::CornerRecord) / MeshDelta::kBlockBytes);
+    expected.insert(((c.idx + 1) * sizeof(Mesh::CornerRecord) - 1) / MeshDelta::kBlockBytes);
+  }
+  std::vector<ByteRange> ranges;
+  ASSERT_TRUE(m.changed_ranges(MeshArray::kCorners, since, ranges));
+  std::set<size_t> reported;
+  for (const ByteRange& br : ranges) {
+    EXPECT_EQ(br.begin % MeshDelta::kBlockBytes, 0u);
+    for (size_t b = br.begin; b < br.end; b += MeshDelta::kBlockBytes) reported.insert(b / MeshDelta::kBlockBytes);
+  }
+  EXPECT_EQ(reported, expected);
+  EXPECT_LE(expected.size(), 4u);
+  EXPECT_EQ(ranges.back().end, m.corner_capacity() * sizeof(Mesh::CornerRecord));  // clipped to the array
+  // Arrays nothing wrote to report nothing.
+  ASSERT_TRUE(m.changed_ranges(MeshArray::kPositions, since, ranges));
+  EXPECT_TRUE(ranges.empty());
+  MeshDelta::RecordStats st;
+  MeshDelta d = MeshDelta::record(shadow, m, since, &st);
+  EXPECT_TRUE(d == MeshDelta::between(before, m));
+  EXPECT_EQ(st.tracked_arrays, kMeshArrays);
+  // Corner blocks as above, face 5000's block and the appended face's: a few blocks of
+  // the 1.7 MB of arrays.
+  EXPECT_LE(st.compared_bytes, 6 * MeshDelta::kBlockBytes);
+  EXPECT_TRUE(shadow == m);
+  d.apply(m);
+  EXPECT_TRUE(m == before);
+}
+
+TEST(MeshChangeLog, AnotherMeshsSyncPointOrAReplacedArrayMeansCompareEverything) {
+  Mesh a = torus_mesh(30, 30);
+  const Mesh::SyncPoint at = a.sync_point();
+  std::vector<ByteRange> ranges;
+  EXPECT_TRUE(a.changed_ranges(MeshArray::kCorners, at, ranges));
+  EXPECT_TRUE(ranges.empty());
+  // A copy has a history of its own.
+  Mesh b = a;
+  EXPECT_NE(b.sync_point().history, at.history);
+  EXPECT_FALSE(b.changed_ranges(MeshArray::kCorners, at, ranges));
+  EXPECT_FALSE(a.changed_ranges(MeshArray::kCorners, Mesh::SyncPoint{}, ranges));
+  // Assigning keeps the history and marks everything.
+  a = b;
+  EXPECT_EQ(a.sync_point().history, at.history);
+  EXPECT_FALSE(a.changed_ranges(MeshArray::kCorners, at, ranges));
+  EXPECT_FALSE(a.changed_ranges(MeshArray::kFreeCorners, at, ranges));
+  // And so does being moved from.
+  const Mesh::SyncPoint bt = b.sync_point();
+  Mesh c = std::move(b);
+  EXPECT_FALSE(b.changed_ranges(MeshArray::kPositions, bt, ranges));
+  // Compaction replaces the arrays.
+  const Mesh::SyncPoint ct = c.sync_point();
+  c.delete_edge(*c.edges().begin());
+  c.compact();
+  EXPECT_FALSE(c.changed_ranges(MeshArray::kFaces, ct, ranges));
+  // Many changes: past half of an array the answer is "everything".
+  const Mesh::SyncPoint dt = c.sync_point();
+  for (VertexId v : c.vertices()) c.set_position(v, c.position(v) * 2.0);
+  EXPECT_FALSE(c.changed_ranges(MeshArray::kPositions, dt, ranges));
+  EXPECT_TRUE(c.changed_ranges(MeshArray::kCorners, dt, ranges));
+  EXPECT_TRUE(ranges.empty());
 }
 
 }  // namespace
