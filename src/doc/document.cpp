@@ -11,7 +11,19 @@ namespace topmod {
 Document::Document() = default;
 
 Document::Document(Mesh mesh, std::string file_name)
-    : mesh_(std::move(mesh)), shadow_(mesh_), file_name_(std::move(file_name)) {}
+    : mesh_(std::move(mesh)), shadow_(mesh_), file_name_(std::move(file_name)) {
+  synced_ = mesh_.sync_point();
+}
+
+MeshDelta Document::record(const Mesh& now) {
+  std::optional<MeshDelta> whole;
+  if (check_deltas_) whole = MeshDelta::between(shadow_, now);
+  MeshDelta::RecordStats st;
+  MeshDelta d = MeshDelta::record(shadow_, now, synced_, &st);
+  if (whole && !(*whole == d)) ++delta_mismatches_;
+  last_record_ = st;
+  return d;
+}
 
 void Document::set_selection(Selection s) {
   s.prune(mesh_);
@@ -92,11 +104,13 @@ OperatorResult Document::apply(const OperatorSpec& spec, const ParamValues& valu
   MeshDelta delta;
   try {
     r = spec.run(mesh_, values, ctx);
-    delta = MeshDelta::record(shadow_, mesh_);  // strong guarantee: shadow_ unchanged if it throws
+    delta = record(mesh_);  // strong guarantee: shadow_ unchanged if it throws
   } catch (...) {
     mesh_ = shadow_;  // copy assignment into mesh_'s own storage
+    synced_ = mesh_.sync_point();
     throw;
   }
+  synced_ = mesh_.sync_point();
   Selection sel = selection_from_result(mesh_, r, selection_.mode);
   Selection before = std::move(selection_);
   selection_ = std::move(sel);
@@ -112,9 +126,11 @@ OperatorResult Document::apply(const OperatorSpec& spec, const std::map<std::str
 }
 
 void Document::commit(const std::string& label, Mesh result, Selection selection) {
-  MeshDelta delta = MeshDelta::record(shadow_, result);  // may throw (memory): nothing changed then
+  // `result` is another mesh: its log says nothing about shadow_, so this compares whole.
+  MeshDelta delta = record(result);  // may throw (memory): nothing changed then
   Selection before = std::move(selection_);
   mesh_ = std::move(result);
+  synced_ = mesh_.sync_point();
   selection.prune(mesh_);
   selection_ = std::move(selection);
   push_step(label, std::move(delta), std::move(before));
@@ -128,11 +144,14 @@ void Document::move_vertices(const std::string& label, const std::vector<VertexI
   for (size_t i = 0; i < vs.size(); ++i) mesh_.set_position(vs[i], positions[i]);
   MeshDelta delta;
   try {
-    delta = MeshDelta::record(shadow_, mesh_);
+    delta = record(mesh_);
   } catch (...) {
-    for (VertexId v : vs) mesh_.set_position(v, shadow_.position(v));  // the shadow still has them
+    // The shadow still has them (and synced_ stays valid: the blocks written since it
+    // are compared next time, equal or not).
+    for (VertexId v : vs) mesh_.set_position(v, shadow_.position(v));
     throw;
   }
+  synced_ = mesh_.sync_point();
   push_step(label, std::move(delta), selection_);
 }
 
@@ -145,9 +164,10 @@ bool Document::travel(bool forward) {
   try {
     delta.copy_changes(mesh_, shadow_);  // throws (memory) before changing anything
   } catch (...) {
-    delta.apply(mesh_);
+    delta.apply(mesh_);  // back to shadow_'s state; synced_ stays valid
     throw;
   }
+  synced_ = mesh_.sync_point();
   Step s = std::move(from.back());
   from.pop_back();
   history_bytes_ -= s.bytes;
@@ -173,6 +193,7 @@ std::vector<std::string> Document::open(const std::string& path) {
 void Document::reset(Mesh mesh, const std::string& file_name) {
   shadow_ = mesh;
   mesh_ = std::move(mesh);
+  synced_ = mesh_.sync_point();
   Selection s;
   s.mode = selection_.mode;
   selection_ = s;

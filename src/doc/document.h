@@ -15,6 +15,11 @@
 // shadow as the backup a refusal restores. So a document holds two meshes at rest, but
 // no step copies a whole mesh (running an operator used to make two copies), and the
 // peak during a step is lower than before.
+//
+// The comparison itself is local too: the document remembers the mesh's sync point
+// (Mesh::sync_point) at which the shadow was last equal to the mesh, and a step compares
+// only the blocks the mesh's change log names as written since (MeshDelta::record with a
+// sync point), so a local edit on a 1M-face mesh reads a few KiB, not both meshes.
 #include <cstdint>
 #include <deque>
 #include <optional>
@@ -71,6 +76,13 @@ class Document {
   const HistoryLimits& history_limits() const { return limits_; }
   void clear_history();
 
+  // For tests: every step also computes its delta by the whole comparison and counts the
+  // steps where the two differ (never, unless a mesh write escaped the change log).
+  void set_check_deltas(bool on) { check_deltas_ = on; }
+  size_t delta_mismatches() const { return delta_mismatches_; }
+  // What the last step's comparison read.
+  const MeshDelta::RecordStats& last_record() const { return last_record_; }
+
   // ---- files ----------------------------------------------------------------------------
   // Replaces the document by a file's mesh (.obj/.off/.dlfl); history cleared, clean.
   // Throws IoError with the reader's message; the document is unchanged then.
@@ -114,9 +126,18 @@ class Document {
   // Undo (forward = false: from undo_ to redo_) and redo (the other way).
   bool travel(bool forward);
   void enforce_limits();
+  // MeshDelta::record(shadow_, now) through the change log (now is mesh_ or a result
+  // about to replace it); the shadow is then equal to `now`.
+  MeshDelta record(const Mesh& now);
 
   Mesh mesh_;
   Mesh shadow_;  // == mesh_ between calls: what the next step is compared with
+  // mesh_'s sync point when shadow_ was last made equal to it: every byte where they may
+  // differ lies in a block mesh_'s log marks as written since.
+  Mesh::SyncPoint synced_ = mesh_.sync_point();
+  MeshDelta::RecordStats last_record_;
+  bool check_deltas_ = false;
+  size_t delta_mismatches_ = 0;
   Selection selection_;
   std::string file_name_;
   std::deque<Step> undo_, redo_;

@@ -55,6 +55,7 @@ Selection random_step(Document& doc, std::mt19937& rng) {
 TEST(Document, RandomSequencesUndoToTheExactStartAndRedoToTheEnd) {
   for (uint32_t seed : {1u, 2u, 3u}) {
     Document doc(torus_mesh(5, 4));
+    doc.set_check_deltas(true);
     doc.set_history_limits({256, size_t(1) << 40});
     std::mt19937 rng(seed);
     std::vector<Mesh> meshes{doc.mesh()};
@@ -85,6 +86,7 @@ TEST(Document, RandomSequencesUndoToTheExactStartAndRedoToTheEnd) {
       ASSERT_TRUE(doc.selection() == selections[i]);
     }
     EXPECT_FALSE(doc.can_redo());
+    EXPECT_EQ(doc.delta_mismatches(), 0u) << "seed " << seed;
   }
 }
 
@@ -209,6 +211,7 @@ void wide_random_step(Document& doc, std::mt19937& rng, Selection& used) {
 TEST(Document, WideRandomSequencesUndoToTheExactStartAndRedoToTheEnd) {
   for (uint32_t seed : {11u, 12u, 13u}) {
     Document doc(torus_mesh(5, 4));
+    doc.set_check_deltas(true);
     doc.set_history_limits({512, size_t(1) << 40});
     std::mt19937 rng(seed);
     std::vector<Mesh> meshes{doc.mesh()};
@@ -246,6 +249,7 @@ TEST(Document, WideRandomSequencesUndoToTheExactStartAndRedoToTheEnd) {
     }
     ASSERT_VALID(doc.mesh());
     EXPECT_FALSE(doc.can_redo());
+    EXPECT_EQ(doc.delta_mismatches(), 0u) << "seed " << seed;
   }
 }
 
@@ -254,6 +258,7 @@ TEST(Document, InterleavedUndoRedoAndNewStepsFollowTheTimeline) {
   // is recorded against the state undo went back to.
   for (uint32_t seed : {21u, 22u}) {
     Document doc(torus_mesh(5, 4));
+    doc.set_check_deltas(true);
     doc.set_history_limits({512, size_t(1) << 40});
     std::mt19937 rng(seed);
     std::vector<Mesh> timeline{doc.mesh()};  // timeline[k]: the mesh after k undoable steps
@@ -287,6 +292,60 @@ TEST(Document, InterleavedUndoRedoAndNewStepsFollowTheTimeline) {
     while (doc.undo()) {
     }
     EXPECT_TRUE(doc.mesh() == timeline[0]);
+    EXPECT_EQ(doc.delta_mismatches(), 0u) << "seed " << seed;
+  }
+}
+
+TEST(Document, TrackedRecordingAgreesWithTheWholeComparisonOnALargerMesh) {
+  // The random sequences above on a mesh whose arrays span many blocks (2304 quads: 184 KB
+  // of corner records, 45 blocks), so that a step's comparison skips most of them; every
+  // step is also compared whole (set_check_deltas), and undo, redo and new steps
+  // interleave so the log sees MeshDelta's writes too.
+  for (uint32_t seed : {31u, 32u}) {
+    Document doc(torus_mesh(48, 48));
+    doc.set_check_deltas(true);
+    doc.set_history_limits({512, size_t(1) << 40});
+    std::mt19937 rng(seed);
+    std::vector<Mesh> timeline{doc.mesh()};
+    size_t at = 0;
+    int local = 0, steps = 0;
+    std::map<std::string, int> seen;
+    for (int i = 0; i < 260; ++i) {
+      const int what = int(rng() % 5);
+      if (what == 0 && doc.can_undo()) {
+        ASSERT_TRUE(doc.undo());
+        --at;
+      } else if (what == 1 && doc.can_redo()) {
+        ASSERT_TRUE(doc.redo());
+        ++at;
+      } else {
+        const size_t before = doc.undo_steps();
+        Selection used;
+        if (what == 2) random_step(doc, rng);
+        else wide_random_step(doc, rng, used);
+        if (doc.undo_steps() == before) continue;
+        ASSERT_VALID(doc.mesh());
+        ++seen[doc.undo_label()];
+        ++steps;
+        // A step read less than a quarter of the mesh's arrays: the log kept it local.
+        local += doc.last_record().tracked_arrays > 0 &&
+                 doc.last_record().compared_bytes < doc.mesh().memory_bytes() / 4;
+        timeline.resize(++at);
+        timeline.push_back(doc.mesh());
+      }
+      ASSERT_TRUE(doc.mesh() == timeline[at]) << "seed " << seed << " action " << i;
+      ASSERT_EQ(doc.delta_mismatches(), 0u) << "seed " << seed << " action " << i;
+    }
+    for (const char* k : {"insert-edge", "delete-edge", "create-vertex", "move vertices", "compact",
+                          "subdivide-edge", "collapse-edge", "triangulate-face"})
+      EXPECT_GT(seen[k], 0) << "seed " << seed << ": no " << k;
+    EXPECT_GT(local, steps / 2) << "seed " << seed;
+    while (doc.undo()) ASSERT_VALID(doc.mesh());
+    EXPECT_TRUE(doc.mesh() == timeline[0]);
+    while (doc.redo()) {
+    }
+    EXPECT_TRUE(doc.mesh() == timeline.back());
+    EXPECT_EQ(doc.delta_mismatches(), 0u) << "seed " << seed;
   }
 }
 
