@@ -194,6 +194,7 @@ void MeshDrawData::full_rebuild(const Mesh& m) {
   shadow_vertex_corner_ = m.vertex_corner_records();
   shadow_positions_ = m.positions();
   shadow_texcoords_ = m.texcoord_records();
+  synced_ = m.sync_point();
   built_ = true;
   // Selections made on the previous mesh are re-applied to this one where they exist.
   Highlight h = highlight_;
@@ -230,13 +231,27 @@ DrawUpdateStats MeshDrawData::update(const Mesh& m) {
   std::vector<uint32_t> dirty_faces, normal_vertices, dead_corners;
 
   // Compare in blocks first: an unchanged block (the common case) costs one memcmp.
-  auto changed_slots = [](const auto& now, const auto& before, size_t common, auto&& on_changed) {
+  // Only the slots in byte ranges the mesh's log names as written since the copies were
+  // last in step can differ (every other slot equals its copy), when it can say.
+  std::vector<ByteRange> ranges;
+  compared_bytes_ = 0;
+  auto changed_slots = [&](MeshArray array, const auto& now, const auto& before, size_t common, auto&& on_changed) {
     constexpr size_t kBlock = 256;
-    for (size_t b = 0; b < common; b += kBlock) {
-      const size_t e = std::min(common, b + kBlock);
-      if (std::memcmp(&now[b], &before[b], (e - b) * sizeof(now[0])) == 0) continue;
-      for (size_t i = b; i < e; ++i)
-        if (!(now[i] == before[i])) on_changed(uint32_t(i));
+    const size_t size = sizeof(now[0]);
+    auto scan = [&](size_t lo, size_t hi) {
+      compared_bytes_ += (hi - lo) * size;
+      for (size_t b = lo; b < hi; b += kBlock) {
+        const size_t e = std::min(hi, b + kBlock);
+        if (std::memcmp(&now[b], &before[b], (e - b) * size) == 0) continue;
+        for (size_t i = b; i < e; ++i)
+          if (!(now[i] == before[i])) on_changed(uint32_t(i));
+      }
+    };
+    if (!tracking_ || !m.changed_ranges(array, synced_, ranges)) return scan(0, common);
+    // Ranges at least a block (4 KiB) apart: their slots never overlap.
+    for (const ByteRange& r : ranges) {
+      const size_t lo = r.begin / size, hi = std::min(common, (r.end + size - 1) / size);
+      if (lo < hi) scan(lo, hi);
     }
   };
   auto corner_changed = [&](uint32_t c) {
@@ -253,21 +268,21 @@ DrawUpdateStats MeshDrawData::update(const Mesh& m) {
       dead_corners.push_back(c);
     }
   };
-  changed_slots(corners, shadow_corners_, oc, corner_changed);
+  changed_slots(MeshArray::kCorners, corners, shadow_corners_, oc, corner_changed);
   shadow_corners_.resize(nc);
   for (uint32_t c = uint32_t(oc); c < nc; ++c) {
     shadow_corners_[c] = corners[c];
     corner_changed(c);
   }
   if (has_texcoords_) {
-    changed_slots(tex, shadow_texcoords_, std::min(oc, tex.size()), [&](uint32_t c) {
+    changed_slots(MeshArray::kTexcoords, tex, shadow_texcoords_, std::min(oc, tex.size()), [&](uint32_t c) {
       shadow_texcoords_[c] = tex[c];
       if (corners[c].face != Mesh::kNone) normal_vertices.push_back(corners[c].vertex);
     });
     shadow_texcoords_.resize(tex.size());
     for (size_t c = oc; c < tex.size(); ++c) shadow_texcoords_[c] = tex[c];
   }
-  changed_slots(faces, shadow_faces_, of, [&](uint32_t f) {
+  changed_slots(MeshArray::kFaces, faces, shadow_faces_, of, [&](uint32_t f) {
     shadow_faces_[f] = faces[f];
     dirty_faces.push_back(f);
   });
@@ -278,11 +293,11 @@ DrawUpdateStats MeshDrawData::update(const Mesh& m) {
   }
   // A moved vertex changes the normals of every vertex of the faces around it.
   std::vector<uint32_t> moved;
-  changed_slots(pos, shadow_positions_, ov, [&](uint32_t v) {
+  changed_slots(MeshArray::kPositions, pos, shadow_positions_, ov, [&](uint32_t v) {
     shadow_positions_[v] = pos[v];
     moved.push_back(v);
   });
-  changed_slots(vcorner, shadow_vertex_corner_, ov, [&](uint32_t v) {
+  changed_slots(MeshArray::kVertexCorners, vcorner, shadow_vertex_corner_, ov, [&](uint32_t v) {
     shadow_vertex_corner_[v] = vcorner[v];
     moved.push_back(v);
   });
@@ -293,6 +308,7 @@ DrawUpdateStats MeshDrawData::update(const Mesh& m) {
     shadow_vertex_corner_[v] = vcorner[v];
     moved.push_back(v);
   }
+  synced_ = m.sync_point();  // the copies are equal to the mesh's arrays again
   touched_faces_.clear();
   for (uint32_t v : moved) {
     normal_vertices.push_back(v);

@@ -19,7 +19,9 @@
 // (swap-remove), so an edit still rewrites only a few list positions.
 //
 // update() compares the mesh with the copy of its connectivity and positions seen last
-// time and lists the slot ranges it rewrote; the renderer uploads exactly those.
+// time and lists the slot ranges it rewrote; the renderer uploads exactly those. When the
+// mesh is the one seen last, only the parts its change log (Mesh::changed_ranges) names
+// as written since are compared, so a local edit on a 1M-face mesh reads a few KiB.
 #include <cstdint>
 #include <vector>
 
@@ -75,6 +77,11 @@ class MeshDrawData {
   // Replaces the highlight; only the slots whose state changes are marked.
   void set_highlight(const Mesh& mesh, const Highlight& h);
   void reset();
+  // For tests and benchmarks: off compares the whole mesh every time (the result is the
+  // same; only the work differs).
+  void set_change_tracking(bool on) { tracking_ = on; }
+  // Bytes of mesh arrays the last update() compared with its copy.
+  size_t compared_bytes() const { return compared_bytes_; }
 
   const std::vector<DrawVertex>& vertices() const { return vertices_; }
   const std::vector<uint32_t>& triangles() const { return triangles_; }
@@ -140,6 +147,10 @@ class MeshDrawData {
   std::vector<uint32_t> shadow_vertex_corner_;
   std::vector<Vec3> shadow_positions_;
   std::vector<Vec2> shadow_texcoords_;
+  // The mesh's sync point when the copies above were last equal to its arrays.
+  Mesh::SyncPoint synced_;
+  bool tracking_ = true;
+  size_t compared_bytes_ = 0;
 
   std::vector<uint32_t> touched_faces_;
 

@@ -8,6 +8,7 @@
 #include <set>
 #include <random>
 
+#include "dlfl/mesh_delta.h"
 #include "render/draw_data.h"
 #include "support/mesh_fixtures.h"
 
@@ -151,6 +152,103 @@ TEST(DrawData, RandomEditsKeepIncrementalEqualToFresh) {
     expect_same_arrays(d, fresh);
     if (::testing::Test::HasFailure()) FAIL() << "step " << step;
   }
+}
+
+void expect_same_changes(const MeshDrawData::Changes& a, const MeshDrawData::Changes& b) {
+  auto same = [](const SlotRanges& x, const SlotRanges& y, const char* what) {
+    EXPECT_EQ(x.full, y.full) << what;
+    EXPECT_EQ(x.ranges, y.ranges) << what;
+  };
+  same(a.corners, b.corners, "corners");
+  same(a.vertices, b.vertices, "vertices");
+  same(a.face_states, b.face_states, "face states");
+  same(a.edge_states, b.edge_states, "edge states");
+  same(a.vertex_states, b.vertex_states, "vertex states");
+  same(a.draw_triangles, b.draw_triangles, "draw triangles");
+  same(a.draw_lines, b.draw_lines, "draw lines");
+}
+
+TEST(DrawData, TrackedUpdatesFindExactlyWhatTheWholeComparisonFinds) {
+  // Two draw data follow one mesh, one through the mesh's change log, one comparing the
+  // whole mesh every time: after every edit they hold the same arrays and compact lists
+  // (entry for entry: the order of the slots found decides the list order), report the
+  // same stats, touched faces and changed ranges, and equal a fresh build.
+  Mesh m = torus_mesh(48, 48);  // 2304 quads: 184 KB of corner records, 45 blocks
+  MeshDrawData tracked, whole;
+  whole.set_change_tracking(false);
+  tracked.update(m);
+  whole.update(m);
+  std::mt19937 rng(23);
+  auto live_corner = [&] {
+    for (;;) {
+      CornerId c(uint32_t(rng() % m.corner_capacity()));
+      if (m.is_alive(c)) return c;
+    }
+  };
+  std::vector<MeshDelta> undo;
+  Mesh shadow = m;
+  Mesh::SyncPoint since = m.sync_point();
+  int local = 0, edits = 0;
+  for (int step = 0; step < 300; ++step) {
+    const int kind = int(rng() % 12);
+    if (kind < 3) {
+      const CornerId a = live_corner();
+      const CornerId b = kind < 2 ? m.next(m.next(a)) : live_corner();
+      if (a == b) continue;
+      m.insert_edge(a, b);
+    } else if (kind < 5 && m.num_edges() > 100) {
+      EdgeId e;
+      while (!m.is_alive(e)) e = EdgeId(uint32_t(rng() % m.edge_capacity()));
+      m.delete_edge(e, rng() % 2 == 0);
+    } else if (kind < 7) {
+      VertexId v;
+      while (!m.is_alive(v)) v = VertexId(uint32_t(rng() % m.vertex_capacity()));
+      m.set_position(v, m.position(v) + Vec3(0.01 * (rng() % 7), -0.02, 0.005 * (rng() % 5)));
+    } else if (kind == 7) {
+      m.create_vertex({double(rng() % 5), 1, 2});
+    } else if (kind == 8 && !undo.empty()) {
+      // An undo through MeshDelta, as the document makes it.
+      undo.back().apply(m);
+      undo.back().copy_changes(m, shadow);
+      since = m.sync_point();
+      undo.pop_back();
+    } else if (kind == 9 && rng() % 4 == 0) {
+      // Another mesh object, then assigned back: both mean "compare everything".
+      Mesh other = m;
+      const CornerId c = live_corner();
+      other.insert_edge(c, other.next(other.next(c)));
+      tracked.update(other);
+      whole.update(other);
+      m = other;
+    } else if (kind == 10 && rng() % 6 == 0) {
+      m.compact();  // shrinks: a full rebuild
+    } else {
+      m.set_first_corner(live_corner());
+    }
+    ASSERT_VALID(m);
+    if (kind != 8) {
+      undo.push_back(MeshDelta::record(shadow, m, since));
+      since = m.sync_point();
+    }
+    const DrawUpdateStats a = tracked.update(m), b = whole.update(m);
+    ++edits;
+    EXPECT_EQ(a.full, b.full);
+    EXPECT_EQ(a.corner_slots, b.corner_slots);
+    EXPECT_EQ(a.vertex_slots, b.vertex_slots);
+    EXPECT_EQ(tracked.touched_faces(), whole.touched_faces());
+    EXPECT_EQ(tracked.draw_triangles(), whole.draw_triangles());
+    EXPECT_EQ(tracked.draw_lines(), whole.draw_lines());
+    expect_same_arrays(tracked, whole);
+    local += !a.full && tracked.compared_bytes() * 8 < whole.compared_bytes();
+    if (step % 3 == 0) expect_same_changes(tracked.take_changes(), whole.take_changes());
+    if (step % 25 == 0) {
+      MeshDrawData fresh;
+      fresh.update(m);
+      expect_same_arrays(tracked, fresh);
+    }
+    if (::testing::Test::HasFailure()) FAIL() << "step " << step << " kind " << kind;
+  }
+  EXPECT_GT(local, edits / 2);
 }
 
 TEST(DrawData, HighlightMarksOnlyChangedSlots) {
