@@ -19,7 +19,7 @@ std::atomic<uint64_t> next_history{1};
 MeshChangeLog::MeshChangeLog() : history_(next_history.fetch_add(1, std::memory_order_relaxed)) {}
 
 void MeshChangeLog::mark_everything() {
-  const uint64_t s = ++stamp_;
+  const uint64_t s = stamp();
   for (Track& t : tracks_) t.all = s;
 }
 
@@ -62,7 +62,7 @@ size_t MeshChangeLog::memory_bytes() const {
 }
 
 bool Mesh::changed_ranges(MeshArray a, const SyncPoint& since, std::vector<ByteRange>& out) const {
-  if (since.history != log_.history() || since.stamp > log_.stamp()) {
+  if (since.history != log_.history() || since.stamp >= log_.stamp()) {
     out.clear();
     return false;
   }

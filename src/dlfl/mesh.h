@@ -24,6 +24,7 @@
 //
 // Connectivity changes only through the four operators below (and the builders in
 // builder.h). Geometry and per-corner attributes have free setters.
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -84,19 +85,21 @@ struct ByteRange {
 // Where a mesh's arrays changed, so that a holder of a copy (an undo history's shadow,
 // the renderer's arrays) compares only those parts instead of the whole mesh.
 //
-// Each array's bytes are cut into 4 KiB blocks; every write to an element stores a
-// stamp (a counter raised by every write) in the block or blocks the element covers,
-// and in the block's group of 64 blocks (256 KiB), so that finding the changed blocks
-// reads one stamp per group plus the groups that changed. Replacing an array whole
-// stores one stamp for the array instead. A holder remembers Mesh::sync_point() when
-// its copy was last equal to the mesh and later asks which blocks changed since.
+// Each array's bytes are cut into 4 KiB blocks; every write to an element stores the
+// present stamp in the block or blocks the element covers and in the block's group of
+// 64 blocks (256 KiB), so finding the changed blocks reads one stamp per group plus
+// the groups that changed. Replacing an array whole stores one stamp for the array
+// instead. A holder takes Mesh::sync_point() when its copy is equal to the mesh; taking
+// one raises the stamp, so every later write is stamped above it, and the holder later
+// asks which blocks carry a stamp above its own.
 //
 //     blocks:  | 3 | 0 | 0 | 9 | 0 |...     since 5: block 3 changed
 //     groups:  |   9   |   0   |...         (all = 1: not replaced since)
 //
 // A copy of a mesh starts a history of its own (a sync point of another mesh names
 // another history and means "compare everything"); assigning to a mesh keeps its
-// history and marks everything changed.
+// history and marks everything changed. A write costs a few stores and no allocation,
+// except the stamps' own growth when an array grows past its blocks.
 class MeshChangeLog {
  public:
   static constexpr size_t kBlockShift = 12;  // 4 KiB blocks (MeshDelta::kBlockBytes)
@@ -117,20 +120,40 @@ class MeshChangeLog {
   }
 
   uint64_t history() const { return history_; }
-  uint64_t stamp() const { return stamp_; }
+  uint64_t stamp() const { return stamp_.load(std::memory_order_relaxed); }
+  // The present stamp, and later writes stamped above it.
+  uint64_t take_stamp() const { return stamp_.fetch_add(1, std::memory_order_relaxed); }
 
   // Bytes [begin, end) of array a were (or may have been) written; end > begin.
   void mark(MeshArray a, size_t begin, size_t end) {
-    const uint64_t s = ++stamp_;
+    const uint64_t s = stamp();
     Track& t = tracks_[int(a)];
     const size_t lo = begin >> kBlockShift, hi = (end - 1) >> kBlockShift;
     if (hi >= t.blocks.size()) grow(t, hi);
     for (size_t b = lo; b <= hi; ++b) t.blocks[b] = s;
     for (size_t g = lo >> kGroupShift; g <= hi >> kGroupShift; ++g) t.groups[g] = s;
   }
+  // Element i of an array of T was written: at most two blocks and two groups.
   template <class T>
   void mark_element(MeshArray a, size_t i) {
-    mark(a, i * sizeof(T), (i + 1) * sizeof(T));
+    static_assert(sizeof(T) <= kBlockBytes);
+    const uint64_t s = stamp();
+    Track& t = tracks_[int(a)];
+    const size_t lo = (i * sizeof(T)) >> kBlockShift;
+    if constexpr (kBlockBytes % sizeof(T) == 0) {  // never across a block boundary
+      if (lo >= t.blocks.size()) [[unlikely]] grow(t, lo);
+      t.blocks.data()[lo] = s;
+      t.groups.data()[lo >> kGroupShift] = s;
+    } else {
+      const size_t hi = ((i + 1) * sizeof(T) - 1) >> kBlockShift;
+      if (hi >= t.blocks.size()) [[unlikely]] grow(t, hi);
+      uint64_t* b = t.blocks.data();
+      uint64_t* g = t.groups.data();
+      b[lo] = s;
+      b[hi] = s;
+      g[lo >> kGroupShift] = s;
+      g[hi >> kGroupShift] = s;
+    }
   }
   // Makes room for the stamps of an array of `bytes` bytes, so that marking within it
   // cannot fail (allocate) after the write it marks.
@@ -139,7 +162,7 @@ class MeshChangeLog {
     if (bytes > 0 && ((bytes - 1) >> kBlockShift) >= t.blocks.size()) grow(t, (bytes - 1) >> kBlockShift);
   }
   // Array a was replaced whole (or resized in a way not marked element by element).
-  void mark_all(MeshArray a) { tracks_[int(a)].all = ++stamp_; }
+  void mark_all(MeshArray a) { tracks_[int(a)].all = stamp(); }
   void mark_everything();
 
   // The blocks of array a (of `bytes` bytes now) written since stamp `since`, as
@@ -158,7 +181,9 @@ class MeshChangeLog {
   static void grow(Track& t, size_t block);
 
   uint64_t history_;
-  uint64_t stamp_ = 1;
+  // Raised by taking a sync point (a const query, hence mutable; atomic so that two
+  // readers of one const mesh may both take one).
+  mutable std::atomic<uint64_t> stamp_{1};
   Track tracks_[kMeshArrays];
 };
 
@@ -324,10 +349,9 @@ class Mesh {
   struct SyncPoint {
     uint64_t history = 0, stamp = 0;
   };
-  SyncPoint sync_point() const { return {log_.history(), log_.stamp()}; }
+  // Later writes are stamped above the point taken (the call raises the log's stamp).
+  SyncPoint sync_point() const { return {log_.history(), log_.take_stamp()}; }
   bool changed_ranges(MeshArray a, const SyncPoint& since, std::vector<ByteRange>& out) const;
-  // The number of writes the log has counted (for tests and statistics).
-  uint64_t change_stamp() const { return log_.stamp(); }
 
   // ---- iteration over live elements -------------------------------------------------
   template <class Id>
