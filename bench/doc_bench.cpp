@@ -8,6 +8,9 @@
 //   BM_LocalEditRecord      MeshDelta::record(shadow, after), what Document does per step:
 //                           the same plus bringing the shadow copy up to date
 //   BM_LocalEditApply       applying that delta (an undo), then again (a redo)
+//   BM_LocalEditTrackedRecord the same record after the edit made on the mesh itself,
+//                           through its change log (MeshDelta::record with the sync
+//                           point, as Document does now): compared_bytes is what it read
 //   BM_Document64LocalEdits 64 insert-edge steps through Document::apply, as the GUI runs
 //                           them (picks in the selection, selection -> parameters, registry
 //                           operator in place, record); time per step and the history's
@@ -109,6 +112,34 @@ void BM_LocalEditRecord(benchmark::State& state) {
   state.counters["changed_bytes"] = double(changed);
 }
 
+void BM_LocalEditTrackedRecord(benchmark::State& state) {
+  Mesh m = base_mesh();
+  const FaceId f(1000);
+  // Once untimed: the arrays grow (reallocate) on the first insertion only.
+  m.delete_edge(m.insert_edge(m.corner_at(f, 0), m.corner_at(f, 2)).edge);
+  Mesh shadow = m;
+  Mesh::SyncPoint since = m.sync_point();
+  size_t changed = 0, compared = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    const EdgeId e = m.insert_edge(m.corner_at(f, 0), m.corner_at(f, 2)).edge;
+    state.ResumeTiming();
+    MeshDelta::RecordStats st;
+    MeshDelta d = MeshDelta::record(shadow, m, since, &st);
+    since = m.sync_point();
+    changed = d.changed_bytes();
+    compared = st.compared_bytes;
+    state.PauseTiming();
+    m.delete_edge(e);  // back for the next round, recorded untimed
+    MeshDelta::record(shadow, m, since);
+    since = m.sync_point();
+    state.ResumeTiming();
+  }
+  if (!(shadow == m)) state.SkipWithError("the shadow did not follow");
+  state.counters["changed_bytes"] = double(changed);
+  state.counters["compared_bytes"] = double(compared);
+}
+
 void BM_LocalEditApply(benchmark::State& state) {
   Mesh m = split_mesh();
   MeshDelta d = MeshDelta::between(base_mesh(), m);
@@ -193,6 +224,7 @@ void BM_RemeshDelta(benchmark::State& state) {
 BENCHMARK(BM_MeshCopy)->Unit(benchmark::kMillisecond)->Iterations(5)->Repetitions(3)->ReportAggregatesOnly(false);
 BENCHMARK(BM_LocalEditDelta)->Unit(benchmark::kMillisecond)->Iterations(10)->Repetitions(3);
 BENCHMARK(BM_LocalEditRecord)->Unit(benchmark::kMillisecond)->Iterations(10)->Repetitions(3);
+BENCHMARK(BM_LocalEditTrackedRecord)->Unit(benchmark::kMicrosecond)->Iterations(100)->Repetitions(3);
 BENCHMARK(BM_LocalEditApply)->Unit(benchmark::kMicrosecond)->Iterations(100)->Repetitions(3);
 BENCHMARK(BM_Document64LocalEdits)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 BENCHMARK(BM_SelectionToParams)->Unit(benchmark::kMillisecond)->Iterations(10)->Repetitions(3);

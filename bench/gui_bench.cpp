@@ -1,6 +1,7 @@
 // The modeler's numbers (docs/performance.md, "Modeler"): hover-pick latency on a 1M-face
 // mesh, what a local edit re-uploads, and frames per second while orbiting 100k faces
-// in software rendering (OSMesa llvmpipe, the same renderer as the window).
+// in software rendering (OSMesa llvmpipe, the same renderer as the window), and what
+// a local edit costs the undo history and the draw arrays.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -8,6 +9,7 @@
 #include <random>
 
 #include "dlfl/builder.h"
+#include "dlfl/mesh_delta.h"
 #include "mesh_generator.h"
 #include "render/gl.h"
 #include "render/draw_data.h"
@@ -147,6 +149,77 @@ void BM_LocalEditUpload(benchmark::State& st) {
   r.release();
 }
 BENCHMARK(BM_LocalEditUpload)->Arg(408)->Unit(benchmark::kMillisecond);
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// What a local edit on the 1M-face mesh costs the modeler besides the GPU upload: the
+// edit (insert an edge across a quad; the next iteration deletes it again), the undo
+// step recorded against the document's shadow copy (MeshDelta::record, as Document
+// does), and the draw arrays brought up to date (MeshDrawData::update). `tracked` 1 uses
+// the mesh's change log for both comparisons, 0 compares the whole mesh (the way before
+// the log). edit_us, record_us and draw_us are CPU microseconds per edit; compared_KB
+// what the two comparisons read per edit.
+void BM_LocalEditRecordAndDraw(benchmark::State& st) {
+  Mesh m = grid(int(st.range(0)));
+  const bool tracked = st.range(1) != 0;
+  const FaceId f(uint32_t(m.num_faces() / 2));
+  {
+    // Once untimed, so that the arrays' growth (a reallocation of each) is not counted.
+    const CornerId c0 = m.first_corner(f);
+    m.delete_edge(m.insert_edge(c0, m.next(m.next(c0))).edge);
+  }
+  Mesh shadow = m;
+  Mesh::SyncPoint since = m.sync_point();
+  MeshDrawData data;
+  data.set_change_tracking(tracked);
+  data.update(m);
+  data.take_changes();
+  EdgeId added;
+  double edit_s = 0, record_s = 0, draw_s = 0;
+  size_t compared = 0, edits = 0, history = 0;
+  for (auto _ : st) {
+    double t0 = thread_cpu_seconds();
+    if (added.valid()) {
+      m.delete_edge(added);
+      added = EdgeId();
+    } else {
+      const CornerId c0 = m.first_corner(f);
+      added = m.insert_edge(c0, m.next(m.next(c0))).edge;
+    }
+    double t1 = thread_cpu_seconds();
+    edit_s += t1 - t0;
+    MeshDelta::RecordStats rs;
+    MeshDelta d = tracked ? MeshDelta::record(shadow, m, since, &rs) : MeshDelta::record(shadow, m);
+    since = m.sync_point();
+    double t2 = thread_cpu_seconds();
+    record_s += t2 - t1;
+    data.update(m);
+    draw_s += thread_cpu_seconds() - t2;
+    compared += (tracked ? rs.compared_bytes : m.memory_bytes()) + data.compared_bytes();
+    history += d.memory_bytes();
+    data.take_changes();
+    ++edits;
+    benchmark::DoNotOptimize(d);
+  }
+  if (!(shadow == m)) st.SkipWithError("the shadow did not follow the mesh");
+  st.counters["edit_us"] = 1e6 * edit_s / double(edits);
+  st.counters["record_us"] = 1e6 * record_s / double(edits);
+  st.counters["draw_us"] = 1e6 * draw_s / double(edits);
+  st.counters["compared_KB"] = double(compared) / 1e3 / double(edits);
+  st.counters["step_bytes"] = double(history) / double(edits);
+  st.counters["faces"] = double(m.num_faces());
+}
+BENCHMARK(BM_LocalEditRecordAndDraw)
+    ->Args({408, 0})
+    ->Args({408, 1})
+    ->ArgNames({"grid", "tracked"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(40)
+    ->Repetitions(3);
 
 double process_cpu_seconds() {
   timespec t{};
