@@ -453,38 +453,19 @@ class Mesh {
   void free_corner(uint32_t c);
   // Writable elements: every write to an array goes through one of these, which marks
   // the element's block in the change log first.
-  CornerRecord& wcorner(uint32_t c) {
-    log_.mark_element<CornerRecord>(MeshArray::kCorners, c);
-    return corners_[c];
+  template <class V>
+  typename V::value_type& written(V& v, MeshArray a, uint32_t i) {
+    log_.mark_element<typename V::value_type>(a, i);
+    return v[i];
   }
-  FaceRecord& wface(uint32_t f) {
-    log_.mark_element<FaceRecord>(MeshArray::kFaces, f);
-    return faces_[f];
-  }
-  uint32_t& wvertex_corner(uint32_t v) {
-    log_.mark_element<uint32_t>(MeshArray::kVertexCorners, v);
-    return vertex_corner_[v];
-  }
-  Vec3& wposition(uint32_t v) {
-    log_.mark_element<Vec3>(MeshArray::kPositions, v);
-    return positions_[v];
-  }
-  Vec2& wtexcoord(uint32_t c) {
-    log_.mark_element<Vec2>(MeshArray::kTexcoords, c);
-    return texcoords_[c];
-  }
-  Vec3& wnormal(uint32_t c) {
-    log_.mark_element<Vec3>(MeshArray::kNormals, c);
-    return normals_[c];
-  }
-  uint32_t& wmaterial(uint32_t f) {
-    log_.mark_element<uint32_t>(MeshArray::kFaceMaterials, f);
-    return face_material_[f];
-  }
-  uint8_t& wboundary(uint32_t f) {
-    log_.mark_element<uint8_t>(MeshArray::kFaceBoundary, f);
-    return face_boundary_[f];
-  }
+  CornerRecord& wcorner(uint32_t c) { return written(corners_, MeshArray::kCorners, c); }
+  FaceRecord& wface(uint32_t f) { return written(faces_, MeshArray::kFaces, f); }
+  uint32_t& wvertex_corner(uint32_t v) { return written(vertex_corner_, MeshArray::kVertexCorners, v); }
+  Vec3& wposition(uint32_t v) { return written(positions_, MeshArray::kPositions, v); }
+  Vec2& wtexcoord(uint32_t c) { return written(texcoords_, MeshArray::kTexcoords, c); }
+  Vec3& wnormal(uint32_t c) { return written(normals_, MeshArray::kNormals, c); }
+  uint32_t& wmaterial(uint32_t f) { return written(face_material_, MeshArray::kFaceMaterials, f); }
+  uint8_t& wboundary(uint32_t f) { return written(face_boundary_, MeshArray::kFaceBoundary, f); }
   // push_back, marking the new element (room for its stamp first: the mark cannot fail).
   template <class V>
   void push(V& v, MeshArray a, const typename V::value_type& x) {

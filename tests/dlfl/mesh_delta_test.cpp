@@ -379,22 +379,21 @@ std::string random_mutation(Mesh& m, Recorder& rec, std::mt19937& rng, const Mes
     m = cube_mesh();  // a builder's result
     return "build";
   }
-  if (kind < 7 && !rec.undo.empty()) {
-    MeshDelta d = std::move(rec.undo.back());
-    rec.undo.pop_back();
+  // Undo or redo: apply the newest delta of `from`, bring the shadow along, keep it in `to`.
+  auto travel = [&](std::vector<MeshDelta>& from, std::vector<MeshDelta>& to) {
+    MeshDelta d = std::move(from.back());
+    from.pop_back();
     d.apply(m);
     d.copy_changes(m, rec.shadow);
     rec.since = m.sync_point();
-    rec.redo.push_back(std::move(d));
+    to.push_back(std::move(d));
+  };
+  if (kind < 7 && !rec.undo.empty()) {
+    travel(rec.undo, rec.redo);
     return "undo";
   }
   if (kind < 9 && !rec.redo.empty()) {
-    MeshDelta d = std::move(rec.redo.back());
-    rec.redo.pop_back();
-    d.apply(m);
-    d.copy_changes(m, rec.shadow);
-    rec.since = m.sync_point();
-    rec.undo.push_back(std::move(d));
+    travel(rec.redo, rec.undo);
     return "redo";
   }
   return random_change(m, rng);
