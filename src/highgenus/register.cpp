@@ -16,17 +16,9 @@ namespace topmod {
 
 namespace {
 
-using Run = std::function<OperatorResult(Mesh&, const ParamValues&, const OperatorContext&)>;
-
 // An entry of the "High genus" category.
-OperatorSpec spec(std::string name, std::string desc, std::vector<ParamSpec> params, Run run) {
-  OperatorSpec s;
-  s.name = std::move(name);
-  s.category = "High genus";
-  s.description = std::move(desc);
-  s.params = std::move(params);
-  s.run = std::move(run);
-  return s;
+OperatorSpec spec(std::string name, std::string desc, std::vector<ParamSpec> params, OperatorRun run) {
+  return operator_spec("High genus", std::move(name), std::move(desc), std::move(params), std::move(run));
 }
 
 std::vector<ParamSpec> joined(std::vector<ParamSpec> a, const std::vector<ParamSpec>& b) {

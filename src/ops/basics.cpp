@@ -429,15 +429,8 @@ void transform(Mesh& m, const std::vector<VertexId>& vertices, const std::vector
 // ---- registry -----------------------------------------------------------------------------------
 
 void register_basic_operators(Registry& reg) {
-  auto add = [&](std::string name, std::string desc, std::vector<ParamSpec> params,
-                 std::function<OperatorResult(Mesh&, const ParamValues&, const OperatorContext&)> run) {
-    OperatorSpec s;
-    s.name = std::move(name);
-    s.category = "Basics";
-    s.description = std::move(desc);
-    s.params = std::move(params);
-    s.run = std::move(run);
-    reg.add(std::move(s));
+  auto add = [&](std::string name, std::string desc, std::vector<ParamSpec> params, OperatorRun run) {
+    reg.add(operator_spec("Basics", std::move(name), std::move(desc), std::move(params), std::move(run)));
   };
   add("collapse-edge", "Collapse an edge to its midpoint (triangles next to it vanish)",
       {param("edge", ParamType::Edge, "the edge to collapse", "", true)},

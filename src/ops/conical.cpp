@@ -490,15 +490,8 @@ void dual_convex_hull(Mesh& m) {
 // ---- registry ------------------------------------------------------------------------------------------
 
 void register_conical_operators(Registry& reg) {
-  auto add = [&](std::string name, std::string desc, std::vector<ParamSpec> params,
-                 std::function<OperatorResult(Mesh&, const ParamValues&, const OperatorContext&)> run) {
-    OperatorSpec s;
-    s.name = std::move(name);
-    s.category = "Conical";
-    s.description = std::move(desc);
-    s.params = std::move(params);
-    s.run = std::move(run);
-    reg.add(std::move(s));
+  auto add = [&](std::string name, std::string desc, std::vector<ParamSpec> params, OperatorRun run) {
+    reg.add(operator_spec("Conical", std::move(name), std::move(desc), std::move(params), std::move(run)));
   };
   const ParamSpec offset =
       ranged("offset", ParamType::Double, "fraction along the edges where the plane passes", "0.25", 0, 2);

@@ -607,16 +607,9 @@ Params polyhedral_values(const ParamValues& v) {
 }  // namespace
 
 void register_extrusion_operators(Registry& reg) {
-  auto add = [&](std::string name, std::string desc, std::vector<ParamSpec> params,
-                 std::function<OperatorResult(Mesh&, const ParamValues&, const OperatorContext&)> run) {
-    OperatorSpec s;
-    s.name = std::move(name);
-    s.category = "Extrusion";
-    s.description = std::move(desc);
-    s.params = {param("faces", ParamType::Faces, "the faces to extrude (or all)", "", true)};
-    s.params.insert(s.params.end(), params.begin(), params.end());
-    s.run = std::move(run);
-    reg.add(std::move(s));
+  auto add = [&](std::string name, std::string desc, std::vector<ParamSpec> params, OperatorRun run) {
+    params.insert(params.begin(), param("faces", ParamType::Faces, "the faces to extrude (or all)", "", true));
+    reg.add(operator_spec("Extrusion", std::move(name), std::move(desc), std::move(params), std::move(run)));
   };
   const ParamSpec length = ranged("length", ParamType::Double, "distance along the face normal", "2", -100, 100);
   const ParamSpec rotation = ranged("rotation", ParamType::Double, "rotation about the normal, degrees", "0", 0, 360);

@@ -385,11 +385,7 @@ namespace {
 
 void add_primitive(Registry& reg, std::string name, std::string desc, std::vector<ParamSpec> params,
                    std::function<Mesh(const ParamValues&)> make, std::vector<std::string> aliases = {}) {
-  OperatorSpec s;
-  s.name = std::move(name);
-  s.category = "Primitives";
-  s.description = std::move(desc);
-  s.params = std::move(params);
+  OperatorSpec s = operator_spec("Primitives", std::move(name), std::move(desc), std::move(params), {});
   s.creates_mesh = true;
   s.aliases = std::move(aliases);
   s.run = [make = std::move(make)](Mesh& m, const ParamValues& v, const OperatorContext&) {

@@ -488,6 +488,17 @@ std::string describe_registry(const Registry& reg, bool json) {
   return o.str();
 }
 
+OperatorSpec operator_spec(std::string category, std::string name, std::string description,
+                           std::vector<ParamSpec> params, OperatorRun run) {
+  OperatorSpec s;
+  s.name = std::move(name);
+  s.category = std::move(category);
+  s.description = std::move(description);
+  s.params = std::move(params);
+  s.run = std::move(run);
+  return s;
+}
+
 // ---- the core operators ------------------------------------------------------------------------
 
 void register_core_operators(Registry& reg) {

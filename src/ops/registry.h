@@ -120,18 +120,25 @@ struct OperatorResult {
   std::vector<CornerId> corners;
 };
 
+// What an operator does to the mesh. Throws InvalidInput (or PreconditionError) to refuse;
+// the caller restores the mesh then (see run_operator).
+using OperatorRun = std::function<OperatorResult(Mesh&, const ParamValues&, const OperatorContext&)>;
+
 struct OperatorSpec {
   std::string name;         // kebab-case, as in docs/operators.md
   std::string category;     // "Core", "Primitives", "Basics", "Extrusion", "Conical", "Remeshing", "High genus", "Texture"
   std::string group;        // a submenu inside the category (remeshing catalogue groups), may be empty
   std::string description;  // one line
   std::vector<ParamSpec> params;
-  // Runs on the mesh. Throws InvalidInput (or PreconditionError) to refuse; the
-  // caller restores the mesh then (see run_operator).
-  std::function<OperatorResult(Mesh&, const ParamValues&, const OperatorContext&)> run;
+  OperatorRun run;  // runs on the mesh
   bool creates_mesh = false;  // primitives: the mesh is replaced, not modified
   std::vector<std::string> aliases;  // other names it answers to
 };
+
+// A spec from the fields every operator has; group, aliases and creates_mesh keep their
+// defaults for the caller to set.
+OperatorSpec operator_spec(std::string category, std::string name, std::string description,
+                           std::vector<ParamSpec> params, OperatorRun run);
 
 class Registry {
  public:

@@ -10,13 +10,9 @@ namespace topmod {
 void add_remesh_scheme(Registry& reg, const std::string& name, const std::string& group,
                        const std::string& description, std::vector<ParamSpec> params, RemeshScheme scheme,
                        std::vector<std::string> aliases) {
-  OperatorSpec s;
-  s.name = name;
-  s.category = "Remeshing";
-  s.group = group;
-  s.description = description;
   params.insert(params.begin(), ranged("levels", ParamType::Int, "how many times to apply the scheme", "1", 1, 10));
-  s.params = std::move(params);
+  OperatorSpec s = operator_spec("Remeshing", name, description, std::move(params), {});
+  s.group = group;
   s.aliases = std::move(aliases);
   s.run = [scheme](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
     const long levels = v.get_int("levels");
