@@ -7,8 +7,9 @@
 //   - the mesh's own records (RecordView below), read in place and written as final
 //     Mesh records, for the subdivision steps.
 #include <cstdint>
-#include <string>
 #include <span>
+#include <string>
+#include <type_traits>
 #include <vector>
 
 #include "dlfl/builder.h"
@@ -55,11 +56,12 @@ void fix_late_edge_numbers(const RecordView& in, std::span<uint32_t> eid);
 // Throws InvalidInput when an output of `corners` corners does not fit the mesh's indices.
 void require_output_size(const std::string& scheme, size_t corners);
 
-// Reserves an output array of n elements (filled by push_back, never zero-filled first).
+// Reserves an output array of n elements (filled by push_back, never zero-filled first),
+// on huge pages: a RecordArray's allocator asks for them itself, a std::vector is asked here.
 template <class T, class A>
 void reserve_output(std::vector<T, A>& v, size_t n) {
   v.reserve(n);
-  advise_huge_pages(v.data(), n * sizeof(T));
+  if constexpr (!std::is_same_v<A, DefaultInitAllocator<T>>) advise_huge_pages(v.data(), n * sizeof(T));
 }
 
 // Sizes an output array to n elements and returns the first, for a step that writes every
