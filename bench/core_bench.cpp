@@ -18,6 +18,7 @@
 //                   insert_edge plus one delete_edge
 //   ns_per_call     the same time / 200,000 core operator calls
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -25,7 +26,6 @@
 #include <numeric>
 #include <random>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "dlfl/builder.h"
 #include "dlfl/mesh.h"
@@ -92,7 +92,8 @@ InsertEdgeResult split_quad(Mesh& m, FaceId f) {
 
 // Untimed check that a batch did what it claims (a benchmark of wrong work is worthless).
 void expect_counts(benchmark::State& state, const Mesh& m, size_t v, size_t e, size_t f) {
-  if (m.num_vertices() != v || m.num_edges() != e || m.num_faces() != f) state.SkipWithError("wrong V/E/F after the batch");
+  if (m.num_vertices() != v || m.num_edges() != e || m.num_faces() != f)
+    state.SkipWithError("wrong V/E/F after the batch");
   if (!validate(m).ok()) state.SkipWithError("the mesh is not valid after the batch");
 }
 

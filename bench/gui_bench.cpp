@@ -11,8 +11,8 @@
 #include "dlfl/builder.h"
 #include "dlfl/mesh_delta.h"
 #include "mesh_generator.h"
-#include "render/gl.h"
 #include "render/draw_data.h"
+#include "render/gl.h"
 #include "render/offscreen.h"
 #include "render/picking.h"
 

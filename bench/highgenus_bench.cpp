@@ -118,8 +118,10 @@ void BM_MultiFaceHandle_six_cubes(benchmark::State& state) {
     const Vec3 at[6] = {{3, 0, 0}, {-3, 0, 0}, {0, 3, 0}, {0, -3, 0}, {0, 0, 3}, {0, 0, -3}};
     for (const Vec3& c : at) {
       const uint32_t b = uint32_t(in.positions.size());
-      for (int i = 0; i < 8; ++i) in.positions.push_back(c + Vec3{(i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : -1.0});
-      for (auto f : {std::vector<uint32_t>{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}) {
+      for (int i = 0; i < 8; ++i)
+        in.positions.push_back(c + Vec3{(i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : -1.0});
+      for (auto f :
+           {std::vector<uint32_t>{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}) {
         for (auto& v : f) v += b;
         in.add_face(f.begin(), f.end());
       }

@@ -38,7 +38,10 @@ const fs::path& temp_dir() {
   static const fs::path dir = [] {
     fs::path d = fs::temp_directory_path() / ("topmod-io-bench-" + std::to_string(getpid()));
     fs::create_directories(d);
-    std::atexit([] { std::error_code ec; fs::remove_all(temp_dir(), ec); });
+    std::atexit([] {
+      std::error_code ec;
+      fs::remove_all(temp_dir(), ec);
+    });
     return d;
   }();
   return dir;

@@ -89,7 +89,8 @@ PolygonMeshInput cube_grid(int n_in) {
 }
 
 PolygonMeshInput icosphere(int levels) {
-  if (levels < 0 || levels > 10) throw InvalidInput("icosphere: levels = " + std::to_string(levels) + " is outside 0..10");
+  if (levels < 0 || levels > 10)
+    throw InvalidInput("icosphere: levels = " + std::to_string(levels) + " is outside 0..10");
   // The icosahedron: (0, +-1, +-phi) and its cyclic permutations.
   const double phi = (1.0 + std::sqrt(5.0)) / 2.0;
   std::vector<Vec3> pos;
@@ -105,13 +106,17 @@ PolygonMeshInput icosphere(int levels) {
   // projection), wound outward.
   std::vector<std::array<uint32_t, 3>> tris;
   const double edge2 = 4.0 / (1.0 + phi * phi);  // squared edge length on the unit sphere
-  auto adjacent = [&](uint32_t a, uint32_t b) { return std::abs(dot(pos[a] - pos[b], pos[a] - pos[b]) - edge2) < 1e-9; };
+  auto adjacent = [&](uint32_t a, uint32_t b) {
+    return std::abs(dot(pos[a] - pos[b], pos[a] - pos[b]) - edge2) < 1e-9;
+  };
   for (uint32_t a = 0; a < 12; ++a)
     for (uint32_t b = a + 1; b < 12; ++b)
       for (uint32_t c = b + 1; c < 12; ++c) {
         if (!adjacent(a, b) || !adjacent(b, c) || !adjacent(a, c)) continue;
-        if (dot(cross(pos[b] - pos[a], pos[c] - pos[a]), pos[a]) > 0) tris.push_back({a, b, c});
-        else tris.push_back({a, c, b});
+        if (dot(cross(pos[b] - pos[a], pos[c] - pos[a]), pos[a]) > 0)
+          tris.push_back({a, b, c});
+        else
+          tris.push_back({a, c, b});
       }
   for (int l = 0; l < levels; ++l) {
     std::unordered_map<uint64_t, uint32_t> midpoint;

@@ -18,7 +18,7 @@
 
 namespace topmod::bench {
 
-PolygonMeshInput cube_grid(int n);      // n in 1..8192
+PolygonMeshInput cube_grid(int n);       // n in 1..8192
 PolygonMeshInput icosphere(int levels);  // levels in 0..10
 
 // Parses a spec above; InvalidInput naming the spec when it is not one.

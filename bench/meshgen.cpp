@@ -18,8 +18,10 @@ int main(int argc, char** argv) {
   }
   try {
     const topmod::Mesh mesh = topmod::build_polygon_mesh(topmod::bench::generate_mesh(argv[1]));
-    for (const std::string& w : topmod::write_mesh(argv[2], mesh)) std::fprintf(stderr, "topmod-meshgen: warning: %s\n", w.c_str());
-    std::printf("%s: %zu vertices, %zu edges, %zu faces\n", argv[2], mesh.num_vertices(), mesh.num_edges(), mesh.num_faces());
+    for (const std::string& w : topmod::write_mesh(argv[2], mesh))
+      std::fprintf(stderr, "topmod-meshgen: warning: %s\n", w.c_str());
+    std::printf("%s: %zu vertices, %zu edges, %zu faces\n", argv[2], mesh.num_vertices(), mesh.num_edges(),
+                mesh.num_faces());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "topmod-meshgen: error: %s\n", e.what());
     return 2;

@@ -9,6 +9,7 @@ packages=(
   libfltk1.3-dev libgl-dev libosmesa6-dev libglm-dev libtinygltf-dev libstb-dev
   xvfb xdotool imagemagick x11-utils
   assimp-utils
+  clang-format
 )
 # Node.js and npm (for the glTF validator, a test tool) come from Debian only when the
 # machine has none: an npm from elsewhere must not be replaced.

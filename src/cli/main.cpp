@@ -25,9 +25,9 @@
 #include "dlfl/stats.h"
 #include "dlfl/validate.h"
 #include "io/mesh_io.h"
-#include "render/offscreen.h"  // --render
+#include "render/offscreen.h"      // --render
 #include "render/texture_image.h"  // --render --mode textured
-#include "texture/cli_texture.h"  // --texture, --synthesize-tiles
+#include "texture/cli_texture.h"   // --texture, --synthesize-tiles
 
 namespace topmod {
 namespace {
@@ -102,13 +102,17 @@ double parse_weld(const std::string& text) {
 
 const std::vector<Flag>& flags() {
   static const std::vector<Flag> table{
-      {{"--primitive"}, "NAME[:k=v,...]", [](Options& o, const std::string& v) {
+      {{"--primitive"},
+       "NAME[:k=v,...]",
+       [](Options& o, const std::string& v) {
          if (!o.primitive.empty()) throw UsageError("--primitive is given twice");
          o.primitive = v;
        }},
       {{"--weld"}, "EPS", [](Options& o, const std::string& v) { o.weld = parse_weld(v); }},
       {{"--op"}, "NAME[:k=v,...]", [](Options& o, const std::string& v) { o.ops.push_back(v); }},
-      {{"-o", "--output"}, "OUTPUT", [](Options& o, const std::string& v) {
+      {{"-o", "--output"},
+       "OUTPUT",
+       [](Options& o, const std::string& v) {
          if (!o.output.empty()) throw UsageError("-o is given twice");
          o.output = v;
        }},
@@ -120,7 +124,9 @@ const std::vector<Flag>& flags() {
       // ---- texturing and export ----
       {{"--texture"}, "IMAGE", [](Options& o, const std::string& v) { o.texture = v; }},
       {{"--ascii"}, nullptr, [](Options& o, const std::string&) { o.ascii = true; }},
-      {{"--synthesize-tiles"}, "IN.png[:n=2,seed=1,tile=T]", [](Options& o, const std::string& v) { o.synthesize = v; }},
+      {{"--synthesize-tiles"},
+       "IN.png[:n=2,seed=1,tile=T]",
+       [](Options& o, const std::string& v) { o.synthesize = v; }},
       // ---- off-screen rendering ----
       {{"--render"}, "OUT.png", [](Options& o, const std::string& v) { o.render = v; }},
       {{"--view"}, "VIEW", [](Options& o, const std::string& v) { o.render_view = v; }},
@@ -161,8 +167,7 @@ Options parse_arguments(int argc, char** argv) {
     if (!o.input.empty()) throw UsageError("more than one input file: '" + o.input + "' and '" + arg + "'");
     o.input = arg;
   }
-  if (!o.input.empty() && !o.primitive.empty())
-    throw UsageError("give an input file or --primitive, not both");
+  if (!o.input.empty() && !o.primitive.empty()) throw UsageError("give an input file or --primitive, not both");
   if (o.weld && o.input.empty()) throw UsageError("--weld applies to reading an input file, and none is given");
   if (o.json && !o.list_ops) throw UsageError("--json goes with --list-ops (--stats always prints JSON)");
   return o;
@@ -210,9 +215,7 @@ std::string one_line(std::string s) {
 // restores the mesh if the operator throws.
 OperatorResult apply(const OpCall& call, Mesh& mesh) {
   const std::string& name = call.spec->name;
-  auto named = [&](const std::string& what) {
-    return what.rfind(name + ":", 0) == 0 ? what : name + ": " + what;
-  };
+  auto named = [&](const std::string& what) { return what.rfind(name + ":", 0) == 0 ? what : name + ": " + what; };
   try {
     ParamValues values = parse_params(*call.spec, mesh, call.raw);
     return run_operator(*call.spec, mesh, values);
@@ -226,9 +229,7 @@ OperatorResult apply(const OpCall& call, Mesh& mesh) {
 }
 
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
 struct Timings {
   double read = 0, write = 0;
@@ -239,10 +240,18 @@ std::string json_string(const std::string& s) {
   std::string o = "\"";
   for (char c : s) {
     switch (c) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\n': o += "\\n"; break;
-      case '\t': o += "\\t"; break;
+      case '"':
+        o += "\\\"";
+        break;
+      case '\\':
+        o += "\\\\";
+        break;
+      case '\n':
+        o += "\\n";
+        break;
+      case '\t':
+        o += "\\t";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char buf[8];
@@ -431,8 +440,10 @@ int run(int argc, char** argv) {
           ro.style.texture = std::make_shared<const Image>(read_texture_image(image));
         } else {
           MeshTexture t;
-          if (!opt.input.empty()) t = load_mesh_texture(mesh, opt.input, input_mtllib);
-          else t.message = "textured display: no image (give --texture IMAGE); showing a checker pattern instead";
+          if (!opt.input.empty())
+            t = load_mesh_texture(mesh, opt.input, input_mtllib);
+          else
+            t.message = "textured display: no image (give --texture IMAGE); showing a checker pattern instead";
           ro.style.texture = t.image;
           if (!t.image) std::cerr << "topmod-cli: " << t.message << "\n";
         }
@@ -445,8 +456,10 @@ int run(int argc, char** argv) {
     throw UsageError("--view, --size, --mode and --ids go with --render OUT.png");
   }
 
-  if (opt.stats) std::cout << stats_json(mesh, opt.time ? &timings : nullptr, "", 0);
-  else if (opt.time) std::cout << "{\"timings_ms\": " << timings_json(timings) << "}\n";
+  if (opt.stats)
+    std::cout << stats_json(mesh, opt.time ? &timings : nullptr, "", 0);
+  else if (opt.time)
+    std::cout << "{\"timings_ms\": " << timings_json(timings) << "}\n";
   return kExitDone;
 }
 

@@ -57,9 +57,7 @@ constexpr uint32_t kNone = Mesh::kNone;
 struct VertexNames {
   std::vector<uint32_t> input_of;  // internal vertex -> input index
   uint32_t base = 0;
-  std::string operator()(uint32_t v) const {
-    return std::to_string((v < input_of.size() ? input_of[v] : v) + base);
-  }
+  std::string operator()(uint32_t v) const { return std::to_string((v < input_of.size() ? input_of[v] : v) + base); }
   std::string edge(uint32_t u, uint32_t v) const { return (*this)(u) + "-" + (*this)(v); }
 };
 
@@ -156,9 +154,8 @@ void reorient_faces(Corners& k, std::vector<uint8_t>& flipped, size_t* count, co
     if (a > b) std::swap(a, b);
     keys[c] = {(a << 32) | b, c};
   }
-  std::sort(keys.begin(), keys.end(), [](const Key& x, const Key& y) {
-    return x.key != y.key ? x.key < y.key : x.corner < y.corner;
-  });
+  std::sort(keys.begin(), keys.end(),
+            [](const Key& x, const Key& y) { return x.key != y.key ? x.key < y.key : x.corner < y.corner; });
   // For every corner, the other corner on the same undirected edge (or kNone).
   std::vector<uint32_t> other(n, kNone);
   for (uint32_t i = 0; i < n;) {
@@ -167,7 +164,8 @@ void reorient_faces(Corners& k, std::vector<uint8_t>& flipped, size_t* count, co
     if (j - i > 2) {
       const uint32_t u = uint32_t(keys[i].key >> 32), v = uint32_t(keys[i].key & 0xffffffffu);
       std::string faces;
-      for (uint32_t x = i; x < j && x < i + 4; ++x) faces += (x > i ? ", " : "") + std::to_string(k.face[keys[x].corner]);
+      for (uint32_t x = i; x < j && x < i + 4; ++x)
+        faces += (x > i ? ", " : "") + std::to_string(k.face[keys[x].corner]);
       throw BuildError("non-manifold edge " + name.edge(u, v) + ": used by " + std::to_string(j - i) +
                            " faces (faces " + faces + (j - i > 4 ? ", ..." : "") + ")",
                        k.face[keys[i].corner]);
@@ -325,16 +323,20 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
   std::vector<uint8_t> used(NV, 0);
   for (uint32_t f = 0; f < F; ++f) {
     const uint32_t b = in.face_offsets[f], e = in.face_offsets[f + 1];
-    if (e < b + 2) throw BuildError("face " + std::to_string(f) + " has " + std::to_string(e - b) + " corner(s); a face needs at least 2", f);
+    if (e < b + 2)
+      throw BuildError(
+          "face " + std::to_string(f) + " has " + std::to_string(e - b) + " corner(s); a face needs at least 2", f);
     for (uint32_t c = b; c < e; ++c) {
       const uint32_t v = in.face_vertices[c];
       if (v >= NV)
-        throw BuildError("face " + std::to_string(f) + " uses vertex " + std::to_string(v + options.vertex_number_base) + ", but there are only " +
+        throw BuildError("face " + std::to_string(f) + " uses vertex " +
+                             std::to_string(v + options.vertex_number_base) + ", but there are only " +
                              std::to_string(NV) + " vertices",
                          f);
       const uint32_t w = in.face_vertices[c + 1 == e ? b : c + 1];
       if (v == w)
-        throw BuildError("face " + std::to_string(f) + " repeats vertex " + std::to_string(v + options.vertex_number_base) +
+        throw BuildError("face " + std::to_string(f) + " repeats vertex " +
+                             std::to_string(v + options.vertex_number_base) +
                              " consecutively (a self-loop): this is ambiguous in a polygon list; use the .dlfl format",
                          f);
       used[v] = 1;
@@ -345,13 +347,16 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
   rep.vertex_map.resize(NV);
   uint32_t nv = 0;
   for (uint32_t v = 0; v < NV; ++v) {
-    if (used[v]) rep.vertex_map[v] = nv++;
-    else rep.vertex_map[v] = kNone;
+    if (used[v])
+      rep.vertex_map[v] = nv++;
+    else
+      rep.vertex_map[v] = kNone;
   }
   rep.dropped_vertices = NV - nv;
   if (rep.dropped_vertices && !options.drop_unused_vertices) {
     for (uint32_t v = 0; v < NV; ++v)
-      if (!used[v]) throw BuildError("vertex " + std::to_string(v + options.vertex_number_base) + " is used by no face");
+      if (!used[v])
+        throw BuildError("vertex " + std::to_string(v + options.vertex_number_base) + " is used by no face");
   }
 
   if (rep.dropped_vertices == 0) {
@@ -359,8 +364,8 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
     if (build_closed_manifold(in, nv, closed)) {
       const size_t num_edges = closed.corners.size() / 2;
       Mesh mesh;
-      MeshBuilderAccess::assign(mesh, std::move(closed.corners), std::move(closed.faces), std::move(closed.vertex_corner),
-                                in.positions, num_edges);
+      MeshBuilderAccess::assign(mesh, std::move(closed.corners), std::move(closed.faces),
+                                std::move(closed.vertex_corner), in.positions, num_edges);
       if (!in.texcoords.empty()) MeshBuilderAccess::set_texcoords(mesh, in.texcoords);
       if (!in.normals.empty()) MeshBuilderAccess::set_normals(mesh, in.normals);
       attach_materials(mesh, in, F);
@@ -399,10 +404,11 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
     const uint32_t f = k.face[duplicate];
     const uint32_t u = k.vertex[duplicate], v = k.target(duplicate);
     // Tell apart a face wound backwards from a true multi-edge.
-    throw BuildError("edge " + names.edge(u, v) + " is used twice in the same direction (face " + std::to_string(f) +
-                         "): either a face is wound inconsistently or an edge is used by three or more faces or doubled; "
-                         "multi-edges can only be stored in the .dlfl format",
-                     f);
+    throw BuildError(
+        "edge " + names.edge(u, v) + " is used twice in the same direction (face " + std::to_string(f) +
+            "): either a face is wound inconsistently or an edge is used by three or more faces or doubled; "
+            "multi-edges can only be stored in the .dlfl format",
+        f);
   }
 
   // Boundary loops.
@@ -493,7 +499,8 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
     for (uint32_t c = b; c < e; ++c) {
       const uint32_t old = c < n_real ? c : order[c - n_real];
       const uint32_t m = renum[mate[old]];
-      corners[c] = {k.vertex[old], f, c + 1 == e ? b : c + 1, c == b ? e - 1 : c - 1, m < c ? m : (m | Mesh::kPrimaryBit)};
+      corners[c] = {k.vertex[old], f, c + 1 == e ? b : c + 1, c == b ? e - 1 : c - 1,
+                    m < c ? m : (m | Mesh::kPrimaryBit)};
     }
   }
   std::vector<uint32_t> vertex_corner(nv, kNone);
@@ -510,9 +517,9 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
       if (visited[c0]) continue;
       const uint32_t v = corners[c0].vertex;
       if (vertex_done[v]) {
-        throw BuildError("non-manifold vertex " + names(v) +
-                             ": its faces form more than one fan (the surface touches itself there)",
-                         c0 < n_real ? int64_t(k.face[c0]) : -1);
+        throw BuildError(
+            "non-manifold vertex " + names(v) + ": its faces form more than one fan (the surface touches itself there)",
+            c0 < n_real ? int64_t(k.face[c0]) : -1);
       }
       vertex_done[v] = 1;
       uint32_t c = c0;
@@ -575,12 +582,18 @@ Mesh build_corner_mesh(CornerMeshInput in, bool check) {
         corners[c] = {v, f, c + 1 == e ? b : c + 1, c == b ? e - 1 : c - 1, m};
         continue;
       }
-      if (v >= NV) throw BuildError("corner " + std::to_string(c) + " uses vertex " + std::to_string(v) + ", out of range", f);
+      if (v >= NV)
+        throw BuildError("corner " + std::to_string(c) + " uses vertex " + std::to_string(v) + ", out of range", f);
       if (m == kNone) {
-        if (e - b != 1) throw BuildError("corner " + std::to_string(c) + " has no edge but its face is not a point-sphere", f);
+        if (e - b != 1)
+          throw BuildError("corner " + std::to_string(c) + " has no edge but its face is not a point-sphere", f);
       } else {
-        if (m >= NC) throw BuildError("corner " + std::to_string(c) + " is paired with corner " + std::to_string(m) + ", out of range", f);
-        if (in.corner_mate[m] != c) throw BuildError("corners " + std::to_string(c) + " and " + std::to_string(m) + " are not paired both ways", f);
+        if (m >= NC)
+          throw BuildError(
+              "corner " + std::to_string(c) + " is paired with corner " + std::to_string(m) + ", out of range", f);
+        if (in.corner_mate[m] != c)
+          throw BuildError("corners " + std::to_string(c) + " and " + std::to_string(m) + " are not paired both ways",
+                           f);
         if (m == c) throw BuildError("corner " + std::to_string(c) + " is paired with itself", f);
         if (m > c) {
           m |= Mesh::kPrimaryBit;
@@ -610,7 +623,8 @@ Mesh build_corner_mesh(CornerMeshInput in, bool check) {
       if (visited[c0]) continue;
       const uint32_t v = corners[c0].vertex;
       if (vertex_done[v])
-        throw BuildError("non-manifold vertex " + std::to_string(v) + ": its corners form more than one cycle", corners[c0].face);
+        throw BuildError("non-manifold vertex " + std::to_string(v) + ": its corners form more than one cycle",
+                         corners[c0].face);
       vertex_done[v] = 1;
       if (corners[c0].mate == kNone) {
         visited[c0] = 1;
@@ -624,8 +638,8 @@ Mesh build_corner_mesh(CornerMeshInput in, bool check) {
     }
   }
   Mesh mesh;
-  MeshBuilderAccess::assign(mesh, std::move(corners), std::move(faces), std::move(vertex_corner), std::move(in.positions),
-                            num_edges);
+  MeshBuilderAccess::assign(mesh, std::move(corners), std::move(faces), std::move(vertex_corner),
+                            std::move(in.positions), num_edges);
   if (!in.texcoords.empty()) {
     if (in.texcoords.size() != NC) throw BuildError("texture coordinates do not match the corners");
     MeshBuilderAccess::set_texcoords(mesh, std::move(in.texcoords));
@@ -652,7 +666,8 @@ Mesh adopt_mesh_arrays(MeshArrays&& a, bool check) {
   const size_t NC = a.corners.size(), NF = a.faces.size(), NV = a.positions.size();
   if (NC >= Mesh::kIndexMask) throw BuildError("too many corners");
   if (a.vertex_corner.size() != NV) throw BuildError("vertex corners do not match the positions");
-  if (!a.texcoords.empty() && a.texcoords.size() != NC) throw BuildError("texture coordinates do not match the corners");
+  if (!a.texcoords.empty() && a.texcoords.size() != NC)
+    throw BuildError("texture coordinates do not match the corners");
   if (!a.face_materials.empty() && a.face_materials.size() != NF) throw BuildError("materials do not match the faces");
   if (a.num_edges * 2 > NC) throw BuildError("more edges than pairs of corners");
   Mesh mesh;

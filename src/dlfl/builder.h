@@ -31,9 +31,9 @@ struct PolygonMeshInput {
   std::vector<Vec3> positions;
   std::vector<uint32_t> face_offsets{0};  // F+1 entries: face i is face_vertices[offsets[i], offsets[i+1])
   std::vector<uint32_t> face_vertices;
-  std::vector<Vec2> texcoords;            // empty, or one per entry of face_vertices
-  std::vector<Vec3> normals;              // empty, or one per entry of face_vertices
-  std::vector<uint32_t> face_materials;   // empty, or one per face (indices into material_names)
+  std::vector<Vec2> texcoords;              // empty, or one per entry of face_vertices
+  std::vector<Vec3> normals;                // empty, or one per entry of face_vertices
+  std::vector<uint32_t> face_materials;     // empty, or one per face (indices into material_names)
   std::vector<std::string> material_names;  // index 0 is the default material; empty means {"default"}
 
   size_t num_faces() const { return face_offsets.size() - 1; }
@@ -49,8 +49,8 @@ struct PolygonMeshInput {
 };
 
 struct BuildOptions {
-  bool reorient = false;          // turn faces round to agree with the first face of their component
-  bool close_boundaries = false;  // close each boundary loop with a face marked as a boundary face
+  bool reorient = false;             // turn faces round to agree with the first face of their component
+  bool close_boundaries = false;     // close each boundary loop with a face marked as a boundary face
   bool drop_unused_vertices = true;  // otherwise a vertex no face uses is an error
   // Messages name vertices by their input index plus this (1 for OBJ, whose files count from 1).
   uint32_t vertex_number_base = 0;
@@ -73,10 +73,10 @@ struct CornerMeshInput {
   // Per corner: the corner starting the other side of its edge, or Mesh::kNone for the
   // corner of a point-sphere. Of each pair the lower index becomes the edge's primary corner.
   std::vector<uint32_t> corner_mate;
-  std::vector<Vec2> texcoords;            // empty, or one per corner
-  std::vector<Vec3> normals;              // empty, or one per corner
-  std::vector<uint32_t> face_materials;   // empty, or one per face
-  std::vector<uint8_t> face_boundary;     // empty, or one per face
+  std::vector<Vec2> texcoords;           // empty, or one per corner
+  std::vector<Vec3> normals;             // empty, or one per corner
+  std::vector<uint32_t> face_materials;  // empty, or one per face
+  std::vector<uint8_t> face_boundary;    // empty, or one per face
   std::vector<std::string> material_names;
 };
 

@@ -37,9 +37,7 @@ std::vector<VertexId> face_vertices(const Mesh& m, FaceId f) {
 
 namespace {
 
-bool is_winged(const Vec3& p, const Vec3& a, const Vec3& b) {
-  return length(unit(a - p) + unit(b - p)) < 1e-5;
-}
+bool is_winged(const Vec3& p, const Vec3& a, const Vec3& b) { return length(unit(a - p) + unit(b - p)) < 1e-5; }
 
 // Even-odd test of q against the polygon, projected on the axis plane most
 // orthogonal to the polygon's normal n.

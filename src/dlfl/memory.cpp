@@ -22,7 +22,8 @@ AddressRange whole_huge_pages(const void* data, size_t bytes) {
 void advise_huge_pages(const void* data, size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   const AddressRange r = whole_huge_pages(data, bytes);
-  if (r.end > r.begin) ::madvise(reinterpret_cast<void*>(r.begin), r.end - r.begin, MADV_HUGEPAGE);  // failure is harmless
+  if (r.end > r.begin)
+    ::madvise(reinterpret_cast<void*>(r.begin), r.end - r.begin, MADV_HUGEPAGE);  // failure is harmless
 #else
   (void)data;
   (void)bytes;

@@ -42,8 +42,10 @@ bool MeshChangeLog::changed_since(MeshArray a, uint64_t since, size_t bytes, std
     for (size_t b = g << kGroupShift; b < end_block; ++b) {
       if (t.blocks[b] <= since) continue;
       const size_t lo = b << kBlockShift, hi = std::min(bytes, (b + 1) << kBlockShift);
-      if (!out.empty() && out.back().end == lo) out.back().end = hi;
-      else out.push_back({lo, hi});
+      if (!out.empty() && out.back().end == lo)
+        out.back().end = hi;
+      else
+        out.push_back({lo, hi});
       total += hi - lo;
     }
   }
@@ -68,17 +70,39 @@ bool Mesh::changed_ranges(MeshArray a, const SyncPoint& since, std::vector<ByteR
   }
   size_t bytes = 0;
   switch (a) {
-    case MeshArray::kCorners: bytes = corners_.size() * sizeof(CornerRecord); break;
-    case MeshArray::kFaces: bytes = faces_.size() * sizeof(FaceRecord); break;
-    case MeshArray::kVertexCorners: bytes = vertex_corner_.size() * sizeof(uint32_t); break;
-    case MeshArray::kPositions: bytes = positions_.size() * sizeof(Vec3); break;
-    case MeshArray::kTexcoords: bytes = texcoords_.size() * sizeof(Vec2); break;
-    case MeshArray::kNormals: bytes = normals_.size() * sizeof(Vec3); break;
-    case MeshArray::kFaceMaterials: bytes = face_material_.size() * sizeof(uint32_t); break;
-    case MeshArray::kFaceBoundary: bytes = face_boundary_.size(); break;
-    case MeshArray::kFreeVertices: bytes = free_vertices_.size() * sizeof(uint32_t); break;
-    case MeshArray::kFreeFaces: bytes = free_faces_.size() * sizeof(uint32_t); break;
-    case MeshArray::kFreeCorners: bytes = free_corners_.size() * sizeof(uint32_t); break;
+    case MeshArray::kCorners:
+      bytes = corners_.size() * sizeof(CornerRecord);
+      break;
+    case MeshArray::kFaces:
+      bytes = faces_.size() * sizeof(FaceRecord);
+      break;
+    case MeshArray::kVertexCorners:
+      bytes = vertex_corner_.size() * sizeof(uint32_t);
+      break;
+    case MeshArray::kPositions:
+      bytes = positions_.size() * sizeof(Vec3);
+      break;
+    case MeshArray::kTexcoords:
+      bytes = texcoords_.size() * sizeof(Vec2);
+      break;
+    case MeshArray::kNormals:
+      bytes = normals_.size() * sizeof(Vec3);
+      break;
+    case MeshArray::kFaceMaterials:
+      bytes = face_material_.size() * sizeof(uint32_t);
+      break;
+    case MeshArray::kFaceBoundary:
+      bytes = face_boundary_.size();
+      break;
+    case MeshArray::kFreeVertices:
+      bytes = free_vertices_.size() * sizeof(uint32_t);
+      break;
+    case MeshArray::kFreeFaces:
+      bytes = free_faces_.size() * sizeof(uint32_t);
+      break;
+    case MeshArray::kFreeCorners:
+      bytes = free_corners_.size() * sizeof(uint32_t);
+      break;
   }
   return log_.changed_since(a, since.stamp, bytes, out);
 }

@@ -29,8 +29,8 @@
 #include <string>
 #include <vector>
 
-#include "dlfl/record_array.h"
 #include "dlfl/handles.h"
+#include "dlfl/record_array.h"
 #include "dlfl/vec.h"
 
 namespace topmod {
@@ -47,18 +47,18 @@ struct DeleteVertexResult {
 };
 
 struct InsertEdgeResult {
-  EdgeId edge;          // invalid when the call was a no-op (c1 == c2)
-  CornerId c1_copy;     // starts the side vertex(c1) -> vertex(c2); the edge's primary corner
-  CornerId c2_copy;     // starts the side back; equals c2 when c2 was a point-sphere
-  bool split = false;   // true: one face was split; false: two faces were merged
-  FaceId face;          // the face that kept its id (f1 when merging, f when splitting)
-  FaceId other_face;    // split: the new face; merge: the freed face of c2
+  EdgeId edge;         // invalid when the call was a no-op (c1 == c2)
+  CornerId c1_copy;    // starts the side vertex(c1) -> vertex(c2); the edge's primary corner
+  CornerId c2_copy;    // starts the side back; equals c2 when c2 was a point-sphere
+  bool split = false;  // true: one face was split; false: two faces were merged
+  FaceId face;         // the face that kept its id (f1 when merging, f when splitting)
+  FaceId other_face;   // split: the new face; merge: the freed face of c2
 };
 
 struct DeleteEdgeResult {
-  bool split = false;    // true: the edge's face was split in two; false: two faces merged
-  FaceId face;           // the face that kept its id
-  FaceId other_face;     // split: the new face; merge: the freed face
+  bool split = false;  // true: the edge's face was split in two; false: two faces merged
+  FaceId face;         // the face that kept its id
+  FaceId other_face;   // split: the new face; merge: the freed face
   // What insert_edge(restore_c1, restore_c2) needs to put the edge back (these corners
   // survive the deletion unless cleanup removed their point-sphere).
   CornerId restore_c1, restore_c2;
@@ -71,8 +71,17 @@ struct DeleteEdgeResult {
 
 // The arrays a mesh consists of, in the order MeshDelta visits them.
 enum class MeshArray : int {
-  kCorners, kFaces, kVertexCorners, kPositions, kTexcoords, kNormals,
-  kFaceMaterials, kFaceBoundary, kFreeVertices, kFreeFaces, kFreeCorners,
+  kCorners,
+  kFaces,
+  kVertexCorners,
+  kPositions,
+  kTexcoords,
+  kNormals,
+  kFaceMaterials,
+  kFaceBoundary,
+  kFreeVertices,
+  kFreeFaces,
+  kFreeCorners,
 };
 inline constexpr int kMeshArrays = 11;
 
@@ -104,7 +113,7 @@ class MeshChangeLog {
  public:
   static constexpr size_t kBlockShift = 12;  // 4 KiB blocks (MeshDelta::kBlockBytes)
   static constexpr size_t kBlockBytes = size_t(1) << kBlockShift;
-  static constexpr size_t kGroupShift = 6;   // 64 blocks a group
+  static constexpr size_t kGroupShift = 6;  // 64 blocks a group
 
   MeshChangeLog();
   MeshChangeLog(const MeshChangeLog&) : MeshChangeLog() {}
@@ -141,12 +150,14 @@ class MeshChangeLog {
     Track& t = tracks_[int(a)];
     const size_t lo = (i * sizeof(T)) >> kBlockShift;
     if constexpr (kBlockBytes % sizeof(T) == 0) {  // never across a block boundary
-      if (lo >= t.blocks.size()) [[unlikely]] grow(t, lo);
+      if (lo >= t.blocks.size()) [[unlikely]]
+        grow(t, lo);
       t.blocks.data()[lo] = s;
       t.groups.data()[lo >> kGroupShift] = s;
     } else {
       const size_t hi = ((i + 1) * sizeof(T) - 1) >> kBlockShift;
-      if (hi >= t.blocks.size()) [[unlikely]] grow(t, hi);
+      if (hi >= t.blocks.size()) [[unlikely]]
+        grow(t, hi);
       uint64_t* b = t.blocks.data();
       uint64_t* g = t.groups.data();
       b[lo] = s;
@@ -273,8 +284,8 @@ class Mesh {
   void disable_normals();
   Vec2 texcoord(CornerId c) const { return has_texcoords_ ? texcoords_[c.idx] : Vec2{}; }
   Vec3 normal(CornerId c) const { return has_normals_ ? normals_[c.idx] : Vec3{}; }
-  void set_texcoord(CornerId c, const Vec2& t) { wtexcoord(c.idx) = t; }   // needs enable_texcoords()
-  void set_normal(CornerId c, const Vec3& n) { wnormal(c.idx) = n; }        // needs enable_normals()
+  void set_texcoord(CornerId c, const Vec2& t) { wtexcoord(c.idx) = t; }  // needs enable_texcoords()
+  void set_normal(CornerId c, const Vec3& n) { wnormal(c.idx) = n; }      // needs enable_normals()
 
   // ---- per-face attributes ----------------------------------------------------------
   // Materials are small indices into a table of names; 0 is the default material
@@ -361,17 +372,25 @@ class Mesh {
      public:
       iterator(const Mesh* m, uint32_t i, uint32_t end) : m_(m), i_(i), end_(end) { skip(); }
       Id operator*() const { return Id(i_); }
-      iterator& operator++() { ++i_; skip(); return *this; }
+      iterator& operator++() {
+        ++i_;
+        skip();
+        return *this;
+      }
       bool operator!=(const iterator& o) const { return i_ != o.i_; }
       bool operator==(const iterator& o) const { return i_ == o.i_; }
+
      private:
-      void skip() { while (i_ < end_ && !m_->is_alive(Id(i_))) ++i_; }
+      void skip() {
+        while (i_ < end_ && !m_->is_alive(Id(i_))) ++i_;
+      }
       const Mesh* m_;
       uint32_t i_, end_;
     };
     Range(const Mesh* m, uint32_t end) : m_(m), end_(end) {}
     iterator begin() const { return iterator(m_, 0, end_); }
     iterator end() const { return iterator(m_, end_, end_); }
+
    private:
     const Mesh* m_;
     uint32_t end_;
@@ -395,6 +414,7 @@ class Mesh {
         return *this;
       }
       bool operator!=(const iterator& o) const { return at_end_ != o.at_end_; }
+
      private:
       const Mesh* m_;
       CornerId start_, c_;
@@ -403,6 +423,7 @@ class Mesh {
     CornerCycle(const Mesh* m, CornerId start, bool around) : m_(m), start_(start), around_(around) {}
     iterator begin() const { return iterator(m_, start_, around_, !start_.valid()); }
     iterator end() const { return iterator(m_, start_, around_, true); }
+
    private:
     const Mesh* m_;
     CornerId start_;
@@ -495,8 +516,8 @@ class Mesh {
   std::vector<Vec3> positions_;
 
   bool has_texcoords_ = false, has_normals_ = false;
-  std::vector<Vec2> texcoords_;   // per corner slot, when enabled
-  std::vector<Vec3> normals_;     // per corner slot, when enabled
+  std::vector<Vec2> texcoords_;          // per corner slot, when enabled
+  std::vector<Vec3> normals_;            // per corner slot, when enabled
   std::vector<uint32_t> face_material_;  // per face slot, when any face has a material other than 0
   std::vector<uint8_t> face_boundary_;   // per face slot, when any face was marked
   std::vector<std::string> material_names_{"default"};

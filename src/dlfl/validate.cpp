@@ -35,10 +35,13 @@ ValidationReport validate(const Mesh& m) {
   const uint32_t NC = uint32_t(cr.size()), NF = uint32_t(fr.size()), NV = uint32_t(vc.size());
 
   if (m.positions().size() != NV) k.fail("positions do not match the vertex capacity");
-  if (m.has_texcoords() && m.texcoord_records().size() != NC) k.fail("texture coordinates do not match the corner capacity");
+  if (m.has_texcoords() && m.texcoord_records().size() != NC)
+    k.fail("texture coordinates do not match the corner capacity");
   if (m.has_normals() && m.normal_records().size() != NC) k.fail("normals do not match the corner capacity");
-  if (!m.face_material_records().empty() && m.face_material_records().size() != NF) k.fail("materials do not match the face capacity");
-  if (!m.face_boundary_records().empty() && m.face_boundary_records().size() != NF) k.fail("boundary marks do not match the face capacity");
+  if (!m.face_material_records().empty() && m.face_material_records().size() != NF)
+    k.fail("materials do not match the face capacity");
+  if (!m.face_boundary_records().empty() && m.face_boundary_records().size() != NF)
+    k.fail("boundary marks do not match the face capacity");
 
   // Corners: links in range and consistent.
   size_t live_corners = 0, primaries = 0;
@@ -46,8 +49,14 @@ ValidationReport validate(const Mesh& m) {
     const auto& r = cr[c];
     if (r.face == kNone) continue;
     ++live_corners;
-    if (r.vertex >= NV || vc[r.vertex] == kNone) { k.fail(C(c) + " refers to a dead or missing " + V(r.vertex)); continue; }
-    if (r.face >= NF || fr[r.face].first == kNone) { k.fail(C(c) + " refers to a dead or missing " + F(r.face)); continue; }
+    if (r.vertex >= NV || vc[r.vertex] == kNone) {
+      k.fail(C(c) + " refers to a dead or missing " + V(r.vertex));
+      continue;
+    }
+    if (r.face >= NF || fr[r.face].first == kNone) {
+      k.fail(C(c) + " refers to a dead or missing " + F(r.face));
+      continue;
+    }
     if (r.next >= NC || cr[r.next].face == kNone || r.prev >= NC || cr[r.prev].face == kNone) {
       k.fail(C(c) + " links to a dead corner");
       continue;
@@ -60,10 +69,18 @@ ValidationReport validate(const Mesh& m) {
       continue;
     }
     const uint32_t mt = r.mate & Mesh::kIndexMask;
-    if (mt >= NC || cr[mt].face == kNone) { k.fail(C(c) + " is paired with a dead corner"); continue; }
-    if (mt == c) { k.fail(C(c) + " is paired with itself"); continue; }
-    if (cr[mt].mate == kNone || (cr[mt].mate & Mesh::kIndexMask) != c) k.fail(C(c) + ": its mate is not paired back with it");
-    else if (((cr[mt].mate ^ r.mate) & Mesh::kPrimaryBit) == 0) k.fail(C(c) + ": exactly one side of an edge must be primary");
+    if (mt >= NC || cr[mt].face == kNone) {
+      k.fail(C(c) + " is paired with a dead corner");
+      continue;
+    }
+    if (mt == c) {
+      k.fail(C(c) + " is paired with itself");
+      continue;
+    }
+    if (cr[mt].mate == kNone || (cr[mt].mate & Mesh::kIndexMask) != c)
+      k.fail(C(c) + ": its mate is not paired back with it");
+    else if (((cr[mt].mate ^ r.mate) & Mesh::kPrimaryBit) == 0)
+      k.fail(C(c) + ": exactly one side of an edge must be primary");
     if (r.mate & Mesh::kPrimaryBit) ++primaries;
     // Orientability: the two sides run in opposite directions.
     if (cr[mt].vertex != cr[r.next].vertex || cr[cr[mt].next].vertex != r.vertex)
@@ -78,15 +95,25 @@ ValidationReport validate(const Mesh& m) {
     if (fr[f].first == kNone) continue;
     ++live_faces;
     uint32_t c = fr[f].first, n = 0;
-    if (c >= NC || cr[c].face != f) { k.fail(F(f) + ": its first corner is not in it"); continue; }
+    if (c >= NC || cr[c].face != f) {
+      k.fail(F(f) + ": its first corner is not in it");
+      continue;
+    }
     do {
-      if (seen_in[c] != kNone) { k.fail(F(f) + ": its cycle does not close"); break; }
+      if (seen_in[c] != kNone) {
+        k.fail(F(f) + ": its cycle does not close");
+        break;
+      }
       seen_in[c] = f;
-      if (cr[c].face != f) { k.fail(F(f) + " contains " + C(c) + " that names another face"); break; }
+      if (cr[c].face != f) {
+        k.fail(F(f) + " contains " + C(c) + " that names another face");
+        break;
+      }
       ++n;
       c = cr[c].next;
     } while (c != fr[f].first && n <= NC);
-    if (n != fr[f].size) k.fail(F(f) + " has " + std::to_string(n) + " corners but records " + std::to_string(fr[f].size));
+    if (n != fr[f].size)
+      k.fail(F(f) + " has " + std::to_string(n) + " corners but records " + std::to_string(fr[f].size));
   }
   for (uint32_t c = 0; c < NC; ++c)
     if (cr[c].face != kNone && seen_in[c] == kNone) k.fail(C(c) + " is in no face cycle");
@@ -97,35 +124,52 @@ ValidationReport validate(const Mesh& m) {
     if (cr[c].face != kNone) ++count[cr[c].vertex];
   size_t live_vertices = 0;
   for (uint32_t v = 0; v < NV; ++v) {
-    if (vc[v] == kNone) { if (count[v]) k.fail(V(v) + " is dead but has corners"); continue; }
+    if (vc[v] == kNone) {
+      if (count[v]) k.fail(V(v) + " is dead but has corners");
+      continue;
+    }
     ++live_vertices;
     uint32_t c0 = vc[v];
-    if (c0 >= NC || cr[c0].face == kNone || cr[c0].vertex != v) { k.fail(V(v) + ": its corner is not at it"); continue; }
+    if (c0 >= NC || cr[c0].face == kNone || cr[c0].vertex != v) {
+      k.fail(V(v) + ": its corner is not at it");
+      continue;
+    }
     if (cr[c0].mate == kNone) {
       if (count[v] != 1) k.fail(V(v) + " is a point-sphere but has other corners");
       continue;
     }
     uint32_t c = c0, n = 0;
     do {
-      if (cr[c].vertex != v || cr[c].mate == kNone) { k.fail(V(v) + ": its rotation leaves the vertex"); n = kNone; break; }
+      if (cr[c].vertex != v || cr[c].mate == kNone) {
+        k.fail(V(v) + ": its rotation leaves the vertex");
+        n = kNone;
+        break;
+      }
       ++n;
       c = cr[cr[c].prev].mate & Mesh::kIndexMask;
     } while (c != c0 && n <= count[v]);
     if (n != kNone && n != count[v])
-      k.fail(V(v) + " is non-manifold: its rotation visits " + std::to_string(n) + " of its " + std::to_string(count[v]) + " corners");
+      k.fail(V(v) + " is non-manifold: its rotation visits " + std::to_string(n) + " of its " +
+             std::to_string(count[v]) + " corners");
   }
 
   // Free lists hold only dead slots, once each.
   auto check_free = [&](const std::vector<uint32_t>& list, uint32_t cap, auto dead, const char* what) {
     std::vector<uint8_t> mark(cap, 0);
     for (uint32_t i : list) {
-      if (i >= cap || !dead(i)) { k.fail(std::string("free list of ") + what + " holds live or missing slot " + std::to_string(i)); continue; }
+      if (i >= cap || !dead(i)) {
+        k.fail(std::string("free list of ") + what + " holds live or missing slot " + std::to_string(i));
+        continue;
+      }
       if (mark[i]++) k.fail(std::string("free list of ") + what + " holds slot " + std::to_string(i) + " twice");
     }
   };
-  check_free(m.free_corners(), NC, [&](uint32_t i) { return cr[i].face == kNone; }, "corners");
-  check_free(m.free_faces(), NF, [&](uint32_t i) { return fr[i].first == kNone; }, "faces");
-  check_free(m.free_vertices(), NV, [&](uint32_t i) { return vc[i] == kNone; }, "vertices");
+  check_free(
+      m.free_corners(), NC, [&](uint32_t i) { return cr[i].face == kNone; }, "corners");
+  check_free(
+      m.free_faces(), NF, [&](uint32_t i) { return fr[i].first == kNone; }, "faces");
+  check_free(
+      m.free_vertices(), NV, [&](uint32_t i) { return vc[i] == kNone; }, "vertices");
   if (live_corners + m.free_corners().size() != NC) k.fail("dead corner slots missing from the free list");
   if (live_faces + m.free_faces().size() != NF) k.fail("dead face slots missing from the free list");
   if (live_vertices + m.free_vertices().size() != NV) k.fail("dead vertex slots missing from the free list");

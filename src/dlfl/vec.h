@@ -19,10 +19,30 @@ struct Vec3 {
   constexpr Vec3 operator-() const { return {-x, -y, -z}; }
   constexpr Vec3 operator*(double s) const { return {x * s, y * s, z * s}; }
   constexpr Vec3 operator/(double s) const { return {x / s, y / s, z / s}; }
-  constexpr Vec3& operator+=(const Vec3& o) { x += o.x; y += o.y; z += o.z; return *this; }
-  constexpr Vec3& operator-=(const Vec3& o) { x -= o.x; y -= o.y; z -= o.z; return *this; }
-  constexpr Vec3& operator*=(double s) { x *= s; y *= s; z *= s; return *this; }
-  constexpr Vec3& operator/=(double s) { x /= s; y /= s; z /= s; return *this; }
+  constexpr Vec3& operator+=(const Vec3& o) {
+    x += o.x;
+    y += o.y;
+    z += o.z;
+    return *this;
+  }
+  constexpr Vec3& operator-=(const Vec3& o) {
+    x -= o.x;
+    y -= o.y;
+    z -= o.z;
+    return *this;
+  }
+  constexpr Vec3& operator*=(double s) {
+    x *= s;
+    y *= s;
+    z *= s;
+    return *this;
+  }
+  constexpr Vec3& operator/=(double s) {
+    x /= s;
+    y /= s;
+    z /= s;
+    return *this;
+  }
   constexpr bool operator==(const Vec3&) const = default;
 };
 
@@ -48,7 +68,11 @@ struct Vec2 {
   constexpr Vec2 operator-(const Vec2& o) const { return {u - o.u, v - o.v}; }
   constexpr Vec2 operator*(double s) const { return {u * s, v * s}; }
   constexpr Vec2 operator/(double s) const { return {u / s, v / s}; }
-  constexpr Vec2& operator+=(const Vec2& o) { u += o.u; v += o.v; return *this; }
+  constexpr Vec2& operator+=(const Vec2& o) {
+    u += o.u;
+    v += o.v;
+    return *this;
+  }
   constexpr bool operator==(const Vec2&) const = default;
 };
 

@@ -88,10 +88,18 @@ Selection selection_from_result(const Mesh& m, const OperatorResult& r, Selectio
   // The result's elements of the current mode become the selection; a result without
   // any of that kind leaves the selection empty.
   switch (mode) {
-    case SelectionMode::Faces: s.faces = r.faces; break;
-    case SelectionMode::Edges: s.edges = r.edges; break;
-    case SelectionMode::Vertices: s.vertices = r.vertices; break;
-    case SelectionMode::Corners: s.corners = r.corners; break;
+    case SelectionMode::Faces:
+      s.faces = r.faces;
+      break;
+    case SelectionMode::Edges:
+      s.edges = r.edges;
+      break;
+    case SelectionMode::Vertices:
+      s.vertices = r.vertices;
+      break;
+    case SelectionMode::Corners:
+      s.corners = r.corners;
+      break;
   }
   s.prune(m);
   return s;
@@ -277,7 +285,9 @@ std::map<std::string, std::string> selection_arguments(const OperatorSpec& spec,
       case ParamType::Face:
         if (!sel.faces.empty()) text = rank_list(std::vector<FaceId>{sel.faces.front()}, face_ranks);
         break;
-      case ParamType::Faces: text = rank_list(sel.faces, face_ranks); break;
+      case ParamType::Faces:
+        text = rank_list(sel.faces, face_ranks);
+        break;
       case ParamType::Edge:
       case ParamType::Edges:
         if (edge_ranks.empty()) edge_ranks = rank_table<EdgeId>(m.edge_capacity(), m.edges());
@@ -310,7 +320,8 @@ std::map<std::string, std::string> selection_arguments(const OperatorSpec& spec,
             text += std::to_string(index_in_face(m, c));
           }
         break;
-      default: continue;
+      default:
+        continue;
     }
     if (!text.empty()) out[p.name] = text;
   }
@@ -321,15 +332,40 @@ ToolPicks tool_picks(const OperatorSpec& spec) {
   ToolPicks t;
   for (const ParamSpec& p : spec.params) {
     switch (p.type) {
-      case ParamType::Corner: t.mode = SelectionMode::Corners; ++t.count; break;
-      case ParamType::Corners: t.mode = SelectionMode::Corners; t.uses_selection = true; break;
-      case ParamType::Face: t.mode = SelectionMode::Faces; ++t.count; break;
-      case ParamType::Faces: t.mode = SelectionMode::Faces; t.uses_selection = true; break;
-      case ParamType::Edge: t.mode = SelectionMode::Edges; ++t.count; break;
-      case ParamType::Edges: t.mode = SelectionMode::Edges; t.uses_selection = true; break;
-      case ParamType::Vertex: t.mode = SelectionMode::Vertices; ++t.count; break;
-      case ParamType::Vertices: t.mode = SelectionMode::Vertices; t.uses_selection = true; break;
-      default: break;
+      case ParamType::Corner:
+        t.mode = SelectionMode::Corners;
+        ++t.count;
+        break;
+      case ParamType::Corners:
+        t.mode = SelectionMode::Corners;
+        t.uses_selection = true;
+        break;
+      case ParamType::Face:
+        t.mode = SelectionMode::Faces;
+        ++t.count;
+        break;
+      case ParamType::Faces:
+        t.mode = SelectionMode::Faces;
+        t.uses_selection = true;
+        break;
+      case ParamType::Edge:
+        t.mode = SelectionMode::Edges;
+        ++t.count;
+        break;
+      case ParamType::Edges:
+        t.mode = SelectionMode::Edges;
+        t.uses_selection = true;
+        break;
+      case ParamType::Vertex:
+        t.mode = SelectionMode::Vertices;
+        ++t.count;
+        break;
+      case ParamType::Vertices:
+        t.mode = SelectionMode::Vertices;
+        t.uses_selection = true;
+        break;
+      default:
+        break;
     }
   }
   return t;

@@ -33,8 +33,8 @@
 namespace topmod {
 
 struct HistoryLimits {
-  size_t max_steps = 128;               // at least 64 is what a user can expect
-  size_t max_bytes = size_t(2) << 30;   // 2 GiB of recorded changes across undo and redo
+  size_t max_steps = 128;              // at least 64 is what a user can expect
+  size_t max_bytes = size_t(2) << 30;  // 2 GiB of recorded changes across undo and redo
 };
 
 class Document {

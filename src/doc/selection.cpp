@@ -11,10 +11,14 @@ namespace topmod {
 
 const char* selection_mode_name(SelectionMode m) {
   switch (m) {
-    case SelectionMode::Faces: return "faces";
-    case SelectionMode::Edges: return "edges";
-    case SelectionMode::Vertices: return "vertices";
-    case SelectionMode::Corners: return "corners";
+    case SelectionMode::Faces:
+      return "faces";
+    case SelectionMode::Edges:
+      return "edges";
+    case SelectionMode::Vertices:
+      return "vertices";
+    case SelectionMode::Corners:
+      return "corners";
   }
   return "?";
 }
@@ -74,10 +78,18 @@ void Selection::prune(const Mesh& m) {
 Selection select_all(const Mesh& m, const Selection& s) {
   Selection r = select_none(s);
   switch (s.mode) {
-    case SelectionMode::Faces: for (FaceId f : m.faces()) r.faces.push_back(f); break;
-    case SelectionMode::Edges: for (EdgeId e : m.edges()) r.edges.push_back(e); break;
-    case SelectionMode::Vertices: for (VertexId v : m.vertices()) r.vertices.push_back(v); break;
-    case SelectionMode::Corners: for (CornerId c : m.corners()) r.corners.push_back(c); break;
+    case SelectionMode::Faces:
+      for (FaceId f : m.faces()) r.faces.push_back(f);
+      break;
+    case SelectionMode::Edges:
+      for (EdgeId e : m.edges()) r.edges.push_back(e);
+      break;
+    case SelectionMode::Vertices:
+      for (VertexId v : m.vertices()) r.vertices.push_back(v);
+      break;
+    case SelectionMode::Corners:
+      for (CornerId c : m.corners()) r.corners.push_back(c);
+      break;
   }
   return r;
 }
@@ -171,8 +183,10 @@ Selection grow_or_shrink(const Mesh& m, const Selection& s, bool shrink) {
       for (EdgeId e : m.edges())
         for (int i = 0; i < 2; ++i) {
           const VertexId v = m.edge_vertex(e, i);
-          if (sel[e.idx]) touched[v.idx] = 1;
-          else clean[v.idx] = 0;
+          if (sel[e.idx])
+            touched[v.idx] = 1;
+          else
+            clean[v.idx] = 0;
         }
       auto out = sel;
       for (EdgeId e : m.edges()) {
@@ -194,8 +208,10 @@ Selection grow_or_shrink(const Mesh& m, const Selection& s, bool shrink) {
       for (VertexId v : m.vertices()) {
         bool any = false, all = true;
         for (CornerId c : m.vertex_corners(v)) {
-          if (sel[c.idx]) any = true;
-          else all = false;
+          if (sel[c.idx])
+            any = true;
+          else
+            all = false;
         }
         for (CornerId c : m.vertex_corners(v)) out[c.idx] = shrink ? (all ? 1 : 0) : (any ? 1 : 0);
       }

@@ -31,10 +31,18 @@ struct Selection {
   bool toggle(EdgeId e);
   bool toggle(VertexId v);
   bool toggle(CornerId c);
-  void add(FaceId f) { if (!contains(f)) faces.push_back(f); }
-  void add(EdgeId e) { if (!contains(e)) edges.push_back(e); }
-  void add(VertexId v) { if (!contains(v)) vertices.push_back(v); }
-  void add(CornerId c) { if (!contains(c)) corners.push_back(c); }
+  void add(FaceId f) {
+    if (!contains(f)) faces.push_back(f);
+  }
+  void add(EdgeId e) {
+    if (!contains(e)) edges.push_back(e);
+  }
+  void add(VertexId v) {
+    if (!contains(v)) vertices.push_back(v);
+  }
+  void add(CornerId c) {
+    if (!contains(c)) corners.push_back(c);
+  }
   // Drops handles that are dead in `mesh` (after an operation).
   void prune(const Mesh& mesh);
   bool operator==(const Selection&) const = default;

@@ -20,8 +20,7 @@ namespace {
 // Centres a dialog over the application's first window (or leaves it where it is).
 void centre(Fl_Window& dlg) {
   Fl_Window* main = Fl::first_window();
-  if (main && main != &dlg)
-    dlg.position(main->x() + (main->w() - dlg.w()) / 2, main->y() + (main->h() - dlg.h()) / 3);
+  if (main && main != &dlg) dlg.position(main->x() + (main->w() - dlg.w()) / 2, main->y() + (main->h() - dlg.h()) / 3);
 }
 
 struct PathDialog {
@@ -52,25 +51,29 @@ std::string ask_path(const char* title, const std::string& initial, const char* 
   input.value(initial.c_str());
   st.input = &input;
   Fl_Button browse(10, 60, 100, 28, "Browse...");
-  browse.callback([](Fl_Widget*, void* d) {
-    auto* s = static_cast<PathDialog*>(d);
-    // The chooser starts in the directory of what is typed.
-    char dir[FL_PATH_MAX];
-    fl_filename_absolute(dir, sizeof dir, s->input->value());
-    Fl_File_Chooser fc(dir, s->pattern, s->save ? Fl_File_Chooser::CREATE : Fl_File_Chooser::SINGLE, s->title);
-    fc.preview(0);
-    fc.show();
-    while (fc.shown()) Fl::wait();
-    if (fc.value()) {
-      s->input->value(fc.value());
-      s->input->take_focus();
-    }
-  }, &st);
+  browse.callback(
+      [](Fl_Widget*, void* d) {
+        auto* s = static_cast<PathDialog*>(d);
+        // The chooser starts in the directory of what is typed.
+        char dir[FL_PATH_MAX];
+        fl_filename_absolute(dir, sizeof dir, s->input->value());
+        Fl_File_Chooser fc(dir, s->pattern, s->save ? Fl_File_Chooser::CREATE : Fl_File_Chooser::SINGLE, s->title);
+        fc.preview(0);
+        fc.show();
+        while (fc.shown()) Fl::wait();
+        if (fc.value()) {
+          s->input->value(fc.value());
+          s->input->take_focus();
+        }
+      },
+      &st);
   Fl_Return_Button ok(340, 60, 100, 28, save ? "Save" : "OK");
-  ok.callback([](Fl_Widget* w, void* d) {
-    static_cast<PathDialog*>(d)->accepted = true;
-    w->window()->hide();
-  }, &st);
+  ok.callback(
+      [](Fl_Widget* w, void* d) {
+        static_cast<PathDialog*>(d)->accepted = true;
+        w->window()->hide();
+      },
+      &st);
   Fl_Button cancel(450, 60, 100, 28, "Cancel");
   cancel.callback([](Fl_Widget* w, void*) { w->window()->hide(); });
   input.take_focus();
@@ -123,19 +126,23 @@ std::string ask_tool_command(const Registry& reg) {
   Fl_Hold_Browser list(10, 60, 400, 220);
   st.list = &list;
   input.callback([](Fl_Widget*, void* d) { refill(*static_cast<ToolDialog*>(d)); }, &st);
-  list.callback([](Fl_Widget*, void* d) {
-    auto* s = static_cast<ToolDialog*>(d);
-    if (s->list->value() > 0 && Fl::event_clicks()) {
-      s->input->value(s->list->text(s->list->value()));
-      s->accepted = true;
-      s->input->window()->hide();
-    }
-  }, &st);
+  list.callback(
+      [](Fl_Widget*, void* d) {
+        auto* s = static_cast<ToolDialog*>(d);
+        if (s->list->value() > 0 && Fl::event_clicks()) {
+          s->input->value(s->list->text(s->list->value()));
+          s->accepted = true;
+          s->input->window()->hide();
+        }
+      },
+      &st);
   Fl_Return_Button ok(200, 290, 100, 28, "Open");
-  ok.callback([](Fl_Widget* w, void* d) {
-    static_cast<ToolDialog*>(d)->accepted = true;
-    w->window()->hide();
-  }, &st);
+  ok.callback(
+      [](Fl_Widget* w, void* d) {
+        static_cast<ToolDialog*>(d)->accepted = true;
+        w->window()->hide();
+      },
+      &st);
   Fl_Button cancel(310, 290, 100, 28, "Cancel");
   cancel.callback([](Fl_Widget* w, void*) { w->window()->hide(); });
   refill(st);

@@ -5,6 +5,7 @@
 #include <FL/Fl_Button.H>
 #include <FL/Fl_Check_Button.H>
 #include <FL/Fl_Choice.H>
+#include <FL/Fl_Color_Chooser.H>
 #include <FL/Fl_File_Chooser.H>
 #include <FL/Fl_Input.H>
 #include <FL/Fl_Menu_Bar.H>
@@ -16,7 +17,6 @@
 #include <FL/Fl_Value_Slider.H>
 #include <FL/filename.H>
 #include <FL/fl_ask.H>
-#include <FL/Fl_Color_Chooser.H>
 
 #include <chrono>
 #include <cmath>
@@ -94,9 +94,8 @@ std::string menu_escape(const std::string& s) {
 // Keyboard shortcuts of the most used tools, bound when the registry has them.
 int tool_shortcut(const std::string& name) {
   static const std::map<std::string, int> keys = {
-      {"extrude-cubical", 'e'}, {"insert-edge", 'i'},        {"delete-edge", 'd'},
-      {"catmull-clark", 'c'},   {"doo-sabin", FL_SHIFT + 'd'}, {"subdivide-edge", 's'},
-      {"collapse-edge", 'k'},   {"create-vertex", 'v'},
+      {"extrude-cubical", 'e'},      {"insert-edge", 'i'},    {"delete-edge", 'd'},   {"catmull-clark", 'c'},
+      {"doo-sabin", FL_SHIFT + 'd'}, {"subdivide-edge", 's'}, {"collapse-edge", 'k'}, {"create-vertex", 'v'},
   };
   auto it = keys.find(name);
   return it == keys.end() ? 0 : it->second;
@@ -212,7 +211,8 @@ MainWindow::MainWindow(int W, int H) : Fl_Double_Window(W, H, "TopMod") {
   view_->on_drag_move = [this](const glm::dvec3& d) {
     if (drag_vertices_.empty()) return;
     preview_ = doc_.mesh();
-    for (size_t ix = 0; ix < drag_vertices_.size(); ++ix) preview_->set_position(drag_vertices_[ix], drag_start_[ix] + Vec3(d.x, d.y, d.z));
+    for (size_t ix = 0; ix < drag_vertices_.size(); ++ix)
+      preview_->set_position(drag_vertices_[ix], drag_start_[ix] + Vec3(d.x, d.y, d.z));
     preview_selection_ = doc_.selection();
     refresh_view(true);
   };
@@ -270,8 +270,9 @@ void MainWindow::build_menus() {
   };
   // Static actions: the function pointer travels as user data.
   auto add = [this](const std::string& label, int key, void (*fn)(MainWindow*), int flags = 0) {
-    menu_->add(label.c_str(), key, [](Fl_Widget*, void* d) { reinterpret_cast<void (*)(MainWindow*)>(d)(g_main); },
-               reinterpret_cast<void*>(fn), flags);
+    menu_->add(
+        label.c_str(), key, [](Fl_Widget*, void* d) { reinterpret_cast<void (*)(MainWindow*)>(d)(g_main); },
+        reinterpret_cast<void*>(fn), flags);
   };
   (void)cb;
   const Registry& reg = operator_registry();
@@ -281,80 +282,128 @@ void MainWindow::build_menus() {
                  [](Fl_Widget*, void* d) { g_main->new_from_primitive(*static_cast<const OperatorSpec*>(d)); },
                  const_cast<OperatorSpec*>(&s));
   add("File/Open...", FL_CTRL + 'o', [](MainWindow* m) { m->action_open(); });
-  add("File/Open Recent/(none)", 0, [](MainWindow*) {}, FL_MENU_INACTIVE);
+  add(
+      "File/Open Recent/(none)", 0, [](MainWindow*) {}, FL_MENU_INACTIVE);
   add("File/Save", FL_CTRL + 's', [](MainWindow* m) { m->action_save(); });
   add("File/Save As...", FL_CTRL + FL_SHIFT + 's', [](MainWindow* m) { m->action_save_as(); });
   add("File/Export...", FL_CTRL + 'e', [](MainWindow* m) { m->action_export(); });
-  add("File/Screenshot...", FL_CTRL + 'p', [](MainWindow* m) { m->action_screenshot(); }, FL_MENU_DIVIDER);
+  add(
+      "File/Screenshot...", FL_CTRL + 'p', [](MainWindow* m) { m->action_screenshot(); }, FL_MENU_DIVIDER);
   add("File/Quit", FL_CTRL + 'q', [](MainWindow* m) { m->action_quit(); });
 
   add("Edit/Undo", FL_CTRL + 'z', [](MainWindow* m) { m->action_undo(); });
   add("Edit/Redo", FL_CTRL + FL_SHIFT + 'z', [](MainWindow* m) { m->action_redo(); });
-  add("Edit/Redo (alternative)", FL_CTRL + 'y', [](MainWindow* m) { m->action_redo(); }, FL_MENU_DIVIDER);
-  add("Edit/Delete Selected", FL_Delete, [](MainWindow* m) { m->action_delete_selected(); }, FL_MENU_DIVIDER);
+  add(
+      "Edit/Redo (alternative)", FL_CTRL + 'y', [](MainWindow* m) { m->action_redo(); }, FL_MENU_DIVIDER);
+  add(
+      "Edit/Delete Selected", FL_Delete, [](MainWindow* m) { m->action_delete_selected(); }, FL_MENU_DIVIDER);
   add("Edit/Preferences...", FL_CTRL + ',', [](MainWindow* m) { m->action_preferences(); });
 
   const int radio = FL_MENU_RADIO;
-  add("Display/Wireframe", FL_F + 5, [](MainWindow* m) { m->action_shade(ShadeMode::Wire); },
+  add(
+      "Display/Wireframe", FL_F + 5, [](MainWindow* m) { m->action_shade(ShadeMode::Wire); },
       radio | (style_.mode == ShadeMode::Wire ? FL_MENU_VALUE : 0));
-  add("Display/Flat", FL_F + 6, [](MainWindow* m) { m->action_shade(ShadeMode::Flat); },
+  add(
+      "Display/Flat", FL_F + 6, [](MainWindow* m) { m->action_shade(ShadeMode::Flat); },
       radio | (style_.mode == ShadeMode::Flat ? FL_MENU_VALUE : 0));
-  add("Display/Smooth", FL_F + 7, [](MainWindow* m) { m->action_shade(ShadeMode::Smooth); },
+  add(
+      "Display/Smooth", FL_F + 7, [](MainWindow* m) { m->action_shade(ShadeMode::Smooth); },
       radio | (style_.mode == ShadeMode::Smooth ? FL_MENU_VALUE : 0));
-  add("Display/Textured", FL_F + 8, [](MainWindow* m) { m->action_shade(ShadeMode::Textured); },
+  add(
+      "Display/Textured", FL_F + 8, [](MainWindow* m) { m->action_shade(ShadeMode::Textured); },
       radio | FL_MENU_DIVIDER | (style_.mode == ShadeMode::Textured ? FL_MENU_VALUE : 0));
   const int tog = FL_MENU_TOGGLE;
-  add("Display/Show Edges", 0, [](MainWindow* m) { m->action_toggle("edges"); }, tog | (style_.show_edges ? FL_MENU_VALUE : 0));
-  add("Display/Show Vertices", 0, [](MainWindow* m) { m->action_toggle("vertices"); }, tog | (style_.show_vertices ? FL_MENU_VALUE : 0));
-  add("Display/Show Normals", 0, [](MainWindow* m) { m->action_toggle("normals"); }, tog | (style_.show_normals ? FL_MENU_VALUE : 0));
-  add("Display/Show Face Centroids", 0, [](MainWindow* m) { m->action_toggle("centroids"); }, tog | (style_.show_centroids ? FL_MENU_VALUE : 0));
-  add("Display/Show Axes", 0, [](MainWindow* m) { m->action_toggle("axes"); }, tog | (style_.show_axes ? FL_MENU_VALUE : 0));
-  add("Display/Show Grid", 0, [](MainWindow* m) { m->action_toggle("grid"); }, tog | (style_.show_grid ? FL_MENU_VALUE : 0));
-  add("Display/Show IDs", 0, [](MainWindow* m) { m->action_toggle("ids"); }, tog | (style_.show_ids ? FL_MENU_VALUE : 0));
-  add("Display/ID Labels/Vertices", 0, [](MainWindow* m) { m->action_toggle("ids vertices"); },
+  add(
+      "Display/Show Edges", 0, [](MainWindow* m) { m->action_toggle("edges"); },
+      tog | (style_.show_edges ? FL_MENU_VALUE : 0));
+  add(
+      "Display/Show Vertices", 0, [](MainWindow* m) { m->action_toggle("vertices"); },
+      tog | (style_.show_vertices ? FL_MENU_VALUE : 0));
+  add(
+      "Display/Show Normals", 0, [](MainWindow* m) { m->action_toggle("normals"); },
+      tog | (style_.show_normals ? FL_MENU_VALUE : 0));
+  add(
+      "Display/Show Face Centroids", 0, [](MainWindow* m) { m->action_toggle("centroids"); },
+      tog | (style_.show_centroids ? FL_MENU_VALUE : 0));
+  add(
+      "Display/Show Axes", 0, [](MainWindow* m) { m->action_toggle("axes"); },
+      tog | (style_.show_axes ? FL_MENU_VALUE : 0));
+  add(
+      "Display/Show Grid", 0, [](MainWindow* m) { m->action_toggle("grid"); },
+      tog | (style_.show_grid ? FL_MENU_VALUE : 0));
+  add(
+      "Display/Show IDs", 0, [](MainWindow* m) { m->action_toggle("ids"); },
+      tog | (style_.show_ids ? FL_MENU_VALUE : 0));
+  add(
+      "Display/ID Labels/Vertices", 0, [](MainWindow* m) { m->action_toggle("ids vertices"); },
       tog | (style_.show_vertex_ids ? FL_MENU_VALUE : 0));
-  add("Display/ID Labels/Edges", 0, [](MainWindow* m) { m->action_toggle("ids edges"); },
+  add(
+      "Display/ID Labels/Edges", 0, [](MainWindow* m) { m->action_toggle("ids edges"); },
       tog | (style_.show_edge_ids ? FL_MENU_VALUE : 0));
-  add("Display/ID Labels/Faces", 0, [](MainWindow* m) { m->action_toggle("ids faces"); },
+  add(
+      "Display/ID Labels/Faces", 0, [](MainWindow* m) { m->action_toggle("ids faces"); },
       tog | (style_.show_face_ids ? FL_MENU_VALUE : 0));
-  add("Display/ID Labels/With Prefixes (v3, e7, f1)", 0, [](MainWindow* m) { m->action_toggle("ids prefixes"); },
+  add(
+      "Display/ID Labels/With Prefixes (v3, e7, f1)", 0, [](MainWindow* m) { m->action_toggle("ids prefixes"); },
       tog | FL_MENU_DIVIDER | (style_.id_prefixes ? FL_MENU_VALUE : 0));
   add("Display/Texture Image...", 0, [](MainWindow* m) { m->action_texture_image(); });
-  add("Display/No Texture Image (checker)", 0, [](MainWindow* m) { m->action_clear_texture(); }, FL_MENU_DIVIDER);
-  add("Display/Back Faces/Always Drawn", 0, [](MainWindow* m) { m->action_cull(CullMode::Never); },
+  add(
+      "Display/No Texture Image (checker)", 0, [](MainWindow* m) { m->action_clear_texture(); }, FL_MENU_DIVIDER);
+  add(
+      "Display/Back Faces/Always Drawn", 0, [](MainWindow* m) { m->action_cull(CullMode::Never); },
       radio | (style_.cull == CullMode::Never ? FL_MENU_VALUE : 0));
-  add("Display/Back Faces/Culled While Moving", 0, [](MainWindow* m) { m->action_cull(CullMode::WhileMoving); },
+  add(
+      "Display/Back Faces/Culled While Moving", 0, [](MainWindow* m) { m->action_cull(CullMode::WhileMoving); },
       radio | (style_.cull == CullMode::WhileMoving ? FL_MENU_VALUE : 0));
-  add("Display/Back Faces/Always Culled", 0, [](MainWindow* m) { m->action_cull(CullMode::Always); },
+  add(
+      "Display/Back Faces/Always Culled", 0, [](MainWindow* m) { m->action_cull(CullMode::Always); },
       radio | (style_.cull == CullMode::Always ? FL_MENU_VALUE : 0));
-  add("Display/Interactive Frames While Moving", 0, [](MainWindow* m) { m->action_toggle("interactive"); },
+  add(
+      "Display/Interactive Frames While Moving", 0, [](MainWindow* m) { m->action_toggle("interactive"); },
       tog | (view_->interactive_frames() ? FL_MENU_VALUE : 0));
-  add("Display/Edges While Moving", 0, [](MainWindow* m) { m->action_toggle("edges moving"); },
+  add(
+      "Display/Edges While Moving", 0, [](MainWindow* m) { m->action_toggle("edges moving"); },
       tog | (style_.edges_while_moving ? FL_MENU_VALUE : 0));
   auto res = [this](float r) { return FL_MENU_RADIO | (style_.moving_resolution == r ? FL_MENU_VALUE : 0); };
-  add("Display/Resolution While Moving/Automatic", 0, [](MainWindow* m) { m->action_moving_resolution(0.0f); }, res(0.0f));
-  add("Display/Resolution While Moving/Half", 0, [](MainWindow* m) { m->action_moving_resolution(0.5f); }, res(0.5f));
-  add("Display/Resolution While Moving/Full", 0, [](MainWindow* m) { m->action_moving_resolution(1.0f); }, res(1.0f) | FL_MENU_DIVIDER);
+  add(
+      "Display/Resolution While Moving/Automatic", 0, [](MainWindow* m) { m->action_moving_resolution(0.0f); },
+      res(0.0f));
+  add(
+      "Display/Resolution While Moving/Half", 0, [](MainWindow* m) { m->action_moving_resolution(0.5f); }, res(0.5f));
+  add(
+      "Display/Resolution While Moving/Full", 0, [](MainWindow* m) { m->action_moving_resolution(1.0f); },
+      res(1.0f) | FL_MENU_DIVIDER);
   add("Display/Front View", '1', [](MainWindow* m) { m->action_view(ViewPreset::Front); });
   add("Display/Side View", '3', [](MainWindow* m) { m->action_view(ViewPreset::Right); });
   add("Display/Top View", '7', [](MainWindow* m) { m->action_view(ViewPreset::Top); });
-  add("Display/Perspective View", '5', [](MainWindow* m) { m->action_view(ViewPreset::Iso); }, FL_MENU_DIVIDER);
+  add(
+      "Display/Perspective View", '5', [](MainWindow* m) { m->action_view(ViewPreset::Iso); }, FL_MENU_DIVIDER);
   add("Display/Frame Selection", 'f', [](MainWindow* m) { m->action_frame_selection(); });
   add("Display/Frame All", FL_Home, [](MainWindow* m) { m->action_reset_camera(); });
 
-  add("Selection/Mode/Faces", FL_CTRL + '1', [](MainWindow* m) { m->action_select_mode(SelectionMode::Faces); }, radio | FL_MENU_VALUE);
-  add("Selection/Mode/Edges", FL_CTRL + '2', [](MainWindow* m) { m->action_select_mode(SelectionMode::Edges); }, radio);
-  add("Selection/Mode/Vertices", FL_CTRL + '3', [](MainWindow* m) { m->action_select_mode(SelectionMode::Vertices); }, radio);
-  add("Selection/Mode/Corners", FL_CTRL + '4', [](MainWindow* m) { m->action_select_mode(SelectionMode::Corners); }, radio);
+  add(
+      "Selection/Mode/Faces", FL_CTRL + '1', [](MainWindow* m) { m->action_select_mode(SelectionMode::Faces); },
+      radio | FL_MENU_VALUE);
+  add(
+      "Selection/Mode/Edges", FL_CTRL + '2', [](MainWindow* m) { m->action_select_mode(SelectionMode::Edges); }, radio);
+  add(
+      "Selection/Mode/Vertices", FL_CTRL + '3', [](MainWindow* m) { m->action_select_mode(SelectionMode::Vertices); },
+      radio);
+  add(
+      "Selection/Mode/Corners", FL_CTRL + '4', [](MainWindow* m) { m->action_select_mode(SelectionMode::Corners); },
+      radio);
   add("Selection/All", FL_CTRL + 'a', [](MainWindow* m) { m->action_select("all"); });
   add("Selection/None", FL_CTRL + FL_SHIFT + 'a', [](MainWindow* m) { m->action_select("none"); });
-  add("Selection/Inverse", FL_CTRL + 'i', [](MainWindow* m) { m->action_select("inverse"); }, FL_MENU_DIVIDER);
+  add(
+      "Selection/Inverse", FL_CTRL + 'i', [](MainWindow* m) { m->action_select("inverse"); }, FL_MENU_DIVIDER);
   add("Selection/Grow", FL_CTRL + '=', [](MainWindow* m) { m->action_select("grow"); });
   add("Selection/Shrink", FL_CTRL + '-', [](MainWindow* m) { m->action_select("shrink"); });
-  add("Selection/Connected", FL_CTRL + 'l', [](MainWindow* m) { m->action_select("connected"); }, FL_MENU_DIVIDER);
+  add(
+      "Selection/Connected", FL_CTRL + 'l', [](MainWindow* m) { m->action_select("connected"); }, FL_MENU_DIVIDER);
   add("Selection/Edge Loop", FL_ALT + 'l', [](MainWindow* m) { m->action_select("edge loop"); });
   add("Selection/Edge Ring", FL_ALT + 'r', [](MainWindow* m) { m->action_select("edge ring"); });
-  add("Selection/Face Loop", FL_ALT + 'f', [](MainWindow* m) { m->action_select("face loop"); }, FL_MENU_DIVIDER);
+  add(
+      "Selection/Face Loop", FL_ALT + 'f', [](MainWindow* m) { m->action_select("face loop"); }, FL_MENU_DIVIDER);
   add("Selection/Similar", FL_SHIFT + 'g', [](MainWindow* m) { m->action_select("similar"); });
   add("Selection/Checkerboard", 0, [](MainWindow* m) { m->action_select("checkerboard"); });
 
@@ -365,12 +414,13 @@ void MainWindow::build_menus() {
     std::string path = s.category == "Remeshing" ? "Remeshing/" : "Tools/" + menu_escape(s.category) + "/";
     if (!s.group.empty()) path += menu_escape(s.group) + "/";
     path += menu_escape(s.name);
-    menu_->add(path.c_str(), tool_shortcut(s.name),
-               [](Fl_Widget*, void* d) {
-                 const bool quick = Fl::event() == FL_SHORTCUT || Fl::event() == FL_KEYBOARD;
-                 g_main->action_tool(static_cast<const OperatorSpec*>(d), quick);
-               },
-               const_cast<OperatorSpec*>(&s));
+    menu_->add(
+        path.c_str(), tool_shortcut(s.name),
+        [](Fl_Widget*, void* d) {
+          const bool quick = Fl::event() == FL_SHORTCUT || Fl::event() == FL_KEYBOARD;
+          g_main->action_tool(static_cast<const OperatorSpec*>(d), quick);
+        },
+        const_cast<OperatorSpec*>(&s));
   }
   add("Tools/Geometry (move, rotate, scale)", 't', [](MainWindow* m) { m->action_geometry_tool(); });
   add("Tools/Tool by Name...", FL_F + 3, [](MainWindow* m) { m->action_tool_by_name(); });
@@ -480,8 +530,9 @@ bool MainWindow::action_save() {
 }
 
 bool MainWindow::action_save_as() {
-  std::string path = ask_path("Save As (.obj, .off or .dlfl)", doc_.file_name().empty() ? "untitled.dlfl" : doc_.file_name(),
-                              "Meshes (*.{obj,off,dlfl})", true);
+  std::string path =
+      ask_path("Save As (.obj, .off or .dlfl)", doc_.file_name().empty() ? "untitled.dlfl" : doc_.file_name(),
+               "Meshes (*.{obj,off,dlfl})", true);
   if (path.empty()) return false;
   const auto dot = path.find_last_of('.');
   if (dot == std::string::npos || path.find('/', dot) != std::string::npos) path += ".dlfl";
@@ -564,8 +615,10 @@ void MainWindow::travel_history(bool forward) {
   cancel_tool();
   const std::string label = forward ? doc_.redo_label() : doc_.undo_label();
   const bool done = forward ? doc_.redo() : doc_.undo();
-  if (done) set_message((forward ? "redid " : "undid ") + label);
-  else set_message(forward ? "nothing to redo" : "nothing to undo");
+  if (done)
+    set_message((forward ? "redid " : "undid ") + label);
+  else
+    set_message(forward ? "nothing to redo" : "nothing to undo");
   if (trace()) std::fprintf(stderr, "%s %s\n", forward ? "redo" : "undo", label.c_str());
   refresh_view(true);
 }
@@ -582,7 +635,8 @@ void MainWindow::action_delete_selected() {
     } else if (s.mode == SelectionMode::Vertices) {
       for (VertexId v : s.vertices) {
         if (!m.is_alive(v)) continue;
-        if (!m.is_point_sphere(v)) throw InvalidInput("vertex slot " + std::to_string(v.idx) + " still has edges: delete them first");
+        if (!m.is_point_sphere(v))
+          throw InvalidInput("vertex slot " + std::to_string(v.idx) + " still has edges: delete them first");
         m.delete_vertex(v), ++n;
       }
     } else {
@@ -614,12 +668,18 @@ void MainWindow::action_toggle(const char* what) {
     save_preferences();
     return;
   }
-  bool* flag = w == "edges" ? &style_.show_edges : w == "vertices" ? &style_.show_vertices
-             : w == "normals" ? &style_.show_normals : w == "centroids" ? &style_.show_centroids
-             : w == "axes" ? &style_.show_axes : w == "ids" ? &style_.show_ids
-             : w == "ids vertices" ? &style_.show_vertex_ids : w == "ids edges" ? &style_.show_edge_ids
-             : w == "ids faces" ? &style_.show_face_ids : w == "ids prefixes" ? &style_.id_prefixes
-             : w == "edges moving" ? &style_.edges_while_moving : &style_.show_grid;
+  bool* flag = w == "edges"          ? &style_.show_edges
+               : w == "vertices"     ? &style_.show_vertices
+               : w == "normals"      ? &style_.show_normals
+               : w == "centroids"    ? &style_.show_centroids
+               : w == "axes"         ? &style_.show_axes
+               : w == "ids"          ? &style_.show_ids
+               : w == "ids vertices" ? &style_.show_vertex_ids
+               : w == "ids edges"    ? &style_.show_edge_ids
+               : w == "ids faces"    ? &style_.show_face_ids
+               : w == "ids prefixes" ? &style_.id_prefixes
+               : w == "edges moving" ? &style_.edges_while_moving
+                                     : &style_.show_grid;
   *flag = !*flag;
   view_->set_style(style_);
   save_preferences();
@@ -638,7 +698,8 @@ void MainWindow::action_cull(CullMode c) {
 }
 
 void MainWindow::action_texture_image() {
-  const std::string f = ask_path("Texture image (PNG, JPEG, BMP, TGA, ...)", texture_path_, "Images (*.{png,jpg,jpeg,bmp,tga,gif,ppm,pgm})", false);
+  const std::string f = ask_path("Texture image (PNG, JPEG, BMP, TGA, ...)", texture_path_,
+                                 "Images (*.{png,jpg,jpeg,bmp,tga,gif,ppm,pgm})", false);
   if (f.empty()) return;
   try {
     style_.texture = std::make_shared<const Image>(read_texture_image(f));
@@ -675,8 +736,10 @@ void MainWindow::action_frame_selection() {
   for (EdgeId e : s.edges) add(m.edge_vertex(e, 0)), add(m.edge_vertex(e, 1));
   for (VertexId v : s.vertices) add(v);
   for (CornerId c : s.corners) add(m.vertex(c));
-  if (b.empty()) b = mesh_bounds(m);
-  else if (b.radius() < 1e-9) b.add(b.min + glm::dvec3(0.1));
+  if (b.empty())
+    b = mesh_bounds(m);
+  else if (b.radius() < 1e-9)
+    b.add(b.min + glm::dvec3(0.1));
   view_->frame(b);
 }
 
@@ -687,7 +750,8 @@ void MainWindow::action_reset_camera() { view_->frame_all(); }
 void MainWindow::action_select_mode(SelectionMode m) {
   if (tool_ && tool_picks(*tool_).count > 0 && tool_picks(*tool_).mode != m) cancel_tool();
   doc_.set_selection_mode(m);
-  const char* names[] = {"Selection/Mode/Faces", "Selection/Mode/Edges", "Selection/Mode/Vertices", "Selection/Mode/Corners"};
+  const char* names[] = {"Selection/Mode/Faces", "Selection/Mode/Edges", "Selection/Mode/Vertices",
+                         "Selection/Mode/Corners"};
   const Fl_Menu_Item* it = menu_->find_item(names[int(m)]);
   if (it) const_cast<Fl_Menu_Item*>(it)->setonly();
   refresh_view(false);
@@ -697,17 +761,28 @@ void MainWindow::action_select(const std::string& what) {
   const Mesh& m = doc_.mesh();
   const Selection& s = doc_.selection();
   Selection r;
-  if (what == "all") r = select_all(m, s);
-  else if (what == "none") r = select_none(s);
-  else if (what == "inverse") r = select_inverse(m, s);
-  else if (what == "grow") r = select_grow(m, s);
-  else if (what == "shrink") r = select_shrink(m, s);
-  else if (what == "connected") r = select_connected(m, s);
-  else if (what == "edge loop") r = select_edge_loop(m, s);
-  else if (what == "edge ring") r = select_edge_ring(m, s);
-  else if (what == "face loop") r = select_face_loop(m, s);
-  else if (what == "similar") r = select_similar(m, s);
-  else r = select_checkerboard(m, s);
+  if (what == "all")
+    r = select_all(m, s);
+  else if (what == "none")
+    r = select_none(s);
+  else if (what == "inverse")
+    r = select_inverse(m, s);
+  else if (what == "grow")
+    r = select_grow(m, s);
+  else if (what == "shrink")
+    r = select_shrink(m, s);
+  else if (what == "connected")
+    r = select_connected(m, s);
+  else if (what == "edge loop")
+    r = select_edge_loop(m, s);
+  else if (what == "edge ring")
+    r = select_edge_ring(m, s);
+  else if (what == "face loop")
+    r = select_face_loop(m, s);
+  else if (what == "similar")
+    r = select_similar(m, s);
+  else
+    r = select_checkerboard(m, s);
   if (r.mode != s.mode) action_select_mode(r.mode);
   doc_.set_selection(r);
   set_message(what + ": " + std::to_string(doc_.selection().size()) + " selected");
@@ -743,10 +818,18 @@ void MainWindow::handle_click(const PickHit& hit_in, bool shift) {
       }
     };
     switch (s.mode) {
-      case SelectionMode::Faces: apply(h.face); break;
-      case SelectionMode::Edges: if (h.edge.valid()) apply(h.edge); break;
-      case SelectionMode::Vertices: apply(h.vertex); break;
-      case SelectionMode::Corners: apply(h.corner); break;
+      case SelectionMode::Faces:
+        apply(h.face);
+        break;
+      case SelectionMode::Edges:
+        if (h.edge.valid()) apply(h.edge);
+        break;
+      case SelectionMode::Vertices:
+        apply(h.vertex);
+        break;
+      case SelectionMode::Corners:
+        apply(h.corner);
+        break;
     }
   }
   doc_.set_selection(s);
@@ -758,7 +841,8 @@ void MainWindow::handle_click(const PickHit& hit_in, bool shift) {
     // A pick tool whose picks are complete and that has nothing else to set applies at once.
     bool other_params = false;
     for (const auto& p : tool_->params)
-      if (p.type != ParamType::Corner && p.type != ParamType::Face && p.type != ParamType::Edge && p.type != ParamType::Vertex)
+      if (p.type != ParamType::Corner && p.type != ParamType::Face && p.type != ParamType::Edge &&
+          p.type != ParamType::Vertex)
         other_params = true;
     if (picking && picks_complete() && !other_params && preview_) apply_tool();
   }
@@ -814,10 +898,18 @@ Highlight MainWindow::highlight() const {
   h.corners = s.corners;
   if (hover_.hit && !preview_) {
     switch (doc_.selection().mode) {
-      case SelectionMode::Faces: h.hover_face = hover_.face; break;
-      case SelectionMode::Edges: h.hover_edge = hover_.edge; break;
-      case SelectionMode::Vertices: h.hover_vertex = hover_.vertex; break;
-      case SelectionMode::Corners: h.hover_corner = hover_.corner; break;
+      case SelectionMode::Faces:
+        h.hover_face = hover_.face;
+        break;
+      case SelectionMode::Edges:
+        h.hover_edge = hover_.edge;
+        break;
+      case SelectionMode::Vertices:
+        h.hover_vertex = hover_.vertex;
+        break;
+      case SelectionMode::Corners:
+        h.hover_corner = hover_.corner;
+        break;
     }
   }
   return h;
@@ -889,7 +981,9 @@ bool MainWindow::set_panel_value(const std::string& name, const std::string& tex
         for (size_t ix = 0; ix < p.choices.size(); ++ix)
           if (p.choices[ix] == text) static_cast<Fl_Choice*>(pw.widget)->value(int(ix));
         return true;
-      case ParamType::String: static_cast<Fl_Input*>(pw.widget)->value(text.c_str()); return true;
+      case ParamType::String:
+        static_cast<Fl_Input*>(pw.widget)->value(text.c_str());
+        return true;
       case ParamType::Vec3: {
         double d[3] = {0, 0, 0};
         const int n = std::sscanf(text.c_str(), "%lf;%lf;%lf", &d[0], &d[1], &d[2]);
@@ -899,7 +993,8 @@ bool MainWindow::set_panel_value(const std::string& name, const std::string& tex
         static_cast<Fl_Value_Input*>(pw.extra[1])->value(d[2]);
         return true;
       }
-      default: return false;  // elements come from the picks
+      default:
+        return false;  // elements come from the picks
     }
   }
   return false;
@@ -1040,24 +1135,32 @@ std::map<std::string, std::string> MainWindow::panel_values() const {
   for (const ParamWidget& pw : widgets_) {
     const ParamSpec& p = *pw.spec;
     switch (p.type) {
-      case ParamType::Int: out[p.name] = std::to_string(long(std::lround(static_cast<Fl_Valuator*>(pw.widget)->value()))); break;
+      case ParamType::Int:
+        out[p.name] = std::to_string(long(std::lround(static_cast<Fl_Valuator*>(pw.widget)->value())));
+        break;
       case ParamType::Double:
         std::snprintf(buf, sizeof buf, "%.12g", static_cast<Fl_Valuator*>(pw.widget)->value());
         out[p.name] = buf;
         break;
-      case ParamType::Bool: out[p.name] = static_cast<Fl_Check_Button*>(pw.widget)->value() ? "true" : "false"; break;
+      case ParamType::Bool:
+        out[p.name] = static_cast<Fl_Check_Button*>(pw.widget)->value() ? "true" : "false";
+        break;
       case ParamType::Choice: {
         auto* c = static_cast<Fl_Choice*>(pw.widget);
         if (c->value() >= 0) out[p.name] = p.choices[size_t(c->value())];
         break;
       }
-      case ParamType::String: out[p.name] = static_cast<Fl_Input*>(pw.widget)->value(); break;
+      case ParamType::String:
+        out[p.name] = static_cast<Fl_Input*>(pw.widget)->value();
+        break;
       case ParamType::Vec3:
         std::snprintf(buf, sizeof buf, "%.10g;%.10g;%.10g", static_cast<Fl_Value_Input*>(pw.widget)->value(),
-                      static_cast<Fl_Value_Input*>(pw.extra[0])->value(), static_cast<Fl_Value_Input*>(pw.extra[1])->value());
+                      static_cast<Fl_Value_Input*>(pw.extra[0])->value(),
+                      static_cast<Fl_Value_Input*>(pw.extra[1])->value());
         out[p.name] = buf;
         break;
-      default: break;
+      default:
+        break;
     }
   }
   return out;
@@ -1069,10 +1172,14 @@ bool MainWindow::picks_complete() const {
   const Selection& s = doc_.selection();
   if (tp.count == 0) return true;
   switch (tp.mode) {
-    case SelectionMode::Corners: return int(s.corners.size()) >= tp.count;
-    case SelectionMode::Faces: return int(s.faces.size()) >= tp.count;
-    case SelectionMode::Edges: return int(s.edges.size()) >= tp.count;
-    case SelectionMode::Vertices: return int(s.vertices.size()) >= tp.count;
+    case SelectionMode::Corners:
+      return int(s.corners.size()) >= tp.count;
+    case SelectionMode::Faces:
+      return int(s.faces.size()) >= tp.count;
+    case SelectionMode::Edges:
+      return int(s.edges.size()) >= tp.count;
+    case SelectionMode::Vertices:
+      return int(s.vertices.size()) >= tp.count;
   }
   return false;
 }
@@ -1124,7 +1231,8 @@ void MainWindow::update_preview() {
     if (pw.spec->type < ParamType::Face) continue;
     std::string text = "from the selection: " + std::to_string(sel.size()) + " " + selection_mode_name(sel.mode);
     labels_.push_back(std::make_unique<std::string>(text));
-    pw.widget->copy_label((pw.spec->type == ParamType::Corner ? pw.spec->face_key + "/" + pw.spec->name : pw.spec->name).c_str());
+    pw.widget->copy_label(
+        (pw.spec->type == ParamType::Corner ? pw.spec->face_key + "/" + pw.spec->name : pw.spec->name).c_str());
     pw.widget->copy_tooltip(text.c_str());
   }
   if (!picks_complete()) return;
@@ -1173,8 +1281,10 @@ void MainWindow::apply_tool() {
   if (!tool_) return;
   if (!preview_) update_preview();
   if (!preview_) {
-    if (!preview_error_.empty()) set_message(preview_error_, true);
-    else set_message(tool_->name + ": pick " + std::string(selection_mode_name(tool_picks(*tool_).mode)) + " first", true);
+    if (!preview_error_.empty())
+      set_message(preview_error_, true);
+    else
+      set_message(tool_->name + ": pick " + std::string(selection_mode_name(tool_picks(*tool_).mode)) + " first", true);
     refresh_view(false);
     return;
   }
@@ -1225,8 +1335,10 @@ void MainWindow::update_status() {
     o << "  |  Tool: " << tool_->name;
     const ToolPicks tp = tool_picks(*tool_);
     const Selection& s = doc_.selection();
-    const size_t have = tp.mode == SelectionMode::Corners ? s.corners.size() : tp.mode == SelectionMode::Faces ? s.faces.size()
-                      : tp.mode == SelectionMode::Edges ? s.edges.size() : s.vertices.size();
+    const size_t have = tp.mode == SelectionMode::Corners ? s.corners.size()
+                        : tp.mode == SelectionMode::Faces ? s.faces.size()
+                        : tp.mode == SelectionMode::Edges ? s.edges.size()
+                                                          : s.vertices.size();
     std::string kind = selection_mode_name(tp.mode);
     kind.pop_back();  // singular
     if (kind == "vertice") kind = "vertex";
@@ -1259,7 +1371,8 @@ int MainWindow::handle(int event) {
       if (trace()) std::fprintf(stderr, "cancel requested\n");
       return 1;
     }
-    if (event == FL_SHORTCUT || event == FL_KEYBOARD || event == FL_PASTE || (event >= FL_DND_ENTER && event <= FL_DND_RELEASE))
+    if (event == FL_SHORTCUT || event == FL_KEYBOARD || event == FL_PASTE ||
+        (event >= FL_DND_ENTER && event <= FL_DND_RELEASE))
       return 0;
     return Fl_Double_Window::handle(event);
   }
@@ -1270,9 +1383,11 @@ int MainWindow::handle(int event) {
       // The window takes drops anywhere (and its own FL_PASTE), not its children.
       Fl::belowmouse(this);
       return 1;
-    case FL_DND_RELEASE: return 1;
+    case FL_DND_RELEASE:
+      return 1;
     case FL_PASTE: {
-      const std::vector<std::string> paths = parse_dropped_paths(std::string(Fl::event_text(), size_t(Fl::event_length())));
+      const std::vector<std::string> paths =
+          parse_dropped_paths(std::string(Fl::event_text(), size_t(Fl::event_length())));
       if (trace()) std::fprintf(stderr, "drop %zu path(s)\n", paths.size());
       if (paths.empty()) {
         set_message("the drop held no local file", true);
@@ -1282,7 +1397,8 @@ int MainWindow::handle(int event) {
         set_message("opened " + paths.front() + " (the first of " + std::to_string(paths.size()) + " dropped files)");
       return 1;
     }
-    default: break;
+    default:
+      break;
   }
   if (event == FL_SHORTCUT && Fl::event_key() == FL_Escape) {
     if (tool_ || preview_) {
@@ -1370,8 +1486,8 @@ void MainWindow::load_preferences() {
   }
   view_->set_style(style_);
   if (trace())
-    std::fprintf(stderr, "preferences camera_preset=%d undo_limit=%zu autosave_minutes=%d shade_mode=%d\n", camera_preset_,
-                 doc_.history_limits().max_steps, autosave_minutes_, int(style_.mode));
+    std::fprintf(stderr, "preferences camera_preset=%d undo_limit=%zu autosave_minutes=%d shade_mode=%d\n",
+                 camera_preset_, doc_.history_limits().max_steps, autosave_minutes_, int(style_.mode));
 }
 
 void MainWindow::save_preferences() {
@@ -1399,7 +1515,8 @@ void MainWindow::save_preferences() {
   p.set("cull", int(style_.cull));
   p.set("moving_resolution", style_.moving_resolution);
   p.set("interactive_frames", int(view_->interactive_frames()));
-  for (int ix = 0; ix < 8; ++ix) p.set(("recent" + std::to_string(ix)).c_str(), size_t(ix) < recent_.size() ? recent_[size_t(ix)].c_str() : "");
+  for (int ix = 0; ix < 8; ++ix)
+    p.set(("recent" + std::to_string(ix)).c_str(), size_t(ix) < recent_.size() ? recent_[size_t(ix)].c_str() : "");
   p.flush();
 }
 
@@ -1422,8 +1539,8 @@ void MainWindow::offer_recovery() {
       doc_.restore_recovery(rec);
       set_message("restored the unsaved work of the previous session");
       if (trace())
-        std::fprintf(stderr, "restored V=%zu E=%zu F=%zu file=%s\n", doc_.mesh().num_vertices(), doc_.mesh().num_edges(),
-                     doc_.mesh().num_faces(), doc_.file_name().c_str());
+        std::fprintf(stderr, "restored V=%zu E=%zu F=%zu file=%s\n", doc_.mesh().num_vertices(),
+                     doc_.mesh().num_edges(), doc_.mesh().num_faces(), doc_.file_name().c_str());
       refresh_view(true);
       view_->frame_all();
     } catch (const Error& e) {
@@ -1456,8 +1573,8 @@ void MainWindow::autosave_cb(void* d) {
       w->doc_.write_recovery(w->recovery_path());
       w->autosaved_revision_ = w->doc_.revision();
       if (trace())
-        std::fprintf(stderr, "autosaved %s V=%zu E=%zu F=%zu\n", w->recovery_path().c_str(), w->doc_.mesh().num_vertices(),
-                     w->doc_.mesh().num_edges(), w->doc_.mesh().num_faces());
+        std::fprintf(stderr, "autosaved %s V=%zu E=%zu F=%zu\n", w->recovery_path().c_str(),
+                     w->doc_.mesh().num_vertices(), w->doc_.mesh().num_edges(), w->doc_.mesh().num_faces());
     } catch (const Error& e) {
       w->set_message(std::string("autosave failed: ") + e.what(), true);
     }
@@ -1480,16 +1597,20 @@ void MainWindow::action_preferences() {
   undo.step(1);
   Fl_Button face(150, 120, 90, 25, "Face colour");
   Fl_Button back(250, 120, 90, 25, "Background");
-  face.callback([](Fl_Widget*, void* d) {
-    auto* s = static_cast<RenderStyle*>(d);
-    double r = s->face_color.x, g = s->face_color.y, b = s->face_color.z;
-    if (fl_color_chooser("Face colour", r, g, b)) s->face_color = {float(r), float(g), float(b)};
-  }, &style_);
-  back.callback([](Fl_Widget*, void* d) {
-    auto* s = static_cast<RenderStyle*>(d);
-    double r = s->background.x, g = s->background.y, b = s->background.z;
-    if (fl_color_chooser("Background", r, g, b)) s->background = {float(r), float(g), float(b)};
-  }, &style_);
+  face.callback(
+      [](Fl_Widget*, void* d) {
+        auto* s = static_cast<RenderStyle*>(d);
+        double r = s->face_color.x, g = s->face_color.y, b = s->face_color.z;
+        if (fl_color_chooser("Face colour", r, g, b)) s->face_color = {float(r), float(g), float(b)};
+      },
+      &style_);
+  back.callback(
+      [](Fl_Widget*, void* d) {
+        auto* s = static_cast<RenderStyle*>(d);
+        double r = s->background.x, g = s->background.y, b = s->background.z;
+        if (fl_color_chooser("Background", r, g, b)) s->background = {float(r), float(g), float(b)};
+      },
+      &style_);
   Fl_Return_Button ok(250, 205, 90, 30, "OK");
   ok.callback([](Fl_Widget* w, void*) { w->window()->hide(); });
   dlg.end();
@@ -1522,8 +1643,9 @@ void MainWindow::action_shortcuts() {
 }
 
 void MainWindow::action_about() {
-  fl_message("TopMod: topological mesh modeling on the doubly linked face list.\n"
-             "Every mesh is a valid orientable 2-manifold; every edit goes through four core operators.");
+  fl_message(
+      "TopMod: topological mesh modeling on the doubly linked face list.\n"
+      "Every mesh is a valid orientable 2-manifold; every edit goes through four core operators.");
 }
 
 }  // namespace topmod

@@ -3,8 +3,6 @@
 // a tool-options panel generated from the active operator's parameters (live preview
 // on a copy; Apply commits one undo step; Esc cancels), a status bar with a progress bar
 // and a cancel button for long operations, preferences, autosave, drag and drop.
-#include "gui/viewport.h"
-
 #include <FL/Fl_Double_Window.H>
 
 #include <map>
@@ -14,6 +12,7 @@
 #include <vector>
 
 #include "doc/document.h"
+#include "gui/viewport.h"
 
 class Fl_Menu_Bar;
 class Fl_Box;

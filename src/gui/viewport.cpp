@@ -217,13 +217,20 @@ int Viewport::handle(int event) {
       const int dx = ex - last_x_, dy = ey - last_y_;
       if (std::abs(ex - press_x_) + std::abs(ey - press_y_) > 3) moved_ = true;
       switch (drag_) {
-        case Drag::Orbit: camera_.orbit(dx, dy); break;
-        case Drag::Pan: camera_.pan(dx, dy); break;
-        case Drag::Dolly: camera_.dolly(-dy + dx); break;
+        case Drag::Orbit:
+          camera_.orbit(dx, dy);
+          break;
+        case Drag::Pan:
+          camera_.pan(dx, dy);
+          break;
+        case Drag::Dolly:
+          camera_.dolly(-dy + dx);
+          break;
         case Drag::Vertices:
           if (moved_ && on_drag_move) on_drag_move(view_plane_offset(press_x_, press_y_, ex, ey));
           break;
-        default: break;
+        default:
+          break;
       }
       last_x_ = ex;
       last_y_ = ey;

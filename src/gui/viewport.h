@@ -1,8 +1,6 @@
 #pragma once
 // The OpenGL viewport: an Fl_Gl_Window with a 3.3+ core context, drawing through the
 // shared renderer; camera gestures, hover picking, clicks and rectangle selection.
-#include "render/gl.h"  // GL prototypes before FLTK's gl.h
-
 #include <FL/Fl_Gl_Window.H>
 
 #include <functional>
@@ -10,6 +8,7 @@
 #include "dlfl/mesh.h"
 #include "doc/selection.h"
 #include "render/camera.h"
+#include "render/gl.h"  // GL prototypes before FLTK's gl.h
 #include "render/image.h"
 #include "render/picking.h"
 #include "render/renderer.h"
@@ -83,9 +82,9 @@ class Viewport : public Fl_Gl_Window {
   bool style_dirty_ = true;
   Camera camera_;
   const Mesh* mesh_ = nullptr;
-  bool mesh_dirty_ = true;      // the mesh may differ from what the draw arrays hold
-  bool upload_pending_ = false;  // the draw arrays hold changes not yet on the GPU
-  bool bvh_rebuild_ = true;      // the hierarchy must be built from scratch
+  bool mesh_dirty_ = true;             // the mesh may differ from what the draw arrays hold
+  bool upload_pending_ = false;        // the draw arrays hold changes not yet on the GPU
+  bool bvh_rebuild_ = true;            // the hierarchy must be built from scratch
   std::vector<uint32_t> bvh_touched_;  // faces to refit before the next pick
   PickBvh bvh_;
   bool interactive_frames_ = true;

@@ -24,9 +24,11 @@ inline void check_range(const char* tool, const char* param, double value, doubl
 }
 
 inline void check_face(const char* tool, const Mesh& m, FaceId f, const char* what = "face") {
-  if (!m.is_alive(f)) throw InvalidInput(std::string(tool) + ": " + what + " " + std::to_string(f.idx) + " does not exist");
+  if (!m.is_alive(f))
+    throw InvalidInput(std::string(tool) + ": " + what + " " + std::to_string(f.idx) + " does not exist");
   if (m.is_point_sphere(f))
-    throw InvalidInput(std::string(tool) + ": " + what + " " + std::to_string(f.idx) + " is an isolated vertex, not a face");
+    throw InvalidInput(std::string(tool) + ": " + what + " " + std::to_string(f.idx) +
+                       " is an isolated vertex, not a face");
 }
 
 inline void check_corner(const char* tool, const Mesh& m, CornerId c, const char* what) {

@@ -54,7 +54,8 @@ std::pair<CornerId, CornerId> prepare_faces(Mesh& m, CornerId a0, CornerId b0, c
   }
   if (!splittable)
     throw InvalidInput(std::string(tool) + ": every edge of face " + std::to_string(rank_of(m, small)) +
-                       " is shared with face " + std::to_string(rank_of(m, other)) + ", so their degrees cannot be equalised");
+                       " is shared with face " + std::to_string(rank_of(m, other)) +
+                       ", so their degrees cannot be equalised");
   const VertexId va = m.vertex(a0), vb = m.vertex(b0);
   equalize_degrees(m, a0, b0);
   auto refind = [&](CornerId c, FaceId f, VertexId v) {
@@ -100,7 +101,8 @@ void scale_about_centroid(std::vector<Vec3>& p, double s) {
 
 // The tube: a sheet per ring, then bridges A -> ring 1 -> .. -> ring s-1 -> B with the
 // first corners matched throughout (so a_k, the ring points k and b_k line up).
-HandleResult build_tube(Mesh& m, CornerId a0, CornerId b0, const std::vector<std::vector<Vec3>>& rings, bool triangulate) {
+HandleResult build_tube(Mesh& m, CornerId a0, CornerId b0, const std::vector<std::vector<Vec3>>& rings,
+                        bool triangulate) {
   HandleResult r;
   r.joined_components = !same_component(m, m.face(a0), m.face(b0));
   CornerId from = a0;
@@ -324,7 +326,8 @@ HandleResult add_handle_closest(Mesh& m, FaceId a, FaceId b, const ClosestHandle
   const char* tool = "add-handle-closest";
   highgenus_detail::check_face(tool, m, a, "the first face");
   highgenus_detail::check_face(tool, m, b, "the second face");
-  if (a == b) throw InvalidInput(std::string(tool) + ": the two faces are the same face " + std::to_string(rank_of(m, a)));
+  if (a == b)
+    throw InvalidInput(std::string(tool) + ": the two faces are the same face " + std::to_string(rank_of(m, a)));
   check_segments(tool, p.segments);
   auto [ca, cb] = closest_corners(m, a, b);
   HandleParams hp;

@@ -111,9 +111,9 @@ HandleCurve hermite_curve(const Mesh& m, CornerId a0, CornerId b0, const Hermite
 
 // ---- 5.5 add-handle-bezier: every corresponding vertex pair follows its own curve ----
 struct BezierHandleParams {
-  int segments = 10;      // 1..100
-  double weight1 = 25.0;  // [-100, 100]
-  double weight2 = 25.0;  // [-100, 100]
+  int segments = 10;         // 1..100
+  double weight1 = 25.0;     // [-100, 100]
+  double weight2 = 25.0;     // [-100, 100]
   double bend_angle = 60.0;  // as for the Hermite handle, when the faces point away from each other
 };
 // Requires equal degrees (InvalidInput otherwise). Ring point k at t is the cubic Hermite

@@ -74,7 +74,8 @@ Mesh contract_edges(const Mesh& m, const std::vector<EdgeId>& edges) {
   for (FaceId f : m.faces()) {
     std::vector<std::pair<uint32_t, uint32_t>> cs;
     for (CornerId c : m.face_corners(f))
-      if (!dropped[c.idx]) cs.push_back({vnew[find(m.vertex(c).idx)], m.edge(c).valid() ? base + m.edge(c).idx : Mesh::kNone});
+      if (!dropped[c.idx])
+        cs.push_back({vnew[find(m.vertex(c).idx)], m.edge(c).valid() ? base + m.edge(c).idx : Mesh::kNone});
     if (!cs.empty()) w.add_face(cs, m.material(f));
   }
   w.set_material_names(m.material_names());
@@ -89,12 +90,15 @@ MengerResult menger_sponge(Mesh& m, const MengerParams& p) {
   check_range(tool, "collapse-threshold", p.collapse_threshold, 0, 10);
   if (m.empty()) throw InvalidInput("menger-sponge: the mesh is empty");
   for (FaceId f : m.faces())
-    if (m.is_point_sphere(f)) throw InvalidInput("menger-sponge: the mesh has an isolated vertex (face " + std::to_string(rank_of(m, f)) + ")");
+    if (m.is_point_sphere(f))
+      throw InvalidInput("menger-sponge: the mesh has an isolated vertex (face " + std::to_string(rank_of(m, f)) + ")");
   if (p.fractional && p.thickness >= 0.5)
-    throw InvalidInput("menger-sponge: a fractional thickness must be below 0.5 (got " + highgenus_detail::num(p.thickness) + ")");
+    throw InvalidInput("menger-sponge: a fractional thickness must be below 0.5 (got " +
+                       highgenus_detail::num(p.thickness) + ")");
   const double t = p.thickness;
   for (EdgeId e : m.edges()) {
-    if (m.is_self_loop(e)) throw InvalidInput("menger-sponge: edge " + std::to_string(rank_of(m, e)) + " is a self-loop");
+    if (m.is_self_loop(e))
+      throw InvalidInput("menger-sponge: edge " + std::to_string(rank_of(m, e)) + " is a self-loop");
     const double len = distance(m.position(m.edge_vertex(e, 0)), m.position(m.edge_vertex(e, 1)));
     if (!p.fractional && 2 * t >= len)
       throw InvalidInput("menger-sponge: thickness " + highgenus_detail::num(t) + " is at least half of edge " +
@@ -175,7 +179,8 @@ MengerResult menger_sponge(Mesh& m, const MengerParams& p) {
   }
   // 4. Contract the edges step 3 made that came out too short (where the inner faces of
   //    neighbouring old faces meet, at or near one point).
-  const double thr = (p.collapse_threshold <= 0.001 ? 0.01 : p.collapse_threshold * t) * (p.fractional ? mesh_edge : 1.0);
+  const double thr =
+      (p.collapse_threshold <= 0.001 ? 0.01 : p.collapse_threshold * t) * (p.fractional ? mesh_edge : 1.0);
   std::vector<EdgeId> shorts;
   for (EdgeId e : closing) {
     if (!e.valid() || !m.is_alive(e)) continue;

@@ -19,7 +19,7 @@ namespace topmod {
 struct MengerParams {
   double thickness = 0.67;          // t, [0.01, 1]
   double collapse_threshold = 0.0;  // k, [0, 10]: edges shorter than k t collapse (0.01 when k <= 0.001)
-  bool fractional = false;          // t is a fraction of each edge (inset and split) and of the face's mean edge (depth)
+  bool fractional = false;  // t is a fraction of each edge (inset and split) and of the face's mean edge (depth)
 };
 struct MengerResult {
   size_t tunnels = 0;

@@ -28,8 +28,7 @@ constexpr double kNormalTolerance = 1e-5;  // "normals within 1e-5" (5.11)
 
 // Checks the selection and returns every face's normal.
 std::vector<Vec3> check_selection(const Mesh& m, const std::vector<FaceId>& faces) {
-  if (faces.size() < 3)
-    refuse("select at least 3 faces (got " + std::to_string(faces.size()) + ")");
+  if (faces.size() < 3) refuse("select at least 3 faces (got " + std::to_string(faces.size()) + ")");
   std::set<uint32_t> seen;
   std::vector<Vec3> normals;
   for (FaceId f : faces) {
@@ -79,8 +78,8 @@ std::vector<Vec3> drop_duplicates(const std::vector<Vec3>& pts) {
 }
 
 struct HullPoints {
-  std::vector<Vec3> points;            // after duplicates were dropped and the scaling
-  std::vector<Vec3> face_centres;      // per selected face: the mean of its moved, scaled points
+  std::vector<Vec3> points;        // after duplicates were dropped and the scaling
+  std::vector<Vec3> face_centres;  // per selected face: the mean of its moved, scaled points
 };
 
 HullPoints hull_points(const Mesh& m, const std::vector<FaceId>& faces, const std::vector<Vec3>& normals,
@@ -110,7 +109,8 @@ HullPoints hull_points(const Mesh& m, const std::vector<FaceId>& faces, const st
 
 // The hull as polygons: triangles with the coplanar ones merged (edges between faces whose
 // normals differ by less than 1e-5 deleted), turned inside out when `reverse`.
-Mesh hull_polygons(const std::vector<Vec3>& pts, bool& reverse_out, const Vec3& first_centroid, const Vec3& first_normal) {
+Mesh hull_polygons(const std::vector<Vec3>& pts, bool& reverse_out, const Vec3& first_centroid,
+                   const Vec3& first_normal) {
   std::vector<std::array<uint32_t, 3>> tris;
   try {
     tris = convex_hull_triangles(pts);
@@ -277,7 +277,8 @@ MultiFaceHandleResult convex_hull_method(Mesh& m, const std::vector<FaceId>& fac
       r.unpaired.push_back(faces[i]);
   }
   if (r.unpaired.size() == faces.size())
-    refuse("no hull face lies opposite any selected face (the faces' planes do not bound the hull of their moved points)");
+    refuse(
+        "no hull face lies opposite any selected face (the faces' planes do not bound the hull of their moved points)");
   return transaction(m, [&] {
     const std::vector<FaceId> fmap = add_by_core_operators(m, hull);
     for (size_t j = 0; j < hull_faces.size(); ++j)
@@ -330,7 +331,8 @@ MultiFaceHandleResult closest_edge_method(Mesh& m, const std::vector<FaceId>& fa
         }
     }
   if (pairs.empty()) refuse("no two edges of different selected faces span a near-planar quad that could join them");
-  std::stable_sort(pairs.begin(), pairs.end(), [](const EdgePair& x, const EdgePair& y) { return x.distance < y.distance; });
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [](const EdgePair& x, const EdgePair& y) { return x.distance < y.distance; });
   return transaction(m, [&] {
     MultiFaceHandleResult r;
     // A side's corner keeps starting its side while edges are inserted elsewhere, so the
@@ -392,7 +394,8 @@ double max_offset(const Mesh& m, const std::vector<FaceId>& faces, size_t i, dou
   return best < 1e300 ? best : fallback;
 }
 
-std::vector<Vec3> multi_face_hull_points(const Mesh& m, const std::vector<FaceId>& faces, const MultiFaceHandleParams& p) {
+std::vector<Vec3> multi_face_hull_points(const Mesh& m, const std::vector<FaceId>& faces,
+                                         const MultiFaceHandleParams& p) {
   check_params(p);
   const std::vector<Vec3> normals = check_selection(m, faces);
   return hull_points(m, faces, normals, p).points;

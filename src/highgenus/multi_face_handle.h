@@ -34,11 +34,11 @@ struct MultiFaceHandleParams {
 };
 
 struct MultiFaceHandleResult {
-  std::vector<FaceId> faces;          // the new tube quads (convex-hull) or connecting quads (closest-edge)
-  std::vector<FaceId> hull_faces;     // convex-hull: the hull faces no selected face was bridged to
-  std::vector<FaceId> unpaired;       // convex-hull: selected faces with no hull face opposite them (left as they were)
-  std::vector<EdgeId> edges;          // closest-edge: the new edges that remain
-  size_t connections = 0;             // bridges (convex-hull) or connected edge pairs (closest-edge)
+  std::vector<FaceId> faces;       // the new tube quads (convex-hull) or connecting quads (closest-edge)
+  std::vector<FaceId> hull_faces;  // convex-hull: the hull faces no selected face was bridged to
+  std::vector<FaceId> unpaired;    // convex-hull: selected faces with no hull face opposite them (left as they were)
+  std::vector<EdgeId> edges;       // closest-edge: the new edges that remain
+  size_t connections = 0;          // bridges (convex-hull) or connected edge pairs (closest-edge)
 };
 
 // `faces`: at least 3 distinct faces of m. Throws InvalidInput, leaving m unchanged, for fewer

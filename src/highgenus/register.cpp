@@ -119,18 +119,19 @@ void register_highgenus_operators(Registry& reg) {
   const ParamSpec segments = int_param("segments", "bands of the handle", "10", 1, 100);
   const ParamSpec pinch = double_param("pinch", "scale of the ring at the pinch centre", "1", -1, 10);
   const ParamSpec weight1 = double_param("weight1", "tangent length at the first face", "25", -100, 100);
-  reg.add(spec("add-handle", "A straight handle between two faces; the picked corners fix the correspondence",
-               joined(handle_corners(),
-                      {segments, pinch, double_param("pinch-center", "where along the handle the pinch is", "0.5", 0.1, 1),
-                       double_param("pinch-width", "exponent of the pinch profile", "1", 0.001, 10)}),
-               [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-                 HandleParams p;
-                 p.segments = int(v.get_int("segments"));
-                 p.pinch = v.get_double("pinch");
-                 p.pinch_center = v.get_double("pinch-center");
-                 p.pinch_width = v.get_double("pinch-width");
-                 return handle_result(m, add_handle(m, v.get_corner("c1").corner, v.get_corner("c2").corner, p));
-               }));
+  reg.add(
+      spec("add-handle", "A straight handle between two faces; the picked corners fix the correspondence",
+           joined(handle_corners(),
+                  {segments, pinch, double_param("pinch-center", "where along the handle the pinch is", "0.5", 0.1, 1),
+                   double_param("pinch-width", "exponent of the pinch profile", "1", 0.001, 10)}),
+           [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+             HandleParams p;
+             p.segments = int(v.get_int("segments"));
+             p.pinch = v.get_double("pinch");
+             p.pinch_center = v.get_double("pinch-center");
+             p.pinch_width = v.get_double("pinch-width");
+             return handle_result(m, add_handle(m, v.get_corner("c1").corner, v.get_corner("c2").corner, p));
+           }));
   reg.add(spec("add-handle-closest", "A straight handle between two faces, matched at their closest corners",
                {param("f1", ParamType::Face, "the first face", "", true),
                 param("f2", ParamType::Face, "the second face", "", true), segments},
@@ -139,51 +140,52 @@ void register_highgenus_operators(Registry& reg) {
                  p.segments = int(v.get_int("segments"));
                  return handle_result(m, add_handle_closest(m, v.get_face("f1"), v.get_face("f2"), p));
                }));
+  reg.add(spec(
+      "add-handle-hermite", "A curved handle along a Hermite curve, the faces' shapes interpolated",
+      joined(
+          joined(handle_corners(),
+                 {segments, weight1,
+                  double_param("weight2", "tangent length at the second face (when not symmetric)", "25", -100, 100),
+                  bool_param("symmetric", "use weight1 at both ends", "true"),
+                  int_param("extra-twists", "full turns of the correspondence", "0", 0, 100), pinch,
+                  double_param("pinch-center", "where along the handle the pinch is", "0.5", 0.001, 0.999),
+                  double_param("bubble", "exponent of the pinch profile", "1", 0.001, 10),
+                  bool_param("triangulate", "triangulate the bands", "false"),
+                  double_param("normal-twist", "turns the end directions toward or away from each other", "0", -1, 1),
+                  double_param("bend-angle", "faces pointing away from each other: angle the ends bend by (degrees)",
+                               "60", 0.001, 89.999),
+                  param("bend-direction", ParamType::Vec3,
+                        "faces pointing away from each other: direction to bend toward")}),
+          scherk_params()),
+      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        HermiteHandleParams p;
+        p.segments = int(v.get_int("segments"));
+        p.weight1 = v.get_double("weight1");
+        p.weight2 = v.get_double("weight2");
+        p.symmetric = v.get_bool("symmetric");
+        p.extra_twists = int(v.get_int("extra-twists"));
+        p.pinch = v.get_double("pinch");
+        p.pinch_center = v.get_double("pinch-center");
+        p.bubble = v.get_double("bubble");
+        p.triangulate = v.get_bool("triangulate");
+        p.normal_twist = v.get_double("normal-twist");
+        p.bend_angle = v.get_double("bend-angle");
+        if (v.given("bend-direction")) p.bend_direction = v.get_vec3("bend-direction");
+        p.scherk_collins = v.get_bool("scherk-collins");
+        p.scherk = scherk_values(v);
+        return handle_result(m, add_handle_hermite(m, v.get_corner("c1").corner, v.get_corner("c2").corner, p));
+      }));
   reg.add(
-      spec("add-handle-hermite", "A curved handle along a Hermite curve, the faces' shapes interpolated",
-           joined(joined(handle_corners(),
-                         {segments, weight1,
-                          double_param("weight2", "tangent length at the second face (when not symmetric)", "25", -100, 100),
-                          bool_param("symmetric", "use weight1 at both ends", "true"),
-                          int_param("extra-twists", "full turns of the correspondence", "0", 0, 100), pinch,
-                          double_param("pinch-center", "where along the handle the pinch is", "0.5", 0.001, 0.999),
-                          double_param("bubble", "exponent of the pinch profile", "1", 0.001, 10),
-                          bool_param("triangulate", "triangulate the bands", "false"),
-                          double_param("normal-twist", "turns the end directions toward or away from each other", "0", -1, 1),
-                          double_param("bend-angle", "faces pointing away from each other: angle the ends bend by (degrees)",
-                              "60", 0.001, 89.999),
-                          param("bend-direction", ParamType::Vec3,
-                                "faces pointing away from each other: direction to bend toward")}),
-                  scherk_params()),
+      spec("add-handle-bezier", "A curved handle where every vertex pair follows its own cubic curve (equal degrees)",
+           joined(handle_corners(),
+                  {segments, weight1, double_param("weight2", "tangent length at the second face", "25", -100, 100)}),
            [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-             HermiteHandleParams p;
+             BezierHandleParams p;
              p.segments = int(v.get_int("segments"));
              p.weight1 = v.get_double("weight1");
              p.weight2 = v.get_double("weight2");
-             p.symmetric = v.get_bool("symmetric");
-             p.extra_twists = int(v.get_int("extra-twists"));
-             p.pinch = v.get_double("pinch");
-             p.pinch_center = v.get_double("pinch-center");
-             p.bubble = v.get_double("bubble");
-             p.triangulate = v.get_bool("triangulate");
-             p.normal_twist = v.get_double("normal-twist");
-             p.bend_angle = v.get_double("bend-angle");
-             if (v.given("bend-direction")) p.bend_direction = v.get_vec3("bend-direction");
-             p.scherk_collins = v.get_bool("scherk-collins");
-             p.scherk = scherk_values(v);
-             return handle_result(m, add_handle_hermite(m, v.get_corner("c1").corner, v.get_corner("c2").corner, p));
+             return handle_result(m, add_handle_bezier(m, v.get_corner("c1").corner, v.get_corner("c2").corner, p));
            }));
-  reg.add(spec("add-handle-bezier",
-               "A curved handle where every vertex pair follows its own cubic curve (equal degrees)",
-               joined(handle_corners(),
-                      {segments, weight1, double_param("weight2", "tangent length at the second face", "25", -100, 100)}),
-               [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-                 BezierHandleParams p;
-                 p.segments = int(v.get_int("segments"));
-                 p.weight1 = v.get_double("weight1");
-                 p.weight2 = v.get_double("weight2");
-                 return handle_result(m, add_handle_bezier(m, v.get_corner("c1").corner, v.get_corner("c2").corner, p));
-               }));
 
   // The two rinds differ in their amount parameter (and which operator it feeds).
   auto rind_spec = [&](std::string name, std::string desc, ParamSpec amount, bool scaling) {
@@ -216,12 +218,14 @@ void register_highgenus_operators(Registry& reg) {
                  }));
   };
   rind_spec("rind-scaling", "An inner (or outer) scaled copy as a rind, punched through at the given faces",
-            double_param("scale", "scale of the copy (< 0: the original grows by -1/s); 0 does nothing", "0.9", -1, 1), true);
+            double_param("scale", "scale of the copy (< 0: the original grows by -1/s); 0 does nothing", "0.9", -1, 1),
+            true);
   rind_spec("rind-thickness",
             "A rind of uniform thickness along the vertex normals, punched through at the given faces",
             double_param("thickness", "thickness (> 0 inside, < 0 outside); 0 does nothing", "0.5", -1, 1), false);
 
-  const ParamSpec split_valence2 = bool_param("split-valence2", "split valence-2 vertices of the face-copy mesh", "true");
+  const ParamSpec split_valence2 =
+      bool_param("split-valence2", "split valence-2 vertices of the face-copy mesh", "true");
   reg.add(spec("wireframe", "Every edge a beam, every face an opening",
                {double_param("thickness", "beam width and depth", "0.25", 0, 1), split_valence2},
                [](Mesh& m, const ParamValues& v, const OperatorContext&) {
@@ -229,17 +233,19 @@ void register_highgenus_operators(Registry& reg) {
                  return genus_message(m, "wireframe");
                }));
   reg.add(spec("wireframe2", "Wireframe with beam depth and width set apart",
-               {double_param("thickness", "beam depth", "0.25", 0, 1), double_param("width", "beam width", "0.25", 0, 1), split_valence2},
+               {double_param("thickness", "beam depth", "0.25", 0, 1),
+                double_param("width", "beam width", "0.25", 0, 1), split_valence2},
                [](Mesh& m, const ParamValues& v, const OperatorContext&) {
                  wireframe2(m, {v.get_double("thickness"), v.get_double("width"), v.get_bool("split-valence2")});
                  return genus_message(m, "wireframe2");
                }));
-  reg.add(spec("columns", "Round struts along the edges joined at the vertices",
-               {double_param("thickness", "strut radius", "0.25", 0, 1), int_param("segments", "sides of a strut", "4", 3, 100)},
-               [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-                 columns(m, {v.get_double("thickness"), int(v.get_int("segments"))});
-                 return genus_message(m, "columns");
-               }));
+  reg.add(spec(
+      "columns", "Round struts along the edges joined at the vertices",
+      {double_param("thickness", "strut radius", "0.25", 0, 1), int_param("segments", "sides of a strut", "4", 3, 100)},
+      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        columns(m, {v.get_double("thickness"), int(v.get_int("segments"))});
+        return genus_message(m, "columns");
+      }));
   reg.add(spec("sierpinski", "Sierpinski construction: every vertex a corner pyramid touching its neighbours",
                {int_param("levels", "levels to apply", "1", 1, 6)},
                [](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
@@ -271,7 +277,8 @@ void register_highgenus_operators(Registry& reg) {
       {param("faces", ParamType::Faces, "the faces to join (at least 3)", "", true), method,
        double_param("scale", "convex-hull: scale of the hull points about their mean", "1", 0, 5),
        double_param("extrude-distance", "convex-hull: how far each face's points move along its normal", "0.5", -2, 2),
-       bool_param("use-max-offsets", "convex-hull: move each face as far as it can go without crossing the others", "false")},
+       bool_param("use-max-offsets", "convex-hull: move each face as far as it can go without crossing the others",
+                  "false")},
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
         MultiFaceHandleParams p;
         p.method = v.get_string("method") == "closest-edge" ? MultiFaceHandleMethod::ClosestEdge

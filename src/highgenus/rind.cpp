@@ -118,7 +118,8 @@ void check_punch_list(const char* tool, const Mesh& m, const std::vector<FaceId>
       throw InvalidInput(std::string(tool) + ": face " + std::to_string(rank_of(m, f)) + " is listed twice");
   }
   for (FaceId f : m.faces())
-    if (m.is_point_sphere(f)) throw InvalidInput(std::string(tool) + ": the mesh has an isolated vertex; a rind needs a closed surface");
+    if (m.is_point_sphere(f))
+      throw InvalidInput(std::string(tool) + ": the mesh has an isolated vertex; a rind needs a closed surface");
 }
 
 template <class Move>

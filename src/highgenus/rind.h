@@ -22,9 +22,9 @@ namespace topmod {
 // The mesh followed by a copy of it with every face reversed, built afresh (compact).
 struct ShellResult {
   Mesh mesh;
-  std::vector<FaceId> face_of;    // per face slot of the input: its face in the shell (invalid for a dead slot)
-  std::vector<VertexId> vertex_of;  // per vertex slot of the input: its vertex in the shell
-  std::vector<FaceId> copy_face;  // per face of the shell's original half (by index): its reversed copy
+  std::vector<FaceId> face_of;        // per face slot of the input: its face in the shell (invalid for a dead slot)
+  std::vector<VertexId> vertex_of;    // per vertex slot of the input: its vertex in the shell
+  std::vector<FaceId> copy_face;      // per face of the shell's original half (by index): its reversed copy
   std::vector<VertexId> copy_vertex;  // per vertex of the original half (by index): its copy
   size_t original_faces = 0, original_vertices = 0;
 };
@@ -43,7 +43,7 @@ struct TunnelResult {
 TunnelResult punch_tunnel(Mesh& m, FaceId orig, FaceId copy, bool cleanup);
 
 struct RindScalingParams {
-  double scale = 0.9;   // [-1, 1]; 0: nothing happens. > 0: the copy shrinks; < 0: the original grows by -1/s
+  double scale = 0.9;  // [-1, 1]; 0: nothing happens. > 0: the copy shrinks; < 0: the original grows by -1/s
   bool cleanup = true;
 };
 struct RindThicknessParams {

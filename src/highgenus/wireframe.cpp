@@ -19,10 +19,12 @@ namespace {
 void check_closed_polygons(const char* tool, const Mesh& m) {
   if (m.empty()) throw InvalidInput(std::string(tool) + ": the mesh is empty");
   for (FaceId f : m.faces()) {
-    if (m.is_point_sphere(f)) throw InvalidInput(std::string(tool) + ": the mesh has an isolated vertex (face " + std::to_string(rank_of(m, f)) + ")");
+    if (m.is_point_sphere(f))
+      throw InvalidInput(std::string(tool) + ": the mesh has an isolated vertex (face " +
+                         std::to_string(rank_of(m, f)) + ")");
     if (m.degree(f) < 3)
-      throw InvalidInput(std::string(tool) + ": face " + std::to_string(rank_of(m, f)) + " has " + std::to_string(m.degree(f)) +
-                         " corners; this tool needs faces of at least 3");
+      throw InvalidInput(std::string(tool) + ": face " + std::to_string(rank_of(m, f)) + " has " +
+                         std::to_string(m.degree(f)) + " corners; this tool needs faces of at least 3");
   }
 }
 
@@ -50,7 +52,7 @@ FaceCopyResult modified_corner_cutting_tagged(const Mesh& m, double width) {
   for (CornerId c : m.corners()) q[c.idx] = w.add_vertex(inset_point(m, c, width));
   const uint32_t cap = uint32_t(m.corner_capacity());
   const uint32_t base = w.new_edges(2 * cap);
-  auto fe = [&](CornerId c) { return base + c.idx; };         // face face side q(c) -> q(next c)
+  auto fe = [&](CornerId c) { return base + c.idx; };          // face face side q(c) -> q(next c)
   auto conn = [&](CornerId c) { return base + cap + c.idx; };  // vertex face side q(c) -> q(next around c)
   FaceCopyResult r;
   for (FaceId f : m.faces()) {
@@ -60,7 +62,10 @@ FaceCopyResult modified_corner_cutting_tagged(const Mesh& m, double width) {
   }
   for (EdgeId e : m.edges()) {
     const CornerId c = m.side(e, 0), mm = m.side(e, 1);
-    w.add_face({{q[m.next(c).idx], fe(c)}, {q[c.idx], conn(m.next(mm))}, {q[m.next(mm).idx], fe(mm)}, {q[mm.idx], conn(m.next(c))}},
+    w.add_face({{q[m.next(c).idx], fe(c)},
+                {q[c.idx], conn(m.next(mm))},
+                {q[m.next(mm).idx], fe(mm)},
+                {q[mm.idx], conn(m.next(c))}},
                m.material(m.face(c)));
   }
   for (VertexId v : m.vertices()) {
@@ -268,9 +273,11 @@ ColumnsResult columns(Mesh& m, const ColumnsParams& p) {
   if (p.thickness <= 0) throw InvalidInput("columns: thickness must be greater than 0 (range (0, 1])");
   if (m.empty()) throw InvalidInput("columns: the mesh is empty");
   for (FaceId f : m.faces())
-    if (m.is_point_sphere(f)) throw InvalidInput("columns: the mesh has an isolated vertex (face " + std::to_string(rank_of(m, f)) + ")");
+    if (m.is_point_sphere(f))
+      throw InvalidInput("columns: the mesh has an isolated vertex (face " + std::to_string(rank_of(m, f)) + ")");
   for (EdgeId e : m.edges()) {
-    if (m.is_self_loop(e)) throw InvalidInput("columns: edge " + std::to_string(rank_of(m, e)) + " is a self-loop; a strut needs two ends");
+    if (m.is_self_loop(e))
+      throw InvalidInput("columns: edge " + std::to_string(rank_of(m, e)) + " is a self-loop; a strut needs two ends");
     if (distance(m.position(m.edge_vertex(e, 0)), m.position(m.edge_vertex(e, 1))) <= 0)
       throw InvalidInput("columns: edge " + std::to_string(rank_of(m, e)) + " has zero length");
   }
@@ -288,7 +295,8 @@ ColumnsResult columns(Mesh& m, const ColumnsParams& p) {
       for (size_t j = i + 1; j < d; ++j) {
         const double cphi = std::clamp(dot(dir(cs[i]), dir(cs[j])), -1.0, 1.0), phi = std::acos(cphi);
         if (phi < 1e-6)
-          throw InvalidInput("columns: two edges at vertex " + std::to_string(rank_of(m, v)) + " run in the same direction");
+          throw InvalidInput("columns: two edges at vertex " + std::to_string(rank_of(m, v)) +
+                             " run in the same direction");
         L = std::max(L, r / std::tan(phi / 2) + std::fabs(cphi) * r + 0.001 * r);
       }
     L += 1e-4;

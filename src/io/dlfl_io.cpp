@@ -58,7 +58,9 @@ uint32_t read_index(Scanner& s, size_t bound, const char* what, const char* plur
   int64_t v = 0;
   if (s.at_end() || !s.integer(v) || !s.at_boundary()) {
     s.p = at;
-    fail(name, line, std::string("expected a ") + what + " number, found " + (s.at_end() ? "the end of the line" : quote(s.token_here())));
+    fail(name, line,
+         std::string("expected a ") + what + " number, found " +
+             (s.at_end() ? "the end of the line" : quote(s.token_here())));
   }
   if (v < 0 || uint64_t(v) >= bound)
     fail(name, line,
@@ -79,7 +81,8 @@ void read_numbers(Scanner& s, double* out, int n, const char* what, const std::s
     }
     if (!std::isfinite(out[i])) {
       s.p = at;
-      fail(name, line, std::string(what) + ": " + quote(s.token_here(']')) + " is not a finite number (NaN or infinity)");
+      fail(name, line,
+           std::string(what) + ": " + quote(s.token_here(']')) + " is not a finite number (NaN or infinity)");
     }
   }
 }
@@ -91,7 +94,8 @@ bool read_bracket(Scanner& s, double* out, int n, const char* what, const std::s
   ++s.p;
   read_numbers(s, out, n, what, name, line);
   s.skip_blanks();
-  if (s.at_end() || *s.p != ']') fail(name, line, std::string(what) + ": expected ']' after " + std::to_string(n) + " numbers");
+  if (s.at_end() || *s.p != ']')
+    fail(name, line, std::string(what) + ": expected ']' after " + std::to_string(n) + " numbers");
   ++s.p;
   return true;
 }
@@ -145,7 +149,8 @@ ReadResult read_dlfl_text(std::string_view text0, const std::string& name) {
     const std::string_view kw = s.word();
     auto unexpected = [&](const char* expected) {
       fail(name, ln,
-           "unexpected " + quote(kw) + " in the " + section_name(section) + " section (expected " + expected + " or '#')");
+           "unexpected " + quote(kw) + " in the " + section_name(section) + " section (expected " + expected +
+               " or '#')");
     };
     switch (section) {
       case kHeader:
@@ -164,7 +169,8 @@ ReadResult read_dlfl_text(std::string_view text0, const std::string& name) {
         if (kw != "fv") unexpected("'fv VERTEX [nx ny nz] [u v]'");
         fv_vertex.push_back(read_index(s, positions.size(), "vertex", "vertices", name, ln));
         double n[3] = {0, 0, 0}, t[2] = {0, 0};
-        if (read_bracket(s, n, 3, "corner normal", name, ln)) read_bracket(s, t, 2, "corner texture coordinate", name, ln);
+        if (read_bracket(s, n, 3, "corner normal", name, ln))
+          read_bracket(s, t, 2, "corner texture coordinate", name, ln);
         s.skip_blanks();
         if (!s.at_end()) fail(name, ln, "unexpected " + quote(s.token_here()) + " after the corner's data");
         fv_normal.push_back({n[0], n[1], n[2]});
@@ -208,9 +214,12 @@ ReadResult read_dlfl_text(std::string_view text0, const std::string& name) {
             s.skip_blanks();
             if (s.at_end()) break;
             const std::string_view a = s.word();
-            if (a == "normals") attributes |= 1;
-            else if (a == "texcoords") attributes |= 2;
-            else if (a != "none") fail(name, ln, "unknown attribute " + quote(a) + " (known: normals, texcoords, none)");
+            if (a == "normals")
+              attributes |= 1;
+            else if (a == "texcoords")
+              attributes |= 2;
+            else if (a != "none")
+              fail(name, ln, "unknown attribute " + quote(a) + " (known: normals, texcoords, none)");
           }
         } else if (kw == "material") {
           table.emplace_back(s.rest_trimmed());
@@ -225,8 +234,8 @@ ReadResult read_dlfl_text(std::string_view text0, const std::string& name) {
             }
             if (f < 0 || uint64_t(f) >= face_line.size())
               fail(name, ln,
-                   "boundary face " + std::to_string(f) + " is out of range: there are " + std::to_string(face_line.size()) +
-                       " faces (numbered from 0)");
+                   "boundary face " + std::to_string(f) + " is out of range: there are " +
+                       std::to_string(face_line.size()) + " faces (numbered from 0)");
             boundary.push_back(uint32_t(f));
             s.skip_blanks();
           }
@@ -242,8 +251,8 @@ ReadResult read_dlfl_text(std::string_view text0, const std::string& name) {
              " section: a .dlfl file holds vertices, corners, edges and faces, separated by '#' lines");
   if (face_line.empty()) fail(name, 0, "the file holds no faces: there is no mesh to read");
   if (unknown_extension)
-    r.warnings.push_back(located(name, 0, "ignored " + std::to_string(unknown_extension) +
-                                              " unknown statements after the last '#'"));
+    r.warnings.push_back(
+        located(name, 0, "ignored " + std::to_string(unknown_extension) + " unknown statements after the last '#'"));
 
   // Corners are renumbered in face order, so each face owns consecutive corners.
   const size_t nc = fv_vertex.size(), nf = face_line.size();
@@ -253,8 +262,8 @@ ReadResult read_dlfl_text(std::string_view text0, const std::string& name) {
       const uint32_t c = face_corners[k];
       if (corner_face[c] != kNone)
         fail(name, face_line[f],
-             "corner " + std::to_string(c) + " is already in the face at line " + std::to_string(face_line[corner_face[c]]) +
-                 ": every corner belongs to exactly one face");
+             "corner " + std::to_string(c) + " is already in the face at line " +
+                 std::to_string(face_line[corner_face[c]]) + ": every corner belongs to exactly one face");
       corner_face[c] = f;
       new_of[c] = k;
     }
@@ -271,7 +280,8 @@ ReadResult read_dlfl_text(std::string_view text0, const std::string& name) {
   for (size_t i = 0; i < edges.size(); ++i) {
     const auto [a, b] = edges[i];
     const uint64_t ln = edge_line[i];
-    if (a == b) fail(name, ln, "edge " + std::to_string(a) + " " + std::to_string(b) + ": an edge needs two different corners");
+    if (a == b)
+      fail(name, ln, "edge " + std::to_string(a) + " " + std::to_string(b) + ": an edge needs two different corners");
     for (uint32_t c : {a, b})
       if (in.corner_mate[new_of[c]] != kNone)
         fail(name, ln,
@@ -281,9 +291,9 @@ ReadResult read_dlfl_text(std::string_view text0, const std::string& name) {
     if (fv_vertex[a] != fv_vertex[next_of(b)] || fv_vertex[b] != fv_vertex[next_of(a)])
       fail(name, ln,
            "edge " + std::to_string(a) + " " + std::to_string(b) + ": its sides do not run opposite ways (corner " +
-               std::to_string(a) + " runs " + std::to_string(fv_vertex[a]) + "->" + std::to_string(fv_vertex[next_of(a)]) +
-               ", corner " + std::to_string(b) + " runs " + std::to_string(fv_vertex[b]) + "->" +
-               std::to_string(fv_vertex[next_of(b)]) + ")");
+               std::to_string(a) + " runs " + std::to_string(fv_vertex[a]) + "->" +
+               std::to_string(fv_vertex[next_of(a)]) + ", corner " + std::to_string(b) + " runs " +
+               std::to_string(fv_vertex[b]) + "->" + std::to_string(fv_vertex[next_of(b)]) + ")");
     in.corner_mate[new_of[a]] = new_of[b];
     in.corner_mate[new_of[b]] = new_of[a];
     mate_line[new_of[a]] = mate_line[new_of[b]] = ln;

@@ -149,9 +149,9 @@ std::string write_gltf_bytes(const Mesh& mesh, const WriteOptions& options, bool
       const Vec2 t = tex ? mesh.texcoord(c) : Vec2();
       // glTF's texture origin is the top left: v is flipped.
       const float tf[2] = {float(t.u), float(1.0 - t.v)};
-      VertexKey key{v.idx, {std::bit_cast<uint32_t>(nf[0]), std::bit_cast<uint32_t>(nf[1]),
-                            std::bit_cast<uint32_t>(nf[2]), std::bit_cast<uint32_t>(tf[0]),
-                            std::bit_cast<uint32_t>(tf[1])}};
+      VertexKey key{v.idx,
+                    {std::bit_cast<uint32_t>(nf[0]), std::bit_cast<uint32_t>(nf[1]), std::bit_cast<uint32_t>(nf[2]),
+                     std::bit_cast<uint32_t>(tf[0]), std::bit_cast<uint32_t>(tf[1])}};
       if (!tex) key.bits[3] = key.bits[4] = 0;
       auto [it, fresh] = ids.emplace(key, uint32_t(positions.size() / 3));
       if (fresh) {
@@ -165,7 +165,8 @@ std::string write_gltf_bytes(const Mesh& mesh, const WriteOptions& options, bool
     std::vector<uint32_t>& idx = indices_by_material[mesh.material(f)];
     for (size_t i = 1; i + 1 < face_ids.size(); ++i) idx.insert(idx.end(), {face_ids[0], face_ids[i], face_ids[i + 1]});
   }
-  if (positions.empty()) throw IoError(std::string(format) + ": the mesh has no face of three or more corners to write");
+  if (positions.empty())
+    throw IoError(std::string(format) + ": the mesh has no face of three or more corners to write");
 
   tinygltf::Model model;
   model.asset.version = "2.0";
@@ -186,7 +187,8 @@ std::string write_gltf_bytes(const Mesh& mesh, const WriteOptions& options, bool
       tinygltf::Image image;
       std::filesystem::path p(options.texture_image);
       if (binary) {
-        const std::string file = p.is_absolute() || base_dir.empty() ? p.string() : (std::filesystem::path(base_dir) / p).string();
+        const std::string file =
+            p.is_absolute() || base_dir.empty() ? p.string() : (std::filesystem::path(base_dir) / p).string();
         const std::string bytes = read_file(file);
         image.mimeType = image_mime_type(bytes, file);
         image.bufferView = add_view(model, bytes.data(), bytes.size(), 0);
@@ -281,10 +283,22 @@ Mat4 node_matrix(const tinygltf::Node& n) {
   }
   if (n.rotation.size() == 4) {
     const double x = n.rotation[0], y = n.rotation[1], z = n.rotation[2], w = n.rotation[3];
-    r = {1 - 2 * (y * y + z * z), 2 * (x * y + z * w),     2 * (x * z - y * w),     0,
-         2 * (x * y - z * w),     1 - 2 * (x * x + z * z), 2 * (y * z + x * w),     0,
-         2 * (x * z + y * w),     2 * (y * z - x * w),     1 - 2 * (x * x + y * y), 0,
-         0,                       0,                       0,                       1};
+    r = {1 - 2 * (y * y + z * z),
+         2 * (x * y + z * w),
+         2 * (x * z - y * w),
+         0,
+         2 * (x * y - z * w),
+         1 - 2 * (x * x + z * z),
+         2 * (y * z + x * w),
+         0,
+         2 * (x * z + y * w),
+         2 * (y * z - x * w),
+         1 - 2 * (x * x + y * y),
+         0,
+         0,
+         0,
+         0,
+         1};
   }
   if (n.scale.size() == 3) {
     s[0] = n.scale[0];
@@ -330,7 +344,8 @@ class GltfReader {
     const size_t elem = size_t(dim) * size_t(csize);
     const size_t stride = v.byteStride ? v.byteStride : elem;
     const size_t start = v.byteOffset + a.byteOffset;
-    if (a.count > 0 && (v.byteOffset + v.byteLength > buf.size() || a.byteOffset + stride * (a.count - 1) + elem > v.byteLength))
+    if (a.count > 0 &&
+        (v.byteOffset + v.byteLength > buf.size() || a.byteOffset + stride * (a.count - 1) + elem > v.byteLength))
       fail(name_, 0, label + " reaches past the end of its buffer");
     for (size_t i = 0; i < a.count; ++i) {
       const unsigned char* p = buf.data() + start + i * stride;
@@ -387,7 +402,9 @@ ReadResult read_gltf_bytes(std::string_view bytes, const std::string& name, cons
                       : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), unsigned(bytes.size()), base_dir);
   if (!ok) {
     std::string first = err.substr(0, err.find('\n'));
-    fail(name, 0, std::string("not a readable glTF ") + (glb ? "binary " : "") + "file: " + (first.empty() ? "unknown error" : first));
+    fail(name, 0,
+         std::string("not a readable glTF ") + (glb ? "binary " : "") +
+             "file: " + (first.empty() ? "unknown error" : first));
   }
 
   PolygonSource src;
@@ -397,7 +414,7 @@ ReadResult read_gltf_bytes(std::string_view bytes, const std::string& name, cons
   materials = {"default"};
   std::map<int, uint32_t> material_of;  // glTF material -> ours
   bool any_uv = false;
-  std::vector<Vec2> uvs;                // per corner, when any primitive has them
+  std::vector<Vec2> uvs;  // per corner, when any primitive has them
   size_t skipped = 0, degenerate = 0;
 
   std::function<void(int, const Mat4&, int)> visit = [&](int node_index, const Mat4& parent, int depth) {
@@ -408,7 +425,8 @@ ReadResult read_gltf_bytes(std::string_view bytes, const std::string& name, cons
     const Mat4 m = multiply(parent, node_matrix(node));
     const bool mirrored = determinant3(m) < 0;  // keeps faces outward under a reflection
     if (node.mesh >= 0) {
-      if (size_t(node.mesh) >= model.meshes.size()) fail(name, 0, "node " + std::to_string(node_index) + " names a mesh that does not exist");
+      if (size_t(node.mesh) >= model.meshes.size())
+        fail(name, 0, "node " + std::to_string(node_index) + " names a mesh that does not exist");
       for (const tinygltf::Primitive& prim : model.meshes[size_t(node.mesh)].primitives) {
         if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) {
           ++skipped;
@@ -422,7 +440,8 @@ ReadResult read_gltf_bytes(std::string_view bytes, const std::string& name, cons
         const std::vector<double> pos = reader.read(pos_it->second, TINYGLTF_TYPE_VEC3, "POSITION");
         const size_t nv = pos.size() / 3;
         std::vector<uint32_t> ids(nv);
-        for (size_t i = 0; i < nv; ++i) ids[i] = weld.id(transform(m, Vec3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2])));
+        for (size_t i = 0; i < nv; ++i)
+          ids[i] = weld.id(transform(m, Vec3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2])));
         std::vector<double> tc;
         if (auto t = prim.attributes.find("TEXCOORD_0"); t != prim.attributes.end()) {
           tc = reader.read(t->second, TINYGLTF_TYPE_VEC2, "TEXCOORD_0");
@@ -437,14 +456,16 @@ ReadResult read_gltf_bytes(std::string_view bytes, const std::string& name, cons
           idx.resize(nv);
           for (size_t i = 0; i < nv; ++i) idx[i] = double(i);
         }
-        if (idx.size() % 3 != 0) fail(name, 0, "a triangle primitive has " + std::to_string(idx.size()) + " indices, not a multiple of 3");
+        if (idx.size() % 3 != 0)
+          fail(name, 0, "a triangle primitive has " + std::to_string(idx.size()) + " indices, not a multiple of 3");
         uint32_t material = 0;
         if (prim.material >= 0) {
           auto [it, fresh] = material_of.emplace(prim.material, uint32_t(materials.size()));
           if (fresh) {
-            const std::string mn = size_t(prim.material) < model.materials.size() && !model.materials[size_t(prim.material)].name.empty()
-                                       ? model.materials[size_t(prim.material)].name
-                                       : "material" + std::to_string(prim.material);
+            const std::string mn =
+                size_t(prim.material) < model.materials.size() && !model.materials[size_t(prim.material)].name.empty()
+                    ? model.materials[size_t(prim.material)].name
+                    : "material" + std::to_string(prim.material);
             materials.push_back(mn);
           }
           material = it->second;
@@ -453,7 +474,10 @@ ReadResult read_gltf_bytes(std::string_view bytes, const std::string& name, cons
           uint32_t corner[3];
           for (int k = 0; k < 3; ++k) {
             const double i = idx[t + size_t(k)];
-            if (i >= double(nv)) fail(name, 0, "index " + std::to_string(uint64_t(i)) + " is out of range: the primitive has " + std::to_string(nv) + " vertices");
+            if (i >= double(nv))
+              fail(name, 0,
+                   "index " + std::to_string(uint64_t(i)) + " is out of range: the primitive has " +
+                       std::to_string(nv) + " vertices");
             corner[k] = uint32_t(i);
           }
           if (mirrored) std::swap(corner[1], corner[2]);
@@ -487,9 +511,11 @@ ReadResult read_gltf_bytes(std::string_view bytes, const std::string& name, cons
     src.input.material_names.clear();
   }
   if (skipped)
-    src.warnings.push_back(located(name, 0, "left out " + std::to_string(skipped) + " primitives that are not triangles with positions"));
+    src.warnings.push_back(
+        located(name, 0, "left out " + std::to_string(skipped) + " primitives that are not triangles with positions"));
   if (degenerate)
-    src.warnings.push_back(located(name, 0, "dropped " + std::to_string(degenerate) + " triangles with two corners at one position"));
+    src.warnings.push_back(
+        located(name, 0, "dropped " + std::to_string(degenerate) + " triangles with two corners at one position"));
   return build_from_polygons(std::move(src), name, options);
 }
 

@@ -1,8 +1,5 @@
 #include "io/mesh_io.h"
 
-#include "io/export.h"
-#include "io/write_common.h"
-
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
@@ -11,6 +8,9 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+
+#include "io/export.h"
+#include "io/write_common.h"
 
 namespace topmod {
 
@@ -156,7 +156,8 @@ class TempFile {
     const int fd = fd_;
     fd_ = -1;
     if (::close(fd) != 0) throw IoError(path_ + ": cannot write: " + errno_text(errno));
-    if (::rename(tmp_.c_str(), path_.c_str()) != 0) throw IoError(path_ + ": cannot replace the file: " + errno_text(errno));
+    if (::rename(tmp_.c_str(), path_.c_str()) != 0)
+      throw IoError(path_ + ": cannot replace the file: " + errno_text(errno));
     committed_ = true;
   }
 
@@ -174,7 +175,8 @@ void write_file_atomically(const std::string& path, std::string_view contents) {
   file.commit();
 }
 
-void io_detail::write_file_atomically(const std::string& path, const std::function<void(io_detail::ChunkWriter&)>& produce) {
+void io_detail::write_file_atomically(const std::string& path,
+                                      const std::function<void(io_detail::ChunkWriter&)>& produce) {
   TempFile file(path);
   io_detail::ChunkWriter out([&file](std::string_view chunk) { file.write(chunk); });
   produce(out);
@@ -219,17 +221,22 @@ std::vector<std::string> write_mesh(const std::string& path, const Mesh& mesh, c
                             write_mtl_text(mesh, options.texture_image));
     }
     // Written as it is produced: the text never sits whole in memory.
-    io_detail::write_file_atomically(path, [&](io_detail::ChunkWriter& out) {
-      io_detail::write_obj(out, mesh, options, &warnings, mtllib);
-    });
+    io_detail::write_file_atomically(
+        path, [&](io_detail::ChunkWriter& out) { io_detail::write_obj(out, mesh, options, &warnings, mtllib); });
     for (std::string& w : warnings) w = path + ": " + w;
     return warnings;
-  } else if (ext == ".gltf" || ext == ".glb") text = write_gltf_bytes(mesh, options, ext == ".glb", folder_of(path), &warnings);
-  else if (ext == ".stl") text = write_stl_bytes(mesh, options.ascii, &warnings);
-  else if (ext == ".ply") text = write_ply_bytes(mesh, options.ascii, &warnings);
-  else if (ext == ".off") text = write_off_text(mesh, &warnings);
-  else if (ext == ".dlfl") text = write_dlfl_text(mesh, options.mtllib);
-  else unknown_type(path);
+  } else if (ext == ".gltf" || ext == ".glb")
+    text = write_gltf_bytes(mesh, options, ext == ".glb", folder_of(path), &warnings);
+  else if (ext == ".stl")
+    text = write_stl_bytes(mesh, options.ascii, &warnings);
+  else if (ext == ".ply")
+    text = write_ply_bytes(mesh, options.ascii, &warnings);
+  else if (ext == ".off")
+    text = write_off_text(mesh, &warnings);
+  else if (ext == ".dlfl")
+    text = write_dlfl_text(mesh, options.mtllib);
+  else
+    unknown_type(path);
   write_file_atomically(path, text);
   for (std::string& w : warnings) w = path + ": " + w;
   return warnings;

@@ -27,7 +27,7 @@ struct ReadOptions {
   // (OBJ, OFF); corners made equal to their neighbour go, and faces left with fewer
   // than three corners are dropped.
   double weld_epsilon = 0;
-  bool reorient = true;         // turn inconsistently wound faces to agree with the first face
+  bool reorient = true;          // turn inconsistently wound faces to agree with the first face
   bool close_boundaries = true;  // close each boundary loop with a face marked as a boundary face
 };
 
@@ -71,8 +71,8 @@ std::vector<std::string> write_mesh(const std::string& path, const Mesh& mesh, c
 ReadResult read_obj_text(std::string_view text, const std::string& name, const ReadOptions& options = {});
 ReadResult read_off_text(std::string_view text, const std::string& name, const ReadOptions& options = {});
 ReadResult read_dlfl_text(std::string_view text, const std::string& name);
-std::string write_obj_text(const Mesh& mesh, const WriteOptions& options = {}, std::vector<std::string>* warnings = nullptr,
-                           const std::string& mtllib = "");
+std::string write_obj_text(const Mesh& mesh, const WriteOptions& options = {},
+                           std::vector<std::string>* warnings = nullptr, const std::string& mtllib = "");
 std::string write_off_text(const Mesh& mesh, std::vector<std::string>* warnings = nullptr);
 std::string write_dlfl_text(const Mesh& mesh, const std::string& mtllib = "");
 

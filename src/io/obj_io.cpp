@@ -36,8 +36,8 @@ uint32_t resolve_index(int64_t i, size_t count, const char* what, const char* pl
   if (i == 0) fail(name, line, std::string(what) + " index 0 is not valid: OBJ indices start at 1");
   if (uint64_t(-(i + 1)) >= count)
     fail(name, line,
-         std::string("relative ") + what + " index " + std::to_string(i) + " points before the first " + what + " (only " +
-             std::to_string(count) + " defined before this line)");
+         std::string("relative ") + what + " index " + std::to_string(i) + " points before the first " + what +
+             " (only " + std::to_string(count) + " defined before this line)");
   return uint32_t(int64_t(count) + i);
 }
 
@@ -59,7 +59,9 @@ void read_coords(Scanner& s, double* out, int needed, int optional, const char* 
     }
     if (!std::isfinite(out[i])) {
       s.p = at;
-      fail(name, line, std::string(what) + ": coordinate " + quote(s.token_here(',')) + " is not a finite number (NaN or infinity)");
+      fail(
+          name, line,
+          std::string(what) + ": coordinate " + quote(s.token_here(',')) + " is not a finite number (NaN or infinity)");
     }
   }
 }
@@ -175,7 +177,8 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
         const char* at = s.p;
         auto bad = [&]() {
           s.p = at;
-          fail(name, ln, "bad corner " + quote(s.token_here()) + ": expected v, v/t, v//n or v/t/n with integer indices");
+          fail(name, ln,
+               "bad corner " + quote(s.token_here()) + ": expected v, v/t, v//n or v/t/n with integer indices");
         };
         int64_t vi = 0, ti = 0, ni = 0;
         bool has_t = false, has_n = false;
@@ -199,7 +202,8 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
             corner_vt.assign(in.face_vertices.size() - 1, kNone);
             any_vt = true;
           }
-          corner_vt.push_back(has_t ? resolve_index(ti, vts.size(), "texture coordinate", "texture coordinates", name, ln) : kNone);
+          corner_vt.push_back(
+              has_t ? resolve_index(ti, vts.size(), "texture coordinate", "texture coordinates", name, ln) : kNone);
         }
         if (has_n || any_vn) {
           if (!any_vn) {
@@ -262,15 +266,18 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
   }
   if (!any_material) in.material_names.resize(1);
   if (ignored_elements)
-    src.warnings.push_back(located(name, 0, "ignored " + std::to_string(ignored_elements) +
-                                                " line and point elements (l, p): only faces make the mesh"));
+    src.warnings.push_back(located(
+        name, 0,
+        "ignored " + std::to_string(ignored_elements) + " line and point elements (l, p): only faces make the mesh"));
   if (freeform)
-    src.warnings.push_back(located(name, 0, "ignored " + std::to_string(freeform) +
-                                                " free-form curve and surface statements: only polygons are read"));
+    src.warnings.push_back(located(
+        name, 0,
+        "ignored " + std::to_string(freeform) + " free-form curve and surface statements: only polygons are read"));
   if (ignored_unknown)
-    src.warnings.push_back(located(name, first_unknown_line,
-                                   "ignored unknown statement " + quote(first_unknown) +
-                                       (ignored_unknown > 1 ? " (and " + std::to_string(ignored_unknown - 1) + " more)" : "")));
+    src.warnings.push_back(
+        located(name, first_unknown_line,
+                "ignored unknown statement " + quote(first_unknown) +
+                    (ignored_unknown > 1 ? " (and " + std::to_string(ignored_unknown - 1) + " more)" : "")));
   return build_from_polygons(std::move(src), name, options);
 }
 

@@ -58,7 +58,8 @@ ReadResult read_off_text(std::string_view text0, const std::string& name, const 
     const std::string_view prefix = kw.substr(0, kw.size() - 3);
     for (char c : prefix) {
       if (c == '4' || c == 'n')
-        fail(name, ln, "4-dimensional and n-dimensional OFF (" + std::string(kw) + ") is not supported: only 3D meshes");
+        fail(name, ln,
+             "4-dimensional and n-dimensional OFF (" + std::string(kw) + ") is not supported: only 3D meshes");
     }
     std::string_view rest = prefix;
     if (rest.substr(0, 2) == "ST") rest.remove_prefix(2);
@@ -69,7 +70,8 @@ ReadResult read_off_text(std::string_view text0, const std::string& name, const 
   s.skip_blanks();
   if (!s.at_end() && s.token_here() == "BINARY") fail(name, ln, "binary OFF is not supported: only text OFF");
   if (s.at_end()) {  // the counts are on a line of their own
-    if (!next_content(lines, line)) fail(name, ln, "the file ends after the header: expected the vertex and face counts");
+    if (!next_content(lines, line))
+      fail(name, ln, "the file ends after the header: expected the vertex and face counts");
     s = Scanner(line);
     ln = lines.line_number();
   }
@@ -90,7 +92,8 @@ ReadResult read_off_text(std::string_view text0, const std::string& name, const 
   src.face_line.reserve(nf);
   for (uint64_t i = 0; i < nv; ++i) {
     if (!next_content(lines, line))
-      fail(name, 0, "the file ends after " + std::to_string(i) + " of the " + std::to_string(nv) + " vertices it announces");
+      fail(name, 0,
+           "the file ends after " + std::to_string(i) + " of the " + std::to_string(nv) + " vertices it announces");
     ln = lines.line_number();
     Scanner v(line);
     double p[3];
@@ -111,7 +114,8 @@ ReadResult read_off_text(std::string_view text0, const std::string& name, const 
   }
   for (uint64_t i = 0; i < nf; ++i) {
     if (!next_content(lines, line))
-      fail(name, 0, "the file ends after " + std::to_string(i) + " of the " + std::to_string(nf) + " faces it announces");
+      fail(name, 0,
+           "the file ends after " + std::to_string(i) + " of the " + std::to_string(nf) + " faces it announces");
     ln = lines.line_number();
     Scanner f(line);
     const uint64_t n = read_count(f, "face corners", name, ln);
@@ -128,8 +132,8 @@ ReadResult read_off_text(std::string_view text0, const std::string& name, const 
       }
       if (idx < 0 || uint64_t(idx) >= nv)
         fail(name, ln,
-             "vertex index " + std::to_string(idx) + " is out of range: OFF indices run from 0 to " + std::to_string(nv - 1) +
-                 (nv ? "" : " (there are no vertices)"));
+             "vertex index " + std::to_string(idx) + " is out of range: OFF indices run from 0 to " +
+                 std::to_string(nv - 1) + (nv ? "" : " (there are no vertices)"));
       in.face_vertices.push_back(uint32_t(idx));
     }
     // Anything after the indices (a colour) is not ours to read.

@@ -158,20 +158,22 @@ ReadResult build_from_polygons(PolygonSource&& src, const std::string& name, con
   if (src.input.num_faces() == 0) {
     const size_t nv = src.input.positions.size();
     fail(name, 0,
-         nv == 0 ? std::string("the file holds no faces and no vertices: there is no mesh to read")
-                 : "the file holds no faces (only " + std::to_string(nv) + " vertices): a mesh needs at least one face");
+         nv == 0
+             ? std::string("the file holds no faces and no vertices: there is no mesh to read")
+             : "the file holds no faces (only " + std::to_string(nv) + " vertices): a mesh needs at least one face");
   }
   if (options.weld_epsilon > 0) {
     r.welded_vertices = weld_vertices(src, options.weld_epsilon, &r.dropped_faces);
     if (r.welded_vertices) {
       char eps[32];
       *format_double(eps, options.weld_epsilon) = 0;
-      r.warnings.push_back(located(name, 0, "welded " + std::to_string(r.welded_vertices) +
-                                                " vertices into earlier ones closer than " + eps));
+      r.warnings.push_back(located(
+          name, 0, "welded " + std::to_string(r.welded_vertices) + " vertices into earlier ones closer than " + eps));
     }
     if (r.dropped_faces)
-      r.warnings.push_back(located(name, 0, "dropped " + std::to_string(r.dropped_faces) +
-                                                " faces that welding left with fewer than three corners"));
+      r.warnings.push_back(located(
+          name, 0,
+          "dropped " + std::to_string(r.dropped_faces) + " faces that welding left with fewer than three corners"));
     if (src.input.num_faces() == 0) fail(name, 0, "welding left no face with three or more corners");
   }
   BuildOptions bo;
@@ -186,21 +188,25 @@ ReadResult build_from_polygons(PolygonSource&& src, const std::string& name, con
     const uint64_t line = e.face >= 0 && size_t(e.face) < src.face_line.size() ? src.face_line[size_t(e.face)] : 0;
     std::string what = e.what();
     if (what.find(".dlfl") == std::string::npos && pairing_is_ambiguous(src.input))
-      what += "; if the file means a multi-edge (two edges between the same vertices) or a face running along one "
-              "edge twice, a polygon list cannot say which sides pair: only the .dlfl format keeps such meshes";
+      what +=
+          "; if the file means a multi-edge (two edges between the same vertices) or a face running along one "
+          "edge twice, a polygon list cannot say which sides pair: only the .dlfl format keeps such meshes";
     fail(name, line, what);
   }
   r.dropped_vertices = rep.dropped_vertices;
   r.reoriented_faces = rep.reoriented_faces;
   r.boundary_faces = rep.boundary_faces;
   if (rep.dropped_vertices)
-    r.warnings.push_back(located(name, 0, "dropped " + std::to_string(rep.dropped_vertices) + " vertices that no face uses"));
+    r.warnings.push_back(
+        located(name, 0, "dropped " + std::to_string(rep.dropped_vertices) + " vertices that no face uses"));
   if (rep.reoriented_faces)
-    r.warnings.push_back(located(name, 0, "turned " + std::to_string(rep.reoriented_faces) +
-                                              " faces round to agree with the first face (they were wound inconsistently)"));
+    r.warnings.push_back(located(name, 0,
+                                 "turned " + std::to_string(rep.reoriented_faces) +
+                                     " faces round to agree with the first face (they were wound inconsistently)"));
   if (rep.boundary_faces)
-    r.warnings.push_back(located(name, 0, "the mesh is open: closed " + std::to_string(rep.boundary_faces) +
-                                              " boundary loops with boundary faces (left out again when saved as OBJ or OFF)"));
+    r.warnings.push_back(located(name, 0,
+                                 "the mesh is open: closed " + std::to_string(rep.boundary_faces) +
+                                     " boundary loops with boundary faces (left out again when saved as OBJ or OFF)"));
   return r;
 }
 

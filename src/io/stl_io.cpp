@@ -101,7 +101,8 @@ std::string write_stl_bytes(const Mesh& mesh, bool ascii, std::vector<std::strin
   size_t triangles = 0;
   for (FaceId f : mesh.faces())
     if (is_exported_face(mesh, f)) triangles += mesh.degree(f) - 2;
-  if (triangles > 0xffffffffu) throw IoError("STL: " + std::to_string(triangles) + " triangles are more than binary STL can count");
+  if (triangles > 0xffffffffu)
+    throw IoError("STL: " + std::to_string(triangles) + " triangles are more than binary STL can count");
   out.reserve(84 + 50 * triangles);
   // The header must not start with "solid", which would mark an ASCII file.
   std::string header = "TopMod binary STL";
@@ -180,7 +181,8 @@ class AsciiStl {
   void expect_word(const char* w) {
     const std::string got = word();
     if (got != w)
-      fail(name_, line_, std::string("expected '") + w + "', found " + (got.empty() ? "the end of the file" : quote(got)));
+      fail(name_, line_,
+           std::string("expected '") + w + "', found " + (got.empty() ? "the end of the file" : quote(got)));
   }
   Vec3 vec() {
     Vec3 v;
@@ -228,8 +230,9 @@ std::vector<StlTriangle> read_stl_triangles(std::string_view bytes, const std::s
     return AsciiStl(text, name).parse(nullptr);
   }
   if (bytes.size() >= 84)
-    fail(name, 0, "not an STL file: it does not start with 'solid', and its size (" + std::to_string(bytes.size()) +
-                      " bytes) does not match the triangle count of a binary STL header");
+    fail(name, 0,
+         "not an STL file: it does not start with 'solid', and its size (" + std::to_string(bytes.size()) +
+             " bytes) does not match the triangle count of a binary STL header");
   fail(name, 0, "not an STL file: too short (" + std::to_string(bytes.size()) + " bytes)");
 }
 
@@ -253,8 +256,8 @@ ReadResult read_stl_bytes(std::string_view bytes, const std::string& name, const
     src.face_line.push_back(lines.empty() ? 0 : lines[i]);
   }
   if (degenerate)
-    src.warnings.push_back(located(name, 0, "dropped " + std::to_string(degenerate) +
-                                                " triangles with two corners at one position"));
+    src.warnings.push_back(
+        located(name, 0, "dropped " + std::to_string(degenerate) + " triangles with two corners at one position"));
   return build_from_polygons(std::move(src), name, options);
 }
 

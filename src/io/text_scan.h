@@ -34,7 +34,8 @@ std::string_view checked_text(std::string_view text, const std::string& name, co
 class LineReader {
  public:
   explicit LineReader(std::string_view text)
-      : p_(text.data()), end_(text.data() + text.size()),
+      : p_(text.data()),
+        end_(text.data() + text.size()),
         sep_(std::memchr(text.data(), '\n', text.size()) == nullptr ? '\r' : '\n') {}
   bool next(std::string_view& line) {
     if (p_ >= end_) return false;
@@ -158,8 +159,10 @@ struct Scanner {
     uint64_t v = 0;
     bool overflow = false;
     for (; q < end && unsigned(*q - '0') <= 9; ++q) {
-      if (v > (uint64_t(INT64_MAX) - 9) / 10) overflow = true;
-      else v = v * 10 + unsigned(*q - '0');
+      if (v > (uint64_t(INT64_MAX) - 9) / 10)
+        overflow = true;
+      else
+        v = v * 10 + unsigned(*q - '0');
     }
     out = overflow ? (negative ? INT64_MIN : INT64_MAX) : (negative ? -int64_t(v) : int64_t(v));
     p = q;
@@ -214,7 +217,6 @@ struct Scanner {
   cursor = q;
   return true;
 }
-
 
 // The shortest text that parses back to exactly the same double, in the notation
 // std::to_chars picks (C locale): the same characters as std::to_chars, computed

@@ -69,8 +69,10 @@ size_t ExactnessScan::repeats_around(uint32_t v, uint32_t start) {
     const Mesh::CornerRecord& cr = corners_[c];
     const uint32_t w = corners_[cr.next].vertex;
     if (v < w) {
-      if (mark_[w] == v) ++repeats;
-      else mark_[w] = v;
+      if (mark_[w] == v)
+        ++repeats;
+      else
+        mark_[w] = v;
     }
     c = corners_[cr.prev].mate & Mesh::kIndexMask;
   } while (c != start);

@@ -101,8 +101,10 @@ bool equalize_degrees(Mesh& m, CornerId& a, CornerId& b) {
     const CornerId s0 = m.side(e, 0), s1 = m.side(e, 1);
     auto r = split_edge(m, e, (m.position(m.vertex(best)) + m.position(m.vertex(m.next(best)))) * 0.5);
     for (CornerId* x : {&a, &b}) {
-      if (*x == s0) *x = r.first_side;
-      else if (*x == s1) *x = r.second_side;
+      if (*x == s0)
+        *x = r.first_side;
+      else if (*x == s1)
+        *x = r.second_side;
     }
     fa = m.face(a);
     fb = m.face(b);
@@ -113,11 +115,13 @@ bool equalize_degrees(Mesh& m, CornerId& a, CornerId& b) {
 
 BridgeResult bridge(Mesh& m, CornerId a0, CornerId b0, bool triangulate) {
   if (!m.is_alive(a0) || !m.is_alive(b0)) throw InvalidInput("bridge: a corner does not exist");
-  if (m.face(a0) == m.face(b0)) throw InvalidInput("bridge: both corners lie in the same face " + std::to_string(m.face(a0).idx));
+  if (m.face(a0) == m.face(b0))
+    throw InvalidInput("bridge: both corners lie in the same face " + std::to_string(m.face(a0).idx));
   if (m.is_point_sphere(m.face(a0)) || m.is_point_sphere(m.face(b0)))
     throw InvalidInput("bridge: a point-sphere has no face to bridge");
   if (m.degree(m.face(a0)) != m.degree(m.face(b0)) && !equalize_degrees(m, a0, b0))
-    throw InvalidInput("bridge: the faces' degrees cannot be equalised (every edge of the smaller face is shared with the other)");
+    throw InvalidInput(
+        "bridge: the faces' degrees cannot be equalised (every edge of the smaller face is shared with the other)");
   const uint32_t n = m.degree(m.face(a0));
   std::vector<CornerId> as(n), bs(n);
   for (uint32_t k = 0; k < n; ++k) {
@@ -156,9 +160,7 @@ BridgeResult bridge(Mesh& m, CornerId a0, CornerId b0, bool triangulate) {
 
 ConnectSidesResult connect_sides(Mesh& m, CornerId c1, CornerId c2, bool check) {
   const CornerId n1 = m.next(c1), n2 = m.next(c2);
-  auto adjacent = [&](CornerId x, CornerId y) {
-    return m.face(x) == m.face(y) && (m.next(x) == y || m.next(y) == x);
-  };
+  auto adjacent = [&](CornerId x, CornerId y) { return m.face(x) == m.face(y) && (m.next(x) == y || m.next(y) == x); };
   ConnectSidesResult r;
   if (!(check && adjacent(c1, n2))) r.first = m.insert_edge(c1, n2).edge;
   if (!(check && adjacent(n1, c2))) r.second = m.insert_edge(n1, c2).edge;

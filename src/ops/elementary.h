@@ -15,7 +15,7 @@ namespace topmod {
 //     p3 ---- p2
 struct SheetResult {
   FaceId front, back;
-  std::vector<VertexId> vertices;      // p0 .. p(n-1)
+  std::vector<VertexId> vertices;       // p0 .. p(n-1)
   std::vector<CornerId> front_corners;  // corner of p_i in the front face
   std::vector<CornerId> back_corners;   // corner of p_i in the back face
 };

@@ -26,8 +26,8 @@ Mesh from_lists(const std::vector<Vec3>& positions, const std::vector<std::vecto
 
 void check_int(const char* op, const char* name, long v, long lo, long hi) {
   if (v < lo || v > hi)
-    throw InvalidInput(std::string(op) + ": " + name + "=" + std::to_string(v) + " is invalid: expected an integer in " +
-                       std::to_string(lo) + ".." + std::to_string(hi));
+    throw InvalidInput(std::string(op) + ": " + name + "=" + std::to_string(v) +
+                       " is invalid: expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
 }
 
 void check_double(const char* op, const char* name, double v, double lo, double hi) {
@@ -97,8 +97,8 @@ Mesh truncate_at_thirds(const Mesh& m) {
 }
 
 const std::vector<Vec3>& cube_positions() {
-  static const std::vector<Vec3> p{{1, 1, 1},   {1, 1, -1},  {-1, 1, -1},  {-1, 1, 1},
-                                   {1, -1, 1},  {1, -1, -1}, {-1, -1, -1}, {-1, -1, 1}};
+  static const std::vector<Vec3> p{{1, 1, 1},  {1, 1, -1},  {-1, 1, -1},  {-1, 1, 1},
+                                   {1, -1, 1}, {1, -1, -1}, {-1, -1, -1}, {-1, -1, 1}};
   return p;
 }
 const std::vector<std::vector<uint32_t>>& cube_faces() {
@@ -131,8 +131,18 @@ Mesh make_octahedron() {
 Mesh make_dodecahedron() {
   const double a = 1.0 / kPhi, b = kPhi;
   std::vector<Vec3> p = cube_positions();
-  p.insert(p.end(), {{0, a, b}, {0, -a, b}, {0, a, -b}, {0, -a, -b}, {a, b, 0}, {-a, b, 0}, {a, -b, 0}, {-a, -b, 0},
-                     {b, 0, a}, {b, 0, -a}, {-b, 0, a}, {-b, 0, -a}});
+  p.insert(p.end(), {{0, a, b},
+                     {0, -a, b},
+                     {0, a, -b},
+                     {0, -a, -b},
+                     {a, b, 0},
+                     {-a, b, 0},
+                     {a, -b, 0},
+                     {-a, -b, 0},
+                     {b, 0, a},
+                     {b, 0, -a},
+                     {-b, 0, a},
+                     {-b, 0, -a}});
   return from_lists(p, {{0, 8, 9, 4, 16},
                         {0, 12, 13, 3, 8},
                         {0, 16, 17, 1, 12},
@@ -149,11 +159,21 @@ Mesh make_dodecahedron() {
 
 Mesh make_icosahedron() {
   const double b = kPhi;
-  return from_lists({{0, 1, b}, {0, -1, b}, {0, 1, -b}, {0, -1, -b}, {1, b, 0}, {-1, b, 0}, {1, -b, 0}, {-1, -b, 0},
-                     {b, 0, 1}, {b, 0, -1}, {-b, 0, 1}, {-b, 0, -1}},
-                    {{0, 1, 8},  {0, 4, 5}, {0, 5, 10}, {0, 8, 4},  {0, 10, 1}, {1, 6, 8},  {1, 7, 6},
-                     {1, 10, 7}, {2, 3, 11}, {2, 4, 9}, {2, 5, 4},  {2, 9, 3},  {2, 11, 5}, {3, 6, 7},
-                     {3, 7, 11}, {3, 9, 6},  {4, 8, 9}, {5, 11, 10}, {6, 9, 8}, {7, 10, 11}});
+  return from_lists({{0, 1, b},
+                     {0, -1, b},
+                     {0, 1, -b},
+                     {0, -1, -b},
+                     {1, b, 0},
+                     {-1, b, 0},
+                     {1, -b, 0},
+                     {-1, -b, 0},
+                     {b, 0, 1},
+                     {b, 0, -1},
+                     {-b, 0, 1},
+                     {-b, 0, -1}},
+                    {{0, 1, 8},  {0, 4, 5},  {0, 5, 10}, {0, 8, 4},   {0, 10, 1}, {1, 6, 8},  {1, 7, 6},
+                     {1, 10, 7}, {2, 3, 11}, {2, 4, 9},  {2, 5, 4},   {2, 9, 3},  {2, 11, 5}, {3, 6, 7},
+                     {3, 7, 11}, {3, 9, 6},  {4, 8, 9},  {5, 11, 10}, {6, 9, 8},  {7, 10, 11}});
 }
 
 Mesh make_soccer_ball() { return truncate_at_thirds(make_icosahedron()); }
@@ -355,8 +375,8 @@ Mesh make_torus(const TorusParams& p) {
       Vec3 v{0, p.section_radius * std::cos(phi), p.section_radius * std::sin(phi)};
       v = turn_x(turn_x(v, rho), psi);
       v.z += p.radius;
-      in.positions.push_back({v.x * std::cos(theta) - v.z * std::sin(theta), v.y,
-                              v.x * std::sin(theta) + v.z * std::cos(theta)});
+      in.positions.push_back(
+          {v.x * std::cos(theta) - v.z * std::sin(theta), v.y, v.x * std::sin(theta) + v.z * std::cos(theta)});
     }
   }
   auto id = [&](int i, int j) { return uint32_t(i * m + ((j % m) + m) % m); };
@@ -401,12 +421,13 @@ void add_primitive(Registry& reg, std::string name, std::string desc, std::vecto
 }  // namespace
 
 void register_primitive_operators(Registry& reg) {
-  add_primitive(reg, "point-sphere", "A lone vertex (a point-sphere) at x, y, z",
-                {double_param("x", "x coordinate", "0", -1e300, 1e300), double_param("y", "y coordinate", "0", -1e300, 1e300),
-                 double_param("z", "z coordinate", "0", -1e300, 1e300)},
-                [](const ParamValues& v) {
-                  return make_point_sphere({v.get_double("x"), v.get_double("y"), v.get_double("z")});
-                });
+  add_primitive(
+      reg, "point-sphere", "A lone vertex (a point-sphere) at x, y, z",
+      {double_param("x", "x coordinate", "0", -1e300, 1e300), double_param("y", "y coordinate", "0", -1e300, 1e300),
+       double_param("z", "z coordinate", "0", -1e300, 1e300)},
+      [](const ParamValues& v) {
+        return make_point_sphere({v.get_double("x"), v.get_double("y"), v.get_double("z")});
+      });
   add_primitive(reg, "tetrahedron", "Regular tetrahedron inscribed in the cube (4/6/4)", {},
                 [](const ParamValues&) { return make_tetrahedron(); });
   add_primitive(reg, "cube", "Cube with corners at +-1 (8/12/6)", {}, [](const ParamValues&) { return make_cube(); });
@@ -419,42 +440,42 @@ void register_primitive_operators(Registry& reg) {
   add_primitive(reg, "soccer-ball", "Truncated icosahedron: 12 pentagons, 20 hexagons (60/90/32)", {},
                 [](const ParamValues&) { return make_soccer_ball(); }, {"truncated-icosahedron"});
   add_primitive(reg, "spherical-cube", "Cube of n x n quads a side on the unit sphere (n=4: 98/192/96)",
-                {int_param("n", "quads along each side of a cube face", "4", 1, 64)}, [](const ParamValues& v) {
-                  return make_spherical_cube({.n = int(v.get_int("n"))});
-                });
-  const std::vector<ParamSpec> hk{int_param("h", "Goldberg-Coxeter class: first lattice step", "3", 0, 32),
-                                  int_param("k", "Goldberg-Coxeter class: second lattice step (h + k >= 1)", "3", 0, 32)};
-  add_primitive(reg, "geodesic-dome", "Geodesic sphere of class (h,k) on the icosahedron ((3,3): 272/810/540)", hk,
-                [](const ParamValues& v) {
-                  return make_geodesic_dome({.h = int(v.get_int("h")), .k = int(v.get_int("k"))});
-                });
+                {int_param("n", "quads along each side of a cube face", "4", 1, 64)},
+                [](const ParamValues& v) { return make_spherical_cube({.n = int(v.get_int("n"))}); });
+  const std::vector<ParamSpec> hk{
+      int_param("h", "Goldberg-Coxeter class: first lattice step", "3", 0, 32),
+      int_param("k", "Goldberg-Coxeter class: second lattice step (h + k >= 1)", "3", 0, 32)};
+  add_primitive(
+      reg, "geodesic-dome", "Geodesic sphere of class (h,k) on the icosahedron ((3,3): 272/810/540)", hk,
+      [](const ParamValues& v) { return make_geodesic_dome({.h = int(v.get_int("h")), .k = int(v.get_int("k"))}); });
   add_primitive(reg, "buckminsterfullerene",
                 "Dual of the geodesic dome: 12 pentagons and 10T-10 hexagons ((3,3): 540/810/272)", hk,
                 [](const ParamValues& v) {
                   return make_buckminsterfullerene({.h = int(v.get_int("h")), .k = int(v.get_int("k"))});
                 },
                 {"buckyball"});
-  add_primitive(reg, "torus", "Torus of segments x cross-section-vertices quads, genus 1 (8 x 8: 64/128/64)",
-                {int_param("segments", "number of cross-sections around the core circle", "8", 3, 100),
-                 double_param("radius", "radius of the core circle", "4", 0.01, 10),
-                 int_param("cross-section-vertices", "vertices of each cross-section", "8", 3, 64),
-                 double_param("cross-section-radius", "radius of the cross-section", "2", 0.1, 5),
-                 double_param("rotation", "rotation of the cross-section, in degrees", "0", 0, 360),
-                 int_param("twists", "full twists of the cross-section around the core circle", "0", 0, 10),
-                 int_param("partial-twists", "extra twist in steps of 1/m turn (0..cross-section-vertices - 1)", "0", 0, 63),
-                 bool_param("triangulate", "split every quad into two triangles", "false")},
-                [](const ParamValues& v) {
-                  TorusParams p;
-                  p.segments = int(v.get_int("segments"));
-                  p.radius = v.get_double("radius");
-                  p.section_vertices = int(v.get_int("cross-section-vertices"));
-                  p.section_radius = v.get_double("cross-section-radius");
-                  p.rotation_degrees = v.get_double("rotation");
-                  p.twists = int(v.get_int("twists"));
-                  p.partial_twists = int(v.get_int("partial-twists"));
-                  p.triangulate = v.get_bool("triangulate");
-                  return make_torus(p);
-                });
+  add_primitive(
+      reg, "torus", "Torus of segments x cross-section-vertices quads, genus 1 (8 x 8: 64/128/64)",
+      {int_param("segments", "number of cross-sections around the core circle", "8", 3, 100),
+       double_param("radius", "radius of the core circle", "4", 0.01, 10),
+       int_param("cross-section-vertices", "vertices of each cross-section", "8", 3, 64),
+       double_param("cross-section-radius", "radius of the cross-section", "2", 0.1, 5),
+       double_param("rotation", "rotation of the cross-section, in degrees", "0", 0, 360),
+       int_param("twists", "full twists of the cross-section around the core circle", "0", 0, 10),
+       int_param("partial-twists", "extra twist in steps of 1/m turn (0..cross-section-vertices - 1)", "0", 0, 63),
+       bool_param("triangulate", "split every quad into two triangles", "false")},
+      [](const ParamValues& v) {
+        TorusParams p;
+        p.segments = int(v.get_int("segments"));
+        p.radius = v.get_double("radius");
+        p.section_vertices = int(v.get_int("cross-section-vertices"));
+        p.section_radius = v.get_double("cross-section-radius");
+        p.rotation_degrees = v.get_double("rotation");
+        p.twists = int(v.get_int("twists"));
+        p.partial_twists = int(v.get_int("partial-twists"));
+        p.triangulate = v.get_bool("triangulate");
+        return make_torus(p);
+      });
 }
 
 }  // namespace topmod

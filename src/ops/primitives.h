@@ -53,14 +53,14 @@ Mesh make_buckminsterfullerene(const GeodesicParams& params = {});
 // The plain torus of docs/operators.md section 5.1 (create-torus without the
 // Scherk-Collins option).
 struct TorusParams {
-  int segments = 8;                 // S, 3..100
-  double radius = 4.0;              // R of the core circle, [0.01, 10]
-  int section_vertices = 8;         // m, 3..64
-  double section_radius = 2.0;      // r, [0.1, 5]
-  double rotation_degrees = 0.0;    // rho, the cross-section's rotation, [0, 360]
-  int twists = 0;                   // T full twists, 0..10
-  int partial_twists = 0;           // k steps of 1/m turn, 0..m-1
-  bool triangulate = false;         // split every quad into two triangles
+  int segments = 8;               // S, 3..100
+  double radius = 4.0;            // R of the core circle, [0.01, 10]
+  int section_vertices = 8;       // m, 3..64
+  double section_radius = 2.0;    // r, [0.1, 5]
+  double rotation_degrees = 0.0;  // rho, the cross-section's rotation, [0, 360]
+  int twists = 0;                 // T full twists, 0..10
+  int partial_twists = 0;         // k steps of 1/m turn, 0..m-1
+  bool triangulate = false;       // split every quad into two triangles
 };
 // V = Sm, E = 2Sm (3Sm triangulated), F = Sm quads (2Sm triangles), genus 1.
 Mesh make_torus(const TorusParams& params = {});

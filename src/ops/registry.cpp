@@ -9,20 +9,34 @@ namespace topmod {
 
 const char* param_type_name(ParamType t) {
   switch (t) {
-    case ParamType::Int: return "int";
-    case ParamType::Double: return "double";
-    case ParamType::Bool: return "bool";
-    case ParamType::Choice: return "choice";
-    case ParamType::String: return "string";
-    case ParamType::Vec3: return "vec3";
-    case ParamType::Face: return "face";
-    case ParamType::Faces: return "faces";
-    case ParamType::Edge: return "edge";
-    case ParamType::Edges: return "edges";
-    case ParamType::Vertex: return "vertex";
-    case ParamType::Vertices: return "vertices";
-    case ParamType::Corner: return "corner";
-    case ParamType::Corners: return "corners";
+    case ParamType::Int:
+      return "int";
+    case ParamType::Double:
+      return "double";
+    case ParamType::Bool:
+      return "bool";
+    case ParamType::Choice:
+      return "choice";
+    case ParamType::String:
+      return "string";
+    case ParamType::Vec3:
+      return "vec3";
+    case ParamType::Face:
+      return "face";
+    case ParamType::Faces:
+      return "faces";
+    case ParamType::Edge:
+      return "edge";
+    case ParamType::Edges:
+      return "edges";
+    case ParamType::Vertex:
+      return "vertex";
+    case ParamType::Vertices:
+      return "vertices";
+    case ParamType::Corner:
+      return "corner";
+    case ParamType::Corners:
+      return "corners";
   }
   return "?";
 }
@@ -169,8 +183,10 @@ std::string trim(const std::string& s) {
 std::string range_text(const ParamSpec& p) {
   std::ostringstream o;
   o.precision(10);
-  if (p.type == ParamType::Int) o << "an integer in " << long(p.min) << ".." << long(p.max);
-  else o << "a number in [" << p.min << ", " << p.max << "]";
+  if (p.type == ParamType::Int)
+    o << "an integer in " << long(p.min) << ".." << long(p.max);
+  else
+    o << "a number in [" << p.min << ", " << p.max << "]";
   return o.str();
 }
 
@@ -204,8 +220,9 @@ struct Parser {
   uint32_t element_rank(const ParamSpec& p, const std::string& text, size_t count, const char* kind) const {
     long r = integer(p, text);
     if (r < 0 || size_t(r) >= count)
-      fail(p, text, std::string("there is no ") + kind + " " + std::to_string(r) + " (the mesh has " +
-                        std::to_string(count) + " " + kind + (count == 1 ? "" : "s") + ")");
+      fail(p, text,
+           std::string("there is no ") + kind + " " + std::to_string(r) + " (the mesh has " + std::to_string(count) +
+               " " + kind + (count == 1 ? "" : "s") + ")");
     return uint32_t(r);
   }
 
@@ -243,7 +260,8 @@ struct Parser {
         for (const auto& c : p.choices) all += (all.empty() ? "" : ", ") + c;
         fail(p, text, "expected one of " + all);
       }
-      case ParamType::String: return text;
+      case ParamType::String:
+        return text;
       case ParamType::Vec3: {
         auto parts = split(text, ';');
         if (parts.size() == 1 && p.scalar_ok) {
@@ -315,8 +333,9 @@ struct Parser {
     long c = integer(p, corner_text);
     const uint32_t deg = mesh.degree(pick.face);
     if (c < 0 || uint32_t(c) >= deg)
-      fail(p, corner_text, "face " + trim(face_text) + " has " + std::to_string(deg) + " corner(s), numbered 0.." +
-                               std::to_string(deg - 1));
+      fail(p, corner_text,
+           "face " + trim(face_text) + " has " + std::to_string(deg) + " corner(s), numbered 0.." +
+               std::to_string(deg - 1));
     pick.index = uint32_t(c);
     pick.corner = mesh.corner_at(pick.face, pick.index);
     return pick;
@@ -368,12 +387,26 @@ ParamValues parse_params(const OperatorSpec& spec, const Mesh& mesh, const std::
     } else {
       // Optional element lists default to empty.
       switch (p.type) {
-        case ParamType::Face: case ParamType::Faces: values.set(p.name, std::vector<FaceId>{}, false); break;
-        case ParamType::Edge: case ParamType::Edges: values.set(p.name, std::vector<EdgeId>{}, false); break;
-        case ParamType::Vertex: case ParamType::Vertices: values.set(p.name, std::vector<VertexId>{}, false); break;
-        case ParamType::Corners: values.set(p.name, std::vector<CornerPick>{}, false); break;
-        case ParamType::String: values.set(p.name, std::string{}, false); break;
-        default: break;
+        case ParamType::Face:
+        case ParamType::Faces:
+          values.set(p.name, std::vector<FaceId>{}, false);
+          break;
+        case ParamType::Edge:
+        case ParamType::Edges:
+          values.set(p.name, std::vector<EdgeId>{}, false);
+          break;
+        case ParamType::Vertex:
+        case ParamType::Vertices:
+          values.set(p.name, std::vector<VertexId>{}, false);
+          break;
+        case ParamType::Corners:
+          values.set(p.name, std::vector<CornerPick>{}, false);
+          break;
+        case ParamType::String:
+          values.set(p.name, std::string{}, false);
+          break;
+        default:
+          break;
       }
     }
   }
@@ -412,7 +445,10 @@ std::string json_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     if (c == '"' || c == '\\') o += '\\';
-    if (c == '\n') { o += "\\n"; continue; }
+    if (c == '\n') {
+      o += "\\n";
+      continue;
+    }
     o += c;
   }
   return o;
@@ -442,8 +478,9 @@ std::string describe_registry(const Registry& reg, bool json) {
       for (size_t i = 0; i < s.params.size(); ++i) {
         const auto& p = s.params[i];
         o << (i ? ", " : "") << "{\"name\": \"" << p.name << "\", \"type\": \"" << param_type_name(p.type)
-          << "\", \"default\": \"" << json_escape(p.default_value) << "\", \"required\": " << (p.required ? "true" : "false")
-          << ", \"description\": \"" << json_escape(p.description) << "\"";
+          << "\", \"default\": \"" << json_escape(p.default_value)
+          << "\", \"required\": " << (p.required ? "true" : "false") << ", \"description\": \""
+          << json_escape(p.description) << "\"";
         if (has_range(p)) o << ", \"min\": " << num(p.min) << ", \"max\": " << num(p.max);
         if (!p.choices.empty()) {
           o << ", \"choices\": [";
@@ -473,11 +510,13 @@ std::string describe_registry(const Registry& reg, bool json) {
     }
     o << ": " << s.description << "\n";
     for (const auto& p : s.params) {
-      o << "      " << (p.type == ParamType::Corner ? p.face_key + "=,"  : "") << p.name << "= " << param_type_name(p.type);
+      o << "      " << (p.type == ParamType::Corner ? p.face_key + "=," : "") << p.name << "= "
+        << param_type_name(p.type);
       if (!p.default_value.empty()) o << ", default " << p.default_value;
       if (p.required) o << ", required";
-      if (has_range(p)) o << ", range " << (p.type == ParamType::Int ? std::to_string(long(p.min)) : num(p.min)) << ".."
-                          << (p.type == ParamType::Int ? std::to_string(long(p.max)) : num(p.max));
+      if (has_range(p))
+        o << ", range " << (p.type == ParamType::Int ? std::to_string(long(p.min)) : num(p.min)) << ".."
+          << (p.type == ParamType::Int ? std::to_string(long(p.max)) : num(p.max));
       if (!p.choices.empty()) {
         o << ", one of";
         for (const auto& c : p.choices) o << " " << c;

@@ -21,17 +21,17 @@ enum class ParamType {
   Int,
   Double,
   Bool,
-  Choice,    // one of `choices`
+  Choice,  // one of `choices`
   String,
-  Vec3,      // "x;y;z"; a Vec3 parameter may also accept one number s meaning (s,s,s) if `scalar_ok`
-  Face,      // a face number (its rank among live faces)
-  Faces,     // "0;2;5" or "all"
+  Vec3,   // "x;y;z"; a Vec3 parameter may also accept one number s meaning (s,s,s) if `scalar_ok`
+  Face,   // a face number (its rank among live faces)
+  Faces,  // "0;2;5" or "all"
   Edge,
   Edges,
   Vertex,
   Vertices,
-  Corner,    // key `name` is the corner index in the face given by the key `face_key` ("f1=0,c1=2")
-  Corners,   // "0.1;4.2": face.corner pairs
+  Corner,   // key `name` is the corner index in the face given by the key `face_key` ("f1=0,c1=2")
+  Corners,  // "0.1;4.2": face.corner pairs
 };
 
 const char* param_type_name(ParamType t);
@@ -39,13 +39,13 @@ const char* param_type_name(ParamType t);
 struct ParamSpec {
   std::string name;
   ParamType type = ParamType::Double;
-  std::string description;        // one line, shown by --list-ops and as a GUI tooltip
-  std::string default_value;      // as text; empty + required => must be given
+  std::string description;           // one line, shown by --list-ops and as a GUI tooltip
+  std::string default_value;         // as text; empty + required => must be given
   double min = -1e300, max = 1e300;  // Int and Double ranges (inclusive)
   std::vector<std::string> choices;  // for Choice
-  std::string face_key;           // for Corner: the key holding the face number
-  bool required = false;          // element parameters usually are
-  bool scalar_ok = false;         // Vec3 accepts a single number
+  std::string face_key;              // for Corner: the key holding the face number
+  bool required = false;             // element parameters usually are
+  bool scalar_ok = false;            // Vec3 accepts a single number
 };
 
 // Short constructors for the registration tables of every operator family.
@@ -125,13 +125,13 @@ struct OperatorResult {
 using OperatorRun = std::function<OperatorResult(Mesh&, const ParamValues&, const OperatorContext&)>;
 
 struct OperatorSpec {
-  std::string name;         // kebab-case, as in docs/operators.md
-  std::string category;     // "Core", "Primitives", "Basics", "Extrusion", "Conical", "Remeshing", "High genus", "Texture"
-  std::string group;        // a submenu inside the category (remeshing catalogue groups), may be empty
+  std::string name;      // kebab-case, as in docs/operators.md
+  std::string category;  // "Core", "Primitives", "Basics", "Extrusion", "Conical", "Remeshing", "High genus", "Texture"
+  std::string group;     // a submenu inside the category (remeshing catalogue groups), may be empty
   std::string description;  // one line
   std::vector<ParamSpec> params;
-  OperatorRun run;  // runs on the mesh
-  bool creates_mesh = false;  // primitives: the mesh is replaced, not modified
+  OperatorRun run;                   // runs on the mesh
+  bool creates_mesh = false;         // primitives: the mesh is replaced, not modified
   std::vector<std::string> aliases;  // other names it answers to
 };
 

@@ -8,7 +8,6 @@
 
 namespace topmod {
 
-
 Mesh double_stellate(const Mesh& m, const DoubleStellateParams& p) {
   require_range("double-stellate", "offset", p.offset, 0.0, 1.0);
   const DenseMesh d = dense_view(m);

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-
 namespace topmod::conversion_kit {
 
 void FaceCornerGeometry::compute(const DenseMesh& d, uint32_t f) {

@@ -59,8 +59,7 @@ Mesh build_face_copy(const DenseMesh& t, std::vector<Vec3> q, const std::vector<
   if (t.has_mat) {
     for (uint32_t f = 0; f < t.nf; ++f) out.face_materials[f] = t.material[f];
     for (uint32_t e = 0; e < t.ne; ++e) out.face_materials[t.nf + e] = t.material[t.fc[t.edge_corner[e]]];
-    for (uint32_t v = 0; v < t.nv; ++v)
-      out.face_materials[t.nf + t.ne + v] = t.material[t.fc[t.vertex_corner[v]]];
+    for (uint32_t v = 0; v < t.nv; ++v) out.face_materials[t.nf + t.ne + v] = t.material[t.fc[t.vertex_corner[v]]];
   }
   if (check) {
     std::vector<uint8_t> remove(out.face_offsets.size() - 1, 0);
@@ -255,8 +254,11 @@ Mesh doo_sabin(const Mesh& mesh, const DooSabinParams& params) {
       const std::vector<uint32_t> eid = edge_numbers(in);
       std::vector<Vec3> q;
       std::vector<Vec2> tq;
-      doo_sabin_points(in, [&](uint32_t k) { return in.pos[in.cr[k].vertex]; }, q);
-      if (in.tex) doo_sabin_points(in, [&](uint32_t k) { return in.tex[k]; }, tq);
+      doo_sabin_points(
+          in, [&](uint32_t k) { return in.pos[in.cr[k].vertex]; }, q);
+      if (in.tex)
+        doo_sabin_points(
+            in, [&](uint32_t k) { return in.tex[k]; }, tq);
       return adopt_mesh_arrays(face_copy_records(in, eid, deg, std::move(q), std::move(tq)), false);
     }
   }
@@ -305,7 +307,8 @@ Mesh corner_cutting(const Mesh& mesh, const CornerCuttingParams& params) {
   per_face_points(
       t,
       [&](const auto& in, auto& out) {
-        circulant(in, cache.get(uint32_t(in.size()), [&](uint32_t n) { return corner_cutting_weights(n, params.alpha); }),
+        circulant(in,
+                  cache.get(uint32_t(in.size()), [&](uint32_t n) { return corner_cutting_weights(n, params.alpha); }),
                   out);
       },
       q, tq);
@@ -363,9 +366,7 @@ Mesh honeycomb(const Mesh& mesh) {
   const DenseMesh t = dense_view(mesh);
   require_min_degree(mesh, t, 2, "honeycomb", "its weights need at least two corners");
   WeightCache cache;
-  auto weights = [&](uint32_t n) {
-    return corner_cutting_weights(n, 1 / std::sqrt(2.0) - 0.25 + 5.0 / (4.0 * n));
-  };
+  auto weights = [&](uint32_t n) { return corner_cutting_weights(n, 1 / std::sqrt(2.0) - 0.25 + 5.0 / (4.0 * n)); };
   std::vector<Vec3> q;
   std::vector<Vec2> tq;
   per_face_points(
@@ -404,9 +405,7 @@ Mesh honeycomb(const Mesh& mesh) {
   return finish_output(std::move(out), t);
 }
 
-Mesh doo_sabin_bc(const Mesh& mesh) {
-  return doo_sabin(split_all_edges(mesh, 2), {.check = true});
-}
+Mesh doo_sabin_bc(const Mesh& mesh) { return doo_sabin(split_all_edges(mesh, 2), {.check = true}); }
 
 Mesh doo_sabin_bc_new(const Mesh& mesh, const DooSabinBcNewParams& params) {
   require_range("doo-sabin-bc-new", "scale", params.scale, 0.0, 2.0);
@@ -499,7 +498,7 @@ Mesh dome(const Mesh& mesh, const DomeParams& params) {
   require_range("dome", "scale", params.scale, 0.0, 2.0);
   const DenseMesh t = dense_view(mesh);
   const double h = params.height, sc = params.scale;
-  const double steps[7][2] = {{0, 1.6 * sc},      {0.3 * h, 1.7 * sc},   {0.18 * h, 1.6 * sc}, {0.1 * h, 1.4 * sc},
+  const double steps[7][2] = {{0, 1.6 * sc},        {0.3 * h, 1.7 * sc},   {0.18 * h, 1.6 * sc}, {0.1 * h, 1.4 * sc},
                               {0.05 * h, 1.2 * sc}, {0.025 * h, 1.1 * sc}, {0.01 * h, 0.01 * sc}};
   const size_t N = t.nc;
   constexpr uint32_t kSplit = 4, kSteps = 7;
@@ -509,14 +508,13 @@ Mesh dome(const Mesh& mesh, const DomeParams& params) {
   // Corners per face: 7 rings of 4n quads plus the cap, i.e. 4n*(28+1);
   // face f's block starts at 29*4*off(f).
   const size_t per = 4 * kSteps + 1;
-  CornerMeshInput out = begin_output(t, ring_base + kSteps * kSplit * N, size_t(t.nf) * (kSteps * 0 + 1) + kSteps * kSplit * N,
-                                     per * kSplit * N);
+  CornerMeshInput out = begin_output(t, ring_base + kSteps * kSplit * N,
+                                     size_t(t.nf) * (kSteps * 0 + 1) + kSteps * kSplit * N, per * kSplit * N);
   for (uint32_t v = 0; v < t.nv; ++v) out.positions[v] = t.pos[v];
   for (uint32_t e = 0; e < t.ne; ++e) {
     const uint32_t k = t.edge_corner[e];
     for (uint32_t i = 1; i < kSplit; ++i)
-      out.positions[t.nv + 3 * size_t(e) + i - 1] =
-          lerp(t.p(k), t.p(t.mt[k]), double(i) / kSplit);
+      out.positions[t.nv + 3 * size_t(e) + i - 1] = lerp(t.p(k), t.p(t.mt[k]), double(i) / kSplit);
   }
   auto ring0_vertex = [&](uint32_t k, uint32_t i) -> uint32_t {  // point i/4 along side k
     if (i == 0) return t.vt[k];

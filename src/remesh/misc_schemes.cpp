@@ -10,7 +10,6 @@
 
 namespace topmod {
 
-
 Mesh double_stellate_misc(const Mesh& m, const DoubleStellateMiscParams& p) {
   require_range("double-stellate-misc", "height", p.height, -1.0, 1.0);
   require_range("double-stellate-misc", "curve", p.curve, -1.0, 1.0);

@@ -9,7 +9,6 @@
 
 namespace topmod {
 
-
 Mesh loop_style(const Mesh& m, const LoopStyleParams& p) {
   require_range("loop-style", "length", p.length, 0.0, 1.0);
   const DenseMesh d = dense_view(m);

@@ -29,7 +29,7 @@ namespace topmod {
 struct RecordView {
   const Mesh::CornerRecord* cr = nullptr;
   const Mesh::FaceRecord* fr = nullptr;
-  const uint32_t* vc = nullptr;   // a corner per vertex
+  const uint32_t* vc = nullptr;  // a corner per vertex
   const Vec3* pos = nullptr;
   const Vec2* tex = nullptr;      // null when the mesh has no texture coordinates
   const uint32_t* mat = nullptr;  // null when the mesh has no materials

@@ -30,7 +30,8 @@ void add(Registry& reg, const std::string& name, const std::string& group, const
 
 void register_remesh_subdivision_operators(Registry& reg) {
   add(reg, "dual", "Dual", "Dual mesh: a vertex per face, a face per vertex",
-      {flag("fast", "rebuild directly from the faces around each vertex instead of the operator-based method", "false")},
+      {flag("fast", "rebuild directly from the faces around each vertex instead of the operator-based method",
+            "false")},
       [](const Mesh& m, const ParamValues& v) { return dual(m, {.fast = v.get_bool("fast")}); });
 
   add(reg, "root3", "3-conversion", "Root-3 remeshing: dual of the honeycomb of the dual", {},

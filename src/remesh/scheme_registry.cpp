@@ -7,9 +7,8 @@
 
 namespace topmod {
 
-void add_remesh_scheme(Registry& reg, const std::string& name, const std::string& group,
-                       const std::string& description, std::vector<ParamSpec> params, RemeshScheme scheme,
-                       std::vector<std::string> aliases) {
+void add_remesh_scheme(Registry& reg, const std::string& name, const std::string& group, const std::string& description,
+                       std::vector<ParamSpec> params, RemeshScheme scheme, std::vector<std::string> aliases) {
   params.insert(params.begin(), ranged("levels", ParamType::Int, "how many times to apply the scheme", "1", 1, 10));
   OperatorSpec s = operator_spec("Remeshing", name, description, std::move(params), {});
   s.group = group;

@@ -23,8 +23,7 @@ namespace topmod {
 
 using RemeshScheme = std::function<Mesh(const Mesh&, const ParamValues&)>;
 
-void add_remesh_scheme(Registry& reg, const std::string& name, const std::string& group,
-                       const std::string& description, std::vector<ParamSpec> params, RemeshScheme scheme,
-                       std::vector<std::string> aliases = {});
+void add_remesh_scheme(Registry& reg, const std::string& name, const std::string& group, const std::string& description,
+                       std::vector<ParamSpec> params, RemeshScheme scheme, std::vector<std::string> aliases = {});
 
 }  // namespace topmod

@@ -86,8 +86,6 @@ Mesh stellate(const Mesh& mesh) {
   return fan_faces(t, std::vector<uint8_t>(t.nf, 1));
 }
 
-Mesh root3(const Mesh& mesh) {
-  return dual(honeycomb(dual(mesh)));
-}
+Mesh root3(const Mesh& mesh) { return dual(honeycomb(dual(mesh))); }
 
 }  // namespace topmod

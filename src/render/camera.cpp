@@ -17,8 +17,8 @@ Bounds mesh_bounds(const Mesh& mesh) {
 
 bool parse_view_preset(const std::string& name, ViewPreset* out) {
   static const std::pair<const char*, ViewPreset> names[] = {
-      {"front", ViewPreset::Front}, {"back", ViewPreset::Back},   {"left", ViewPreset::Left},
-      {"right", ViewPreset::Right}, {"side", ViewPreset::Right},  {"top", ViewPreset::Top},
+      {"front", ViewPreset::Front},   {"back", ViewPreset::Back},  {"left", ViewPreset::Left},
+      {"right", ViewPreset::Right},   {"side", ViewPreset::Right}, {"top", ViewPreset::Top},
       {"bottom", ViewPreset::Bottom}, {"iso", ViewPreset::Iso}};
   for (const auto& [n, v] : names)
     if (name == n) {
@@ -50,7 +50,9 @@ glm::dmat4 Camera::projection() const {
 }
 
 glm::dvec3 Camera::eye() const { return glm::dvec3(glm::inverse(view()) * glm::dvec4(0, 0, 0, 1)); }
-glm::dvec3 Camera::forward() const { return glm::normalize(glm::dvec3(glm::inverse(view()) * glm::dvec4(0, 0, -1, 0))); }
+glm::dvec3 Camera::forward() const {
+  return glm::normalize(glm::dvec3(glm::inverse(view()) * glm::dvec4(0, 0, -1, 0)));
+}
 glm::dvec3 Camera::up() const { return glm::normalize(glm::dvec3(glm::inverse(view()) * glm::dvec4(0, 1, 0, 0))); }
 glm::dvec3 Camera::right() const { return glm::normalize(glm::dvec3(glm::inverse(view()) * glm::dvec4(1, 0, 0, 0))); }
 
@@ -110,13 +112,34 @@ void Camera::set_preset(ViewPreset v) {
   const double q = glm::half_pi<double>();
   orthographic = v != ViewPreset::Iso;
   switch (v) {
-    case ViewPreset::Front: yaw = 0; pitch = 0; break;
-    case ViewPreset::Back: yaw = 2 * q; pitch = 0; break;
-    case ViewPreset::Right: yaw = q; pitch = 0; break;
-    case ViewPreset::Left: yaw = -q; pitch = 0; break;
-    case ViewPreset::Top: yaw = 0; pitch = q; break;
-    case ViewPreset::Bottom: yaw = 0; pitch = -q; break;
-    case ViewPreset::Iso: yaw = glm::radians(35.0); pitch = glm::radians(25.0); break;
+    case ViewPreset::Front:
+      yaw = 0;
+      pitch = 0;
+      break;
+    case ViewPreset::Back:
+      yaw = 2 * q;
+      pitch = 0;
+      break;
+    case ViewPreset::Right:
+      yaw = q;
+      pitch = 0;
+      break;
+    case ViewPreset::Left:
+      yaw = -q;
+      pitch = 0;
+      break;
+    case ViewPreset::Top:
+      yaw = 0;
+      pitch = q;
+      break;
+    case ViewPreset::Bottom:
+      yaw = 0;
+      pitch = -q;
+      break;
+    case ViewPreset::Iso:
+      yaw = glm::radians(35.0);
+      pitch = glm::radians(25.0);
+      break;
   }
 }
 

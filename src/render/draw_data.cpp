@@ -24,8 +24,10 @@ void SlotRanges::assign(std::vector<uint32_t>& slots, uint32_t gap) {
   ranges.clear();
   std::sort(slots.begin(), slots.end());
   for (uint32_t s : slots) {
-    if (!ranges.empty() && s <= ranges.back().second + gap) ranges.back().second = std::max(ranges.back().second, s + 1);
-    else ranges.push_back({s, s + 1});
+    if (!ranges.empty() && s <= ranges.back().second + gap)
+      ranges.back().second = std::max(ranges.back().second, s + 1);
+    else
+      ranges.push_back({s, s + 1});
   }
 }
 
@@ -345,8 +347,10 @@ DrawUpdateStats MeshDrawData::update(const Mesh& m) {
   normal_vertices.erase(std::unique(normal_vertices.begin(), normal_vertices.end()), normal_vertices.end());
   for (uint32_t v : normal_vertices) write_vertex(m, v);
   // While a full rebuild is still pending upload the dirty lists are not kept: redo all.
-  if (full_) rebuild_lists();
-  else sync_lists(dirty_corners_.data() + dirty_corners_before, dirty_corners_.size() - dirty_corners_before, true);
+  if (full_)
+    rebuild_lists();
+  else
+    sync_lists(dirty_corners_.data() + dirty_corners_before, dirty_corners_.size() - dirty_corners_before, true);
 
   stats.corner_slots = dirty_corners_.size() - dirty_corners_before;
   stats.vertex_slots = dirty_vertices_.size() - dirty_vertices_before;
@@ -380,7 +384,8 @@ void MeshDrawData::set_highlight(const Mesh& m, const Highlight& h) {
 MeshDrawData::Changes MeshDrawData::take_changes() {
   Changes ch;
   if (full_) {
-    for (SlotRanges* r : {&ch.corners, &ch.vertices, &ch.face_states, &ch.edge_states, &ch.vertex_states}) r->full = true;
+    for (SlotRanges* r : {&ch.corners, &ch.vertices, &ch.face_states, &ch.edge_states, &ch.vertex_states})
+      r->full = true;
     ch.corners.ranges = {{0, uint32_t(vertices_.size())}};
     ch.vertices.ranges = {{0, uint32_t(points_.size())}};
     ch.face_states.ranges = {{0, uint32_t(face_states_.size())}};

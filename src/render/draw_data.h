@@ -42,7 +42,10 @@ struct SlotRanges {
   std::vector<std::pair<uint32_t, uint32_t>> ranges;
   bool full = false;  // everything was rewritten (and may have changed size)
   size_t slots() const;
-  void clear() { ranges.clear(); full = false; }
+  void clear() {
+    ranges.clear();
+    full = false;
+  }
   // Builds from a list of slots (any order, repeats allowed), merging runs whose gap is
   // at most `gap` slots: fewer, slightly larger uploads.
   void assign(std::vector<uint32_t>& slots, uint32_t gap = 16);
@@ -103,11 +106,11 @@ class MeshDrawData {
 
   // The slot ranges rewritten since the last call (all of them after a full rebuild).
   struct Changes {
-    SlotRanges corners;        // vertices_, triangles_ and lines_ (same slot numbers)
-    SlotRanges vertices;       // points_
+    SlotRanges corners;   // vertices_, triangles_ and lines_ (same slot numbers)
+    SlotRanges vertices;  // points_
     SlotRanges face_states, edge_states, vertex_states;
     SlotRanges draw_triangles, draw_lines;  // positions in the compact lists
-    size_t bytes() const;      // what uploading them costs
+    size_t bytes() const;                   // what uploading them costs
   };
   Changes take_changes();
 
@@ -126,7 +129,12 @@ class MeshDrawData {
     std::vector<uint32_t> at;     // corner slot -> entry, or kAbsent
     std::vector<uint32_t> dirty;  // entries rewritten since take_changes()
     static constexpr uint32_t kAbsent = 0xffffffffu;
-    void clear() { items.clear(); slot.clear(); at.clear(); dirty.clear(); }
+    void clear() {
+      items.clear();
+      slot.clear();
+      at.clear();
+      dirty.clear();
+    }
     // Brings slot c's entry in line with `src` (K indices; live unless all equal).
     void sync(uint32_t c, const uint32_t* src, bool record);
   };

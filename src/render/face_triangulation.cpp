@@ -31,8 +31,8 @@ void ear_clip(const std::vector<Vec3>& poly, const Vec3& n, std::vector<LocalTri
   const size_t d = poly.size();
   // A basis of the plane: u perpendicular to n, away from n's largest component.
   const Vec3 axis = std::abs(n.x) <= std::abs(n.y) && std::abs(n.x) <= std::abs(n.z) ? Vec3{1, 0, 0}
-                    : std::abs(n.y) <= std::abs(n.z)                                  ? Vec3{0, 1, 0}
-                                                                                      : Vec3{0, 0, 1};
+                    : std::abs(n.y) <= std::abs(n.z)                                 ? Vec3{0, 1, 0}
+                                                                                     : Vec3{0, 0, 1};
   const Vec3 u = unit(cross(n, axis)), v = cross(n, u);
   std::vector<P2> q(d);
   double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
@@ -87,8 +87,9 @@ void ear_clip(const std::vector<Vec3>& poly, const Vec3& n, std::vector<LocalTri
       tried = 0;
       // Prune the reflex list now and then: points that turned convex stay convex.
       if (reflex.size() > 8 && (left & 15) == 0)
-        reflex.erase(std::remove_if(reflex.begin(), reflex.end(), [&](uint32_t r) { return removed[r] || turn(r) > eps; }),
-                     reflex.end());
+        reflex.erase(
+            std::remove_if(reflex.begin(), reflex.end(), [&](uint32_t r) { return removed[r] || turn(r) > eps; }),
+            reflex.end());
       i = a;  // the ear's neighbours are the likeliest next ears
       continue;
     }

@@ -49,7 +49,6 @@ const uint8_t* cell_rows(int cell) {
 
 glm::vec3 to_glm(const Vec3& v) { return {float(v.x), float(v.y), float(v.z)}; }
 
-
 }  // namespace
 
 const uint8_t* glyph_rows(char c) {
@@ -190,7 +189,9 @@ void label_quads(const std::vector<Label>& labels, int scale, bool prefix, const
     const float z = float(l.window.z);
     const float m = float(scale);
     quad(x - m, y - m, x + size.x + m, y + size.y + m, z, su, sv, su, sv, colors.background);
-    const glm::vec3 c = l.kind == LabelKind::Vertex ? colors.vertex : l.kind == LabelKind::Edge ? colors.edge : colors.face;
+    const glm::vec3 c = l.kind == LabelKind::Vertex ? colors.vertex
+                        : l.kind == LabelKind::Edge ? colors.edge
+                                                    : colors.face;
     float gx = x;
     for (char ch : text) {
       const int cell = cell_of(ch);

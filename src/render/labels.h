@@ -17,10 +17,9 @@
 // `max_labels`.
 // Labels behind other faces are hidden by the depth test when drawn.
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "dlfl/mesh.h"
 #include "render/camera.h"
@@ -51,7 +50,7 @@ struct Label {
   // Camera::project of the anchor: pixel x, y (top-left origin); the window depth of
   // the anchor moved toward the eye by a hundredth of the scene radius.
   glm::dvec3 window;
-  double distance;     // from the eye
+  double distance;  // from the eye
 };
 
 // The anchors of every live element of the kinds asked for, vertices first, then edges,

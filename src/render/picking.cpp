@@ -280,8 +280,9 @@ uint32_t PickBvh::build_range(uint32_t begin, uint32_t end, std::vector<float>& 
     for (int k = 1; k < 3; ++k)
       if (chi[k] - clo[k] > chi[axis] - clo[axis]) axis = k;
     const uint32_t mid = it.begin + count / 2;
-    std::nth_element(faces_.begin() + it.begin, faces_.begin() + mid, faces_.begin() + it.end,
-                     [&](uint32_t a, uint32_t b) { return centers[3 * size_t(a) + axis] < centers[3 * size_t(b) + axis]; });
+    std::nth_element(
+        faces_.begin() + it.begin, faces_.begin() + mid, faces_.begin() + it.end,
+        [&](uint32_t a, uint32_t b) { return centers[3 * size_t(a) + axis] < centers[3 * size_t(b) + axis]; });
     n.first = uint32_t(nodes_.size());
     n.count = 0;
     nodes_[it.node] = n;

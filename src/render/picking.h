@@ -18,11 +18,11 @@ namespace topmod {
 struct PickHit {
   bool hit = false;
   FaceId face;
-  double t = 0;            // distance along the ray
-  glm::dvec3 point{0.0};   // the hit point
-  CornerId corner;         // corner of `face` whose vertex is nearest the hit point
-  VertexId vertex;         // that corner's vertex
-  EdgeId edge;             // the edge of `face` nearest the hit point
+  double t = 0;           // distance along the ray
+  glm::dvec3 point{0.0};  // the hit point
+  CornerId corner;        // corner of `face` whose vertex is nearest the hit point
+  VertexId vertex;        // that corner's vertex
+  EdgeId edge;            // the edge of `face` nearest the hit point
 };
 
 // After an edit the hierarchy is refitted rather than rebuilt: refit() takes the faces
@@ -64,16 +64,16 @@ class PickBvh {
  private:
   struct Node {
     float lo[3], hi[3];  // empty (lo > hi) once every face below is gone
-    uint32_t first;  // leaf: first index into faces_; inner: index of the left child (right = first + 1)
-    uint32_t count;  // leaf: number of faces; 0 for an inner node
+    uint32_t first;      // leaf: first index into faces_; inner: index of the left child (right = first + 1)
+    uint32_t count;      // leaf: number of faces; 0 for an inner node
   };
   struct Loose {  // a face in the overflow list
     uint32_t face;
     float lo[3], hi[3];
   };
-  static constexpr uint32_t kNowhere = 0xffffffffu;   // where_: not held
-  static constexpr uint32_t kLoose = 0x80000000u;     // where_: overflow index | kLoose
-  static constexpr uint32_t kRemoved = 0xffffffffu;   // faces_: a dropped face
+  static constexpr uint32_t kNowhere = 0xffffffffu;  // where_: not held
+  static constexpr uint32_t kLoose = 0x80000000u;    // where_: overflow index | kLoose
+  static constexpr uint32_t kRemoved = 0xffffffffu;  // faces_: a dropped face
   uint32_t build_range(uint32_t begin, uint32_t end, std::vector<float>& boxes, std::vector<float>& centers);
   void refit_leaf(const Mesh& mesh, uint32_t leaf);
   bool union_children(uint32_t node);  // true when the node's box changed

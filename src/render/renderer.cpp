@@ -9,11 +9,16 @@
 namespace topmod {
 
 bool parse_shade_mode(const std::string& name, ShadeMode* out) {
-  if (name == "smooth") *out = ShadeMode::Smooth;
-  else if (name == "flat") *out = ShadeMode::Flat;
-  else if (name == "wire" || name == "wireframe") *out = ShadeMode::Wire;
-  else if (name == "textured") *out = ShadeMode::Textured;
-  else return false;
+  if (name == "smooth")
+    *out = ShadeMode::Smooth;
+  else if (name == "flat")
+    *out = ShadeMode::Flat;
+  else if (name == "wire" || name == "wireframe")
+    *out = ShadeMode::Wire;
+  else if (name == "textured")
+    *out = ShadeMode::Textured;
+  else
+    return false;
   return true;
 }
 
@@ -270,7 +275,8 @@ bool Renderer::init(std::string* error) {
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(DrawVertex), (void*)offsetof(DrawVertex, position));
     if (i == 0) {
       glEnableVertexAttribArray(1);
-      glVertexAttribPointer(1, 4, GL_INT_2_10_10_10_REV, GL_TRUE, sizeof(DrawVertex), (void*)offsetof(DrawVertex, normal));
+      glVertexAttribPointer(1, 4, GL_INT_2_10_10_10_REV, GL_TRUE, sizeof(DrawVertex),
+                            (void*)offsetof(DrawVertex, normal));
       glEnableVertexAttribArray(2);
       glVertexAttribIPointer(2, 1, GL_UNSIGNED_INT, sizeof(DrawVertex), (void*)offsetof(DrawVertex, face));
       glEnableVertexAttribArray(3);
@@ -316,7 +322,8 @@ bool Renderer::init(std::string* error) {
 
 void Renderer::release() {
   if (!program_faces_) return;
-  for (unsigned p : {program_faces_, program_flat_, program_edges_, program_points_, program_lines_}) glDeleteProgram(p);
+  for (unsigned p : {program_faces_, program_flat_, program_edges_, program_points_, program_lines_})
+    glDeleteProgram(p);
   for (Buffer* b : {&vbo_, &ebo_triangles_, &ebo_lines_, &ebo_points_, &face_states_, &edge_states_, &vertex_states_}) {
     glDeleteBuffers(1, &b->id);
     *b = {};
@@ -379,13 +386,15 @@ UploadStats Renderer::upload_changes(const Mesh& mesh) {
   glBindVertexArray(0);
   upload(vbo_, GL_ARRAY_BUFFER, data_.vertices().data(), data_.vertices().size() * sizeof(DrawVertex),
          sizeof(DrawVertex), ch.corners, st);
-  upload(ebo_triangles_, GL_ELEMENT_ARRAY_BUFFER, data_.draw_triangles().data(), data_.draw_triangles().size() * 4,
-         12, ch.draw_triangles, st);
+  upload(ebo_triangles_, GL_ELEMENT_ARRAY_BUFFER, data_.draw_triangles().data(), data_.draw_triangles().size() * 4, 12,
+         ch.draw_triangles, st);
   upload(ebo_lines_, GL_ELEMENT_ARRAY_BUFFER, data_.draw_lines().data(), data_.draw_lines().size() * 4, 8,
          ch.draw_lines, st);
   upload(ebo_points_, GL_ELEMENT_ARRAY_BUFFER, data_.points().data(), data_.points().size() * 4, 4, ch.vertices, st);
-  upload(face_states_, GL_TEXTURE_BUFFER, data_.face_states().data(), data_.face_states().size(), 1, ch.face_states, st);
-  upload(edge_states_, GL_TEXTURE_BUFFER, data_.edge_states().data(), data_.edge_states().size(), 1, ch.edge_states, st);
+  upload(face_states_, GL_TEXTURE_BUFFER, data_.face_states().data(), data_.face_states().size(), 1, ch.face_states,
+         st);
+  upload(edge_states_, GL_TEXTURE_BUFFER, data_.edge_states().data(), data_.edge_states().size(), 1, ch.edge_states,
+         st);
   upload(vertex_states_, GL_TEXTURE_BUFFER, data_.vertex_states().data(), data_.vertex_states().size(), 1,
          ch.vertex_states, st);
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
@@ -419,9 +428,7 @@ UploadStats Renderer::sync(const Mesh& mesh) {
   return upload_changes(mesh);
 }
 
-void Renderer::set_highlight(const Mesh& mesh, const Highlight& h) {
-  data_.set_highlight(mesh, h);
-}
+void Renderer::set_highlight(const Mesh& mesh, const Highlight& h) { data_.set_highlight(mesh, h); }
 
 void Renderer::rebuild_corner_points(const Mesh& mesh) {
   // A corner is drawn inside its face, a little way from its vertex toward the centroid.
@@ -610,8 +617,10 @@ void Renderer::draw_scene(const Camera& cam, FrameKind kind, float pixel_scale) 
   const bool cull = style_.cull == CullMode::Always || (style_.cull == CullMode::WhileMoving && moving);
 
   if (!wire && draw_corners_) {
-    if (style_.mode == ShadeMode::Flat) draw_faces(program_flat_, u_flat_, cam, cull, edges || highlight_edges);
-    else draw_faces(program_faces_, u_faces_, cam, cull, edges || highlight_edges);
+    if (style_.mode == ShadeMode::Flat)
+      draw_faces(program_flat_, u_flat_, cam, cull, edges || highlight_edges);
+    else
+      draw_faces(program_faces_, u_faces_, cam, cull, edges || highlight_edges);
   }
   if (edges && draw_lines_) {
     glUseProgram(program_edges_);
@@ -651,7 +660,8 @@ void Renderer::draw_scene(const Camera& cam, FrameKind kind, float pixel_scale) 
       // Overlays change with the mesh, highlight or style, not with the camera.
       std::vector<float> all;
       all.reserve(6 * (ng + nn + np + nc + nh));
-      for (const auto* part : {&overlay_lines_, &overlay_normals_, &overlay_points_, &corner_points_, &highlight_lines_})
+      for (const auto* part :
+           {&overlay_lines_, &overlay_normals_, &overlay_points_, &corner_points_, &highlight_lines_})
         all.insert(all.end(), part->begin(), part->end());
       glBindBuffer(GL_ARRAY_BUFFER, vbo_overlay_);
       glBufferData(GL_ARRAY_BUFFER, all.size() * sizeof(float), all.data(), GL_STATIC_DRAW);

@@ -7,11 +7,10 @@
 //
 // Every call needs the GL context it was initialised in to be current.
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "dlfl/mesh.h"
 #include "render/camera.h"
@@ -77,9 +76,9 @@ struct RenderStyle {
 };
 
 struct UploadStats {
-  bool full = false;     // every buffer was (re)allocated and filled
-  size_t bytes = 0;      // bytes handed to glBufferSubData / glBufferData
-  size_t calls = 0;      // number of those calls
+  bool full = false;  // every buffer was (re)allocated and filled
+  size_t bytes = 0;   // bytes handed to glBufferSubData / glBufferData
+  size_t calls = 0;   // number of those calls
   size_t corner_slots = 0, vertex_slots = 0;
 };
 
@@ -111,7 +110,11 @@ class Renderer {
   void set_highlight(const Mesh& mesh, const Highlight& h);
   // Overlays that depend on the mesh (normals, centroids) are rebuilt by sync() while
   // the style asks for them.
-  void set_style(const RenderStyle& s) { style_ = s; overlay_dirty_ = true; overlay_uploaded_ = false; }
+  void set_style(const RenderStyle& s) {
+    style_ = s;
+    overlay_dirty_ = true;
+    overlay_uploaded_ = false;
+  }
   const RenderStyle& style() const { return style_; }
 
   // Draws into the current framebuffer, of size cam.width x cam.height.
@@ -128,8 +131,8 @@ class Renderer {
     unsigned id = 0;
     size_t capacity = 0;  // bytes allocated
   };
-  void upload(Buffer& b, unsigned target, const void* data, size_t bytes, size_t stride,
-              const SlotRanges& ranges, UploadStats& st);
+  void upload(Buffer& b, unsigned target, const void* data, size_t bytes, size_t stride, const SlotRanges& ranges,
+              UploadStats& st);
   void rebuild_overlays(const Mesh& mesh);
   void rebuild_corner_points(const Mesh& mesh);
   void sync_texture();  // uploads style_.texture when it is not the one on the GPU
@@ -161,7 +164,7 @@ class Renderer {
   void draw_scene(const Camera& cam, FrameKind kind, float pixel_scale);
   float moving_scale() const;  // resolution fraction of interactive frames
 
-  bool software_ = false;  // the context rasterises on the CPU
+  bool software_ = false;                             // the context rasterises on the CPU
   unsigned fbo_ = 0, fbo_color_ = 0, fbo_depth_ = 0;  // reduced-resolution moving frames
   int fbo_width_ = 0, fbo_height_ = 0;
 

@@ -77,7 +77,7 @@ bool iequal(std::string_view a, std::string_view b) {
 // The file name of a map_Kd statement, after its options.
 std::string map_file(std::string_view rest) {
   // Options and how many arguments they take; -o, -s and -t take one to three numbers.
-  static const std::pair<const char*, int> fixed[] = {{"-blendu", 1}, {"-blendv", 1}, {"-bm", 1},    {"-boost", 1},
+  static const std::pair<const char*, int> fixed[] = {{"-blendu", 1}, {"-blendv", 1}, {"-bm", 1},      {"-boost", 1},
                                                       {"-cc", 1},     {"-clamp", 1},  {"-imfchan", 1}, {"-mm", 2},
                                                       {"-texres", 1}, {"-type", 1}};
   for (;;) {
@@ -112,8 +112,8 @@ Image read_texture_image(const std::string& path) {
   if (bytes.empty()) throw IoError(path + ": the image file is empty");
   if (bytes.size() > size_t(std::numeric_limits<int>::max())) throw IoError(path + ": the image file is too large");
   int w = 0, h = 0, channels = 0;
-  stbi_uc* data = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), int(bytes.size()), &w, &h,
-                                        &channels, 4);
+  stbi_uc* data =
+      stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), int(bytes.size()), &w, &h, &channels, 4);
   if (!data)
     throw IoError(path + ": cannot read the image: " + std::string(stbi_failure_reason()) +
                   " (PNG, JPEG, BMP, TGA, GIF, PSD, HDR and PNM are understood)");

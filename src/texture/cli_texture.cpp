@@ -40,7 +40,8 @@ void OutputTexturing::note(const OperatorSpec& spec, const std::map<std::string,
   }
 }
 
-std::string OutputTexturing::image_for(const std::string& output, const std::string& explicit_image, const Mesh& mesh) const {
+std::string OutputTexturing::image_for(const std::string& output, const std::string& explicit_image,
+                                       const Mesh& mesh) const {
   const std::string ext = lower_extension(output);
   if (ext != ".obj" && ext != ".gltf" && ext != ".glb") return "";
   const fs::path folder = fs::absolute(fs::path(output)).parent_path();

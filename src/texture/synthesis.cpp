@@ -150,7 +150,8 @@ RgbaImage synthesize_tiles(const RgbaImage& source, const SynthesizeTilesParams&
 }
 
 RgbaImage procedural_texture(int size, uint64_t seed) {
-  if (size < 1 || size > 8192) throw InvalidInput("procedural texture size " + std::to_string(size) + " is not in 1..8192");
+  if (size < 1 || size > 8192)
+    throw InvalidInput("procedural texture size " + std::to_string(size) + " is not in 1..8192");
   SeededRandom rng(seed);
   // Value noise on a periodic lattice, four octaves.
   constexpr int kLattice = 64;
@@ -161,7 +162,8 @@ RgbaImage procedural_texture(int size, uint64_t seed) {
     const int x0 = int(fx), y0 = int(fy);
     const double tx = smoothstep(0, 1, x - fx), ty = smoothstep(0, 1, y - fy);
     auto at = [&](int xi, int yi) {
-      return lattice[size_t(((yi % kLattice) + kLattice) % kLattice) * kLattice + size_t(((xi % kLattice) + kLattice) % kLattice)];
+      return lattice[size_t(((yi % kLattice) + kLattice) % kLattice) * kLattice +
+                     size_t(((xi % kLattice) + kLattice) % kLattice)];
     };
     const double a = at(x0, y0) + tx * (at(x0 + 1, y0) - at(x0, y0));
     const double b = at(x0, y0 + 1) + tx * (at(x0 + 1, y0 + 1) - at(x0, y0 + 1));
@@ -175,7 +177,8 @@ RgbaImage procedural_texture(int size, uint64_t seed) {
       v /= 0.9375;
       // Veins: a sharp ridge where the noise crosses one half.
       const double vein = std::exp(-std::pow((v - 0.5) * 18, 2));
-      const double r = 0.55 + 0.35 * v - 0.35 * vein, g = 0.45 + 0.35 * v - 0.30 * vein, bl = 0.35 + 0.30 * v - 0.2 * vein;
+      const double r = 0.55 + 0.35 * v - 0.35 * vein, g = 0.45 + 0.35 * v - 0.30 * vein,
+                   bl = 0.35 + 0.30 * v - 0.2 * vein;
       uint8_t* p = img.pixel(x, y);
       p[0] = uint8_t(std::clamp(std::lround(255 * r), 0l, 255l));
       p[1] = uint8_t(std::clamp(std::lround(255 * g), 0l, 255l));

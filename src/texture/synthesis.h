@@ -35,9 +35,9 @@
 namespace topmod {
 
 struct SynthesizeTilesParams {
-  int n = 2;           // tiling number, as for tile-texture: even, 2..8
-  uint64_t seed = 1;   // where the edge patches come from in the source
-  int tile_size = 0;   // texels per tile side, 8..512; 0: 4096 / n^2 clamped to 16..128
+  int n = 2;          // tiling number, as for tile-texture: even, 2..8
+  uint64_t seed = 1;  // where the edge patches come from in the source
+  int tile_size = 0;  // texels per tile side, 8..512; 0: 4096 / n^2 clamped to 16..128
 };
 
 // Blend widths, as fractions of a tile side.

@@ -8,7 +8,9 @@ namespace topmod {
 
 namespace {
 
-ParamSpec seed_param() { return int_param("seed", "seed of the random choices (the same seed, the same result)", "1", 0, 4294967295.0); }
+ParamSpec seed_param() {
+  return int_param("seed", "seed of the random choices (the same seed, the same result)", "1", 0, 4294967295.0);
+}
 
 }  // namespace
 

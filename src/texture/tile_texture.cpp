@@ -32,8 +32,8 @@ std::string why_not_quad_mesh(const Mesh& mesh) {
   for (FaceId f : mesh.faces()) {
     if (!textured(mesh, f) || mesh.degree(f) == 4) continue;
     const uint32_t d = mesh.degree(f);
-    return "needs a mesh of quads only, but face " + std::to_string(rank_of(mesh, f)) + " has " +
-           std::to_string(d) + (d == 1 ? " corner" : " corners") +
+    return "needs a mesh of quads only, but face " + std::to_string(rank_of(mesh, f)) + " has " + std::to_string(d) +
+           (d == 1 ? " corner" : " corners") +
            "; apply catmull-clark or linear-vertex-insertion first (they make every face a quad)";
   }
   return "";
@@ -70,8 +70,7 @@ TileTextureResult tile_texture(Mesh& mesh, const TileTextureParams& params) {
     for (int j = 1; j < 4; ++j) c[j] = mesh.next(c[j - 1]);
     const int U = n * colour[c[0].idx] + colour[c[1].idx];
     const int W = n * colour[c[2].idx] + colour[c[3].idx];
-    for (int j = 0; j < 4; ++j)
-      mesh.set_texcoord(c[j], Vec2((U + kSquare[j].u) * cell, (W + kSquare[j].v) * cell));
+    for (int j = 0; j < 4; ++j) mesh.set_texcoord(c[j], Vec2((U + kSquare[j].u) * cell, (W + kSquare[j].v) * cell));
     ++result.faces;
   }
   return result;

@@ -11,8 +11,8 @@
 
 #include "app/operator_table.h"
 #include "cli/json_value.h"
-#include "render/labels.h"    // the default label colours (header only)
-#include "texture/image.h"    // reading --render's PNG back
+#include "render/labels.h"  // the default label colours (header only)
+#include "texture/image.h"  // reading --render's PNG back
 
 namespace topmod::testing {
 namespace {
@@ -141,7 +141,8 @@ void expect_error(const Result& r, int code, std::initializer_list<const char*> 
   auto lines = r.err_lines();
   ASSERT_EQ(lines.size(), 1u) << r.err;
   EXPECT_EQ(lines[0].rfind("topmod-cli: error: ", 0), 0u) << lines[0];
-  for (const char* f : fragments) EXPECT_NE(lines[0].find(f), std::string::npos) << "'" << f << "' not in: " << lines[0];
+  for (const char* f : fragments)
+    EXPECT_NE(lines[0].find(f), std::string::npos) << "'" << f << "' not in: " << lines[0];
 }
 
 // ---- statistics -------------------------------------------------------------------------
@@ -435,8 +436,8 @@ TEST_F(Cli, SavingRenumbersEdgesOnly) {
   EXPECT_NE(k["face_degrees"].int_map(), (std::map<std::string, long>{{"4", 6}}));
   // A file written after renumbering reads back to the same file.
   const std::string once = path("once.dlfl"), twice = path("twice.dlfl");
-  ASSERT_EQ(run(cube() + " --op create-vertex:x=5 --op create-vertex:x=7 --op delete-vertex:v=8 -o '" + once + "'").code,
-            0);
+  ASSERT_EQ(
+      run(cube() + " --op create-vertex:x=5 --op create-vertex:x=7 --op delete-vertex:v=8 -o '" + once + "'").code, 0);
   ASSERT_EQ(run("'" + once + "' -o '" + twice + "'").code, 0);
   EXPECT_EQ(read_text(once), read_text(twice));
   // And vertex 8 of the saved file is the remaining point-sphere.
@@ -481,12 +482,13 @@ TEST_F(Cli, PointSpheresSurviveDlflButNotObj) {
 
 TEST_F(Cli, WeldMergesCloseVertices) {
   // The cube as a polygon soup: every face with its own four vertices.
-  const std::vector<std::array<int, 3>> corners{{1, 1, 1},  {1, 1, -1},  {-1, 1, -1}, {-1, 1, 1},
+  const std::vector<std::array<int, 3>> corners{{1, 1, 1},  {1, 1, -1},  {-1, 1, -1},  {-1, 1, 1},
                                                 {1, -1, 1}, {1, -1, -1}, {-1, -1, -1}, {-1, -1, 1}};
   std::ofstream soup(path("soup.obj"));
   int n = 0;
   for (const auto& f : kCubeFaces) {
-    for (long v : f) soup << "v " << corners[size_t(v)][0] << " " << corners[size_t(v)][1] << " " << corners[size_t(v)][2] << "\n";
+    for (long v : f)
+      soup << "v " << corners[size_t(v)][0] << " " << corners[size_t(v)][1] << " " << corners[size_t(v)][2] << "\n";
     soup << "f " << n + 1 << " " << n + 2 << " " << n + 3 << " " << n + 4 << "\n";
     n += 4;
   }
@@ -511,7 +513,8 @@ TEST_F(Cli, BadFilesExitTwo) {
 
 TEST_F(Cli, RefusedParametersExitOne) {
   expect_error(run(cube() + " --op delete-edge:e=12"), 1, {"delete-edge", "e=12", "there is no edge 12", "12 edges"});
-  expect_error(run(cube() + " --op insert-edge:f1=0,c1=4,f2=0,c2=1"), 1, {"insert-edge", "face 0 has 4 corner", "0..3"});
+  expect_error(run(cube() + " --op insert-edge:f1=0,c1=4,f2=0,c2=1"), 1,
+               {"insert-edge", "face 0 has 4 corner", "0..3"});
   expect_error(run(cube() + " --op insert-edge:f1=6,c1=0,f2=0,c2=1"), 1, {"f1", "there is no face 6"});
   expect_error(run(cube() + " --op insert-edge:f1=0,c1=0"), 1, {"insert-edge", "f2", "c2"});
   expect_error(run(cube() + " --op create-vertex:x=abc"), 1, {"create-vertex", "x=abc", "expected a number"});

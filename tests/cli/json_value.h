@@ -61,7 +61,8 @@ struct Json {
   }
   static void expect(const std::string& s, size_t& i, char c) {
     space(s, i);
-    if (i >= s.size() || s[i] != c) throw std::runtime_error(std::string("expected '") + c + "' at offset " + std::to_string(i));
+    if (i >= s.size() || s[i] != c)
+      throw std::runtime_error(std::string("expected '") + c + "' at offset " + std::to_string(i));
     ++i;
   }
   static std::string string(const std::string& s, size_t& i) {
@@ -72,10 +73,18 @@ struct Json {
         ++i;
         if (i >= s.size()) break;
         switch (s[i]) {
-          case 'n': out += '\n'; break;
-          case 't': out += '\t'; break;
-          case 'u': out += char(std::strtol(s.substr(i + 1, 4).c_str(), nullptr, 16)); i += 4; break;
-          default: out += s[i];
+          case 'n':
+            out += '\n';
+            break;
+          case 't':
+            out += '\t';
+            break;
+          case 'u':
+            out += char(std::strtol(s.substr(i + 1, 4).c_str(), nullptr, 16));
+            i += 4;
+            break;
+          default:
+            out += s[i];
         }
         ++i;
       } else {
@@ -100,7 +109,10 @@ struct Json {
         expect(s, i, ':');
         j.fields.emplace_back(key, value(s, i));
         space(s, i);
-        if (s[i] == ',') { ++i; continue; }
+        if (s[i] == ',') {
+          ++i;
+          continue;
+        }
         expect(s, i, '}');
         return j;
       }
@@ -113,7 +125,10 @@ struct Json {
       for (;;) {
         j.items.push_back(value(s, i));
         space(s, i);
-        if (s[i] == ',') { ++i; continue; }
+        if (s[i] == ',') {
+          ++i;
+          continue;
+        }
         expect(s, i, ']');
         return j;
       }
@@ -123,9 +138,21 @@ struct Json {
       j.text = string(s, i);
       return j;
     }
-    if (s.compare(i, 4, "true") == 0) { j.kind = Kind::Bool; j.b = true; i += 4; return j; }
-    if (s.compare(i, 5, "false") == 0) { j.kind = Kind::Bool; i += 5; return j; }
-    if (s.compare(i, 4, "null") == 0) { i += 4; return j; }
+    if (s.compare(i, 4, "true") == 0) {
+      j.kind = Kind::Bool;
+      j.b = true;
+      i += 4;
+      return j;
+    }
+    if (s.compare(i, 5, "false") == 0) {
+      j.kind = Kind::Bool;
+      i += 5;
+      return j;
+    }
+    if (s.compare(i, 4, "null") == 0) {
+      i += 4;
+      return j;
+    }
     char* end = nullptr;
     j.number = std::strtod(s.c_str() + i, &end);
     if (end == s.c_str() + i) throw std::runtime_error("bad JSON value at offset " + std::to_string(i));

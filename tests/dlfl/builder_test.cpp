@@ -1,8 +1,9 @@
 // adopt_mesh_arrays(): ready-made records become a mesh as they are; broken records are
 // refused with a BuildError when checked.
+#include "dlfl/builder.h"
+
 #include <gtest/gtest.h>
 
-#include "dlfl/builder.h"
 #include "support/mesh_fixtures.h"
 
 namespace topmod::testing {

@@ -293,20 +293,31 @@ TEST(MeshDelta, ApplyingToAMeshOfOtherSizesIsRefusedAndChangesNothing) {
 std::pair<const unsigned char*, size_t> array_bytes(const Mesh& m, MeshArray a) {
   auto of = [](const auto& v) {
     return std::pair<const unsigned char*, size_t>(reinterpret_cast<const unsigned char*>(v.data()),
-                                                    v.size() * sizeof(v[0]));
+                                                   v.size() * sizeof(v[0]));
   };
   switch (a) {
-    case MeshArray::kCorners: return of(m.corner_records());
-    case MeshArray::kFaces: return of(m.face_records());
-    case MeshArray::kVertexCorners: return of(m.vertex_corner_records());
-    case MeshArray::kPositions: return of(m.positions());
-    case MeshArray::kTexcoords: return of(m.texcoord_records());
-    case MeshArray::kNormals: return of(m.normal_records());
-    case MeshArray::kFaceMaterials: return of(m.face_material_records());
-    case MeshArray::kFaceBoundary: return of(m.face_boundary_records());
-    case MeshArray::kFreeVertices: return of(m.free_vertices());
-    case MeshArray::kFreeFaces: return of(m.free_faces());
-    case MeshArray::kFreeCorners: return of(m.free_corners());
+    case MeshArray::kCorners:
+      return of(m.corner_records());
+    case MeshArray::kFaces:
+      return of(m.face_records());
+    case MeshArray::kVertexCorners:
+      return of(m.vertex_corner_records());
+    case MeshArray::kPositions:
+      return of(m.positions());
+    case MeshArray::kTexcoords:
+      return of(m.texcoord_records());
+    case MeshArray::kNormals:
+      return of(m.normal_records());
+    case MeshArray::kFaceMaterials:
+      return of(m.face_material_records());
+    case MeshArray::kFaceBoundary:
+      return of(m.face_boundary_records());
+    case MeshArray::kFreeVertices:
+      return of(m.free_vertices());
+    case MeshArray::kFreeFaces:
+      return of(m.free_faces());
+    case MeshArray::kFreeCorners:
+      return of(m.free_corners());
   }
   return {nullptr, 0};
 }
@@ -431,7 +442,10 @@ TEST(MeshChangeLog, EveryWriteIsReportedAndTrackedRecordEqualsTheWholeComparison
       if (name == "none") continue;
       ++seen[name];
       const std::string what = starts[si].name + " step " + std::to_string(step) + " (" + name + ")";
-      { SCOPED_TRACE(what); ASSERT_VALID(m); }
+      {
+        SCOPED_TRACE(what);
+        ASSERT_VALID(m);
+      }
       for (Holder& h : holders) {
         expect_changes_reported(h.copy, m, h.since, what);
         if (step % h.every != 0) continue;

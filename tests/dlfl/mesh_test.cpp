@@ -213,8 +213,10 @@ TEST(DeleteEdge, DanglingEdgeWithAndWithoutCleanup) {
     auto d = m.delete_edge(r.edge, cleanup);
     EXPECT_VALID(m);
     EXPECT_EQ(d.point_spheres, 1);
-    if (cleanup) EXPECT_EQ(counts(m), (Counts{8, 12, 6, 1, 0}));
-    else EXPECT_EQ(counts(m), (Counts{9, 12, 7, 2, 0}));
+    if (cleanup)
+      EXPECT_EQ(counts(m), (Counts{8, 12, 6, 1, 0}));
+    else
+      EXPECT_EQ(counts(m), (Counts{9, 12, 7, 2, 0}));
   }
 }
 

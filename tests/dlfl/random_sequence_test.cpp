@@ -14,10 +14,10 @@ namespace {
 // What is needed to undo one core operation.
 struct JournalEntry {
   enum Kind { kCreateVertex, kDeleteVertex, kInsertEdge, kDeleteEdge } kind;
-  VertexId vertex;                  // create: the new vertex; delete: the deleted one
-  Vec3 position;                    // delete-vertex
-  EdgeId edge;                      // insert: the new edge
-  DeleteEdgeResult deleted;         // delete-edge
+  VertexId vertex;           // create: the new vertex; delete: the deleted one
+  Vec3 position;             // delete-vertex
+  EdgeId edge;               // insert: the new edge
+  DeleteEdgeResult deleted;  // delete-edge
   bool cleanup = false;
 };
 
@@ -141,15 +141,20 @@ void run_random_sequence(Mesh m, uint64_t seed, int steps) {
                dF = long(after.faces) - long(before.faces);
     switch (j.kind) {
       case JournalEntry::kCreateVertex:
-        ASSERT_EQ(dV, 1); ASSERT_EQ(dE, 0); ASSERT_EQ(dF, 1);
+        ASSERT_EQ(dV, 1);
+        ASSERT_EQ(dE, 0);
+        ASSERT_EQ(dF, 1);
         ASSERT_EQ(after.components, before.components + 1);
         break;
       case JournalEntry::kDeleteVertex:
-        ASSERT_EQ(dV, -1); ASSERT_EQ(dE, 0); ASSERT_EQ(dF, -1);
+        ASSERT_EQ(dV, -1);
+        ASSERT_EQ(dE, 0);
+        ASSERT_EQ(dF, -1);
         ASSERT_EQ(after.components + 1, before.components);
         break;
       case JournalEntry::kInsertEdge:
-        ASSERT_EQ(dV, 0); ASSERT_EQ(dE, 1);
+        ASSERT_EQ(dV, 0);
+        ASSERT_EQ(dE, 1);
         ASSERT_TRUE(dF == 1 || dF == -1);
         if (dF == 1) {  // a split: nothing else changes
           ++splits;
@@ -176,7 +181,10 @@ void run_random_sequence(Mesh m, uint64_t seed, int steps) {
   ASSERT_GE(journal.size(), size_t(steps) / 2);
   if (steps >= 10000) {
     // Every branch was exercised.
-    EXPECT_GT(splits, 0); EXPECT_GT(handles, 0); EXPECT_GT(joins, 0); EXPECT_GT(point_sphere_removals, 0);
+    EXPECT_GT(splits, 0);
+    EXPECT_GT(handles, 0);
+    EXPECT_GT(joins, 0);
+    EXPECT_GT(point_sphere_removals, 0);
   }
   for (size_t i = journal.size(); i-- > 0;) {
     undo(m, journal[i]);

@@ -1,6 +1,8 @@
 // The document: every operation one undo step; undo and redo restore the exact mesh
 // (Mesh::operator== compares every slot and free list) and the selection; the history
 // keeps its step and memory limits; dirty flag, atomic save, recovery files.
+#include "doc/document.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -8,7 +10,6 @@
 #include <random>
 
 #include "app/operator_table.h"
-#include "doc/document.h"
 #include "io/mesh_io.h"
 #include "support/mesh_fixtures.h"
 
@@ -60,7 +61,7 @@ TEST(Document, RandomSequencesUndoToTheExactStartAndRedoToTheEnd) {
     std::mt19937 rng(seed);
     std::vector<Mesh> meshes{doc.mesh()};
     std::vector<Selection> selections{doc.selection()};  // after each step
-    std::vector<Selection> picks;                         // before each step (what it used)
+    std::vector<Selection> picks;                        // before each step (what it used)
     while (doc.undo_steps() < 150) {
       const size_t before = doc.undo_steps();
       Selection used = random_step(doc, rng);
@@ -216,7 +217,7 @@ TEST(Document, WideRandomSequencesUndoToTheExactStartAndRedoToTheEnd) {
     std::mt19937 rng(seed);
     std::vector<Mesh> meshes{doc.mesh()};
     std::vector<Selection> selections{doc.selection()};  // after each step
-    std::vector<Selection> picks;                         // before each step
+    std::vector<Selection> picks;                        // before each step
     std::map<std::string, int> seen;
     while (doc.undo_steps() < 220) {
       const size_t before = doc.undo_steps();
@@ -321,23 +322,25 @@ TEST(Document, TrackedRecordingAgreesWithTheWholeComparisonOnALargerMesh) {
       } else {
         const size_t before = doc.undo_steps();
         Selection used;
-        if (what == 2) random_step(doc, rng);
-        else wide_random_step(doc, rng, used);
+        if (what == 2)
+          random_step(doc, rng);
+        else
+          wide_random_step(doc, rng, used);
         if (doc.undo_steps() == before) continue;
         ASSERT_VALID(doc.mesh());
         ++seen[doc.undo_label()];
         ++steps;
         // A step read less than a quarter of the mesh's arrays: the log kept it local.
-        local += doc.last_record().tracked_arrays > 0 &&
-                 doc.last_record().compared_bytes < doc.mesh().memory_bytes() / 4;
+        local +=
+            doc.last_record().tracked_arrays > 0 && doc.last_record().compared_bytes < doc.mesh().memory_bytes() / 4;
         timeline.resize(++at);
         timeline.push_back(doc.mesh());
       }
       ASSERT_TRUE(doc.mesh() == timeline[at]) << "seed " << seed << " action " << i;
       ASSERT_EQ(doc.delta_mismatches(), 0u) << "seed " << seed << " action " << i;
     }
-    for (const char* k : {"insert-edge", "delete-edge", "create-vertex", "move vertices", "compact",
-                          "subdivide-edge", "collapse-edge", "triangulate-face"})
+    for (const char* k : {"insert-edge", "delete-edge", "create-vertex", "move vertices", "compact", "subdivide-edge",
+                          "collapse-edge", "triangulate-face"})
       EXPECT_GT(seen[k], 0) << "seed " << seed << ": no " << k;
     EXPECT_GT(local, steps / 2) << "seed " << seed;
     while (doc.undo()) ASSERT_VALID(doc.mesh());

@@ -1,7 +1,8 @@
 // Selection operations, with counts derived from the meshes' structure.
+#include "doc/selection.h"
+
 #include <gtest/gtest.h>
 
-#include "doc/selection.h"
 #include "support/mesh_fixtures.h"
 
 namespace topmod::testing {

@@ -83,7 +83,8 @@ int main(int argc, char** argv) {
   unsigned long n, after;
   unsigned char* data = NULL;
   if (XGetWindowProperty(dpy, target, a_aware, 0, 1, False, AnyPropertyType, &type, &format, &n, &after, &data) !=
-          Success || n == 0) {
+          Success ||
+      n == 0) {
     fprintf(stderr, "xdnd_drop: window 0x%lx is not XdndAware\n", (unsigned long)target);
     return 2;
   }
@@ -98,7 +99,8 @@ int main(int argc, char** argv) {
     send_client(target, source, a_position, 0, (x << 16) | (y & 0xffff), CurrentTime, (long)a_action_copy);
     XEvent e;
     while (next_event(&e, 0.25)) {
-      if (getenv("XDND_DEBUG")) fprintf(stderr, "event %d type %ld\n", e.type, e.type == ClientMessage ? (long)e.xclient.message_type : 0L);
+      if (getenv("XDND_DEBUG"))
+        fprintf(stderr, "event %d type %ld\n", e.type, e.type == ClientMessage ? (long)e.xclient.message_type : 0L);
       if (e.type == ClientMessage && e.xclient.message_type == a_status) {
         accepted = (e.xclient.data.l[1] & 1) != 0;
         break;

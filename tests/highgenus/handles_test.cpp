@@ -316,7 +316,7 @@ TEST(AddHandleHermite, RefusesAFaceThatIsNotStarShaped) {
   std::vector<std::vector<uint32_t>> faces;
   faces.push_back({15, 14, 13, 12, 11, 10, 9, 8});  // bottom? no: top is z = 1, CCW from +z
   std::reverse(faces[0].begin(), faces[0].end());
-  faces.push_back({7, 6, 5, 4, 3, 2, 1, 0});        // bottom, CCW from -z
+  faces.push_back({7, 6, 5, 4, 3, 2, 1, 0});  // bottom, CCW from -z
   for (uint32_t i = 0; i < 8; ++i) faces.push_back({i, (i + 1) % 8, 8 + (i + 1) % 8, 8 + i});
   Mesh m = make_mesh(pos, faces);
   ASSERT_VALID(m);

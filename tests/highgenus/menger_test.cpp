@@ -45,7 +45,8 @@ TEST(Menger, LevelsOneToThreeWithFractionalThickness) {
     Mesh mesh;
     double t;
   };
-  for (auto& [base, t] : std::vector<Case>{{make_tetrahedron(), 0.25}, {make_cube(), 1.0 / 3.0}, {make_octahedron(), 0.25}}) {
+  for (auto& [base, t] :
+       std::vector<Case>{{make_tetrahedron(), 0.25}, {make_cube(), 1.0 / 3.0}, {make_octahedron(), 0.25}}) {
     Mesh m = base;
     for (int level = 1; level <= 3; ++level) {
       const long want = long(m.num_edges()) - long(m.num_vertices()) + 1;

@@ -9,8 +9,8 @@
 #include <map>
 
 #include "dlfl/geometry.h"
-#include "highgenus/register.h"
 #include "hg_support.h"
+#include "highgenus/register.h"
 #include "ops/elementary.h"
 
 namespace topmod::testing {
@@ -32,7 +32,8 @@ Mesh cubes(const std::vector<Placement>& where) {
       const Vec3 p = Vec3{(i & 1) ? 1.0 : -1.0, (i & 2) ? 1.0 : -1.0, (i & 4) ? 1.0 : -1.0} + pl.shift;
       pos.push_back(rotate(p, {0, 0, 1}, pl.turn));
     }
-    for (auto f : std::vector<std::vector<uint32_t>>{{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}) {
+    for (auto f : std::vector<std::vector<uint32_t>>{
+             {0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}) {
       for (auto& v : f) v += b;
       faces.push_back(f);
     }
@@ -51,7 +52,8 @@ FaceId face_at(const Mesh& m, const Vec3& c, const Vec3& n) {
 EdgeId edge_between(const Mesh& m, const Vec3& p, const Vec3& q) {
   for (EdgeId e : m.edges()) {
     const Vec3 a = m.position(m.edge_vertex(e, 0)), b = m.position(m.edge_vertex(e, 1));
-    if ((distance(a, p) < 1e-12 && distance(b, q) < 1e-12) || (distance(a, q) < 1e-12 && distance(b, p) < 1e-12)) return e;
+    if ((distance(a, p) < 1e-12 && distance(b, q) < 1e-12) || (distance(a, q) < 1e-12 && distance(b, p) < 1e-12))
+      return e;
   }
   ADD_FAILURE() << "no edge";
   return {};
@@ -171,9 +173,7 @@ TEST(MultiFaceHandle, ConvexHullInsideOneCubeAddsGenusKMinusOne) {
 
 // Three cubes round the z axis at 0, 120 and 240 degrees, each with its face at distance 2
 // looking at the axis (normal -u_j, u_j = (cos, sin, 0) of the angle).
-Mesh three_cubes() {
-  return cubes({{{3, 0, 0}, 0}, {{3, 0, 0}, 2 * M_PI / 3}, {{3, 0, 0}, 4 * M_PI / 3}});
-}
+Mesh three_cubes() { return cubes({{{3, 0, 0}, 0}, {{3, 0, 0}, 2 * M_PI / 3}, {{3, 0, 0}, 4 * M_PI / 3}}); }
 std::vector<FaceId> three_inner(const Mesh& m) {
   std::vector<FaceId> out;
   for (int j = 0; j < 3; ++j) {
@@ -314,10 +314,12 @@ TEST(MultiFaceHandle, RefusesBadInputAndLeavesTheMeshUnchanged) {
   refused(f, {.scale = -1}, "scale below 0");
   refused(f, {.extrude_distance = 2.5}, "distance above 2");
   refused(f, {.scale = 0}, "all points at one place: no hull");
-  refused({f[0], f[1], f[2]}, {.method = MultiFaceHandleMethod::ClosestEdge, .scale = 7}, "scale checked for both methods");
+  refused({f[0], f[1], f[2]}, {.method = MultiFaceHandleMethod::ClosestEdge, .scale = 7},
+          "scale checked for both methods");
   // The top faces of three cubes in a row: their moved points all lie in z = 1.5, no solid hull.
   const Mesh row = cubes({{{0, 0, 0}}, {{3, 0, 0}}, {{6, 0, 0}}});
-  std::vector<FaceId> tops{face_at(row, {0, 0, 1}, {0, 0, 1}), face_at(row, {3, 0, 1}, {0, 0, 1}), face_at(row, {6, 0, 1}, {0, 0, 1})};
+  std::vector<FaceId> tops{face_at(row, {0, 0, 1}, {0, 0, 1}), face_at(row, {3, 0, 1}, {0, 0, 1}),
+                           face_at(row, {6, 0, 1}, {0, 0, 1})};
   Mesh m = row;
   EXPECT_THROW(multi_face_handle(m, tops), InvalidInput);
   EXPECT_EQ(m, row);

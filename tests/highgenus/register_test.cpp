@@ -20,9 +20,9 @@ Mesh run(const Registry& reg, Mesh m, const std::string& arg) {
 TEST(HighGenusRegistry, EveryToolIsRegistered) {
   Registry reg;
   register_highgenus_operators(reg);
-  for (const char* n : {"create-torus", "add-handle", "add-handle-closest", "add-handle-hermite", "add-handle-bezier",
-                        "rind-scaling", "rind-thickness", "wireframe", "wireframe2", "columns", "sierpinski",
-                        "menger-sponge"}) {
+  for (const char* n :
+       {"create-torus", "add-handle", "add-handle-closest", "add-handle-hermite", "add-handle-bezier", "rind-scaling",
+        "rind-thickness", "wireframe", "wireframe2", "columns", "sierpinski", "menger-sponge"}) {
     const OperatorSpec* s = reg.find(n);
     ASSERT_NE(s, nullptr) << n;
     EXPECT_EQ(s->category, "High genus");
@@ -50,9 +50,10 @@ TEST(HighGenusRegistry, RefusalsLeaveTheMeshUnchanged) {
   Registry reg;
   register_highgenus_operators(reg);
   const Mesh cube = make_cube();
-  for (const char* arg : {"add-handle:f1=0,c1=0,f2=0,c2=2", "add-handle:f1=0,c1=0,f2=1,c2=0,segments=0",
-                          "add-handle-hermite:f1=0,c1=0,f2=0,c2=1", "wireframe:thickness=2", "columns:segments=2",
-                          "rind-thickness:thickness=1.5", "menger-sponge:thickness=0", "add-handle-closest:f1=3,f2=3"}) {
+  for (const char* arg :
+       {"add-handle:f1=0,c1=0,f2=0,c2=2", "add-handle:f1=0,c1=0,f2=1,c2=0,segments=0",
+        "add-handle-hermite:f1=0,c1=0,f2=0,c2=1", "wireframe:thickness=2", "columns:segments=2",
+        "rind-thickness:thickness=1.5", "menger-sponge:thickness=0", "add-handle-closest:f1=3,f2=3"}) {
     Mesh m = cube;
     EXPECT_THROW(run(reg, m, arg), InvalidInput) << arg;
     auto [name, raw] = split_op_argument(arg);

@@ -14,8 +14,10 @@ TEST(Sierpinski, FirstLevelCounts) {
     const char* name;
     Mesh m;
   };
-  for (auto& [name, base] : std::vector<Case>{{"tetrahedron", make_tetrahedron()}, {"cube", make_cube()},
-                                              {"octahedron", make_octahedron()}, {"dodecahedron", make_dodecahedron()}}) {
+  for (auto& [name, base] : std::vector<Case>{{"tetrahedron", make_tetrahedron()},
+                                              {"cube", make_cube()},
+                                              {"octahedron", make_octahedron()},
+                                              {"dodecahedron", make_dodecahedron()}}) {
     const long V = long(base.num_vertices()), E = long(base.num_edges());
     Mesh m = base;
     sierpinski(m);

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "dlfl/geometry.h"
-#include "highgenus/rind.h"
 #include "hg_support.h"
+#include "highgenus/rind.h"
 #include "ops/primitives.h"
 
 namespace topmod::testing {
@@ -16,8 +16,9 @@ struct Named {
   Mesh mesh;
 };
 std::vector<Named> inputs() {
-  return {{"tetrahedron", make_tetrahedron()}, {"cube", make_cube()},         {"octahedron", make_octahedron()},
-          {"dodecahedron", make_dodecahedron()}, {"icosahedron", make_icosahedron()}, {"torus", torus_mesh(5, 4)}};
+  return {{"tetrahedron", make_tetrahedron()}, {"cube", make_cube()},
+          {"octahedron", make_octahedron()},   {"dodecahedron", make_dodecahedron()},
+          {"icosahedron", make_icosahedron()}, {"torus", torus_mesh(5, 4)}};
 }
 
 TEST(Wireframe, CountsAndGenusOfTheEdgeGraph) {

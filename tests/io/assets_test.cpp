@@ -150,7 +150,8 @@ TEST(Assets, BadFilesGiveClearErrors) {
     std::vector<std::string> words;
   };
   const Bad bad[] = {
-      {"external/handmade/two_cubes_shared_edge.obj", {"two_cubes_shared_edge.obj:", "non-manifold edge", "4 faces", ".dlfl"}},
+      {"external/handmade/two_cubes_shared_edge.obj",
+       {"two_cubes_shared_edge.obj:", "non-manifold edge", "4 faces", ".dlfl"}},
       {"external/assimp/OBJ/box_UTF16BE.obj", {"box_UTF16BE.obj:", "UTF-16"}},
       {"external/assimp/OBJ/point_cloud.obj", {"point_cloud.obj:", "no faces", "3 vertices"}},
       {"external/assimp/invalid/empty.obj", {"empty.obj:", "no faces"}},

@@ -192,15 +192,21 @@ OriginalView as_the_original_reads(const std::string& text) {
     }
     const std::string key = line.substr(0, 2);
     if (o.sections == 0 && key == "mt") continue;
-    if (o.sections == 1 && key == "v ") ++o.v;
+    if (o.sections == 1 && key == "v ")
+      ++o.v;
     else if (o.sections == 2 && key == "fv") {
       ++o.fv;
       // "fv V [nx ny nz] [u v]": the original reads all of it.
-      o.brackets_on_every_fv &= std::count(line.begin(), line.end(), '[') == 2 && std::count(line.begin(), line.end(), ']') == 2;
-    } else if (o.sections == 3 && key == "e ") ++o.e;
-    else if (o.sections == 4 && key == "f ") ++o.f;
-    else if (o.sections == 4 && key == "us") ++o.usemtl;
-    else ++o.other;
+      o.brackets_on_every_fv &=
+          std::count(line.begin(), line.end(), '[') == 2 && std::count(line.begin(), line.end(), ']') == 2;
+    } else if (o.sections == 3 && key == "e ")
+      ++o.e;
+    else if (o.sections == 4 && key == "f ")
+      ++o.f;
+    else if (o.sections == 4 && key == "us")
+      ++o.usemtl;
+    else
+      ++o.other;
   }
   return o;
 }
@@ -355,9 +361,11 @@ TEST(DlflRefuse, BrokenFilesNameTheLine) {
   EXPECT_MESSAGE_HAS(dlfl_error(with(kPillow, "f 2 3", "f 2 1")), "t.dlfl:15:", "corner 1", "line 14");
   EXPECT_MESSAGE_HAS(dlfl_error(with(kPillow, "f 2 3", "f 2")), "t.dlfl:9:", "corner 3", "in no face");
   EXPECT_MESSAGE_HAS(dlfl_error(with(kPillow, "e 1 3\n", "")), "t.dlfl:", "starts no edge");
-  EXPECT_MESSAGE_HAS(dlfl_error(with(kPillow, "v 1 0 0\n", "v 1 0 0\nv 5 5 5\n")), "t.dlfl:5:", "vertex 2", "used by no corner");
+  EXPECT_MESSAGE_HAS(dlfl_error(with(kPillow, "v 1 0 0\n", "v 1 0 0\nv 5 5 5\n")), "t.dlfl:5:", "vertex 2",
+                     "used by no corner");
   EXPECT_MESSAGE_HAS(dlfl_error(with(kPillow, "f 0 1\n", "f\n")), "t.dlfl:14:", "empty face");
-  EXPECT_MESSAGE_HAS(dlfl_error(with(kPillow, "fv 0\nfv 1", "fv 0 [1 2]\nfv 1")), "t.dlfl:6:", "corner normal", "found 2");
+  EXPECT_MESSAGE_HAS(dlfl_error(with(kPillow, "fv 0\nfv 1", "fv 0 [1 2]\nfv 1")), "t.dlfl:6:", "corner normal",
+                     "found 2");
   EXPECT_MESSAGE_HAS(dlfl_error(with(kPillow, "fv 0\nfv 1", "fv 0 [1 2 3\nfv 1")), "t.dlfl:6:", "']'");
   EXPECT_MESSAGE_HAS(dlfl_error(with(kPillow, "e 0 2", "x 0 2")), "t.dlfl:11:", "edge section");
   EXPECT_MESSAGE_HAS(dlfl_error("DLFL\n#\nv 0 0 0\n"), "t.dlfl:", "ends in the vertex section");

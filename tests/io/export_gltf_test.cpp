@@ -75,8 +75,9 @@ Summary check_structure(const tinygltf::Model& g) {
       EXPECT_EQ(g.accessors[size_t(pa)].maxValues[size_t(k)], double(hi));
     }
     for (size_t i = 0; i < s.vertices; ++i)
-      EXPECT_NEAR(std::sqrt(nrm[3 * i] * nrm[3 * i] + nrm[3 * i + 1] * nrm[3 * i + 1] + nrm[3 * i + 2] * nrm[3 * i + 2]),
-                  1.0, 1e-6);
+      EXPECT_NEAR(
+          std::sqrt(nrm[3 * i] * nrm[3 * i] + nrm[3 * i + 1] * nrm[3 * i + 1] + nrm[3 * i + 2] * nrm[3 * i + 2]), 1.0,
+          1e-6);
     const auto idx = indices(g, prim.indices);
     EXPECT_EQ(idx.size() % 3, 0u);
     for (uint32_t i : idx) EXPECT_LT(i, s.vertices);
@@ -131,7 +132,8 @@ TEST(ExportGltf, TextureCoordinatesAreFlippedInV) {
     const Vec2 t = m.texcoord(c);
     ours.insert({float(p.x), float(p.y), float(p.z), float(t.u), float(1 - t.v)});
   }
-  for (size_t i = 0; i < pos.size() / 3; ++i) theirs.insert({pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], uv[2 * i], uv[2 * i + 1]});
+  for (size_t i = 0; i < pos.size() / 3; ++i)
+    theirs.insert({pos[3 * i], pos[3 * i + 1], pos[3 * i + 2], uv[2 * i], uv[2 * i + 1]});
   EXPECT_EQ(ours, theirs);
 }
 
@@ -153,7 +155,8 @@ TEST(ExportGltf, OnePrimitivePerMaterialAndTheTextureEmbeddedOrBeside) {
   EXPECT_EQ(glb.images[0].mimeType, "image/png");
   const auto& view = glb.bufferViews[size_t(glb.images[0].bufferView)];
   const auto& buf = glb.buffers[0].data;
-  EXPECT_EQ(std::vector<unsigned char>(buf.begin() + long(view.byteOffset), buf.begin() + long(view.byteOffset + view.byteLength)),
+  EXPECT_EQ(std::vector<unsigned char>(buf.begin() + long(view.byteOffset),
+                                       buf.begin() + long(view.byteOffset + view.byteLength)),
             tiny_png());
   EXPECT_EQ(glb.materials[0].pbrMetallicRoughness.baseColorTexture.index, 0);
   // .gltf: the image by its uri.
@@ -177,10 +180,14 @@ TEST(ExportGltf, EveryExportPassesTheKhronosValidatorAndAssimp) {
   Mesh two = two_material_cube();
   two.enable_texcoords();
   for (CornerId c : two.corners()) two.set_texcoord(c, {0.25, 0.75});
-  std::vector<std::pair<std::string, Mesh>> meshes{{"cube", cube_mesh()},          {"flat", flat},
-                                                   {"textured", textured_cube()},  {"two", two},
-                                                   {"torus", torus_mesh(8, 6)},    {"genus3", genus3_mesh()},
-                                                   {"prism", hexagonal_prism_mesh()}, {"digon", digon_cube_mesh()}};
+  std::vector<std::pair<std::string, Mesh>> meshes{{"cube", cube_mesh()},
+                                                   {"flat", flat},
+                                                   {"textured", textured_cube()},
+                                                   {"two", two},
+                                                   {"torus", torus_mesh(8, 6)},
+                                                   {"genus3", genus3_mesh()},
+                                                   {"prism", hexagonal_prism_mesh()},
+                                                   {"digon", digon_cube_mesh()}};
   std::vector<std::string> files;
   for (auto& [name, m] : meshes) {
     for (const char* ext : {".gltf", ".glb"}) {
@@ -263,7 +270,8 @@ TEST(ExportGltf, ReadsATriangleFileWrittenElsewhereWithNodeTransforms) {
     "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
     "accessors":[{"bufferView":0,"componentType":5126,"count":12,"type":"VEC3","min":[-1,-1,-1],"max":[1,1,1]}],
     "bufferViews":[{"buffer":0,"byteLength":144}],
-    "buffers":[{"byteLength":144,"uri":"data:application/octet-stream;base64,)" + base64(buf) + R"("}]})";
+    "buffers":[{"byteLength":144,"uri":"data:application/octet-stream;base64,)" +
+                           base64(buf) + R"("}]})";
   const ReadResult r = read_gltf_bytes(json, "hand.gltf", "");
   ASSERT_VALID(r.mesh);
   // Two tetrahedra: the second mirrored, and still wound outward.
@@ -274,9 +282,10 @@ TEST(ExportGltf, ReadsATriangleFileWrittenElsewhereWithNodeTransforms) {
   EXPECT_DOUBLE_EQ(xs, 0.0);  // 4 vertices around x = 10, 4 around x = -10
   EXPECT_GT(signed_volume(r.mesh), 0);
 
-  EXPECT_MESSAGE_HAS(io_error([&] { read_gltf_bytes("{not json", "bad.gltf", ""); }), "bad.gltf: ", "not a readable glTF");
-  EXPECT_MESSAGE_HAS(io_error([&] { read_gltf_bytes(R"({"asset":{"version":"2.0"}})", "empty.gltf", ""); }), "empty.gltf: ",
-                     "no faces");
+  EXPECT_MESSAGE_HAS(io_error([&] { read_gltf_bytes("{not json", "bad.gltf", ""); }),
+                     "bad.gltf: ", "not a readable glTF");
+  EXPECT_MESSAGE_HAS(io_error([&] { read_gltf_bytes(R"({"asset":{"version":"2.0"}})", "empty.gltf", ""); }),
+                     "empty.gltf: ", "no faces");
 }
 
 }  // namespace

@@ -61,8 +61,8 @@ TEST(ExportObjMtl, AssimpLoadsTheTexturedObjWithItsTexture) {
   write_tiny_png(dir + "/atlas.png");
   WriteOptions o;
   o.texture_image = "atlas.png";
-  for (auto& [name, m] : std::vector<std::pair<std::string, Mesh>>{{"tex", textured_cube()}, {"two", two_material_cube()},
-                                                                   {"genus3", genus3_mesh()}}) {
+  for (auto& [name, m] : std::vector<std::pair<std::string, Mesh>>{
+           {"tex", textured_cube()}, {"two", two_material_cube()}, {"genus3", genus3_mesh()}}) {
     SCOPED_TRACE(name);
     if (!m.has_texcoords()) {
       // Unit-square coordinates on every face, so that the map applies.
@@ -83,7 +83,8 @@ TEST(ExportObjMtl, AssimpLoadsTheTexturedObjWithItsTexture) {
     const CommandResult raw = assimp_info(path, true);
     ASSERT_EQ(raw.status, 0) << raw.output;
     EXPECT_GE(assimp_count(raw.output, "Materials"), long(m.material_names().size())) << raw.output;
-    for (const std::string& mat : m.material_names()) EXPECT_NE(raw.output.find("'" + mat + "'"), std::string::npos) << mat;
+    for (const std::string& mat : m.material_names())
+      EXPECT_NE(raw.output.find("'" + mat + "'"), std::string::npos) << mat;
   }
 }
 

@@ -85,7 +85,8 @@ TEST(ExportPly, VerticesAndPolygonsComeBackExactly) {
 TEST(ExportPly, AssimpReadsBothEncodings) {
   const std::string dir = scratch_dir("export_ply");
   for (bool ascii : {false, true}) {
-    for (auto& [name, m] : std::vector<std::pair<std::string, Mesh>>{{"cube", cube_mesh()}, {"genus3", genus3_mesh()}}) {
+    for (auto& [name, m] :
+         std::vector<std::pair<std::string, Mesh>>{{"cube", cube_mesh()}, {"genus3", genus3_mesh()}}) {
       SCOPED_TRACE(name);
       const std::string path = dir + "/" + name + (ascii ? "-ascii" : "") + ".ply";
       WriteOptions o;

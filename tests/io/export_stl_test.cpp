@@ -14,8 +14,11 @@ namespace {
 using namespace testing;
 
 std::vector<std::pair<std::string, Mesh>> stl_meshes() {
-  return {{"cube", cube_mesh()}, {"tetrahedron", tetrahedron_mesh()}, {"prism", hexagonal_prism_mesh()},
-          {"torus", torus_mesh(6, 5)}, {"genus3", genus3_mesh()}};
+  return {{"cube", cube_mesh()},
+          {"tetrahedron", tetrahedron_mesh()},
+          {"prism", hexagonal_prism_mesh()},
+          {"torus", torus_mesh(6, 5)},
+          {"genus3", genus3_mesh()}};
 }
 
 TEST(ExportStl, BinaryLayoutAndTriangleCount) {
@@ -24,7 +27,7 @@ TEST(ExportStl, BinaryLayoutAndTriangleCount) {
     const std::string bytes = write_stl_bytes(m, false);
     const long t = fan_triangles(m);
     ASSERT_EQ(bytes.size(), size_t(84 + 50 * t));  // 80-byte header, count, 50 bytes a triangle
-    EXPECT_NE(bytes.substr(0, 5), "solid");          // would mark an ASCII file
+    EXPECT_NE(bytes.substr(0, 5), "solid");        // would mark an ASCII file
     uint32_t count;
     std::memcpy(&count, bytes.data() + 80, 4);
     EXPECT_EQ(long(count), t);
@@ -77,7 +80,7 @@ TEST(ExportStl, ReadBackIsTheTriangulatedMeshWithItsGenus) {
       const Counts c = counts(m);
       // Fanning adds sum(d - 3) diagonals; vertices and genus stay.
       EXPECT_EQ(counts(r.mesh), (Counts{c.V, c.E + t - c.F, t, c.components, c.genus}));
-      EXPECT_EQ(r.boundary_faces, 0u);  // watertight
+      EXPECT_EQ(r.boundary_faces, 0u);    // watertight
       EXPECT_EQ(r.reoriented_faces, 0u);  // consistently wound
     }
   }
@@ -101,14 +104,19 @@ TEST(ExportStl, AssimpReadsEveryExportWithItsTriangleCount) {
 
 TEST(ExportStl, BadFilesAreRefusedNamingThem) {
   std::string bytes = write_stl_bytes(cube_mesh(), false);
-  EXPECT_MESSAGE_HAS(io_error([&] { read_stl_bytes(bytes.substr(0, 100), "cut.stl"); }), "cut.stl: ", "not an STL file");
-  EXPECT_MESSAGE_HAS(io_error([&] { read_stl_bytes("solid x\n facet normal 0 0 1\n outer loop\n vertex 0 0 zero\n", "a.stl"); }),
-                     "a.stl:4: ", "expected a number", "zero");
-  EXPECT_MESSAGE_HAS(io_error([&] { read_stl_bytes("solid x\n facet normal 0 0 1\n", "b.stl"); }), "b.stl:", "expected 'outer'");
+  EXPECT_MESSAGE_HAS(io_error([&] { read_stl_bytes(bytes.substr(0, 100), "cut.stl"); }),
+                     "cut.stl: ", "not an STL file");
+  EXPECT_MESSAGE_HAS(
+      io_error([&] { read_stl_bytes("solid x\n facet normal 0 0 1\n outer loop\n vertex 0 0 zero\n", "a.stl"); }),
+      "a.stl:4: ", "expected a number", "zero");
+  EXPECT_MESSAGE_HAS(io_error([&] { read_stl_bytes("solid x\n facet normal 0 0 1\n", "b.stl"); }),
+                     "b.stl:", "expected 'outer'");
   EXPECT_MESSAGE_HAS(io_error([&] { read_stl_bytes("hello", "c.stl"); }), "c.stl: ", "too short");
   // One triangle alone is an open surface: the reader closes it like an OBJ's hole.
-  const ReadResult one = read_stl_bytes("solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
-                                        "endloop\nendfacet\nendsolid t\n", "one.stl");
+  const ReadResult one = read_stl_bytes(
+      "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+      "endloop\nendfacet\nendsolid t\n",
+      "one.stl");
   EXPECT_EQ(one.boundary_faces, 1u);
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 // Helpers of the export tests: meshes to export, and the outside readers (assimp, the
 // Khronos glTF validator through node, Blender when installed) run as programs.
-#include <array>
 #include <sys/wait.h>
 
+#include <array>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -87,7 +87,8 @@ inline Mesh textured_cube() {
   const double sq[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   for (int i = 0; i < 6; ++i) {
     in.add_face({faces[i][0], faces[i][1], faces[i][2], faces[i][3]});
-    for (int j = 0; j < 4; ++j) in.texcoords.push_back({(i + 0.125 + 0.75 * sq[j][0]) / 6.0, (0.125 + 0.75 * sq[j][1]) / 2.0});
+    for (int j = 0; j < 4; ++j)
+      in.texcoords.push_back({(i + 0.125 + 0.75 * sq[j][0]) / 6.0, (0.125 + 0.75 * sq[j][1]) / 2.0});
   }
   return build_polygon_mesh(in);
 }

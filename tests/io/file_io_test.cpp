@@ -79,10 +79,12 @@ TEST(Files, ErrorsNameTheFile) {
   const std::string dir = scratch_dir("errors");
   const Mesh cube = read_obj_text(kCubeObj, "cube.obj").mesh;
   EXPECT_MESSAGE_HAS(io_error([&] { read_mesh(dir + "/missing.obj"); }), dir + "/missing.obj: cannot open");
-  EXPECT_MESSAGE_HAS(io_error([&] { read_mesh(dir + "/m.3ds"); }), "m.3ds: unknown file type '.3ds'", ".obj, .off, .dlfl");
+  EXPECT_MESSAGE_HAS(io_error([&] { read_mesh(dir + "/m.3ds"); }), "m.3ds: unknown file type '.3ds'",
+                     ".obj, .off, .dlfl");
   EXPECT_MESSAGE_HAS(io_error([&] { read_mesh(dir + "/noext"); }), "no file extension");
   EXPECT_MESSAGE_HAS(io_error([&] { write_mesh(dir + "/m.xyz", cube); }), "unknown file type '.xyz'");
-  EXPECT_MESSAGE_HAS(io_error([&] { write_mesh(dir + "/no/such/folder/m.obj", cube); }), "no/such/folder/m.obj: cannot write");
+  EXPECT_MESSAGE_HAS(io_error([&] { write_mesh(dir + "/no/such/folder/m.obj", cube); }),
+                     "no/such/folder/m.obj: cannot write");
   fs::create_directories(dir + "/folder.obj");
   EXPECT_MESSAGE_HAS(io_error([&] { read_mesh(dir + "/folder.obj"); }), "folder.obj: is a folder");
   EXPECT_MESSAGE_HAS(io_error([&] { write_mesh(dir + "/folder.obj", cube); }), "folder.obj:");

@@ -25,12 +25,12 @@ inline std::string io_error(const std::function<void()>& f) {
 inline bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 // Expects every part in the message.
-#define EXPECT_MESSAGE_HAS(msg, ...)                                      \
-  do {                                                                    \
-    const std::string topmod_msg_ = (msg);                                \
+#define EXPECT_MESSAGE_HAS(msg, ...)                                              \
+  do {                                                                            \
+    const std::string topmod_msg_ = (msg);                                        \
     for (const std::string& topmod_part_ : std::vector<std::string>{__VA_ARGS__}) \
-      EXPECT_TRUE(::topmod::testing::contains(topmod_msg_, topmod_part_)) \
-          << "message: " << topmod_msg_ << "\n lacks: " << topmod_part_;  \
+      EXPECT_TRUE(::topmod::testing::contains(topmod_msg_, topmod_part_))         \
+          << "message: " << topmod_msg_ << "\n lacks: " << topmod_part_;          \
   } while (0)
 
 // A fresh folder for files a test writes.

@@ -1,11 +1,11 @@
 // Numbers in text: the writer's shortest form is exactly std::to_chars's and parses
 // back to the same double; the reader's fast path agrees with std::from_chars.
+#include <gtest/gtest.h>
+
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "io/text_scan.h"
 
@@ -52,7 +52,9 @@ TEST(NumberText, FormatIsToCharsAndRoundTrips) {
         std::snprintf(t, sizeof t, "%.*g", int(rng() % 17) + 1, x * std::pow(10.0, int(rng() % 44) - 22));
         check(std::strtod(t, nullptr));
         break;
-      case 1: check(x * std::pow(10.0, int(rng() % 80) - 40)); break;
+      case 1:
+        check(x * std::pow(10.0, int(rng() % 80) - 40));
+        break;
       case 2: {
         const uint64_t bits = rng();
         double d;
@@ -60,14 +62,41 @@ TEST(NumberText, FormatIsToCharsAndRoundTrips) {
         check(d);
         break;
       }
-      case 3: check(double(int64_t(rng() % 20000001) - 10000000) / std::pow(10.0, int(rng() % 12))); break;
-      case 4: check(std::round(x * 1e6) * std::pow(10.0, int(rng() % 36) - 14)); break;
-      default: check(double(int64_t(rng() >> (rng() % 64))));
+      case 3:
+        check(double(int64_t(rng() % 20000001) - 10000000) / std::pow(10.0, int(rng() % 12)));
+        break;
+      case 4:
+        check(std::round(x * 1e6) * std::pow(10.0, int(rng() % 36) - 14));
+        break;
+      default:
+        check(double(int64_t(rng() >> (rng() % 64))));
     }
   }
-  for (double v : {1e-7, 9.999999999999999e-8, 1e15, 999999999999999.9, 1e14, 0.1, 0.3, 0.1 + 0.2, 1e-5, 1e-4, 5e-324,
-                   2.2250738585072014e-308, 1.7976931348623157e308, 100.0, 1e21, 1e22, 1e23, 123456789012345.0,
-                   0.5, 1.0 / 3, 2.0 / 3, 4503599627370496.0, 9007199254740993.0, 0.0, -0.0}) {
+  for (double v : {1e-7,
+                   9.999999999999999e-8,
+                   1e15,
+                   999999999999999.9,
+                   1e14,
+                   0.1,
+                   0.3,
+                   0.1 + 0.2,
+                   1e-5,
+                   1e-4,
+                   5e-324,
+                   2.2250738585072014e-308,
+                   1.7976931348623157e308,
+                   100.0,
+                   1e21,
+                   1e22,
+                   1e23,
+                   123456789012345.0,
+                   0.5,
+                   1.0 / 3,
+                   2.0 / 3,
+                   4503599627370496.0,
+                   9007199254740993.0,
+                   0.0,
+                   -0.0}) {
     check(v);
     check(-v);
   }

@@ -35,9 +35,9 @@ TEST(ObjRead, AllFourCornerFormsKeepDataPerCorner) {
       "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
       "vt 0.5 0.25\nvt 0.75 1\nvt 0.125 0\n"
       "vn 0 0 -1\nvn 0 -1 0\nvn -1 0 0\n"
-      "f 1 3 2\n"            // v
-      "f 1/1 2/2 4/3\n"      // v/t
-      "f 1//1 4//2 3//3\n"   // v//n
+      "f 1 3 2\n"               // v
+      "f 1/1 2/2 4/3\n"         // v/t
+      "f 1//1 4//2 3//3\n"      // v//n
       "f 2/3/2 3/2/3 4/1/1\n";  // v/t/n
   ReadResult r = obj(text);
   EXPECT_VALID(r.mesh);
@@ -275,11 +275,13 @@ TEST(ObjRefuse, IndexZeroOutOfRangeAndBadTokens) {
   EXPECT_MESSAGE_HAS(obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 4\n"), "t.obj:5:", "vertex index 4", "out of range",
                      "3 vertices");
   EXPECT_MESSAGE_HAS(obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n"), "t.obj:4:", "relative", "-4");
-  EXPECT_MESSAGE_HAS(obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/2 2/1 3/1\n"), "t.obj:5:", "texture coordinate index 2");
+  EXPECT_MESSAGE_HAS(obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/2 2/1 3/1\n"),
+                     "t.obj:5:", "texture coordinate index 2");
   EXPECT_MESSAGE_HAS(obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1//1 2//1 3//1\n"), "t.obj:4:", "normal index 1");
   EXPECT_MESSAGE_HAS(obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/0 2/1 3/1\n"), "t.obj:5:", "index 0");
   EXPECT_MESSAGE_HAS(obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x3\n"), "t.obj:4:", "'x3'");
-  EXPECT_MESSAGE_HAS(obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999999999999999\n"), "t.obj:4:", "out of range");
+  EXPECT_MESSAGE_HAS(obj_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999999999999999\n"),
+                     "t.obj:4:", "out of range");
   EXPECT_MESSAGE_HAS(obj_error("v 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), "t.obj:1:", "needs 3 numbers", "found 2");
   EXPECT_MESSAGE_HAS(obj_error("v 0 0 zero\n"), "t.obj:1:", "'zero'", "not a number");
 }
@@ -418,11 +420,12 @@ TEST(ObjWrite, MeshFileMeshKeepsTheMeshExactly) {
 }
 
 TEST(ObjWrite, ExtremeNumbersRoundTripExactly) {
-  const std::vector<double> values = {0.1 + 0.2, 1.0 / 3, 5e-324, 2.2250738585072014e-308, 1.7976931348623157e308,
-                                      -123456789.125, 1e21, 1e-7, 123456789012345678.0, -0.0};
+  const std::vector<double> values = {0.1 + 0.2,      1.0 / 3, 5e-324, 2.2250738585072014e-308, 1.7976931348623157e308,
+                                      -123456789.125, 1e21,    1e-7,   123456789012345678.0,    -0.0};
   Mesh m = obj(kCubeObj).mesh;
   for (size_t i = 0; i < 8; ++i)
-    m.set_position(VertexId(uint32_t(i)), {values[i], values[(i + 1) % values.size()], values[(i + 2) % values.size()]});
+    m.set_position(VertexId(uint32_t(i)),
+                   {values[i], values[(i + 1) % values.size()], values[(i + 2) % values.size()]});
   const Mesh back = obj(write_obj_text(m)).mesh;
   for (uint32_t i = 0; i < 8; ++i) {
     EXPECT_EQ(m.position(VertexId(i)), back.position(VertexId(i))) << i;

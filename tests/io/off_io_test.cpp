@@ -85,8 +85,10 @@ TEST(OffRefuse, HeaderAndCounts) {
 
 TEST(OffRefuse, HugeCountsAreBoundedByTheFileSize) {
   // The counts would need terabytes; nothing is allocated from them.
-  EXPECT_MESSAGE_HAS(off_error("OFF\n4000000000000 1 0\n0 0 0\n"), "t.off:2:", "announces", "more than the rest of the file");
-  EXPECT_MESSAGE_HAS(off_error("OFF\n3 9223372036854775807 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "t.off:2:", "announces");
+  EXPECT_MESSAGE_HAS(off_error("OFF\n4000000000000 1 0\n0 0 0\n"), "t.off:2:", "announces",
+                     "more than the rest of the file");
+  EXPECT_MESSAGE_HAS(off_error("OFF\n3 9223372036854775807 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+                     "t.off:2:", "announces");
   EXPECT_MESSAGE_HAS(off_error("OFF\n99999999999999999999999 1 0\n"), "t.off:2:", "announces");
   // A face claiming more corners than its line holds.
   EXPECT_MESSAGE_HAS(off_error("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n"), "t.off:6:", "lists 3");

@@ -13,12 +13,22 @@ std::string damage(std::string s, std::mt19937& rng) {
   for (int i = 0; i < edits && !s.empty(); ++i) {
     const size_t at = rng() % s.size();
     switch (rng() % 7) {
-      case 0: s.resize(at); break;                                   // truncated
-      case 1: s[at] = char(rng()); break;                            // a byte changed
-      case 2: s.insert(s.begin() + long(at), char(rng())); break;    // a byte added
-      case 3: s.erase(at, 1); break;                                 // a byte lost
-      case 4: s[at] = "0123456789-+.e/ #\n"[rng() % 18]; break;      // plausible characters
-      case 5: {                                                       // a line repeated
+      case 0:
+        s.resize(at);
+        break;  // truncated
+      case 1:
+        s[at] = char(rng());
+        break;  // a byte changed
+      case 2:
+        s.insert(s.begin() + long(at), char(rng()));
+        break;  // a byte added
+      case 3:
+        s.erase(at, 1);
+        break;  // a byte lost
+      case 4:
+        s[at] = "0123456789-+.e/ #\n"[rng() % 18];
+        break;   // plausible characters
+      case 5: {  // a line repeated
         const size_t b = s.rfind('\n', at), e = s.find('\n', at);
         const size_t from = b == std::string::npos ? 0 : b + 1;
         s.insert(from, s.substr(from, (e == std::string::npos ? s.size() : e + 1) - from));
@@ -71,7 +81,8 @@ TEST(Robustness, DamagedObjOffAndDlflNeverCrash) {
           [](const std::string& t) { return read_dlfl_text(t, "m.dlfl"); });
   ReadOptions weld;
   weld.weld_epsilon = 0.5;
-  survive(read_file(asset("topmod/cube.obj")), "w.obj", [&](const std::string& t) { return read_obj_text(t, "w.obj", weld); });
+  survive(read_file(asset("topmod/cube.obj")), "w.obj",
+          [&](const std::string& t) { return read_obj_text(t, "w.obj", weld); });
 }
 
 }  // namespace

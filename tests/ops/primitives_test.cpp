@@ -1,6 +1,8 @@
 // The primitives: exact counts, histograms, genus, validity, outward orientation and
 // vertex positions. Expected counts come from the formulas in ops/primitives.h and
 // agree with the original's sample meshes (assets/topmod, its README table).
+#include "ops/primitives.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +12,6 @@
 #include <sstream>
 
 #include "dlfl/geometry.h"
-#include "ops/primitives.h"
 #include "support/mesh_fixtures.h"
 
 namespace topmod::testing {
@@ -87,8 +88,8 @@ TEST(Primitives, Tetrahedron) {
 }
 
 // The original's cube.obj, as it lists its vertices and faces (1-based there).
-const std::vector<Vec3> kCubeObjVertices{{1, 1, 1},   {1, 1, -1},  {-1, 1, -1},  {-1, 1, 1},
-                                         {1, -1, 1},  {1, -1, -1}, {-1, -1, -1}, {-1, -1, 1}};
+const std::vector<Vec3> kCubeObjVertices{{1, 1, 1},  {1, 1, -1},  {-1, 1, -1},  {-1, 1, 1},
+                                         {1, -1, 1}, {1, -1, -1}, {-1, -1, -1}, {-1, -1, 1}};
 const std::vector<std::vector<uint32_t>> kCubeObjFaces{{1, 2, 3, 4}, {5, 6, 2, 1}, {6, 7, 3, 2},
                                                        {7, 8, 4, 3}, {8, 5, 1, 4}, {8, 7, 6, 5}};
 
@@ -455,13 +456,17 @@ Registry primitives_registry() {
 
 TEST(PrimitiveOperators, EveryPrimitiveIsRegisteredAndReplacesTheMesh) {
   Registry reg = primitives_registry();
-  const std::map<std::string, Counts> expected{
-      {"point-sphere", {1, 0, 1, 1, 0}},        {"tetrahedron", {4, 6, 4, 1, 0}},
-      {"cube", {8, 12, 6, 1, 0}},               {"octahedron", {6, 12, 8, 1, 0}},
-      {"dodecahedron", {20, 30, 12, 1, 0}},     {"icosahedron", {12, 30, 20, 1, 0}},
-      {"soccer-ball", {60, 90, 32, 1, 0}},      {"spherical-cube", {98, 192, 96, 1, 0}},
-      {"geodesic-dome", {272, 810, 540, 1, 0}}, {"buckminsterfullerene", {540, 810, 272, 1, 0}},
-      {"torus", {64, 128, 64, 1, 1}}};
+  const std::map<std::string, Counts> expected{{"point-sphere", {1, 0, 1, 1, 0}},
+                                               {"tetrahedron", {4, 6, 4, 1, 0}},
+                                               {"cube", {8, 12, 6, 1, 0}},
+                                               {"octahedron", {6, 12, 8, 1, 0}},
+                                               {"dodecahedron", {20, 30, 12, 1, 0}},
+                                               {"icosahedron", {12, 30, 20, 1, 0}},
+                                               {"soccer-ball", {60, 90, 32, 1, 0}},
+                                               {"spherical-cube", {98, 192, 96, 1, 0}},
+                                               {"geodesic-dome", {272, 810, 540, 1, 0}},
+                                               {"buckminsterfullerene", {540, 810, 272, 1, 0}},
+                                               {"torus", {64, 128, 64, 1, 1}}};
   EXPECT_EQ(reg.all().size(), expected.size());
   for (const auto& [name, c] : expected) {
     SCOPED_TRACE(name);

@@ -90,8 +90,7 @@ TEST(HoneycombMask, EqualsTheDirectSumForEveryDegree) {
     ASSERT_EQ(q.size(), n);
     // n = 1 is the identity; otherwise the weights of 4.8 summed term by term.
     const std::vector<Vec3> want = n == 1 ? m : honeycomb_direct(m);
-    for (size_t i = 0; i < n; ++i)
-      EXPECT_NEAR(distance(q[i], want[i]), 0.0, 1e-12) << "n = " << n << ", i = " << i;
+    for (size_t i = 0; i < n; ++i) EXPECT_NEAR(distance(q[i], want[i]), 0.0, 1e-12) << "n = " << n << ", i = " << i;
   }
 }
 

@@ -7,8 +7,8 @@
 
 #include "dlfl/errors.h"
 #include "dlfl/geometry.h"
-#include "remesh/scheme_fixtures.h"
 #include "remesh/dual.h"
+#include "remesh/scheme_fixtures.h"
 
 namespace topmod::testing {
 namespace {
@@ -194,7 +194,8 @@ TEST(Conversion, ParametersOutOfRangeAreRefused) {
 
 TEST(Conversion, TextureCoordinatesAreInterpolated) {
   const Mesh m = cube_textured_by_xz();
-  for (const Mesh& out : {pentagonalization(m), double_stellate(m), dual_twelve_six_four(m)}) expect_texcoords_follow_positions_on_top(out);
+  for (const Mesh& out : {pentagonalization(m), double_stellate(m), dual_twelve_six_four(m)})
+    expect_texcoords_follow_positions_on_top(out);
 }
 
 TEST(Conversion, PointSpheresPassThrough) {

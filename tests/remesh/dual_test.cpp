@@ -1,9 +1,10 @@
 // dual: exact counts, swapped histograms, orientation, and dual(dual(M)) == M.
+#include "remesh/dual.h"
+
 #include <gtest/gtest.h>
 
 #include "dlfl/builder.h"
 #include "dlfl/geometry.h"
-#include "remesh/dual.h"
 #include "remesh/scheme_fixtures.h"
 
 namespace topmod::testing {
@@ -85,9 +86,9 @@ Mesh lone_edge() {
 }
 
 TEST(Dual, AccurateAndFastAgreeOnEveryFixture) {
-  const std::vector<Mesh> meshes = {cube_mesh(),          tetrahedron_mesh(), torus_mesh(4, 3), genus3_mesh(),
-                                    hexagonal_prism_mesh(), digon_cube_mesh(), one_vertex_torus(), loop_sphere(),
-                                    lone_edge()};
+  const std::vector<Mesh> meshes = {cube_mesh(),        tetrahedron_mesh(),     torus_mesh(4, 3),
+                                    genus3_mesh(),      hexagonal_prism_mesh(), digon_cube_mesh(),
+                                    one_vertex_torus(), loop_sphere(),          lone_edge()};
   for (size_t i = 0; i < meshes.size(); ++i) {
     SCOPED_TRACE("mesh " + std::to_string(i));
     const Mesh& m = meshes[i];
@@ -98,8 +99,7 @@ TEST(Dual, AccurateAndFastAgreeOnEveryFixture) {
     const Counts c = counts(m);
     EXPECT_EQ(counts(accurate), (Counts{c.F, c.E, c.V, c.components, c.genus}));
     EXPECT_EQ(numbered_connectivity(accurate), numbered_connectivity(fast));
-    for (VertexId v : accurate.vertices())
-      EXPECT_EQ(accurate.position(v), fast.position(v)) << "vertex " << v.idx;
+    for (VertexId v : accurate.vertices()) EXPECT_EQ(accurate.position(v), fast.position(v)) << "vertex " << v.idx;
     // Valences and degrees swap.
     const MeshStats s = compute_stats(m), d = compute_stats(accurate);
     EXPECT_EQ(d.valences, s.face_degrees);

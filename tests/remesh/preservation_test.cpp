@@ -221,7 +221,8 @@ TEST(Preservation, ParametersOutOfRangeAreRefused) {
 
 TEST(Preservation, TextureCoordinatesAreInterpolated) {
   const Mesh m = cube_textured_by_xz();
-  for (const Mesh& out : {loop_style(m), dual_loop_style(m), checkerboard(m), pentagon_preserving(m)}) expect_texcoords_follow_positions_on_top(out);
+  for (const Mesh& out : {loop_style(m), dual_loop_style(m), checkerboard(m), pentagon_preserving(m)})
+    expect_texcoords_follow_positions_on_top(out);
 }
 
 TEST(Preservation, CompositesKeepPointSpheres) {

@@ -344,19 +344,19 @@ inline void expect_texcoords_follow_positions_on_top(const Mesh& out) {
 // The tests every family of SchemeCases has: Family.ExactShapeOnEveryFixtureMesh,
 // Family.KeepsOutwardOrientation and one FamilyLevels test per scheme (parameter
 // variants left out), so that the level tests can run in parallel.
-#define TOPMOD_SCHEME_FAMILY_TESTS(Family, cases)                                                      \
-  TEST(Family, ExactShapeOnEveryFixtureMesh) {                                                         \
-    const auto meshes = scheme_fixture();                                                              \
-    for (const SchemeCase& sc : cases())                                                               \
-      for (const NamedMesh& nm : meshes) expect_scheme_shape(sc, nm);                                  \
-  }                                                                                                    \
-  TEST(Family, KeepsOutwardOrientation) {                                                              \
-    for (const SchemeCase& sc : cases()) expect_scheme_keeps_orientation(sc);                          \
-  }                                                                                                    \
-  class Family##Levels : public ::testing::TestWithParam<std::string> {};                             \
-  TEST_P(Family##Levels, IterateFromCubeAndGenus3PastOneHundredThousandFaces) {                        \
-    expect_scheme_levels(cases(), GetParam());                                                         \
-  }                                                                                                    \
+#define TOPMOD_SCHEME_FAMILY_TESTS(Family, cases)                                                             \
+  TEST(Family, ExactShapeOnEveryFixtureMesh) {                                                                \
+    const auto meshes = scheme_fixture();                                                                     \
+    for (const SchemeCase& sc : cases())                                                                      \
+      for (const NamedMesh& nm : meshes) expect_scheme_shape(sc, nm);                                         \
+  }                                                                                                           \
+  TEST(Family, KeepsOutwardOrientation) {                                                                     \
+    for (const SchemeCase& sc : cases()) expect_scheme_keeps_orientation(sc);                                 \
+  }                                                                                                           \
+  class Family##Levels : public ::testing::TestWithParam<std::string> {};                                     \
+  TEST_P(Family##Levels, IterateFromCubeAndGenus3PastOneHundredThousandFaces) {                               \
+    expect_scheme_levels(cases(), GetParam());                                                                \
+  }                                                                                                           \
   INSTANTIATE_TEST_SUITE_P(EveryScheme, Family##Levels, ::testing::ValuesIn(names_without_variants(cases())), \
                            scheme_test_name)
 

@@ -10,10 +10,10 @@
 #include "dlfl/errors.h"
 #include "remesh/dual.h"
 #include "remesh/face_copy.h"
+#include "remesh/scheme_fixtures.h"
 #include "remesh/subdivision.h"
 #include "remesh/triangulation.h"
 #include "remesh/truncation.h"
-#include "remesh/scheme_fixtures.h"
 
 namespace topmod::testing {
 namespace {
@@ -149,8 +149,7 @@ std::vector<Scheme> schemes() {
       {"vertex-truncation", [](const Mesh& m) { return vertex_truncation(m); },
        [](const Mesh& m) {  // 4.9
          const In i = in_of(m);
-         Expected x{
-             2 * i.E, 3 * i.E, i.F + i.V, remap(i.D, [](uint32_t n) { return 2 * n; }), {{3, size_t(2 * i.E)}}};
+         Expected x{2 * i.E, 3 * i.E, i.F + i.V, remap(i.D, [](uint32_t n) { return 2 * n; }), {{3, size_t(2 * i.E)}}};
          add(x.degrees, i.Val);
          return x;
        }});
@@ -177,15 +176,14 @@ std::vector<Scheme> schemes() {
                  add(x.valences, 4, size_t(2 * i.E));
                  return x;
                }});
-  s.push_back(
-      {"doo-sabin-bc-new", [](const Mesh& m) { return doo_sabin_bc_new(m); },
-       [](const Mesh& m) {  // 4.31: inner 2n_f-gons, two pentagons per edge
-         const In i = in_of(m);
-         Expected x{i.V + 4 * i.E, 7 * i.E, i.F + 2 * i.E, remap(i.D, [](uint32_t n) { return 2 * n; }), i.Val};
-         add(x.degrees, 5, size_t(2 * i.E));
-         add(x.valences, 3, size_t(4 * i.E));
-         return x;
-       }});
+  s.push_back({"doo-sabin-bc-new", [](const Mesh& m) { return doo_sabin_bc_new(m); },
+               [](const Mesh& m) {  // 4.31: inner 2n_f-gons, two pentagons per edge
+                 const In i = in_of(m);
+                 Expected x{i.V + 4 * i.E, 7 * i.E, i.F + 2 * i.E, remap(i.D, [](uint32_t n) { return 2 * n; }), i.Val};
+                 add(x.degrees, 5, size_t(2 * i.E));
+                 add(x.valences, 3, size_t(4 * i.E));
+                 return x;
+               }});
   s.push_back({"dome", [](const Mesh& m) { return dome(m); }, [](const Mesh& m) {  // 4.32
                  const In i = in_of(m);
                  Expected x{i.V + 59 * i.E, 116 * i.E, i.F + 56 * i.E, remap(i.D, [](uint32_t n) { return 4 * n; }),

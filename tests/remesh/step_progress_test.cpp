@@ -36,9 +36,9 @@ struct Case {
   const char* scheme;
   const Mesh& (*input)();
 };
-const Case kCases[] = {{"catmull-clark", big_quads},      {"linear-vertex-insertion", big_quads},
-                       {"doo-sabin", big_quads},          {"dual", big_quads},
-                       {"loop", big_triangles},           {"sqrt3", big_triangles}};
+const Case kCases[] = {{"catmull-clark", big_quads}, {"linear-vertex-insertion", big_quads},
+                       {"doo-sabin", big_quads},     {"dual", big_quads},
+                       {"loop", big_triangles},      {"sqrt3", big_triangles}};
 
 TEST(StepProgress, OneStepReportsFractionsInsideItInOrder) {
   const Registry reg = remesh_registry();

@@ -2,12 +2,13 @@
 // by hand from the published rules, on the +-1 cube and the tetrahedron
 // v0=(1,1,1), v1=(1,-1,-1), v2=(-1,1,-1), v3=(-1,-1,1) (sum of vertices 0, so the
 // centroid of a face is -1/3 of the opposite vertex).
+#include "remesh/subdivision.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include "remesh/face_copy.h"
-#include "remesh/subdivision.h"
 #include "support/mesh_fixtures.h"
 
 namespace topmod::testing {

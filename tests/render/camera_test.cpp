@@ -1,10 +1,11 @@
 // Camera math: the ray through a pixel and the projection of a point agree, presets
 // look from where they say, framing puts the whole mesh in view.
+#include "render/camera.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "render/camera.h"
 #include "support/mesh_fixtures.h"
 
 namespace topmod::testing {
@@ -24,7 +25,7 @@ TEST(Camera, PresetsPutTheEyeOnTheirAxis) {
     ViewPreset v;
     glm::dvec3 dir;
   } cases[] = {{ViewPreset::Front, {0, 0, 1}}, {ViewPreset::Back, {0, 0, -1}}, {ViewPreset::Right, {1, 0, 0}},
-               {ViewPreset::Left, {-1, 0, 0}}, {ViewPreset::Top, {0, 1, 0}},  {ViewPreset::Bottom, {0, -1, 0}}};
+               {ViewPreset::Left, {-1, 0, 0}}, {ViewPreset::Top, {0, 1, 0}},   {ViewPreset::Bottom, {0, -1, 0}}};
   for (const auto& c : cases) {
     Camera cam = framed_cube_camera(c.v);
     const glm::dvec3 d = glm::normalize(cam.eye() - cam.target);
@@ -85,11 +86,11 @@ TEST(Camera, FramingKeepsTheWholeMeshInView) {
 TEST(Camera, FrontOrthographicViewMapsXAndYLinearly) {
   Camera cam = framed_cube_camera(ViewPreset::Front);
   const glm::dvec3 a = cam.project({-1, -1, 1}), b = cam.project({1, 1, 1}), c = cam.project({1, 1, -1});
-  EXPECT_LT(a.x, b.x);         // +x is to the right
-  EXPECT_GT(a.y, b.y);         // +y is up (pixel y grows downward)
+  EXPECT_LT(a.x, b.x);          // +x is to the right
+  EXPECT_GT(a.y, b.y);          // +y is up (pixel y grows downward)
   EXPECT_NEAR(b.x, c.x, 1e-9);  // depth does not move a point in an orthographic view
   EXPECT_NEAR(b.y, c.y, 1e-9);
-  EXPECT_LT(b.z, c.z);          // but it is farther
+  EXPECT_LT(b.z, c.z);  // but it is farther
   // The square is centred: equal margins.
   EXPECT_NEAR(a.x, 640 - b.x, 1e-9);
   EXPECT_NEAR(b.y, 480 - a.y, 1e-9);

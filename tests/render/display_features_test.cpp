@@ -98,8 +98,10 @@ TEST(DisplayFeatures, TexturedModeSamplesTheMaterialImage) {
     double u, v;
     glm::vec3 c;
     const char* what;
-  } samples[] = {{0.25, 0.75, tl, "top left"}, {0.75, 0.75, tr, "top right"},
-                 {0.25, 0.25, bl, "bottom left"}, {0.75, 0.25, br, "bottom right"}};
+  } samples[] = {{0.25, 0.75, tl, "top left"},
+                 {0.75, 0.75, tr, "top right"},
+                 {0.25, 0.25, bl, "bottom left"},
+                 {0.75, 0.25, br, "bottom right"}};
   for (const auto& s : samples) {
     const glm::ivec2 px = front_pixel(cam, s.u, s.v);
     expect_shade_of(shot.pixel(px.x, px.y), s.c, s.what);

@@ -1,15 +1,16 @@
 // The renderer's arrays: a full build draws exactly the mesh's triangles, edges and
 // vertices; an incremental update after any sequence of edits gives the very arrays a
 // fresh build gives, while rewriting only the slots near the edit.
+#include "render/draw_data.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cstring>
-#include <set>
 #include <random>
+#include <set>
 
 #include "dlfl/mesh_delta.h"
-#include "render/draw_data.h"
 #include "support/mesh_fixtures.h"
 
 namespace topmod::testing {

@@ -2,6 +2,8 @@
 // simple polygon exactly once and nothing outside it (checked on a grid of sample
 // points against a crossing-number point-in-polygon test), the fan kept for convex
 // polygons, and no crash on polygons that are not simple.
+#include "render/face_triangulation.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include <set>
 
 #include "dlfl/geometry.h"
-#include "render/face_triangulation.h"
 #include "support/mesh_fixtures.h"
 
 namespace topmod::testing {
@@ -23,7 +24,9 @@ std::vector<Vec3> xy(const std::vector<std::pair<double, double>>& pts) {
   return out;
 }
 
-double area2(const Vec3& a, const Vec3& b, const Vec3& c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
+double area2(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
 
 bool in_polygon(const std::vector<Vec3>& p, double x, double y) {
   bool in = false;
@@ -126,7 +129,8 @@ TEST(FaceTriangulation, StarIsTriangulated) {
 
 TEST(FaceTriangulation, ConvexPolygonKeepsTheFan) {
   std::vector<Vec3> p;
-  for (int i = 0; i < 7; ++i) p.push_back({std::cos(2 * std::numbers::pi * i / 7), std::sin(2 * std::numbers::pi * i / 7), 0});
+  for (int i = 0; i < 7; ++i)
+    p.push_back({std::cos(2 * std::numbers::pi * i / 7), std::sin(2 * std::numbers::pi * i / 7), 0});
   EXPECT_TRUE(polygon_is_convex(p, newell_normal(p)));
   Tris t;
   triangulate_polygon(p, t);
@@ -202,7 +206,8 @@ TEST(FaceTriangulation, CombWithManyTeeth) {
 
 TEST(FaceTriangulation, PentagramWindsTwiceAndIsNotConvex) {
   std::vector<Vec3> p;
-  for (int i = 0; i < 5; ++i) p.push_back({std::cos(4 * std::numbers::pi * i / 5), std::sin(4 * std::numbers::pi * i / 5), 0});
+  for (int i = 0; i < 5; ++i)
+    p.push_back({std::cos(4 * std::numbers::pi * i / 5), std::sin(4 * std::numbers::pi * i / 5), 0});
   EXPECT_FALSE(polygon_is_convex(p, newell_normal(p)));
   Tris t;
   triangulate_polygon(p, t);  // not simple: any 3 triangles of distinct points
@@ -212,12 +217,12 @@ TEST(FaceTriangulation, PentagramWindsTwiceAndIsNotConvex) {
 
 TEST(FaceTriangulation, DegeneratePolygonsGetDMinusTwoTriangles) {
   const std::vector<std::vector<Vec3>> cases = {
-      xy({{0, 0}, {1, 0}, {2, 0}, {3, 0}, {1.5, 0}}),                   // all on a line
-      xy({{0, 0}, {0, 0}, {0, 0}, {0, 0}}),                             // one point repeated
-      xy({{0, 0}, {1, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 1}}),             // repeated points
-      xy({{0, 0}, {1, 1}, {1, 0}, {0, 1}}),                             // a figure eight (zero area)
-      xy({{0, 0}, {2, 2}, {2, 0}, {0, 2}, {0.5, 1}}),                    // self-intersecting
-      {{0, 0, 0}, {1, 0, 1e-300}, {1, 1, std::nan("")}, {0, 1, 0}},     // not a number
+      xy({{0, 0}, {1, 0}, {2, 0}, {3, 0}, {1.5, 0}}),                // all on a line
+      xy({{0, 0}, {0, 0}, {0, 0}, {0, 0}}),                          // one point repeated
+      xy({{0, 0}, {1, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 1}}),          // repeated points
+      xy({{0, 0}, {1, 1}, {1, 0}, {0, 1}}),                          // a figure eight (zero area)
+      xy({{0, 0}, {2, 2}, {2, 0}, {0, 2}, {0.5, 1}}),                // self-intersecting
+      {{0, 0, 0}, {1, 0, 1e-300}, {1, 1, std::nan("")}, {0, 1, 0}},  // not a number
   };
   for (const auto& p : cases) {
     Tris t;

@@ -1,12 +1,13 @@
 // Element-number labels without a GL context: which elements get a label (in view, in
 // front of the eye, not on the far side), nearest first, the cap, the numbers (ranks,
 // not slots), the font and the quads.
+#include "render/labels.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <set>
 
-#include "render/labels.h"
 #include "render/offscreen.h"
 #include "support/mesh_fixtures.h"
 

@@ -2,13 +2,14 @@
 // the silhouette of the cube seen from the front is its projected square, the face
 // colour is there inside and the background outside, wireframe pixels lie on edges,
 // the highlight colours the selected face, a PNG comes out.
+#include "render/offscreen.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 
-#include "render/offscreen.h"
 #include "support/mesh_fixtures.h"
 
 namespace topmod::testing {
@@ -137,7 +138,6 @@ TEST(Offscreen, ParsesImageSizes) {
   EXPECT_FALSE(parse_image_size("10x", &w, &h));
 }
 
-
 // Draws one frame of `kind` with a fresh renderer into a single-sample framebuffer.
 Image draw_frame(const Mesh& m, const Camera& cam, const RenderStyle& style, FrameKind kind,
                  const Highlight* h = nullptr) {
@@ -185,7 +185,7 @@ TEST(OffscreenFrames, AnInteractiveFrameIsTheFacesOnlyFrame) {
   // frame also leaves the edges out, so it equals a full frame without edges.
   Mesh m = torus_mesh(16, 10, 2.0, 0.75);
   const Camera cam = iso_camera(m);
-  RenderStyle style;  // edges on, culling while moving
+  RenderStyle style;               // edges on, culling while moving
   style.moving_resolution = 1.0f;  // full resolution: the reduced one is tested below
   RenderStyle no_edges = style;
   no_edges.show_edges = false;

@@ -1,6 +1,8 @@
 // Picking: a ray through a known pixel hits the known face and corner; the hierarchy
 // finds what a brute-force test of every face finds, also after it has been refitted to
 // random edits instead of rebuilt.
+#include "render/picking.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,7 +15,6 @@
 #include "ops/extrude.h"
 #include "render/draw_data.h"
 #include "render/face_triangulation.h"
-#include "render/picking.h"
 #include "support/mesh_fixtures.h"
 
 namespace topmod::testing {
@@ -164,7 +165,6 @@ TEST(Picking, RectangleSelectsTheVisibleFacesInside) {
   EXPECT_EQ(faces[0], FaceId(kFrontFace));
   EXPECT_TRUE(bvh.faces_in_rect(m, cam, 0, 0, 20, 20).empty());
 }
-
 
 size_t faces_with_area(const Mesh& m) {
   size_t n = 0;

@@ -1,13 +1,14 @@
 // Finding and reading a mesh's texture image without GL: map_Kd lookup in MTL text
 // (options, comments, materials the faces use), image reading with errors naming the
 // file, and the status message for every way the checker pattern is shown instead.
+#include "render/texture_image.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
-#include "render/texture_image.h"
 #include "support/mesh_fixtures.h"
 
 namespace topmod::testing {
@@ -22,9 +23,7 @@ std::string temp_dir(const std::string& name) {
   return p.string();
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
+void write_text(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 Image solid(int w, int h, uint8_t r, uint8_t g, uint8_t b) {
   Image img;
@@ -50,12 +49,12 @@ TEST(TextureImage, FindsTheDiffuseMapOfTheFirstUsedMaterial) {
       "map_Kd second.png\n";
   EXPECT_EQ(find_diffuse_map(mtl, {"wood"}, "/data"), "/data/textures/wood grain.png");
   EXPECT_EQ(find_diffuse_map(mtl, {"stone # with a comment"}, "/data"), "");  // the comment is not in the name
-  EXPECT_EQ(find_diffuse_map(mtl, {"stone"}, "/data"), "/abs/stone.jpg");      // absolute; the first map_Kd only
+  EXPECT_EQ(find_diffuse_map(mtl, {"stone"}, "/data"), "/abs/stone.jpg");     // absolute; the first map_Kd only
   EXPECT_EQ(find_diffuse_map(mtl, {"plain", "stone", "wood"}, "/data"), "/abs/stone.jpg");  // plain has none
   EXPECT_EQ(find_diffuse_map(mtl, {"plain"}, "/data"), "");
   EXPECT_EQ(find_diffuse_map(mtl, {"missing"}, "/data"), "");
   EXPECT_EQ(find_diffuse_map(mtl, {}, ""), "textures/wood grain.png");  // no used material: the first map
-  EXPECT_EQ(find_diffuse_map("map_Kd orphan.png\n", {}, ""), "");  // before any newmtl: belongs to nothing
+  EXPECT_EQ(find_diffuse_map("map_Kd orphan.png\n", {}, ""), "");       // before any newmtl: belongs to nothing
   EXPECT_EQ(find_diffuse_map("newmtl a\nMAP_KD -o 0.5 x.png\n", {"a"}, "d"), "d/x.png");
 }
 

@@ -13,14 +13,14 @@
 
 namespace topmod::testing {
 
-#define EXPECT_VALID(mesh)                                   \
-  do {                                                       \
-    auto topmod_report_ = ::topmod::validate(mesh);          \
+#define EXPECT_VALID(mesh)                                     \
+  do {                                                         \
+    auto topmod_report_ = ::topmod::validate(mesh);            \
     EXPECT_TRUE(topmod_report_.ok()) << topmod_report_.text(); \
   } while (0)
-#define ASSERT_VALID(mesh)                                   \
-  do {                                                       \
-    auto topmod_report_ = ::topmod::validate(mesh);          \
+#define ASSERT_VALID(mesh)                                     \
+  do {                                                         \
+    auto topmod_report_ = ::topmod::validate(mesh);            \
     ASSERT_TRUE(topmod_report_.ok()) << topmod_report_.text(); \
   } while (0)
 

@@ -17,11 +17,11 @@ namespace {
 using namespace testing;
 
 struct SeamReport {
-  size_t edges = 0;          // edges measured
-  size_t samples = 0;        // points per side compared, all edges
-  double max_diff = 0;       // largest channel difference between the two sides (0..255)
-  size_t bad_edges = 0;      // edges with a difference above the tolerance
-  double spread = 0;         // standard deviation of the red samples (the texture is not flat)
+  size_t edges = 0;      // edges measured
+  size_t samples = 0;    // points per side compared, all edges
+  double max_diff = 0;   // largest channel difference between the two sides (0..255)
+  size_t bad_edges = 0;  // edges with a difference above the tolerance
+  double spread = 0;     // standard deviation of the red samples (the texture is not flat)
 };
 
 // Walks every edge; for `per_edge` + 1 points at parameter t along it, interpolates each

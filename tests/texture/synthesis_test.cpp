@@ -27,10 +27,18 @@ std::vector<Texel> border(const RgbaImage& atlas, int T, int U, int W, int s) {
   std::vector<Texel> out;
   for (int m = 0; m <= L; ++m) {
     switch (s) {
-      case 0: out.push_back(texel(atlas, T, U, W, m, 0)); break;
-      case 1: out.push_back(texel(atlas, T, U, W, L, m)); break;
-      case 2: out.push_back(texel(atlas, T, U, W, L - m, L)); break;
-      default: out.push_back(texel(atlas, T, U, W, 0, L - m)); break;
+      case 0:
+        out.push_back(texel(atlas, T, U, W, m, 0));
+        break;
+      case 1:
+        out.push_back(texel(atlas, T, U, W, L, m));
+        break;
+      case 2:
+        out.push_back(texel(atlas, T, U, W, L - m, L));
+        break;
+      default:
+        out.push_back(texel(atlas, T, U, W, 0, L - m));
+        break;
     }
   }
   return out;

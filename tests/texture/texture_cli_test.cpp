@@ -50,7 +50,7 @@ bool has(const std::string& s, const std::string& part) { return s.find(part) !=
 TEST(TextureCli, CatmullClarkThenTileTextureWritesATexturedObjMtlAndAtlas) {
   const std::string dir = fresh_dir("done");
   const CliRun r = run(cli() + " " + q(asset("topmod/cube.obj")) +
-                    " --op catmull-clark:levels=2 --op tile-texture:n=2 -o " + q(dir + "/out.obj"));
+                       " --op catmull-clark:levels=2 --op tile-texture:n=2 -o " + q(dir + "/out.obj"));
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string obj = read_file(dir + "/out.obj"), mtl = read_file(dir + "/out.mtl");
   EXPECT_EQ(obj.substr(0, 15), "mtllib out.mtl\n");
@@ -100,7 +100,7 @@ TEST(TextureCli, TiledGlbPassesTheKhronosValidator) {
   for (const char* ext : {".glb", ".gltf"}) {
     const std::string out = dir + "/tiled" + ext;
     const CliRun r = run(cli() + " " + q(asset("topmod/genus3hexa1.obj")) +
-                      " --op catmull-clark --op tile-texture:n=4,seed=3 -o " + q(out));
+                         " --op catmull-clark --op tile-texture:n=4,seed=3 -o " + q(out));
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_TRUE(fs::exists(dir + "/tiled_atlas.png"));
     const std::string node = TOPMOD_NODE;
@@ -116,8 +116,8 @@ TEST(TextureCli, ExplicitTextureIsNamedRelativeToTheOutput) {
   fs::create_directories(dir + "/img");
   fs::create_directories(dir + "/sub");
   write_image(dir + "/img/mine.png", procedural_texture(8, 1));
-  const CliRun r = run(cli() + " --primitive cube --op random-texture-coordinates --texture " + q(dir + "/img/mine.png") +
-                    " -o " + q(dir + "/sub/c.obj"));
+  const CliRun r = run(cli() + " --primitive cube --op random-texture-coordinates --texture " +
+                       q(dir + "/img/mine.png") + " -o " + q(dir + "/sub/c.obj"));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(has(read_file(dir + "/sub/c.mtl"), "map_Kd ../img/mine.png\n"));
   EXPECT_FALSE(fs::exists(dir + "/sub/c_texture.png"));  // the given image is used, none made
@@ -141,7 +141,8 @@ TEST(TextureCli, AsciiStlFromTheCommandLine) {
 TEST(TextureCli, SynthesizeTiles) {
   const std::string dir = fresh_dir("synth");
   write_image(dir + "/in.png", procedural_texture(64, 2));
-  CliRun r = run(cli() + " --synthesize-tiles " + q(dir + "/in.png:n=4,tile=16,seed=5") + " -o " + q(dir + "/atlas.png"));
+  CliRun r =
+      run(cli() + " --synthesize-tiles " + q(dir + "/in.png:n=4,tile=16,seed=5") + " -o " + q(dir + "/atlas.png"));
   ASSERT_EQ(r.status, 0) << r.output;
   const RgbaImage a = read_image(dir + "/atlas.png");
   EXPECT_EQ(a.width, 16 * 16);
