@@ -21,11 +21,6 @@ OperatorSpec spec(std::string name, std::string desc, std::vector<ParamSpec> par
   return operator_spec("High genus", std::move(name), std::move(desc), std::move(params), std::move(run));
 }
 
-std::vector<ParamSpec> joined(std::vector<ParamSpec> a, const std::vector<ParamSpec>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
 // The two picked corners every corner-matched handle starts from.
 std::vector<ParamSpec> handle_corners() {
   return {corner_param("c1", "f1", "a corner of the first face"),

@@ -1,4 +1,5 @@
 add_library(topmod_ops STATIC
+  params.cpp
   registry.cpp
   elementary.cpp
   primitives.cpp

@@ -8,8 +8,6 @@
 
 namespace topmod {
 
-using local::check_int_range;
-using local::check_range;
 using local::name_of;
 using local::refuse;
 
@@ -95,16 +93,6 @@ std::vector<FaceId> delete_edges(Mesh& m, const std::vector<EdgeId>& edges) {
   std::vector<FaceId> kept;
   for (EdgeId e : edges) kept.push_back(m.delete_edge(e, true).face);
   return kept;
-}
-
-void check_scherk(const ScherkCollinsParams& sc, const std::string& op) {
-  check_range(op, "pinch", sc.pinch, -1, 10);
-  check_range(op, "pinch-center", sc.pinch_center, 0.1, 1);
-  check_range(op, "pinch-width", sc.pinch_width, 0.001, 10);
-  check_int_range(op, "hole-segments", sc.hole_segments, 1, 100);
-  check_int_range(op, "init-skip", sc.init_skip, 0, 100);
-  check_int_range(op, "skip", sc.skip, 0, 100);
-  check_int_range(op, "hole-twist", sc.hole_twist, 0, 100);
 }
 
 // sigma(t) of operators.md 5.2: 1 at the ends, `pinch` at t = kappa.
@@ -194,25 +182,6 @@ Frame frame_of(const Mesh& m, FaceId f) {
   return fr;
 }
 
-// The ranges shared by the cubical and octahedral extrusions (operators.md 2.1, 2.3).
-template <class Params>
-void check_prism_params(const std::string& op, const Params& p) {
-  check_range(op, "length", p.length, -100, 100);
-  check_range(op, "rotation", p.rotation_degrees, 0, 360);
-  check_range(op, "scale", p.scale, 0, 10);
-  check_int_range(op, "segments", p.segments, 1, 50);
-}
-
-// The ranges shared by the dodecahedral and icosahedral extrusions (operators.md 2.6, 2.7).
-template <class Params>
-void check_polyhedral_params(const std::string& op, const Params& p) {
-  check_range(op, "angle", p.angle_degrees, 0, 180);
-  check_range(op, "length1", p.length1, 0, 100);
-  check_range(op, "length2", p.length2, 0, 100);
-  check_range(op, "length3", p.length3, 0, 100);
-  check_int_range(op, "segments", p.segments, 1, 50);
-}
-
 }  // namespace
 
 std::string why_not_extrude(const Mesh& m, FaceId f) {
@@ -229,9 +198,8 @@ bool can_extrude(const Mesh& m, FaceId f) { return why_not_extrude(m, f).empty()
 
 std::vector<ExtrudeResult> extrude_cubical(Mesh& m, const std::vector<FaceId>& faces, const CubicalExtrudeParams& p) {
   const std::string op = "extrude-cubical";
-  check_prism_params(op, p);
+  cubical_extrude_params().check(op, p);
   if (p.scherk_collins) {
-    check_scherk(p.sc, op);
     if (p.triangulate) refuse(op, "scherk-collins and triangulate exclude each other");
   }
   require_extrudable(m, faces, op);
@@ -282,10 +250,7 @@ std::vector<Vec3> doo_sabin_points(const Frame& fr, double length, double twist,
 std::vector<ExtrudeResult> extrude_doo_sabin(Mesh& m, const std::vector<FaceId>& faces,
                                              const DooSabinExtrudeParams& p) {
   const std::string op = "extrude-doo-sabin";
-  check_range(op, "length", p.length, -100, 100);
-  check_range(op, "twist", p.twist, -5, 5);
-  check_range(op, "scale", p.scale, 0, 10);
-  check_int_range(op, "segments", p.segments, 1, 50);
+  doo_sabin_extrude_params().check(op, p);
   require_extrudable(m, faces, op);
   std::vector<ExtrudeResult> out;
   for (FaceId f : faces)
@@ -317,7 +282,7 @@ StepResult octahedral_step(Mesh& m, FaceId f, double length, double scale, doubl
 std::vector<ExtrudeResult> extrude_octahedral(Mesh& m, const std::vector<FaceId>& faces,
                                               const OctahedralExtrudeParams& p) {
   const std::string op = "extrude-octahedral";
-  check_prism_params(op, p);
+  octahedral_extrude_params().check(op, p);
   require_extrudable(m, faces, op);
   std::vector<ExtrudeResult> out;
   for (FaceId f : faces)
@@ -342,7 +307,7 @@ std::vector<ExtrudeResult> extrude_octahedral(Mesh& m, const std::vector<FaceId>
 
 std::vector<ExtrudeResult> stellate_faces(Mesh& m, const std::vector<FaceId>& faces, const StellateFaceParams& p) {
   const std::string op = "stellate-face";
-  check_range(op, "length", p.length, -100, 100);
+  stellate_face_params().check(op, p);
   require_extrudable(m, faces, op);
   std::vector<ExtrudeResult> out;
   for (FaceId f : faces) {
@@ -356,7 +321,7 @@ std::vector<ExtrudeResult> stellate_faces(Mesh& m, const std::vector<FaceId>& fa
 std::vector<ExtrudeResult> double_stellate_faces(Mesh& m, const std::vector<FaceId>& faces,
                                                  const StellateFaceParams& p) {
   const std::string op = "double-stellate-face";
-  check_range(op, "length", p.length, -100, 100);
+  stellate_face_params().check(op, p);
   require_extrudable(m, faces, op);
   std::vector<ExtrudeResult> out;
   for (FaceId f : faces) {
@@ -426,7 +391,7 @@ DodecaRings dodecahedral_points(const Frame& fr, const DodecahedralExtrudeParams
 std::vector<ExtrudeResult> extrude_dodecahedral(Mesh& m, const std::vector<FaceId>& faces,
                                                 const DodecahedralExtrudeParams& p) {
   const std::string op = "extrude-dodecahedral";
-  check_polyhedral_params(op, p);
+  dodecahedral_extrude_params().check(op, p);
   require_extrudable(m, faces, op);
   std::vector<ExtrudeResult> out;
   for (FaceId f : faces) {
@@ -510,7 +475,7 @@ IcosaRings icosahedral_points(const Frame& fr, const IcosahedralExtrudeParams& p
 std::vector<ExtrudeResult> extrude_icosahedral(Mesh& m, const std::vector<FaceId>& faces,
                                                const IcosahedralExtrudeParams& p) {
   const std::string op = "extrude-icosahedral";
-  check_polyhedral_params(op, p);
+  icosahedral_extrude_params().check(op, p);
   require_extrudable(m, faces, op);
   std::vector<ExtrudeResult> out;
   for (FaceId f : faces)
@@ -540,9 +505,7 @@ std::vector<ExtrudeResult> extrude_icosahedral(Mesh& m, const std::vector<FaceId
 
 std::vector<ExtrudeResult> extrude_dome(Mesh& m, const std::vector<FaceId>& faces, const DomeExtrudeParams& p) {
   const std::string op = "extrude-dome";
-  check_range(op, "height", p.height, -10, 100);
-  check_range(op, "twist", p.twist, -1, 1);
-  check_range(op, "scale", p.scale, 0, 10);
+  dome_extrude_params().check(op, p);
   require_extrudable(m, faces, op);
   static const double kLength[5] = {0.3, 0.18, 0.10, 0.05, 0.025};
   static const double kScale[5] = {1.7, 1.6, 1.4, 1.2, 1.1};
@@ -581,111 +544,153 @@ OperatorResult collect(const std::vector<ExtrudeResult>& rs) {
   return res;
 }
 
-// The values of the parameters check_prism_params() checks.
-template <class Params>
-Params prism_values(const ParamValues& v) {
-  Params p;
-  p.length = v.get_double("length");
-  p.rotation_degrees = v.get_double("rotation");
-  p.scale = v.get_double("scale");
-  p.segments = int(v.get_int("segments"));
-  return p;
+}  // namespace
+
+// ---- parameters ---------------------------------------------------------------------------------------
+
+namespace {
+
+// The distance, rotation, scale and steps of the prism-like extrusions (operators.md 2.1, 2.3).
+template <class P>
+ParamSet<P> prism_params() {
+  return ParamSet<P>()
+      .add(&P::length, number("length", -100, 100, "distance along the face normal").with_soft_range(-5, 5, 0.01))
+      .add(&P::rotation_degrees,
+           number("rotation", 0, 360, "rotation about the normal, degrees").with_label("Rotation (degrees)"))
+      .add(&P::scale, number("scale", 0, 10, "scale of the new cap").with_soft_range(0, 3, 0.01))
+      .add(&P::segments, integer("segments", 1, 50, "number of repeated steps"));
 }
 
-// The values of the parameters check_polyhedral_params() checks.
-template <class Params>
-Params polyhedral_values(const ParamValues& v) {
-  Params p;
-  p.angle_degrees = v.get_double("angle");
-  p.length1 = v.get_double("length1");
-  p.length2 = v.get_double("length2");
-  p.length3 = v.get_double("length3");
-  p.segments = int(v.get_int("segments"));
-  return p;
+// The tilt and lengths of the polyhedral extrusions (operators.md 2.6, 2.7).
+template <class P>
+ParamSet<P> polyhedral_params(const char* length3_help) {
+  return ParamSet<P>()
+      .add(&P::angle_degrees, number("angle", 0, 180, "tilt angle, degrees").with_label("Angle (degrees)"))
+      .add(&P::length1,
+           number("length1", 0, 100, "first length (relative to the mean edge)").with_soft_range(0, 3, 0.01))
+      .add(&P::length2, number("length2", 0, 100, "second length").with_soft_range(0, 3, 0.01))
+      .add(&P::length3, number("length3", 0, 100, length3_help).with_soft_range(0, 3, 0.01))
+      .add(&P::segments, integer("segments", 1, 50, "number of repeated steps"));
+}
+
+const ParamSet<ScherkCollinsParams>& scherk_collins_params() {
+  static const auto set =
+      ParamSet<ScherkCollinsParams>()
+          .add(&ScherkCollinsParams::pinch, number("pinch", -1, 10, "Scherk-Collins: hole scale at the pinch centre"))
+          .add(&ScherkCollinsParams::pinch_center,
+               number("pinch-center", 0.1, 1, "Scherk-Collins: where along a hole the pinch is"))
+          .add(&ScherkCollinsParams::pinch_width, number("pinch-width", 0.001, 10, "Scherk-Collins: pinch exponent"))
+          .add(&ScherkCollinsParams::hole_segments,
+               integer("hole-segments", 1, 100, "Scherk-Collins: segments of each hole handle"))
+          .add(&ScherkCollinsParams::init_skip, integer("init-skip", 0, 100, "Scherk-Collins: first quad paired"))
+          .add(&ScherkCollinsParams::skip, integer("skip", 0, 100, "Scherk-Collins: quads skipped between pairs"))
+          .add(&ScherkCollinsParams::hole_twist,
+               integer("hole-twist", 0, 100, "Scherk-Collins: ring shift added per following band"));
+  return set;
 }
 
 }  // namespace
 
-void register_extrusion_operators(Registry& reg) {
-  auto add = [&](std::string name, std::string desc, std::vector<ParamSpec> params, OperatorRun run) {
-    params.insert(params.begin(), param("faces", ParamType::Faces, "the faces to extrude (or all)", "", true));
-    reg.add(operator_spec("Extrusion", std::move(name), std::move(desc), std::move(params), std::move(run)));
-  };
-  const ParamSpec length = ranged("length", ParamType::Double, "distance along the face normal", "2", -100, 100);
-  const ParamSpec rotation = ranged("rotation", ParamType::Double, "rotation about the normal, degrees", "0", 0, 360);
-  const ParamSpec scale = ranged("scale", ParamType::Double, "scale of the new cap", "1", 0, 10);
-  const ParamSpec segments = ranged("segments", ParamType::Int, "number of repeated steps", "1", 1, 50);
+const ParamSet<CubicalExtrudeParams>& cubical_extrude_params() {
+  static const auto set = prism_params<CubicalExtrudeParams>()
+                              .add(&CubicalExtrudeParams::triangulate,
+                                   flag("triangulate-new-faces", "split each side quad into two triangles"))
+                              .add(&CubicalExtrudeParams::scherk_collins,
+                                   flag("scherk-collins", "join opposite side quads by saddle holes (even degree)"))
+                              .add(&CubicalExtrudeParams::sc, scherk_collins_params());
+  return set;
+}
 
+const ParamSet<DooSabinExtrudeParams>& doo_sabin_extrude_params() {
+  static const auto set =
+      ParamSet<DooSabinExtrudeParams>()
+          .add(&DooSabinExtrudeParams::length,
+               number("length", -100, 100, "distance along the face normal").with_soft_range(-5, 5, 0.01))
+          .add(&DooSabinExtrudeParams::twist, number("twist", -5, 5, "twist toward the next corner"))
+          .add(&DooSabinExtrudeParams::scale,
+               number("scale", 0, 10, "scale of the new cap").with_soft_range(0, 3, 0.01))
+          .add(&DooSabinExtrudeParams::segments, integer("segments", 1, 50, "number of repeated steps"));
+  return set;
+}
+
+const ParamSet<OctahedralExtrudeParams>& octahedral_extrude_params() {
+  static const auto set = prism_params<OctahedralExtrudeParams>().add(
+      &OctahedralExtrudeParams::mesh_flat_edges,
+      flag("mesh-flat-edges", "merge each edge triangle with the face beyond"));
+  return set;
+}
+
+const ParamSet<StellateFaceParams>& stellate_face_params() {
+  static const auto set = ParamSet<StellateFaceParams>().add(
+      &StellateFaceParams::length,
+      number("length", -100, 100, "distance along the face normal").with_soft_range(-5, 5, 0.01));
+  return set;
+}
+
+const ParamSet<DodecahedralExtrudeParams>& dodecahedral_extrude_params() {
+  static const auto set = polyhedral_params<DodecahedralExtrudeParams>("third length (used squared)")
+                              .add(&DodecahedralExtrudeParams::hexagonalize,
+                                   flag("hexagonalize", "merge consecutive rings (segments >= 2)"));
+  return set;
+}
+
+const ParamSet<IcosahedralExtrudeParams>& icosahedral_extrude_params() {
+  static const auto set = polyhedral_params<IcosahedralExtrudeParams>("third length");
+  return set;
+}
+
+const ParamSet<DomeExtrudeParams>& dome_extrude_params() {
+  static const auto set =
+      ParamSet<DomeExtrudeParams>()
+          .add(&DomeExtrudeParams::height, number("height", -10, 100, "dome height").with_soft_range(-3, 3, 0.01))
+          .add(&DomeExtrudeParams::twist, number("twist", -1, 1, "total twist"))
+          .add(&DomeExtrudeParams::scale, number("scale", 0, 10, "scale of the new cap").with_soft_range(0, 3, 0.01));
+  return set;
+}
+
+// ---- registry --------------------------------------------------------------------------------------------
+
+void register_extrusion_operators(Registry& reg) {
+  // Each extrusion takes the faces to extrude, then the options of its struct; `per_step`
+  // is the faces each extruded face of degree n adds per segment (the counts of
+  // operators.md 2.x), for the result-size estimate.
+  auto add = [&]<class P>(std::string name, std::string desc, const ParamSet<P>& options,
+                          std::vector<ExtrudeResult> (*extrude)(Mesh&, const std::vector<FaceId>&, const P&),
+                          auto per_face) {
+    OperatorSpec s = operator_spec("Extrusion", std::move(name), std::move(desc),
+                                   joined({faces("faces", "the faces to extrude (or all)")}, options.specs()),
+                                   [&options, extrude](Mesh& m, const ParamValues& v, const OperatorContext&) {
+                                     return collect(extrude(m, v.get_faces("faces"), options.read(v)));
+                                   });
+    s.estimate_faces = [&options, per_face](const Mesh& m, const ParamValues& v) {
+      const P p = options.read(v);
+      double added = 0;
+      for (FaceId f : v.get_faces("faces")) added += per_face(m.degree(f), p);
+      return double(m.num_faces()) + added;
+    };
+    reg.add(std::move(s));
+  };
   add("extrude-cubical", "Extrude faces into prisms (optionally triangulated, or with Scherk-Collins holes)",
-      {length, rotation, scale, segments,
-       param("triangulate-new-faces", ParamType::Bool, "split each side quad into two triangles", "false"),
-       param("scherk-collins", ParamType::Bool, "join opposite side quads by saddle holes (even degree)", "false"),
-       ranged("pinch", ParamType::Double, "Scherk-Collins: hole scale at the pinch centre", "1", -1, 10),
-       ranged("pinch-center", ParamType::Double, "Scherk-Collins: where along a hole the pinch is", "0.5", 0.1, 1),
-       ranged("pinch-width", ParamType::Double, "Scherk-Collins: pinch exponent", "1", 0.001, 10)},
-      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        auto p = prism_values<CubicalExtrudeParams>(v);
-        p.triangulate = v.get_bool("triangulate-new-faces");
-        p.scherk_collins = v.get_bool("scherk-collins");
-        p.sc.pinch = v.get_double("pinch");
-        p.sc.pinch_center = v.get_double("pinch-center");
-        p.sc.pinch_width = v.get_double("pinch-width");
-        return collect(extrude_cubical(m, v.get_faces("faces"), p));
-      });
+      cubical_extrude_params(), &extrude_cubical,
+      [](uint32_t n, const CubicalExtrudeParams& p) { return double(p.segments) * n * (p.triangulate ? 2.0 : 1.0); });
   add("extrude-doo-sabin", "Extrude faces with the Doo-Sabin mask (rounded, optionally twisted)",
-      {length, ranged("twist", ParamType::Double, "twist toward the next corner", "0", -5, 5), scale, segments},
-      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        DooSabinExtrudeParams p;
-        p.length = v.get_double("length");
-        p.twist = v.get_double("twist");
-        p.scale = v.get_double("scale");
-        p.segments = int(v.get_int("segments"));
-        return collect(extrude_doo_sabin(m, v.get_faces("faces"), p));
-      });
+      doo_sabin_extrude_params(), &extrude_doo_sabin,
+      [](uint32_t n, const DooSabinExtrudeParams& p) { return double(p.segments) * 2.0 * n; });
   add("extrude-octahedral", "Dual extrusion: a band of triangles to points over the edge midpoints",
-      {length, rotation, scale, segments,
-       param("mesh-flat-edges", ParamType::Bool, "merge each edge triangle with the face beyond", "false")},
-      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        auto p = prism_values<OctahedralExtrudeParams>(v);
-        p.mesh_flat_edges = v.get_bool("mesh-flat-edges");
-        return collect(extrude_octahedral(m, v.get_faces("faces"), p));
-      });
-  add("stellate-face", "Fan faces to an apex above their centroids", {length},
-      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        return collect(stellate_faces(m, v.get_faces("faces"), {v.get_double("length")}));
-      });
-  add("double-stellate-face", "Stellate faces, stellate the triangles again, lift the first apex", {length},
-      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        return collect(double_stellate_faces(m, v.get_faces("faces"), {v.get_double("length")}));
-      });
-  const ParamSpec l1 = ranged("length1", ParamType::Double, "first length (relative to the mean edge)", "0.5", 0, 100);
-  add("extrude-dodecahedral", "Grow a dodecahedron's worth of pentagons on faces",
-      {ranged("angle", ParamType::Double, "tilt angle, degrees", "40", 0, 180), l1,
-       ranged("length2", ParamType::Double, "second length", "1", 0, 100),
-       ranged("length3", ParamType::Double, "third length (used squared)", "1", 0, 100), segments,
-       param("hexagonalize", ParamType::Bool, "merge consecutive rings (segments >= 2)", "false")},
-      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        auto p = polyhedral_values<DodecahedralExtrudeParams>(v);
-        p.hexagonalize = v.get_bool("hexagonalize");
-        return collect(extrude_dodecahedral(m, v.get_faces("faces"), p));
-      });
-  add("extrude-icosahedral", "Grow an icosahedron's worth of triangles on faces",
-      {ranged("angle", ParamType::Double, "tilt angle, degrees", "50", 0, 180), l1,
-       ranged("length2", ParamType::Double, "second length", "0.7", 0, 100),
-       ranged("length3", ParamType::Double, "third length", "0.8", 0, 100), segments},
-      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        return collect(extrude_icosahedral(m, v.get_faces("faces"), polyhedral_values<IcosahedralExtrudeParams>(v)));
-      });
-  add("extrude-dome", "Five Doo-Sabin steps and a low apex: a dome on faces",
-      {ranged("height", ParamType::Double, "dome height", "1", -10, 100),
-       ranged("twist", ParamType::Double, "total twist", "0", -1, 1), scale},
-      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        DomeExtrudeParams p;
-        p.height = v.get_double("height");
-        p.twist = v.get_double("twist");
-        p.scale = v.get_double("scale");
-        return collect(extrude_dome(m, v.get_faces("faces"), p));
-      });
+      octahedral_extrude_params(), &extrude_octahedral,
+      [](uint32_t n, const OctahedralExtrudeParams& p) { return double(p.segments) * 2.0 * n; });
+  add("stellate-face", "Fan faces to an apex above their centroids", stellate_face_params(), &stellate_faces,
+      [](uint32_t n, const StellateFaceParams&) { return double(n) - 1; });
+  add("double-stellate-face", "Stellate faces, stellate the triangles again, lift the first apex",
+      stellate_face_params(), &double_stellate_faces,
+      [](uint32_t n, const StellateFaceParams&) { return 3.0 * n - 1; });
+  add("extrude-dodecahedral", "Grow a dodecahedron's worth of pentagons on faces", dodecahedral_extrude_params(),
+      &extrude_dodecahedral,
+      [](uint32_t n, const DodecahedralExtrudeParams& p) { return double(p.segments) * 2.0 * n; });
+  add("extrude-icosahedral", "Grow an icosahedron's worth of triangles on faces", icosahedral_extrude_params(),
+      &extrude_icosahedral, [](uint32_t n, const IcosahedralExtrudeParams& p) { return double(p.segments) * 6.0 * n; });
+  add("extrude-dome", "Five Doo-Sabin steps and a low apex: a dome on faces", dome_extrude_params(), &extrude_dome,
+      [](uint32_t n, const DomeExtrudeParams&) { return 6.0 * n - 1; });
 }
 
 }  // namespace topmod

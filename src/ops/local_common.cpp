@@ -61,17 +61,10 @@ void require_vertices(const Mesh& m, const std::vector<VertexId>& vs, const std:
 }
 
 void check_range(const std::string& op, const std::string& param, double value, double lo, double hi) {
-  if (!(value >= lo && value <= hi)) {
-    std::ostringstream o;
-    o.precision(10);
-    o << param << "=" << value << " is out of range: expected a number in [" << lo << ", " << hi << "]";
-    refuse(op, o.str());
-  }
+  check_param_range(op, param, value, lo, hi);
 }
 void check_int_range(const std::string& op, const std::string& param, long value, long lo, long hi) {
-  if (value < lo || value > hi)
-    refuse(op, param + "=" + std::to_string(value) + " is out of range: expected an integer in " + std::to_string(lo) +
-                   ".." + std::to_string(hi));
+  check_param_range(op, param, double(value), double(lo), double(hi), ParamType::Int);
 }
 
 }  // namespace topmod::local

@@ -1,5 +1,6 @@
 #include "ops/registry.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -7,135 +8,39 @@
 
 namespace topmod {
 
-const char* param_type_name(ParamType t) {
-  switch (t) {
-    case ParamType::Int:
-      return "int";
-    case ParamType::Double:
-      return "double";
-    case ParamType::Bool:
-      return "bool";
-    case ParamType::Choice:
-      return "choice";
-    case ParamType::String:
-      return "string";
-    case ParamType::Vec3:
-      return "vec3";
-    case ParamType::Face:
-      return "face";
-    case ParamType::Faces:
-      return "faces";
-    case ParamType::Edge:
-      return "edge";
-    case ParamType::Edges:
-      return "edges";
-    case ParamType::Vertex:
-      return "vertex";
-    case ParamType::Vertices:
-      return "vertices";
-    case ParamType::Corner:
-      return "corner";
-    case ParamType::Corners:
-      return "corners";
-  }
-  return "?";
-}
-
-ParamSpec param(const std::string& name, ParamType type, const std::string& description,
-                const std::string& default_value, bool required) {
-  ParamSpec p;
-  p.name = name;
-  p.type = type;
-  p.description = description;
-  p.default_value = default_value;
-  p.required = required;
-  return p;
-}
-
-ParamSpec ranged(const std::string& name, ParamType type, const std::string& description,
-                 const std::string& default_value, double min, double max) {
-  ParamSpec p = param(name, type, description, default_value);
-  p.min = min;
-  p.max = max;
-  return p;
-}
-
-ParamSpec double_param(const std::string& name, const std::string& description, const std::string& default_value,
-                       double min, double max) {
-  return ranged(name, ParamType::Double, description, default_value, min, max);
-}
-
-ParamSpec int_param(const std::string& name, const std::string& description, const std::string& default_value,
-                    double min, double max) {
-  return ranged(name, ParamType::Int, description, default_value, min, max);
-}
-
-ParamSpec bool_param(const std::string& name, const std::string& description, const std::string& default_value) {
-  return param(name, ParamType::Bool, description, default_value);
-}
-
-ParamSpec corner_param(const std::string& name, const std::string& face_key, const std::string& description) {
-  ParamSpec p = param(name, ParamType::Corner, description, "", true);
-  p.face_key = face_key;
-  return p;
-}
-
-// ---- ParamValues -----------------------------------------------------------------------
-
-const ParamValue& ParamValues::at(const std::string& name) const {
-  auto it = values_.find(name);
-  if (it == values_.end()) throw InvalidInput("parameter '" + name + "' was not given");
-  return it->second;
-}
-void ParamValues::set(const std::string& name, ParamValue v, bool given) {
-  values_[name] = std::move(v);
-  given_[name] = given;
-}
-bool ParamValues::given(const std::string& name) const {
-  auto it = given_.find(name);
-  return it != given_.end() && it->second;
-}
-long ParamValues::get_int(const std::string& n) const { return std::get<long>(at(n)); }
-double ParamValues::get_double(const std::string& n) const {
-  const ParamValue& v = at(n);
-  if (auto* i = std::get_if<long>(&v)) return double(*i);
-  return std::get<double>(v);
-}
-bool ParamValues::get_bool(const std::string& n) const { return std::get<bool>(at(n)); }
-const std::string& ParamValues::get_string(const std::string& n) const { return std::get<std::string>(at(n)); }
-Vec3 ParamValues::get_vec3(const std::string& n) const { return std::get<Vec3>(at(n)); }
-const std::vector<FaceId>& ParamValues::get_faces(const std::string& n) const {
-  return std::get<std::vector<FaceId>>(at(n));
-}
-const std::vector<EdgeId>& ParamValues::get_edges(const std::string& n) const {
-  return std::get<std::vector<EdgeId>>(at(n));
-}
-const std::vector<VertexId>& ParamValues::get_vertices(const std::string& n) const {
-  return std::get<std::vector<VertexId>>(at(n));
-}
-const std::vector<CornerPick>& ParamValues::get_corners(const std::string& n) const {
-  return std::get<std::vector<CornerPick>>(at(n));
-}
-FaceId ParamValues::get_face(const std::string& n) const {
-  const auto& v = get_faces(n);
-  return v.empty() ? FaceId() : v.front();
-}
-EdgeId ParamValues::get_edge(const std::string& n) const {
-  const auto& v = get_edges(n);
-  return v.empty() ? EdgeId() : v.front();
-}
-VertexId ParamValues::get_vertex(const std::string& n) const {
-  const auto& v = get_vertices(n);
-  return v.empty() ? VertexId() : v.front();
-}
-CornerPick ParamValues::get_corner(const std::string& n) const {
-  const auto& v = get_corners(n);
-  return v.empty() ? CornerPick{} : v.front();
-}
-
 // ---- Registry ------------------------------------------------------------------------------
 
+namespace {
+// "extrude-cubical" -> "Extrude cubical".
+std::string label_from_name(const std::string& name) {
+  std::string l = name;
+  std::replace(l.begin(), l.end(), '-', ' ');
+  if (!l.empty() && l[0] >= 'a' && l[0] <= 'z') l[0] = char(l[0] - 'a' + 'A');
+  return l;
+}
+}  // namespace
+
+const ParamSpec* OperatorSpec::find_param(const std::string& key) const {
+  for (const auto& p : params)
+    if (p.name == key) return &p;
+  for (const auto& p : params)
+    for (const auto& a : p.aliases)
+      if (a == key) return &p;
+  return nullptr;
+}
+
 void Registry::add(OperatorSpec spec) {
+  if (spec.label.empty()) spec.label = label_from_name(spec.name);
+  for (auto& p : spec.params) complete_param(p);
+  // A key (or alias) may name one parameter only.
+  std::map<std::string, int> keys;
+  for (const auto& p : spec.params) {
+    ++keys[p.name];
+    if (!p.face_key.empty()) ++keys[p.face_key];
+    for (const auto& a : p.aliases) ++keys[a];
+  }
+  for (const auto& [k, n] : keys)
+    if (n > 1) throw std::logic_error("operator '" + spec.name + "': parameter key '" + k + "' is declared twice");
   std::vector<std::string> names = spec.aliases;
   names.push_back(spec.name);
   for (const auto& n : names)
@@ -147,13 +52,6 @@ void Registry::add(OperatorSpec spec) {
 const OperatorSpec* Registry::find(const std::string& name) const {
   auto it = index_.find(name);
   return it == index_.end() ? nullptr : &specs_[it->second];
-}
-
-std::vector<const OperatorSpec*> Registry::in_category(const std::string& category) const {
-  std::vector<const OperatorSpec*> r;
-  for (const auto& s : specs_)
-    if (s.category == category) r.push_back(&s);
-  return r;
 }
 
 // ---- parsing ----------------------------------------------------------------------------------
@@ -180,22 +78,12 @@ std::string trim(const std::string& s) {
   return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
 
-std::string range_text(const ParamSpec& p) {
-  std::ostringstream o;
-  o.precision(10);
-  if (p.type == ParamType::Int)
-    o << "an integer in " << long(p.min) << ".." << long(p.max);
-  else
-    o << "a number in [" << p.min << ", " << p.max << "]";
-  return o.str();
-}
-
 struct Parser {
   const OperatorSpec& spec;
   const Mesh& mesh;
 
   [[noreturn]] void fail(const ParamSpec& p, const std::string& text, const std::string& why) const {
-    throw InvalidInput(spec.name + ": " + p.name + "=" + text + " is invalid: " + why);
+    throw InvalidInput(InvalidInput::Problem::Value, spec.name, p.name, text, why);
   }
 
   double number(const ParamSpec& p, const std::string& text) const {
@@ -344,23 +232,39 @@ struct Parser {
 
 }  // namespace
 
-ParamValues parse_params(const OperatorSpec& spec, const Mesh& mesh, const std::map<std::string, std::string>& raw) {
+ParamValues parse_params(const OperatorSpec& spec, const Mesh& mesh,
+                         const std::map<std::string, std::string>& given_raw) {
   Parser parser{spec, mesh};
   ParamValues values;
-  // Keys: the parameter names plus the face keys of corner parameters.
-  for (const auto& [key, text] : raw) {
-    bool known = false;
-    for (const auto& p : spec.params)
-      if (p.name == key || (p.type == ParamType::Corner && p.face_key == key)) known = true;
-    if (!known) {
-      std::string names;
-      for (const auto& p : spec.params) {
-        if (p.type == ParamType::Corner) names += (names.empty() ? "" : ", ") + p.face_key;
-        names += (names.empty() ? "" : ", ") + p.name;
+  // Keys: the parameter names, their aliases (face= for faces=) and the face keys of corner
+  // parameters. An alias is read as its parameter's name; giving both is refused.
+  std::map<std::string, std::string> raw;
+  for (const auto& [key, text] : given_raw) {
+    const ParamSpec* p = nullptr;
+    for (const auto& q : spec.params)
+      if (q.name == key || (q.type == ParamType::Corner && q.face_key == key)) p = &q;
+    if (!p) {
+      for (const auto& q : spec.params)
+        for (const auto& a : q.aliases)
+          if (a == key) p = &q;
+      if (p) {
+        if (given_raw.count(p->name))
+          throw InvalidInput(InvalidInput::Problem::Both, spec.name, p->name, text,
+                             "give " + p->name + "= or " + key + "=, not both");
+        raw[p->name] = text;
+        continue;
       }
-      throw InvalidInput(spec.name + ": unknown parameter '" + key + "'" +
-                         (names.empty() ? " (it takes none)" : " (it takes " + names + ")"));
     }
+    if (!p) {
+      std::string names;
+      for (const auto& q : spec.params) {
+        if (q.type == ParamType::Corner) names += (names.empty() ? "" : ", ") + q.face_key;
+        names += (names.empty() ? "" : ", ") + q.name;
+      }
+      throw InvalidInput(InvalidInput::Problem::Unknown, spec.name, key, text,
+                         names.empty() ? "it takes none" : "it takes " + names);
+    }
+    raw[key] = text;
   }
   for (const auto& p : spec.params) {
     if (p.type == ParamType::Corner) {
@@ -368,7 +272,8 @@ ParamValues parse_params(const OperatorSpec& spec, const Mesh& mesh, const std::
       auto ci = raw.find(p.name);
       if (fi == raw.end() || ci == raw.end()) {
         if (p.required)
-          throw InvalidInput(spec.name + ": needs " + p.face_key + "= and " + p.name + "= (" + p.description + ")");
+          throw InvalidInput(InvalidInput::Problem::Missing, spec.name, p.face_key + "= and " + p.name, "",
+                             p.description);
         values.set(p.name, std::vector<CornerPick>{}, false);
         continue;
       }
@@ -381,7 +286,7 @@ ParamValues parse_params(const OperatorSpec& spec, const Mesh& mesh, const std::
     if (it != raw.end()) {
       values.set(p.name, parser.parse(p, it->second));
     } else if (p.required) {
-      throw InvalidInput(spec.name + ": needs " + p.name + "= (" + p.description + ")");
+      throw InvalidInput(InvalidInput::Problem::Missing, spec.name, p.name, "", p.description);
     } else if (!p.default_value.empty()) {
       values.set(p.name, parser.parse(p, p.default_value), false);
     } else {
@@ -459,9 +364,6 @@ std::string num(double v) {
   o << v;
   return o.str();
 }
-bool has_range(const ParamSpec& p) {
-  return (p.type == ParamType::Int || p.type == ParamType::Double || p.type == ParamType::Vec3) && p.min > -1e299;
-}
 }  // namespace
 
 std::string describe_registry(const Registry& reg, bool json) {
@@ -472,7 +374,8 @@ std::string describe_registry(const Registry& reg, bool json) {
     for (const auto& s : reg.all()) {
       o << (first_op ? "\n" : ",\n") << "  {\"name\": \"" << s.name << "\", \"category\": \"" << json_escape(s.category)
         << "\", \"group\": \"" << json_escape(s.group) << "\", \"description\": \"" << json_escape(s.description)
-        << "\", \"creates_mesh\": " << (s.creates_mesh ? "true" : "false") << ", \"aliases\": [";
+        << "\", \"creates_mesh\": " << (s.creates_mesh ? "true" : "false") << ", \"label\": \"" << json_escape(s.label)
+        << "\", \"aliases\": [";
       for (size_t i = 0; i < s.aliases.size(); ++i) o << (i ? ", " : "") << "\"" << s.aliases[i] << "\"";
       o << "], \"params\": [";
       for (size_t i = 0; i < s.params.size(); ++i) {
@@ -481,14 +384,21 @@ std::string describe_registry(const Registry& reg, bool json) {
           << "\", \"default\": \"" << json_escape(p.default_value)
           << "\", \"required\": " << (p.required ? "true" : "false") << ", \"description\": \""
           << json_escape(p.description) << "\"";
-        if (has_range(p)) o << ", \"min\": " << num(p.min) << ", \"max\": " << num(p.max);
+        if (p.has_range()) o << ", \"min\": " << num(p.min) << ", \"max\": " << num(p.max);
         if (!p.choices.empty()) {
           o << ", \"choices\": [";
           for (size_t j = 0; j < p.choices.size(); ++j) o << (j ? ", " : "") << "\"" << p.choices[j] << "\"";
           o << "]";
         }
         if (!p.face_key.empty()) o << ", \"face_key\": \"" << p.face_key << "\"";
-        o << "}";
+        o << ", \"label\": \"" << json_escape(p.label) << "\", \"python_name\": \"" << p.python_name << "\"";
+        if (p.has_range())
+          o << ", \"soft_min\": " << num(p.soft_min) << ", \"soft_max\": " << num(p.soft_max)
+            << ", \"step\": " << num(p.step);
+        if (pick_count(p.type) >= 0) o << ", \"pick_count\": " << pick_count(p.type);
+        o << ", \"aliases\": [";
+        for (size_t j = 0; j < p.aliases.size(); ++j) o << (j ? ", " : "") << "\"" << p.aliases[j] << "\"";
+        o << "]}";
       }
       o << "]}";
       first_op = false;
@@ -514,7 +424,7 @@ std::string describe_registry(const Registry& reg, bool json) {
         << param_type_name(p.type);
       if (!p.default_value.empty()) o << ", default " << p.default_value;
       if (p.required) o << ", required";
-      if (has_range(p))
+      if (p.has_range())
         o << ", range " << (p.type == ParamType::Int ? std::to_string(long(p.min)) : num(p.min)) << ".."
           << (p.type == ParamType::Int ? std::to_string(long(p.max)) : num(p.max));
       if (!p.choices.empty()) {
@@ -525,6 +435,25 @@ std::string describe_registry(const Registry& reg, bool json) {
     }
   }
   return o.str();
+}
+
+std::string word_refusal(const InvalidInput& e, const OperatorSpec* spec, Wording wording) {
+  if (wording == Wording::Cli || e.kind == InvalidInput::Problem::None) return e.what();
+  const ParamSpec* p = spec ? spec->find_param(e.param) : nullptr;
+  const std::string label = p ? p->label : e.param;
+  switch (e.kind) {
+    case InvalidInput::Problem::Value:
+      return label + ": " + e.value + " is not valid: " + e.problem;
+    case InvalidInput::Problem::Missing:
+      return label + " is needed: " + (p ? "pick " + p->description : e.problem);
+    case InvalidInput::Problem::Unknown:
+      return "'" + e.param + "' is not a parameter of " + (spec ? spec->label : e.op);
+    case InvalidInput::Problem::Both:
+      return label + " is given twice";
+    case InvalidInput::Problem::None:
+      break;
+  }
+  return e.what();
 }
 
 OperatorSpec operator_spec(std::string category, std::string name, std::string description,
@@ -542,74 +471,70 @@ OperatorSpec operator_spec(std::string category, std::string name, std::string d
 
 void register_core_operators(Registry& reg) {
   {
-    OperatorSpec s;
-    s.name = "create-vertex";
-    s.category = "Core";
-    s.description = "Add an isolated vertex (a point-sphere) at x, y, z";
-    s.params = {param("x", ParamType::Double, "x coordinate", "0"), param("y", ParamType::Double, "y coordinate", "0"),
-                param("z", ParamType::Double, "z coordinate", "0")};
-    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-      auto r = m.create_vertex({v.get_double("x"), v.get_double("y"), v.get_double("z")});
-      OperatorResult res;
-      res.vertices = {r.vertex};
-      res.faces = {r.face};
-      return res;
-    };
+    OperatorSpec s =
+        operator_spec("Core", "create-vertex", "Add an isolated vertex (a point-sphere) at x, y, z",
+                      {number("x", -1e300, 1e300, "x coordinate").with_default("0"),
+                       number("y", -1e300, 1e300, "y coordinate").with_default("0"),
+                       number("z", -1e300, 1e300, "z coordinate").with_default("0")},
+                      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+                        auto r = m.create_vertex({v.get_double("x"), v.get_double("y"), v.get_double("z")});
+                        OperatorResult res;
+                        res.vertices = {r.vertex};
+                        res.faces = {r.face};
+                        return res;
+                      });
+    s.estimate_faces = [](const Mesh& m, const ParamValues&) { return double(m.num_faces() + 1); };
     reg.add(std::move(s));
   }
   {
-    OperatorSpec s;
-    s.name = "delete-vertex";
-    s.category = "Core";
-    s.description = "Delete an isolated vertex (a point-sphere)";
-    s.params = {param("v", ParamType::Vertex, "the vertex to delete", "", true)};
-    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-      const VertexId vx = v.get_vertex("v");
-      // Refused here so that the message names the vertex by the number the user gave.
-      if (!m.is_point_sphere(vx))
-        throw InvalidInput("delete-vertex: v=" + std::to_string(rank_of(m, vx)) + " still has " +
-                           std::to_string(m.valence(vx)) + " edge(s); only an isolated vertex can be deleted");
-      m.delete_vertex(vx);
-      return OperatorResult{};
-    };
+    OperatorSpec s = operator_spec(
+        "Core", "delete-vertex", "Delete an isolated vertex (a point-sphere)", {vertex("v", "the vertex to delete")},
+        [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+          const VertexId vx = v.get_vertex("v");
+          // Refused here so that the message names the vertex by the number the user gave.
+          if (!m.is_point_sphere(vx))
+            throw InvalidInput(
+                InvalidInput::Problem::Value, "delete-vertex", "v", std::to_string(rank_of(m, vx)),
+                "it still has " + std::to_string(m.valence(vx)) + " edge(s); only an isolated vertex can be deleted");
+          m.delete_vertex(vx);
+          return OperatorResult{};
+        });
+    s.estimate_faces = [](const Mesh& m, const ParamValues&) { return double(m.num_faces()); };
     reg.add(std::move(s));
   }
   {
-    OperatorSpec s;
-    s.name = "insert-edge";
-    s.category = "Core";
-    s.description = "Insert an edge between two corners: splits a face or merges two (a handle or a join)";
-    ParamSpec c1 = corner_param("c1", "f1", "first corner: corner c1 of face f1");
-    ParamSpec c2 = corner_param("c2", "f2", "second corner: corner c2 of face f2");
-    s.params = {c1, c2};
-    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-      auto r = m.insert_edge(v.get_corner("c1").corner, v.get_corner("c2").corner);
-      OperatorResult res;
-      if (r.edge) {
-        res.edges = {r.edge};
-        res.faces = {r.face};
-        if (r.split) res.faces.push_back(r.other_face);
-      } else {
-        res.message = "the two corners are the same: nothing to do";
-      }
-      return res;
-    };
+    OperatorSpec s = operator_spec(
+        "Core", "insert-edge", "Insert an edge between two corners: splits a face or merges two (a handle or a join)",
+        {corner("c1", "f1", "first corner: corner c1 of face f1"),
+         corner("c2", "f2", "second corner: corner c2 of face f2")},
+        [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+          auto r = m.insert_edge(v.get_corner("c1").corner, v.get_corner("c2").corner);
+          OperatorResult res;
+          if (r.edge) {
+            res.edges = {r.edge};
+            res.faces = {r.face};
+            if (r.split) res.faces.push_back(r.other_face);
+          } else {
+            res.message = "the two corners are the same: nothing to do";
+          }
+          return res;
+        });
+    s.estimate_faces = [](const Mesh& m, const ParamValues&) { return double(m.num_faces() + 1); };
     reg.add(std::move(s));
   }
   {
-    OperatorSpec s;
-    s.name = "delete-edge";
-    s.category = "Core";
-    s.description = "Delete an edge: merges its two faces or splits its face (the inverse of insert-edge)";
-    s.params = {param("e", ParamType::Edge, "the edge to delete", "", true),
-                param("cleanup", ParamType::Bool, "remove the isolated vertices the deletion leaves", "true")};
-    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-      auto r = m.delete_edge(v.get_edge("e"), v.get_bool("cleanup"));
-      OperatorResult res;
-      res.faces = {r.face};
-      if (r.split && m.is_alive(r.other_face)) res.faces.push_back(r.other_face);
-      return res;
-    };
+    OperatorSpec s = operator_spec(
+        "Core", "delete-edge", "Delete an edge: merges its two faces or splits its face (the inverse of insert-edge)",
+        {edge("e", "the edge to delete"),
+         flag("cleanup", "remove the isolated vertices the deletion leaves").with_default("true")},
+        [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+          auto r = m.delete_edge(v.get_edge("e"), v.get_bool("cleanup"));
+          OperatorResult res;
+          res.faces = {r.face};
+          if (r.split && m.is_alive(r.other_face)) res.faces.push_back(r.other_face);
+          return res;
+        });
+    s.estimate_faces = [](const Mesh& m, const ParamValues&) { return double(m.num_faces() + 1); };
     reg.add(std::move(s));
   }
 }
