@@ -4,3 +4,5 @@ if(TARGET topmod-cli)
   topmod_test(cli_tests SOURCES cli_test.cpp LIBS topmod_app)
   add_dependencies(cli_tests topmod-cli)
 endif()
+# Every operator's parameters declared completely (the full table of src/app).
+topmod_test(declaration_tests SOURCES declarations_test.cpp LIBS topmod_app)

@@ -6,4 +6,5 @@ topmod_test(ops_tests
     basics_test.cpp
     extrude_test.cpp
     conical_test.cpp
+    params_test.cpp
   LIBS topmod_ops)
