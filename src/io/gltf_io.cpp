@@ -317,13 +317,18 @@ double determinant3(const Mat4& m) {
   return m[0] * (m[5] * m[10] - m[9] * m[6]) - m[4] * (m[1] * m[10] - m[9] * m[2]) + m[8] * (m[1] * m[6] - m[5] * m[2]);
 }
 
+// The most values (components) one accessor may hold: 2^28 doubles, 2 GiB once read.
+constexpr size_t kMaxAccessorValues = size_t(1) << 28;
+
 class GltfReader {
  public:
   GltfReader(const tinygltf::Model& model, const std::string& name) : model_(model), name_(name) {}
 
   // Reads accessor `index` as `count` x `dim` doubles (float, or integer components
-  // for indices); every offset is checked against its buffer.
-  std::vector<double> read(int index, int want_type, const char* what) const {
+  // for indices). Every size the file declares is checked against what its buffer holds
+  // (or, without a buffer view, against kMaxAccessorValues) before anything is allocated,
+  // in arithmetic that cannot wrap. Indices must be unsigned integers (glTF 2.0, 3.7.2.1).
+  std::vector<double> read(int index, int want_type, const char* what, bool indices = false) const {
     if (index < 0 || size_t(index) >= model_.accessors.size())
       fail(name_, 0, std::string(what) + ": accessor " + std::to_string(index) + " does not exist");
     const tinygltf::Accessor& a = model_.accessors[size_t(index)];
@@ -333,8 +338,19 @@ class GltfReader {
     const int dim = tinygltf::GetNumComponentsInType(uint32_t(a.type));
     const int csize = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
     if (dim <= 0 || csize <= 0) fail(name_, 0, label + " has an unknown component type");
-    std::vector<double> out(a.count * size_t(dim), 0.0);
-    if (a.bufferView < 0) return out;  // all zeros, as the specification says
+    if (indices && a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+        a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+      fail(name_, 0,
+           label + " has component type " + std::to_string(a.componentType) +
+               "; indices must be unsigned bytes, shorts or ints");
+    if (indices && a.normalized) fail(name_, 0, label + " is normalized; indices must be plain integers");
+    const size_t count = a.count;
+    if (count > kMaxAccessorValues / size_t(dim))
+      fail(name_, 0,
+           label + ": its count " + std::to_string(count) + " is more than this reader takes (" +
+               std::to_string(kMaxAccessorValues / size_t(dim)) + ")");
+    if (a.bufferView < 0) return std::vector<double>(count * size_t(dim), 0.0);  // zeros, as glTF says
     if (size_t(a.bufferView) >= model_.bufferViews.size())
       fail(name_, 0, label + " names buffer view " + std::to_string(a.bufferView) + ", which does not exist");
     const tinygltf::BufferView& v = model_.bufferViews[size_t(a.bufferView)];
@@ -343,11 +359,22 @@ class GltfReader {
     const std::vector<unsigned char>& buf = model_.buffers[size_t(v.buffer)].data;
     const size_t elem = size_t(dim) * size_t(csize);
     const size_t stride = v.byteStride ? v.byteStride : elem;
+    // The view inside its buffer, the accessor's first element inside the view, then as
+    // many elements as the rest of the view holds: each step subtracts, none multiplies.
+    if (v.byteOffset > buf.size() || v.byteLength > buf.size() - v.byteOffset)
+      fail(name_, 0, label + ": its buffer view reaches past the end of its buffer");
+    if (count > 0) {
+      if (a.byteOffset > v.byteLength || elem > v.byteLength - a.byteOffset)
+        fail(name_, 0, label + " reaches past the end of its buffer view");
+      const size_t room = (v.byteLength - a.byteOffset - elem) / stride + 1;  // elements that fit
+      if (count > room)
+        fail(name_, 0,
+             label + ": its count " + std::to_string(count) + " is more than its buffer view holds (" +
+                 std::to_string(room) + ")");
+    }
     const size_t start = v.byteOffset + a.byteOffset;
-    if (a.count > 0 &&
-        (v.byteOffset + v.byteLength > buf.size() || a.byteOffset + stride * (a.count - 1) + elem > v.byteLength))
-      fail(name_, 0, label + " reaches past the end of its buffer");
-    for (size_t i = 0; i < a.count; ++i) {
+    std::vector<double> out(count * size_t(dim), 0.0);
+    for (size_t i = 0; i < count; ++i) {
       const unsigned char* p = buf.data() + start + i * stride;
       for (int k = 0; k < dim; ++k) {
         const unsigned char* q = p + size_t(k) * size_t(csize);
@@ -451,7 +478,7 @@ ReadResult read_gltf_bytes(std::string_view bytes, const std::string& name, cons
         }
         std::vector<double> idx;
         if (prim.indices >= 0) {
-          idx = reader.read(prim.indices, TINYGLTF_TYPE_SCALAR, "indices");
+          idx = reader.read(prim.indices, TINYGLTF_TYPE_SCALAR, "indices", /*indices=*/true);
         } else {
           idx.resize(nv);
           for (size_t i = 0; i < nv; ++i) idx[i] = double(i);
@@ -473,8 +500,9 @@ ReadResult read_gltf_bytes(std::string_view bytes, const std::string& name, cons
         for (size_t t = 0; t < idx.size(); t += 3) {
           uint32_t corner[3];
           for (int k = 0; k < 3; ++k) {
+            // An unsigned integer below 2^32 (read() refuses other component types).
             const double i = idx[t + size_t(k)];
-            if (i >= double(nv))
+            if (!(i >= 0 && i < double(nv)))
               fail(name, 0,
                    "index " + std::to_string(uint64_t(i)) + " is out of range: the primitive has " +
                        std::to_string(nv) + " vertices");
