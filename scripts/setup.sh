@@ -10,6 +10,7 @@ packages=(
   xvfb xdotool imagemagick x11-utils
   assimp-utils
   clang-format
+  clang libclang-rt-14-dev
 )
 # Node.js and npm (for the glTF validator, a test tool) come from Debian only when the
 # machine has none: an npm from elsewhere must not be replaced.

@@ -23,6 +23,9 @@ topmod_warnings(topmod_test_support)
 
 # One subfolder per layer, mirroring src/.
 foreach(layer dlfl io ops remesh highgenus texture render app doc cli gui)
+  if(layer STREQUAL "gui" AND NOT TOPMOD_BUILD_GUI)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

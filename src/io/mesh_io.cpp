@@ -155,6 +155,13 @@ class TempFile {
   void commit() {
     const int fd = fd_;
     fd_ = -1;
+    // On the disk before it takes the old file's name: after a crash of the machine (not
+    // only of the process) the name then holds the old contents or the new, never a hole.
+    if (::fsync(fd) != 0) {
+      const int e = errno;
+      ::close(fd);
+      throw IoError(path_ + ": cannot write: " + errno_text(e));
+    }
     if (::close(fd) != 0) throw IoError(path_ + ": cannot write: " + errno_text(errno));
     if (::rename(tmp_.c_str(), path_.c_str()) != 0)
       throw IoError(path_ + ": cannot replace the file: " + errno_text(errno));

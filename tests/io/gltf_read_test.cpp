@@ -70,8 +70,7 @@ std::string gltf(const Tetra& t, const std::string& position_accessor, const std
 const std::string kPositions = R"({"bufferView":0,"componentType":5126,"count":4,"type":"VEC3",)"
                                R"("min":[0,0,0],"max":[1,1,1]})";
 std::string indices(int type, const std::string& count = "12") {
-  return R"({"bufferView":1,"componentType":)" + std::to_string(type) + R"(,"count":)" + count +
-         R"(,"type":"SCALAR"})";
+  return R"({"bufferView":1,"componentType":)" + std::to_string(type) + R"(,"count":)" + count + R"(,"type":"SCALAR"})";
 }
 
 std::string refusal(const std::string& text) {
@@ -120,9 +119,9 @@ TEST(GltfRead, ACountLargerThanItsBufferViewIsRefusedBeforeAllocating) {
 
 TEST(GltfRead, FloatIndicesAreRefused) {
   // -1e6 once passed `i >= nv` and read out of bounds; 1.5 was truncated and accepted.
-  for (const std::vector<double>& values :
-       {std::vector<double>{0, 2, 1, 0, 1, 3, 1, 2, 3, 0, 3, -1e6}, std::vector<double>{0, 2, 1.5, 0, 1, 3, 1, 2, 3, 0, 3, 2},
-        std::vector<double>{0, 2, 1, 0, 1, 3, 1, 2, 3, 0, 3, 3e19}}) {
+  for (const std::vector<double>& values : {std::vector<double>{0, 2, 1, 0, 1, 3, 1, 2, 3, 0, 3, -1e6},
+                                            std::vector<double>{0, 2, 1.5, 0, 1, 3, 1, 2, 3, 0, 3, 2},
+                                            std::vector<double>{0, 2, 1, 0, 1, 3, 1, 2, 3, 0, 3, 3e19}}) {
     const Tetra t = tetra_buffer(5126, values);
     const std::string e = refusal(gltf(t, kPositions, indices(5126)));
     EXPECT_NE(e.find("indices must be unsigned"), std::string::npos) << e;
