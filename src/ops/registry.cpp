@@ -149,13 +149,6 @@ const OperatorSpec* Registry::find(const std::string& name) const {
   return it == index_.end() ? nullptr : &specs_[it->second];
 }
 
-std::vector<const OperatorSpec*> Registry::in_category(const std::string& category) const {
-  std::vector<const OperatorSpec*> r;
-  for (const auto& s : specs_)
-    if (s.category == category) r.push_back(&s);
-  return r;
-}
-
 // ---- parsing ----------------------------------------------------------------------------------
 
 namespace {

@@ -146,7 +146,6 @@ class Registry {
   void add(OperatorSpec spec);
   const OperatorSpec* find(const std::string& name) const;
   const std::vector<OperatorSpec>& all() const { return specs_; }
-  std::vector<const OperatorSpec*> in_category(const std::string& category) const;
 
  private:
   std::vector<OperatorSpec> specs_;
