@@ -120,18 +120,7 @@ TEST(InsertEdge, MergeOnOneComponentAddsAHandle) {
 }
 
 TEST(InsertEdge, MergeAcrossComponentsJoinsThem) {
-  Mesh a = cube_mesh();
-  // Two cubes in one mesh: build from a doubled index list.
-  PolygonMeshInput in;
-  for (VertexId v : a.vertices()) in.positions.push_back(a.position(v));
-  for (VertexId v : a.vertices()) in.positions.push_back(a.position(v) + Vec3(5, 0, 0));
-  for (int k = 0; k < 2; ++k)
-    for (FaceId f : a.faces()) {
-      std::vector<uint32_t> vs;
-      for (CornerId c : a.face_corners(f)) vs.push_back(a.vertex(c).idx + 8 * k);
-      in.add_face(vs.begin(), vs.end());
-    }
-  Mesh m = build_polygon_mesh(in);
+  Mesh m = copies(cube_mesh(), 2, {5, 0, 0});  // two cubes, two components
   EXPECT_EQ(counts(m), (Counts{16, 24, 12, 2, 0}));
   auto r = m.insert_edge(m.corner_at(face_by_rank(m, 1), 0), m.corner_at(face_by_rank(m, 9), 0));
   EXPECT_VALID(m);

@@ -7,22 +7,8 @@
 namespace topmod::testing {
 namespace {
 
-// Copies of `piece` offset along x, in one mesh (separate components).
-Mesh copies(const Mesh& piece, int n, double spacing) {
-  PolygonMeshInput in;
-  for (int k = 0; k < n; ++k)
-    for (VertexId v : piece.vertices()) in.positions.push_back(piece.position(v) + Vec3(spacing * k, 0, 0));
-  for (int k = 0; k < n; ++k)
-    for (FaceId f : piece.faces()) {
-      std::vector<uint32_t> vs;
-      for (CornerId c : piece.face_corners(f)) vs.push_back(piece.vertex(c).idx + uint32_t(piece.num_vertices() * k));
-      in.add_face(vs.begin(), vs.end());
-    }
-  return build_polygon_mesh(in);
-}
-
 TEST(PaperExamples, FourTetrahedraJoinedAcrossAllSixPairsOfFacingFaces) {
-  Mesh m = copies(tetrahedron_mesh(), 4, 4.0);
+  Mesh m = copies(tetrahedron_mesh(), 4, {4, 0, 0});
   ASSERT_EQ(counts(m), (Counts{16, 24, 16, 4, 0}));
   // Tetrahedron i offers its face (j adjusted) to tetrahedron j: each face is used once.
   std::vector<FaceId> faces;
@@ -43,7 +29,7 @@ TEST(PaperExamples, FourTetrahedraJoinedAcrossAllSixPairsOfFacingFaces) {
 }
 
 TEST(PaperExamples, TwoToriJoinIntoAGenusTwoSurface) {
-  Mesh m = copies(torus_mesh(4, 4), 2, 8.0);
+  Mesh m = copies(torus_mesh(4, 4), 2, {8, 0, 0});
   ASSERT_EQ(counts(m), (Counts{32, 64, 32, 2, 2}));
   m.insert_edge(m.first_corner(face_by_rank(m, 0)), m.first_corner(face_by_rank(m, 20)));
   ASSERT_VALID(m);

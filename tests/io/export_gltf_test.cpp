@@ -180,14 +180,10 @@ TEST(ExportGltf, EveryExportPassesTheKhronosValidatorAndAssimp) {
   Mesh two = two_material_cube();
   two.enable_texcoords();
   for (CornerId c : two.corners()) two.set_texcoord(c, {0.25, 0.75});
-  std::vector<std::pair<std::string, Mesh>> meshes{{"cube", cube_mesh()},
-                                                   {"flat", flat},
-                                                   {"textured", textured_cube()},
-                                                   {"two", two},
-                                                   {"torus", torus_mesh(8, 6)},
-                                                   {"genus3", genus3_mesh()},
-                                                   {"prism", hexagonal_prism_mesh()},
-                                                   {"digon", digon_cube_mesh()}};
+  std::vector<std::pair<std::string, Mesh>> meshes{{"cube", cube_mesh()},         {"flat", flat},
+                                                   {"textured", textured_cube()}, {"two", two},
+                                                   {"torus", torus_mesh(8, 6)},   {"genus3", genus3_mesh()},
+                                                   {"prism", prism_mesh(6)},      {"digon", digon_cube_mesh()}};
   std::vector<std::string> files;
   for (auto& [name, m] : meshes) {
     for (const char* ext : {".gltf", ".glb"}) {

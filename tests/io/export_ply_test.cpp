@@ -66,7 +66,7 @@ Ply parse_ply(const std::string& bytes) {
 
 TEST(ExportPly, VerticesAndPolygonsComeBackExactly) {
   for (bool ascii : {false, true}) {
-    for (const Mesh& m : {cube_mesh(), hexagonal_prism_mesh(), genus3_mesh()}) {
+    for (const Mesh& m : {cube_mesh(), prism_mesh(6), genus3_mesh()}) {
       const Ply p = parse_ply(write_ply_bytes(m, ascii));
       ASSERT_EQ(p.vertices.size(), m.num_vertices());
       ASSERT_EQ(p.faces.size(), m.num_faces());

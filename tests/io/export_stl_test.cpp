@@ -16,7 +16,7 @@ using namespace testing;
 std::vector<std::pair<std::string, Mesh>> stl_meshes() {
   return {{"cube", cube_mesh()},
           {"tetrahedron", tetrahedron_mesh()},
-          {"prism", hexagonal_prism_mesh()},
+          {"prism", prism_mesh(6)},
           {"torus", torus_mesh(6, 5)},
           {"genus3", genus3_mesh()}};
 }

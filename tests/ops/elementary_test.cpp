@@ -128,17 +128,7 @@ TEST(Bridge, PickedCornerOnTheSplitEdgeIsFollowed) {
 }
 
 TEST(Bridge, TwoComponentsFuse) {
-  Mesh a = cube_mesh();
-  PolygonMeshInput in;
-  for (VertexId v : a.vertices()) in.positions.push_back(a.position(v));
-  for (VertexId v : a.vertices()) in.positions.push_back(a.position(v) + Vec3(0, 5, 0));
-  for (int k = 0; k < 2; ++k)
-    for (FaceId f : a.faces()) {
-      std::vector<uint32_t> vs;
-      for (CornerId c : a.face_corners(f)) vs.push_back(a.vertex(c).idx + 8 * k);
-      in.add_face(vs.begin(), vs.end());
-    }
-  Mesh m = build_polygon_mesh(in);
+  Mesh m = copies(cube_mesh(), 2, {0, 5, 0});  // two cubes, two components
   bridge(m, m.first_corner(face_by_rank(m, 0)), m.first_corner(face_by_rank(m, 11)));
   ASSERT_VALID(m);
   EXPECT_EQ(counts(m), (Counts{16, 28, 14, 1, 0}));

@@ -324,7 +324,7 @@ TEST(ExtrudeCubical, ScherkCollinsOnAHexagonAddsTwoHolesPerSegment) {
 // ---- several faces, refusals -----------------------------------------------------------------------------
 
 TEST(Extrusions, SelectionOrderAndIndependentFaces) {
-  Mesh m = plate3_mesh();
+  Mesh m = genus3_mesh();
   const Counts c0 = counts(m);
   // Three faces, each extruded on its own.
   run_text(op("extrude-cubical"), m, "faces=0;5;9,length=0.5");

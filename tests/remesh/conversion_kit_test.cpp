@@ -11,7 +11,7 @@ namespace topmod::testing {
 namespace {
 
 TEST(DenseView, MatchesTheMeshAndSkipsDeadSlotsAndPointSpheres) {
-  Mesh m = three_hole_plate();
+  Mesh m = genus3_mesh();
   // Leave dead slots behind: insert an edge and delete it again, delete a point-sphere.
   const FaceId f = face_by_rank(m, 3);
   const CornerId c = m.first_corner(f);

@@ -86,9 +86,9 @@ Mesh lone_edge() {
 }
 
 TEST(Dual, AccurateAndFastAgreeOnEveryFixture) {
-  const std::vector<Mesh> meshes = {cube_mesh(),        tetrahedron_mesh(),     torus_mesh(4, 3),
-                                    genus3_mesh(),      hexagonal_prism_mesh(), digon_cube_mesh(),
-                                    one_vertex_torus(), loop_sphere(),          lone_edge()};
+  const std::vector<Mesh> meshes = {cube_mesh(),        tetrahedron_mesh(), torus_mesh(4, 3),
+                                    genus3_mesh(),      prism_mesh(6),      digon_cube_mesh(),
+                                    one_vertex_torus(), loop_sphere(),      lone_edge()};
   for (size_t i = 0; i < meshes.size(); ++i) {
     SCOPED_TRACE("mesh " + std::to_string(i));
     const Mesh& m = meshes[i];

@@ -95,58 +95,6 @@ inline Shape dual_shape(const Shape& s) {
 
 // ---- meshes ---------------------------------------------------------------------
 
-// The surface of a set of unit voxels, given as a grid of characters ('#' = voxel)
-// in one layer: each exposed voxel side is one quad.
-inline Mesh voxel_plate(const std::vector<std::string>& rows) {
-  const int ny = int(rows.size()), nx = int(rows[0].size());
-  auto id = [&](int x, int y, int z) { return uint32_t((z * (ny + 1) + y) * (nx + 1) + x); };
-  auto full = [&](int x, int y, int z) {
-    return z == 0 && y >= 0 && y < ny && x >= 0 && x < nx && rows[size_t(y)][size_t(x)] == '#';
-  };
-  PolygonMeshInput in;
-  for (int z = 0; z <= 1; ++z)
-    for (int y = 0; y <= ny; ++y)
-      for (int x = 0; x <= nx; ++x) in.positions.push_back({double(x), double(y), double(z)});
-  for (int y = 0; y < ny; ++y)
-    for (int x = 0; x < nx; ++x) {
-      if (!full(x, y, 0)) continue;
-      const int z = 0;
-      if (!full(x + 1, y, z))
-        in.add_face({id(x + 1, y, z), id(x + 1, y + 1, z), id(x + 1, y + 1, z + 1), id(x + 1, y, z + 1)});
-      if (!full(x - 1, y, z)) in.add_face({id(x, y, z), id(x, y, z + 1), id(x, y + 1, z + 1), id(x, y + 1, z)});
-      if (!full(x, y + 1, z))
-        in.add_face({id(x, y + 1, z), id(x, y + 1, z + 1), id(x + 1, y + 1, z + 1), id(x + 1, y + 1, z)});
-      if (!full(x, y - 1, z)) in.add_face({id(x, y, z), id(x + 1, y, z), id(x + 1, y, z + 1), id(x, y, z + 1)});
-      in.add_face({id(x, y, z + 1), id(x + 1, y, z + 1), id(x + 1, y + 1, z + 1), id(x, y + 1, z + 1)});
-      in.add_face({id(x, y, z), id(x, y + 1, z), id(x + 1, y + 1, z), id(x + 1, y, z)});
-    }
-  return build_polygon_mesh(in);
-}
-
-// A plate with three holes: genus 3, valences 3 to 6.
-inline Mesh three_hole_plate() { return voxel_plate({"#######", "#.#.#.#", "#######"}); }
-
-// A prism over an n-gon: two n-gons and n quads.
-inline Mesh prism_mesh(int n) {
-  std::vector<Vec3> pos;
-  std::vector<std::vector<uint32_t>> faces;
-  for (int z = 0; z < 2; ++z)
-    for (int i = 0; i < n; ++i) {
-      const double a = 2 * M_PI * i / n;
-      pos.push_back({std::cos(a), std::sin(a), z ? 1.0 : -1.0});
-    }
-  std::vector<uint32_t> bottom, top;
-  for (int i = n - 1; i >= 0; --i) bottom.push_back(uint32_t(i));
-  for (int i = 0; i < n; ++i) top.push_back(uint32_t(n + i));
-  faces.push_back(bottom);
-  faces.push_back(top);
-  for (int i = 0; i < n; ++i) {
-    const uint32_t a = uint32_t(i), b = uint32_t((i + 1) % n);
-    faces.push_back({a, b, b + uint32_t(n), a + uint32_t(n)});
-  }
-  return make_mesh(pos, faces);
-}
-
 // Two n-gons glued along their boundary: valence-2 vertices.
 inline Mesh sheet_mesh(int n) {
   std::vector<Vec3> pos;
@@ -158,27 +106,6 @@ inline Mesh sheet_mesh(int n) {
     back.push_back(uint32_t((n - i) % n));
   }
   return make_mesh(pos, {front, back});
-}
-
-// A cube whose first face has an extra edge parallel to its first side: a 2-gon and
-// a doubled edge.
-inline Mesh cube_with_digon() {
-  Mesh m = cube_mesh();
-  const FaceId f = face_by_rank(m, 0);
-  const CornerId c = m.first_corner(f);
-  m.insert_edge(c, m.next(c));
-  return m;
-}
-
-// The one-vertex torus: one square face whose sides are glued a b a^-1 b^-1, so
-// both edges are self-loops and the face visits its vertex four times.
-inline Mesh one_vertex_torus() {
-  CornerMeshInput in;
-  in.positions = {{0, 0, 0}};
-  in.face_offsets = {0, 4};
-  in.corner_vertex = {0, 0, 0, 0};
-  in.corner_mate = {2, 3, 0, 1};
-  return build_corner_mesh(in);
 }
 
 // A cube and a tetrahedron in one mesh (two components).
@@ -207,26 +134,18 @@ inline Mesh two_components() {
                     {9, 11, 10}});
 }
 
-struct NamedMesh {
-  std::string name;
-  Mesh mesh;
-};
-
 // Every mesh a scheme is tried on.
 inline std::vector<NamedMesh> scheme_fixture() {
   return {{"cube", cube_mesh()},
           {"tetrahedron", tetrahedron_mesh()},
           {"torus", torus_mesh(4, 4)},
-          {"genus3", three_hole_plate()},
+          {"genus3", genus3_mesh()},
           {"heptagonal-prism", prism_mesh(7)},
+          {"hexagonal-prism", prism_mesh(6)},
           {"hexagon-sheet", sheet_mesh(6)},
-          {"cube-with-digon", cube_with_digon()},
+          {"cube-with-digon", digon_cube_mesh()},
           {"one-vertex-torus", one_vertex_torus()},
-          {"two-components", two_components()},
-          // The shared fixture's meshes of the same kinds.
-          {"fixture-genus3", genus3_mesh()},
-          {"fixture-hexagonal-prism", hexagonal_prism_mesh()},
-          {"fixture-digon-cube", digon_cube_mesh()}};
+          {"two-components", two_components()}};
 }
 
 // A scheme under test: how to run it and what its specification predicts.
@@ -252,7 +171,7 @@ inline void expect_scheme_shape(const SchemeCase& sc, const NamedMesh& in) {
 // Outward orientation survives: on meshes that enclose a positive volume, so does
 // the result (a scheme that turned its faces round would give a negative volume).
 inline void expect_scheme_keeps_orientation(const SchemeCase& sc) {
-  for (const NamedMesh& in : {NamedMesh{"cube", cube_mesh()}, NamedMesh{"genus3", three_hole_plate()},
+  for (const NamedMesh& in : {NamedMesh{"cube", cube_mesh()}, NamedMesh{"genus3", genus3_mesh()},
                               NamedMesh{"torus", torus_mesh(6, 5)}, NamedMesh{"prism", prism_mesh(7)}}) {
     SCOPED_TRACE(sc.name + " on " + in.name);
     ASSERT_GT(signed_volume(in.mesh), 0.0);
@@ -284,7 +203,7 @@ inline void expect_scheme_levels(const std::vector<SchemeCase>& cases, const std
   for (const SchemeCase& sc : cases)
     if (sc.name == name) {
       expect_scheme_iterates(sc, "cube", cube_mesh());
-      expect_scheme_iterates(sc, "genus3", three_hole_plate());
+      expect_scheme_iterates(sc, "genus3", genus3_mesh());
       return;
     }
   FAIL() << "no scheme " << name;

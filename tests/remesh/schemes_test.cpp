@@ -198,14 +198,13 @@ std::vector<Scheme> schemes() {
 }
 
 std::vector<NamedMesh> fixtures() {
-  return {
-      {"cube", cube_mesh()},     {"tetrahedron", tetrahedron_mesh()},         {"torus", torus_mesh()},
-      {"genus3", genus3_mesh()}, {"hexagonal prism", hexagonal_prism_mesh()}, {"cube with a 2-gon", digon_cube_mesh()}};
+  return {{"cube", cube_mesh()},     {"tetrahedron", tetrahedron_mesh()}, {"torus", torus_mesh()},
+          {"genus3", genus3_mesh()}, {"hexagonal prism", prism_mesh(6)},  {"cube with a 2-gon", digon_cube_mesh()}};
 }
 
 TEST(Fixtures, NewMeshesHaveTheirShape) {
   EXPECT_EQ(counts(genus3_mesh()), (Counts{64, 136, 68, 1, 3}));
-  EXPECT_EQ(counts(hexagonal_prism_mesh()), (Counts{12, 18, 8, 1, 0}));
+  EXPECT_EQ(counts(prism_mesh(6)), (Counts{12, 18, 8, 1, 0}));
   EXPECT_EQ(counts(digon_cube_mesh()), (Counts{8, 13, 7, 1, 0}));
   EXPECT_VALID(genus3_mesh());
   EXPECT_VALID(digon_cube_mesh());

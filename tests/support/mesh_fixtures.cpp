@@ -70,13 +70,19 @@ Mesh genus3_mesh() {
   return build_polygon_mesh(in);
 }
 
-Mesh hexagonal_prism_mesh() {
-  std::vector<Vec3> pos;
+Mesh prism_mesh(int n, double r, double h) {
+  std::vector<Vec3> p;
   for (int layer = 0; layer < 2; ++layer)
-    for (int i = 0; i < 6; ++i) pos.push_back({std::cos(M_PI * i / 3), std::sin(M_PI * i / 3), layer ? 1.0 : -1.0});
-  std::vector<std::vector<uint32_t>> faces = {{6, 7, 8, 9, 10, 11}, {5, 4, 3, 2, 1, 0}};
-  for (uint32_t i = 0; i < 6; ++i) faces.push_back({i, (i + 1) % 6, 6 + (i + 1) % 6, 6 + i});
-  return make_mesh(pos, faces);
+    for (int i = 0; i < n; ++i)
+      p.push_back({r * std::cos(2 * M_PI * i / n), r * std::sin(2 * M_PI * i / n), layer ? h : 0.0});
+  std::vector<std::vector<uint32_t>> f(2);
+  for (int i = n - 1; i >= 0; --i) f[0].push_back(uint32_t(i));
+  for (int i = 0; i < n; ++i) f[1].push_back(uint32_t(n + i));
+  for (int i = 0; i < n; ++i) {
+    const uint32_t a = uint32_t(i), b = uint32_t((i + 1) % n);
+    f.push_back({a, b, b + uint32_t(n), a + uint32_t(n)});
+  }
+  return make_mesh(p, f);
 }
 
 Mesh digon_cube_mesh() {
@@ -85,6 +91,28 @@ Mesh digon_cube_mesh() {
   const CornerId c = m.first_corner(f);
   m.insert_edge(c, m.next(c));
   return m;
+}
+
+Mesh copies(const Mesh& piece, int n, const Vec3& offset) {
+  PolygonMeshInput in;
+  for (int k = 0; k < n; ++k)
+    for (VertexId v : piece.vertices()) in.positions.push_back(piece.position(v) + offset * double(k));
+  for (int k = 0; k < n; ++k)
+    for (FaceId f : piece.faces()) {
+      std::vector<uint32_t> vs;
+      for (CornerId c : piece.face_corners(f)) vs.push_back(piece.vertex(c).idx + uint32_t(piece.num_vertices() * k));
+      in.add_face(vs.begin(), vs.end());
+    }
+  return build_polygon_mesh(in);
+}
+
+Mesh one_vertex_torus() {
+  CornerMeshInput in;
+  in.positions = {{0, 0, 0}};
+  in.face_offsets = {0, 4};
+  in.corner_vertex = {0, 0, 0, 0};
+  in.corner_mate = {2, 3, 0, 1};
+  return build_corner_mesh(in);
 }
 
 Counts counts(const Mesh& m) {

@@ -34,11 +34,26 @@ Mesh torus_mesh(int n = 4, int m = 4, double R = 2.0, double r = 0.75);
 
 // A slab with three square holes in a row (genus 3): 64 vertices, 136 edges, 68 faces.
 Mesh genus3_mesh();
-// A hexagonal prism: two hexagons and six quads (12 vertices, 18 edges, 8 faces).
-Mesh hexagonal_prism_mesh();
+// A prism over a regular n-gon of circumradius r: the bottom cap (z = 0) is face 0, the
+// top cap (z = h) face 1, both outward, then n side quads. V = 2n, E = 3n, F = n + 2.
+Mesh prism_mesh(int n, double r = 1.0, double h = 1.0);
 // The cube with one edge doubled: face 0 split off a 2-gon along its first edge, so
 // the mesh holds a 2-gon and a multi-edge (8 vertices, 13 edges, 7 faces).
 Mesh digon_cube_mesh();
+
+// n copies of `piece` (which must have no dead slots) in one mesh, copy k moved by k *
+// offset: n components, copy k's vertices and faces numbered after those of copy k - 1.
+Mesh copies(const Mesh& piece, int n, const Vec3& offset);
+
+// The one-vertex torus: one square face whose sides are glued a b a^-1 b^-1, so both
+// edges are self-loops and the face visits its vertex four times.
+Mesh one_vertex_torus();
+
+// A mesh with the name a test reports it by.
+struct NamedMesh {
+  std::string name;
+  Mesh mesh;
+};
 
 struct Counts {
   long V, E, F, components, genus;

@@ -6,14 +6,11 @@
 #include <vector>
 
 #include "dlfl/mesh.h"
+#include "support/mesh_fixtures.h"
 #include "texture/image.h"
 
 namespace topmod::testing {
 
-struct NamedMesh {
-  std::string name;
-  Mesh mesh;
-};
 // Closed quad meshes: the cube, a torus, the genus-3 slab, and (when the remeshing
 // library is built) Catmull-Clark of the original's genus-3 hexagon mesh and of the
 // dodecahedron.

@@ -130,7 +130,7 @@ TEST(TileTexture, RefusesABadTilingNumberAndLeavesTheMeshAlone) {
 }
 
 TEST(TileTexture, RefusesAMeshWithAFaceThatIsNotAQuad) {
-  for (Mesh m : {tetrahedron_mesh(), hexagonal_prism_mesh(), digon_cube_mesh()}) {
+  for (Mesh m : {tetrahedron_mesh(), prism_mesh(6), digon_cube_mesh()}) {
     const Mesh before = m;
     try {
       tile_texture(m, {});
