@@ -9,21 +9,6 @@
 namespace topmod::testing {
 namespace {
 
-MeshArrays arrays_of(const Mesh& m) {
-  MeshArrays a;
-  a.corners = m.corner_records();
-  a.faces = m.face_records();
-  a.vertex_corner = m.vertex_corner_records();
-  a.positions = m.positions();
-  a.num_edges = m.num_edges();
-  if (m.has_texcoords()) a.texcoords = m.texcoord_records();
-  if (m.has_materials()) {
-    a.face_materials = m.face_material_records();
-    a.material_names = m.material_names();
-  }
-  return a;
-}
-
 // The 2-gon sphere: vertices 0 (at z = -1) and 1 (z = +1), faces (0 1) and (1 0).
 // Face 0 owns corners 0 (at 0) and 1 (at 1); face 1 owns 2 (at 1) and 3 (at 0).
 // Sides 0 and 3 run 0->1, sides 1 and 2 run 1->0, so the sides facing each other are
@@ -41,7 +26,7 @@ MeshArrays digon_sphere() {
 
 TEST(AdoptMeshArrays, RecordsOfAMeshGiveTheSameMesh) {
   for (const Mesh& m : {cube_mesh(), torus_mesh(4, 3), digon_cube_mesh()}) {
-    Mesh copy = adopt_mesh_arrays(arrays_of(m), true);
+    Mesh copy = adopt_mesh_arrays(mesh_arrays_of(m), true);
     EXPECT_VALID(copy);
     EXPECT_TRUE(copy == m);
     EXPECT_EQ(counts(copy), counts(m));

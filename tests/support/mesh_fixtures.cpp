@@ -115,6 +115,21 @@ Mesh one_vertex_torus() {
   return build_corner_mesh(in);
 }
 
+MeshArrays mesh_arrays_of(const Mesh& m) {
+  MeshArrays a;
+  a.corners = m.corner_records();
+  a.faces = m.face_records();
+  a.vertex_corner = m.vertex_corner_records();
+  a.positions = m.positions();
+  a.num_edges = m.num_edges();
+  if (m.has_texcoords()) a.texcoords = m.texcoord_records();
+  if (m.has_materials()) {
+    a.face_materials = m.face_material_records();
+    a.material_names = m.material_names();
+  }
+  return a;
+}
+
 Counts counts(const Mesh& m) {
   MeshStats s = compute_stats(m);
   return {long(s.vertices), long(s.edges), long(s.faces), long(s.components), s.genus};

@@ -55,6 +55,9 @@ struct NamedMesh {
   Mesh mesh;
 };
 
+// The records of m as adopt_mesh_arrays() takes them (m must have no dead slots).
+MeshArrays mesh_arrays_of(const Mesh& m);
+
 struct Counts {
   long V, E, F, components, genus;
   bool operator==(const Counts&) const = default;
