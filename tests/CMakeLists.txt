@@ -22,8 +22,6 @@ target_compile_definitions(topmod_test_support PRIVATE TOPMOD_ASSETS_DIR="${TOPM
 topmod_warnings(topmod_test_support)
 
 # One subfolder per layer, mirroring src/.
-foreach(layer dlfl io ops remesh highgenus texture render app doc cli gui spec)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-    add_subdirectory(${layer})
-  endif()
+foreach(layer dlfl io ops remesh highgenus texture render doc cli gui spec)
+  add_subdirectory(${layer})
 endforeach()

@@ -3,11 +3,5 @@
 add_library(topmod_app STATIC
   operator_table.cpp
 )
-target_link_libraries(topmod_app PUBLIC topmod_ops topmod_io)
-# The operator layers above src/ops, each linked when it exists.
-foreach(layer topmod_remesh topmod_highgenus topmod_texture)
-  if(TARGET ${layer})
-    target_link_libraries(topmod_app PUBLIC ${layer})
-  endif()
-endforeach()
+target_link_libraries(topmod_app PUBLIC topmod_ops topmod_io topmod_remesh topmod_highgenus topmod_texture)
 topmod_warnings(topmod_app)

@@ -3,9 +3,5 @@ add_library(topmod_doc STATIC
   selection.cpp
   document.cpp
 )
-if(TARGET topmod_app)
-  target_link_libraries(topmod_doc PUBLIC topmod_app)
-else()
-  target_link_libraries(topmod_doc PUBLIC topmod_ops topmod_io)
-endif()
+target_link_libraries(topmod_doc PUBLIC topmod_app)
 topmod_warnings(topmod_doc)

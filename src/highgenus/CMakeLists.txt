@@ -12,8 +12,4 @@ add_library(topmod_highgenus STATIC
   wireframe.cpp
 )
 target_link_libraries(topmod_highgenus PUBLIC topmod_ops)
-if(TARGET topmod_remesh)
-  target_link_libraries(topmod_highgenus PUBLIC topmod_remesh)
-  target_compile_definitions(topmod_highgenus PUBLIC TOPMOD_HAVE_REMESH=1)
-endif()
 topmod_warnings(topmod_highgenus)

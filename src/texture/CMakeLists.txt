@@ -11,8 +11,5 @@ add_library(topmod_texture STATIC
   cli_texture.cpp
 )
 target_link_libraries(topmod_texture PUBLIC topmod_ops topmod_io)
-if(TARGET topmod_remesh)
-  target_link_libraries(topmod_texture PUBLIC topmod_remesh)
-endif()
 target_include_directories(topmod_texture SYSTEM PRIVATE ${TOPMOD_STB_INCLUDE_DIR})
 topmod_warnings(topmod_texture)

@@ -1,6 +1,4 @@
 # topmod-cli run as a program (its path comes from TOPMOD_BINARY_DIR); linked with
 # topmod_app only to compare --list-ops with the registry.
-if(TARGET topmod-cli)
-  topmod_test(cli_tests SOURCES cli_test.cpp LIBS topmod_app)
-  add_dependencies(cli_tests topmod-cli)
-endif()
+topmod_test(cli_tests SOURCES cli_test.cpp LIBS topmod_app)
+add_dependencies(cli_tests topmod-cli)

@@ -1,8 +1,5 @@
-# Tests of src/highgenus, one file per header.
-set(HG_LIBS topmod_highgenus topmod_io)
-if(TARGET topmod_remesh)
-  list(APPEND HG_LIBS topmod_remesh)
-endif()
+# Tests of src/highgenus, one file per header; remesh for the subdivision checks of
+# hg_support.cpp.
 topmod_test(highgenus_tests
   SOURCES
     hg_support.cpp
@@ -14,5 +11,5 @@ topmod_test(highgenus_tests
     menger_test.cpp
     multi_face_handle_test.cpp
     register_test.cpp
-  LIBS ${HG_LIBS})
+  LIBS topmod_highgenus topmod_io topmod_remesh)
 target_compile_definitions(highgenus_tests PRIVATE TOPMOD_ORIGINAL_ASSETS="${PROJECT_SOURCE_DIR}/assets/topmod")

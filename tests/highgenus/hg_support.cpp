@@ -4,18 +4,14 @@
 
 #include "dlfl/stats.h"
 #include "dlfl/validate.h"
-#if __has_include("remesh/subdivision.h") && __has_include("remesh/face_copy.h")
 #include "remesh/face_copy.h"
 #include "remesh/subdivision.h"
-#define HG_HAVE_SUBDIVISION 1
-#endif
 
 namespace topmod::testing {
 
 ::testing::AssertionResult valid_and_subdivides(const Mesh& m) {
   auto rep = validate(m);
   if (!rep.ok()) return ::testing::AssertionFailure() << "invalid: " << rep.text();
-#ifdef HG_HAVE_SUBDIVISION
   const Counts c = counts(m);
   for (int scheme = 0; scheme < 2; ++scheme) {
     const Mesh s = scheme == 0 ? catmull_clark(m) : doo_sabin(m);
@@ -26,7 +22,6 @@ namespace topmod::testing {
     if (cs.genus != c.genus || cs.components != c.components)
       return ::testing::AssertionFailure() << name << " changed the topology: " << c << " -> " << cs;
   }
-#endif
   return ::testing::AssertionSuccess();
 }
 

@@ -8,7 +8,7 @@
 namespace topmod::testing {
 
 // validate(), then Catmull-Clark and Doo-Sabin of the mesh must be valid with the same
-// genus and component count (where the remeshing layer provides them).
+// genus and component count.
 ::testing::AssertionResult valid_and_subdivides(const Mesh& m);
 
 // V/E/F of an original .dlfl file counted from its lines (v, e, f), plus genus from

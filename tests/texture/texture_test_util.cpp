@@ -4,10 +4,8 @@
 #include <cmath>
 
 #include "io/mesh_io.h"
-#include "support/mesh_fixtures.h"
-#ifdef TOPMOD_HAVE_REMESH
 #include "remesh/subdivision.h"
-#endif
+#include "support/mesh_fixtures.h"
 
 namespace topmod::testing {
 
@@ -16,19 +14,13 @@ std::vector<NamedMesh> quad_meshes() {
   out.push_back({"cube", cube_mesh()});
   out.push_back({"torus 6x5", torus_mesh(6, 5)});
   out.push_back({"genus-3 slab", genus3_mesh()});
-#ifdef TOPMOD_HAVE_REMESH
-  out.push_back({"catmull-clark(genus3hexa1)", catmull_clark(read_mesh(asset("topmod/genus3hexa1.obj")).mesh)});
+  out.push_back(genus3_quad_mesh());
   out.push_back({"catmull-clark(dodecahedron)", catmull_clark(read_mesh(asset("topmod/dodecahedron.obj")).mesh)});
-#endif
   return out;
 }
 
 NamedMesh genus3_quad_mesh() {
-#ifdef TOPMOD_HAVE_REMESH
   return {"catmull-clark(genus3hexa1)", catmull_clark(read_mesh(asset("topmod/genus3hexa1.obj")).mesh)};
-#else
-  return {"genus-3 slab", genus3_mesh()};
-#endif
 }
 
 std::array<int, 2> tile_of(const Mesh& m, FaceId f, int n) {

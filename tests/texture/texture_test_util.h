@@ -11,12 +11,10 @@
 
 namespace topmod::testing {
 
-// Closed quad meshes: the cube, a torus, the genus-3 slab, and (when the remeshing
-// library is built) Catmull-Clark of the original's genus-3 hexagon mesh and of the
-// dodecahedron.
+// Closed quad meshes: the cube, a torus, the genus-3 slab, and Catmull-Clark of the
+// original's genus-3 hexagon mesh and of the dodecahedron.
 std::vector<NamedMesh> quad_meshes();
-// A genus-3 quad mesh: Catmull-Clark of assets/topmod/genus3hexa1.obj when available,
-// else the genus-3 slab.
+// A genus-3 quad mesh: Catmull-Clark of assets/topmod/genus3hexa1.obj.
 NamedMesh genus3_quad_mesh();
 
 // The tile (U, W) a quad's texture coordinates address: the cell of their mean.
