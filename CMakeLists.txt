@@ -24,6 +24,7 @@ endfunction()
 # One static library per layer; a layer links only the layers below it.
 add_subdirectory(src/dlfl)
 add_subdirectory(src/io)
+add_subdirectory(src/image)  # above io (its file reading and writing), below texture and render
 add_subdirectory(src/ops)
 foreach(layer remesh highgenus texture render app doc cli gui)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/CMakeLists.txt)

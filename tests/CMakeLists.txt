@@ -22,7 +22,7 @@ target_compile_definitions(topmod_test_support PRIVATE TOPMOD_ASSETS_DIR="${TOPM
 topmod_warnings(topmod_test_support)
 
 # One subfolder per layer, mirroring src/.
-foreach(layer dlfl io ops remesh highgenus texture render app doc cli gui)
+foreach(layer dlfl io image ops remesh highgenus texture render app doc cli gui)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -437,7 +437,7 @@ int run(int argc, char** argv) {
           image = output_image[0] == '/' || slash == std::string::npos ? output_image
                                                                        : opt.output.substr(0, slash + 1) + output_image;
         if (!image.empty()) {
-          ro.style.texture = std::make_shared<const Image>(read_texture_image(image));
+          ro.style.texture = std::make_shared<const RgbaImage>(read_image(image));
         } else {
           MeshTexture t;
           if (!opt.input.empty())

@@ -702,7 +702,7 @@ void MainWindow::action_texture_image() {
                                  "Images (*.{png,jpg,jpeg,bmp,tga,gif,ppm,pgm})", false);
   if (f.empty()) return;
   try {
-    style_.texture = std::make_shared<const Image>(read_texture_image(f));
+    style_.texture = std::make_shared<const RgbaImage>(read_image(f));
     texture_path_ = f;
     view_->set_style(style_);
     set_message("texture " + f + (style_.mode == ShadeMode::Textured ? "" : " (Display > Textured shows it)"));

@@ -271,10 +271,10 @@ int Viewport::handle(int event) {
   }
 }
 
-Image Viewport::screenshot() {
+RgbaImage Viewport::screenshot() {
   make_current();
   draw();
-  Image img;
+  RgbaImage img;
   img.width = pixel_w();
   img.height = pixel_h();
   img.rgba = Renderer::read_pixels(img.width, img.height);

@@ -7,9 +7,9 @@
 
 #include "dlfl/mesh.h"
 #include "doc/selection.h"
+#include "image/image.h"
 #include "render/camera.h"
 #include "render/gl.h"  // GL prototypes before FLTK's gl.h
-#include "render/image.h"
 #include "render/picking.h"
 #include "render/renderer.h"
 
@@ -61,7 +61,7 @@ class Viewport : public Fl_Gl_Window {
   std::function<void()> on_drag_end;
 
   // The current view as an image (for File > Screenshot).
-  Image screenshot();
+  RgbaImage screenshot();
   const UploadStats& last_upload() const { return renderer_.last_upload(); }
 
  protected:

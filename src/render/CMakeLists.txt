@@ -1,10 +1,9 @@
-# The renderer: camera math, picking, the GL 3.3 core drawing code, PNG output.
+# The renderer: camera math, picking, the GL 3.3 core drawing code (images: src/image).
 # It calls OpenGL but links no GL library itself: the executable chooses libGL (on
 # screen, through FLTK) or libOSMesa (off screen, topmod_render_offscreen), never both,
 # since both export the gl* entry points.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 
 add_library(topmod_render STATIC
@@ -12,15 +11,14 @@ add_library(topmod_render STATIC
   picking.cpp
   draw_data.cpp
   renderer.cpp
-  image.cpp
   face_triangulation.cpp
   texture_image.cpp
   labels.cpp
   label_layer.cpp
   gl_program.cpp
 )
-target_link_libraries(topmod_render PUBLIC topmod_dlfl)
-target_include_directories(topmod_render SYSTEM PUBLIC ${GLM_INCLUDE_DIR} PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(topmod_render PUBLIC topmod_dlfl topmod_image)
+target_include_directories(topmod_render SYSTEM PUBLIC ${GLM_INCLUDE_DIR})
 target_compile_definitions(topmod_render PUBLIC GL_GLEXT_PROTOTYPES=1)
 topmod_warnings(topmod_render)
 

@@ -99,7 +99,7 @@ OffscreenContext::~OffscreenContext() {
 
 void OffscreenContext::bind() { glBindFramebuffer(GL_FRAMEBUFFER, impl_->fbo); }
 
-Image OffscreenContext::read() {
+RgbaImage OffscreenContext::read() {
   if (impl_->fbo) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, impl_->fbo);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
@@ -107,7 +107,7 @@ Image OffscreenContext::read() {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
   glFinish();
-  Image img;
+  RgbaImage img;
   img.width = width_;
   img.height = height_;
   img.rgba = Renderer::read_pixels(width_, height_);
@@ -124,7 +124,7 @@ Camera offscreen_camera(const Mesh& mesh, const RenderOptions& options) {
   return cam;
 }
 
-Image render_image(const Mesh& mesh, const RenderOptions& options, const Highlight* highlight) {
+RgbaImage render_image(const Mesh& mesh, const RenderOptions& options, const Highlight* highlight) {
   OffscreenContext ctx(options.width, options.height, options.samples);
   ctx.bind();
   Renderer r;
@@ -137,7 +137,7 @@ Image render_image(const Mesh& mesh, const RenderOptions& options, const Highlig
   }
   r.sync(mesh);
   r.draw(offscreen_camera(mesh, options));
-  Image img = ctx.read();
+  RgbaImage img = ctx.read();
   r.release();
   return img;
 }

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "dlfl/mesh.h"
+#include "image/image.h"
 #include "render/camera.h"
-#include "render/image.h"
 #include "render/renderer.h"
 
 namespace topmod {
@@ -41,7 +41,7 @@ class OffscreenContext {
   // Binds the (multisampled) framebuffer the renderer draws into.
   void bind();
   // Resolves the multisampled framebuffer and reads it back.
-  Image read();
+  RgbaImage read();
 
  private:
   struct Impl;
@@ -53,7 +53,7 @@ class OffscreenContext {
 Camera offscreen_camera(const Mesh& mesh, const RenderOptions& options);
 
 // Renders the mesh with a fresh context and renderer.
-Image render_image(const Mesh& mesh, const RenderOptions& options, const Highlight* highlight = nullptr);
+RgbaImage render_image(const Mesh& mesh, const RenderOptions& options, const Highlight* highlight = nullptr);
 // The same, written as PNG. Throws IoError when the file cannot be written.
 void render_to_png(const Mesh& mesh, const RenderOptions& options, const std::string& path);
 

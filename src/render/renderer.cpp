@@ -497,7 +497,7 @@ void Renderer::rebuild_overlays(const Mesh& mesh) {
 void Renderer::sync_texture() {
   if (texture_uploaded_ == style_.texture) return;
   texture_uploaded_.reset();
-  const Image* img = style_.texture.get();
+  const RgbaImage* img = style_.texture.get();
   if (!img || img->width <= 0 || img->height <= 0 || img->rgba.size() != size_t(img->width) * img->height * 4) return;
   int max_size = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "dlfl/mesh.h"
+#include "image/image.h"
 #include "render/camera.h"
 #include "render/draw_data.h"
-#include "render/image.h"
 #include "render/label_layer.h"
 
 namespace topmod {
@@ -65,7 +65,7 @@ struct RenderStyle {
   // Textured mode samples this image (texture_image.h: the material's map_Kd) with the
   // mesh's texture coordinates, v = 0 at the image's bottom row; without one it draws a
   // checker pattern of the coordinates. Shared, so copying a style copies no pixels.
-  std::shared_ptr<const Image> texture;
+  std::shared_ptr<const RgbaImage> texture;
   // Element numbers as text labels (labels.h): Display > Show IDs.
   bool show_ids = false;
   bool show_vertex_ids = true, show_edge_ids = true, show_face_ids = true;
@@ -188,7 +188,7 @@ class Renderer {
   LabelOptions labels_for_;  // the kinds the label anchors were built for
   unsigned texture_ = 0;
   int u_image_ = -1;
-  std::shared_ptr<const Image> texture_uploaded_;
+  std::shared_ptr<const RgbaImage> texture_uploaded_;
 };
 
 }  // namespace topmod

@@ -1,20 +1,10 @@
 #include "render/texture_image.h"
 
 #include <cctype>
-#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
-#include <limits>
 
 #include "dlfl/errors.h"
-
-// stb_image private to this file (static linkage), so no other copy in a program can
-// clash with it; files are read here, so that errors name them.
-#define STB_IMAGE_STATIC
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_NO_STDIO
-#include <stb_image.h>
 
 namespace topmod {
 
@@ -106,25 +96,6 @@ std::string map_file(std::string_view rest) {
 
 }  // namespace
 
-Image read_texture_image(const std::string& path) {
-  std::string bytes;
-  if (!read_bytes(path, &bytes)) throw IoError(path + ": cannot open the image: " + std::strerror(errno));
-  if (bytes.empty()) throw IoError(path + ": the image file is empty");
-  if (bytes.size() > size_t(std::numeric_limits<int>::max())) throw IoError(path + ": the image file is too large");
-  int w = 0, h = 0, channels = 0;
-  stbi_uc* data =
-      stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), int(bytes.size()), &w, &h, &channels, 4);
-  if (!data)
-    throw IoError(path + ": cannot read the image: " + std::string(stbi_failure_reason()) +
-                  " (PNG, JPEG, BMP, TGA, GIF, PSD, HDR and PNM are understood)");
-  Image img;
-  img.width = w;
-  img.height = h;
-  img.rgba.assign(data, data + size_t(w) * size_t(h) * 4);
-  stbi_image_free(data);
-  return img;
-}
-
 std::string find_diffuse_map(std::string_view text, const std::vector<std::string>& materials,
                              const std::string& folder) {
   std::vector<std::string> names, maps;  // material -> its map_Kd ("" when none)
@@ -187,7 +158,7 @@ MeshTexture find_mesh_texture(const Mesh& mesh, const std::string& mesh_path, co
     return t;
   }
   try {
-    t.image = std::make_shared<const Image>(read_texture_image(t.image_path));
+    t.image = std::make_shared<const RgbaImage>(read_image(t.image_path));
   } catch (const IoError& e) {
     t.message = std::string("textured display: ") + e.what() + checker;
     return t;

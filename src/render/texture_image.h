@@ -1,7 +1,7 @@
 #pragma once
 // The image the textured display samples: the diffuse map (`map_Kd`) of a mesh's
-// material, found through the material library its OBJ names (`mtllib`), read with
-// stb_image. No GL here; the renderer uploads what this returns (RenderStyle::texture).
+// material, found through the material library its OBJ names (`mtllib`), read by
+// image/image.h. No GL here; the renderer uploads what this returns (RenderStyle::texture).
 //
 // Which image: the first material the faces use (in face order) that the library gives
 // a map_Kd; when the faces use no named material (only "default"), the library's first
@@ -12,13 +12,9 @@
 #include <vector>
 
 #include "dlfl/mesh.h"
-#include "render/image.h"
+#include "image/image.h"
 
 namespace topmod {
-
-// Reads PNG, JPEG, BMP, TGA, GIF, PSD, HDR or PNM as RGBA8, top row first. IoError
-// naming the file and why it cannot be read.
-Image read_texture_image(const std::string& path);
 
 // The map_Kd file named in MTL text for the first of `materials` that has one (or, when
 // `materials` is empty, for the first material that has one), resolved against `folder`
@@ -27,8 +23,8 @@ std::string find_diffuse_map(std::string_view mtl_text, const std::vector<std::s
                              const std::string& folder);
 
 struct MeshTexture {
-  std::shared_ptr<const Image> image;  // null when there is none or it could not be read
-  std::string image_path;              // the image file, when the library names one
+  std::shared_ptr<const RgbaImage> image;  // null when there is none or it could not be read
+  std::string image_path;                  // the image file, when the library names one
   // One line for the status bar: what is shown, or why the checker pattern is shown
   // instead (naming the file that is missing or unreadable).
   std::string message;

@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
+#include "image/image.h"
 #include "io/mesh_io.h"
-#include "texture/image.h"
 
 namespace topmod {
 

@@ -30,7 +30,7 @@
 // sampling each tile within its own texels reproduces the border values exactly.
 #include <cstdint>
 
-#include "texture/image.h"
+#include "image/image.h"
 
 namespace topmod {
 

@@ -11,8 +11,8 @@
 
 #include "app/operator_table.h"
 #include "cli/json_value.h"
+#include "image/image.h"    // reading --render's PNG back
 #include "render/labels.h"  // the default label colours (header only)
-#include "texture/image.h"  // reading --render's PNG back
 
 namespace topmod::testing {
 namespace {

@@ -23,7 +23,7 @@ RenderOptions front(ShadeMode mode) {
   return o;
 }
 
-bool is_background(const Image& img, int x, int y, const RenderStyle& s) {
+bool is_background(const RgbaImage& img, int x, int y, const RenderStyle& s) {
   const uint8_t* p = img.pixel(x, y);
   auto near = [](uint8_t a, float b) { return std::abs(int(a) - int(std::lround(b * 255))) <= 3; };
   return near(p[0], s.background.x) && near(p[1], s.background.y) && near(p[2], s.background.z);
@@ -70,7 +70,7 @@ TEST(DisplayFeatures, TexturedModeSamplesTheMaterialImage) {
   const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "topmod_display_tex";
   std::filesystem::create_directories(dir);
   const glm::vec3 tl(200, 40, 40), tr(40, 180, 40), bl(40, 60, 200), br(190, 170, 30);
-  Image img;
+  RgbaImage img;
   img.width = img.height = 64;
   img.rgba.resize(64 * 64 * 4);
   for (int y = 0; y < 64; ++y)
@@ -92,7 +92,7 @@ TEST(DisplayFeatures, TexturedModeSamplesTheMaterialImage) {
 
   RenderOptions o = front(ShadeMode::Textured);
   o.style.texture = tex.image;
-  const Image shot = render_image(m, o);
+  const RgbaImage shot = render_image(m, o);
   const Camera cam = offscreen_camera(m, o);
   const struct {
     double u, v;
@@ -110,7 +110,7 @@ TEST(DisplayFeatures, TexturedModeSamplesTheMaterialImage) {
   // Without an image the same mode shows the checker: 8 x 8 cells, every other one
   // darkened to 0.55 of the face colour.
   o.style.texture = nullptr;
-  const Image checker = render_image(m, o);
+  const RgbaImage checker = render_image(m, o);
   const glm::ivec2 a = front_pixel(cam, 0.5 / 8, 0.5 / 8), b = front_pixel(cam, 1.5 / 8, 0.5 / 8);
   const double spec = 3.3;
   const double ratio = (checker.pixel(b.x, b.y)[0] - spec) / (checker.pixel(a.x, a.y)[0] - spec);
@@ -145,7 +145,7 @@ TEST(DisplayFeatures, ConcaveFaceLeavesItsNotchEmpty) {
   ASSERT_TRUE(found);
   for (ShadeMode mode : {ShadeMode::Flat, ShadeMode::Smooth}) {
     RenderOptions o = front(mode);
-    const Image img = render_image(m, o);
+    const RgbaImage img = render_image(m, o);
     const Camera cam = offscreen_camera(m, o);
     int notch = 0, arms = 0;
     for (double x = 1.1; x < 1.95; x += 0.1)
@@ -219,14 +219,14 @@ TEST(DisplayFeatures, DraggingAVertexReTriangulatesItsFaces) {
 TEST(DisplayFeatures, ElementIdsAreDrawnAsLabels) {
   Mesh m = cube_mesh();
   RenderOptions o = front(ShadeMode::Flat);
-  const Image off = render_image(m, o);
+  const RgbaImage off = render_image(m, o);
   o.style.show_ids = true;
-  const Image on = render_image(m, o);
+  const RgbaImage on = render_image(m, o);
   const glm::vec3 fc = o.style.id_colors.face * 255.0f, vc = o.style.id_colors.vertex * 255.0f;
   auto is = [](const uint8_t* p, const glm::vec3& c) {
     return std::abs(p[0] - c.r) <= 4 && std::abs(p[1] - c.g) <= 4 && std::abs(p[2] - c.b) <= 4;
   };
-  auto count_near = [&](const Image& img, glm::ivec2 at, int r, const glm::vec3& c) {
+  auto count_near = [&](const RgbaImage& img, glm::ivec2 at, int r, const glm::vec3& c) {
     int n = 0;
     for (int y = std::max(0, at.y - r); y < std::min(img.height, at.y + r); ++y)
       for (int x = std::max(0, at.x - r); x < std::min(img.width, at.x + r); ++x) n += is(img.pixel(x, y), c);
@@ -242,7 +242,7 @@ TEST(DisplayFeatures, ElementIdsAreDrawnAsLabels) {
   EXPECT_EQ(count_near(off, {int(v.x), int(v.y)}, 12, vc), 0);
   // Faces only: no vertex label there any more.
   o.style.show_vertex_ids = o.style.show_edge_ids = false;
-  const Image faces = render_image(m, o);
+  const RgbaImage faces = render_image(m, o);
   EXPECT_GE(count_near(faces, {100, 80}, 12, fc), 7 * 4);
   EXPECT_EQ(count_near(faces, {int(v.x), int(v.y)}, 12, vc), 0);
 }

@@ -24,7 +24,7 @@ RenderOptions front_options(ShadeMode mode) {
   return o;
 }
 
-bool is_background(const Image& img, int x, int y, const RenderStyle& s) {
+bool is_background(const RgbaImage& img, int x, int y, const RenderStyle& s) {
   const uint8_t* p = img.pixel(x, y);
   auto near = [](uint8_t a, float b) { return std::abs(int(a) - int(std::lround(b * 255))) <= 2; };
   return near(p[0], s.background.x) && near(p[1], s.background.y) && near(p[2], s.background.z);
@@ -33,7 +33,7 @@ bool is_background(const Image& img, int x, int y, const RenderStyle& s) {
 TEST(Offscreen, FrontViewOfTheCubeHasASquareSilhouette) {
   Mesh m = cube_mesh();
   RenderOptions o = front_options(ShadeMode::Flat);
-  Image img = render_image(m, o);
+  RgbaImage img = render_image(m, o);
   ASSERT_EQ(img.width, 200);
   ASSERT_EQ(img.height, 160);
   // Where the camera puts the front square.
@@ -67,7 +67,7 @@ TEST(Offscreen, FrontViewOfTheCubeHasASquareSilhouette) {
 TEST(Offscreen, WireframeDrawsEdgesAndLeavesFacesEmpty) {
   Mesh m = cube_mesh();
   RenderOptions o = front_options(ShadeMode::Wire);
-  Image img = render_image(m, o);
+  RgbaImage img = render_image(m, o);
   Camera cam = offscreen_camera(m, o);
   // The middle of the face is empty: no edge passes there in a front view.
   EXPECT_TRUE(is_background(img, 100, 80, o.style));
@@ -86,11 +86,11 @@ TEST(Offscreen, SelectedFaceIsDrawnInTheSelectionColour) {
   RenderOptions o = front_options(ShadeMode::Smooth);
   Highlight h;
   h.faces = {FaceId(4)};  // the front face
-  Image img = render_image(m, o, &h);
+  RgbaImage img = render_image(m, o, &h);
   const uint8_t* c = img.pixel(100, 80);
   // Orange: red well above blue.
   EXPECT_GT(int(c[0]), int(c[2]) + 60);
-  Image plain = render_image(m, o);
+  RgbaImage plain = render_image(m, o);
   const uint8_t* p = plain.pixel(100, 80);
   EXPECT_LT(std::abs(int(p[0]) - int(p[2])), 40);
 }
@@ -103,9 +103,9 @@ TEST(Offscreen, SmoothAndFlatDifferOnACurvedSurface) {
   o.view = ViewPreset::Iso;
   o.style.show_edges = false;
   o.style.mode = ShadeMode::Flat;
-  Image flat = render_image(m, o);
+  RgbaImage flat = render_image(m, o);
   o.style.mode = ShadeMode::Smooth;
-  Image smooth = render_image(m, o);
+  RgbaImage smooth = render_image(m, o);
   size_t differ = 0, drawn = 0;
   for (int y = 0; y < 120; ++y)
     for (int x = 0; x < 160; ++x) {
@@ -139,8 +139,8 @@ TEST(Offscreen, ParsesImageSizes) {
 }
 
 // Draws one frame of `kind` with a fresh renderer into a single-sample framebuffer.
-Image draw_frame(const Mesh& m, const Camera& cam, const RenderStyle& style, FrameKind kind,
-                 const Highlight* h = nullptr) {
+RgbaImage draw_frame(const Mesh& m, const Camera& cam, const RenderStyle& style, FrameKind kind,
+                     const Highlight* h = nullptr) {
   OffscreenContext ctx(cam.width, cam.height, 1);
   ctx.bind();
   Renderer r;
@@ -153,7 +153,7 @@ Image draw_frame(const Mesh& m, const Camera& cam, const RenderStyle& style, Fra
     r.sync(m);
   }
   r.draw(cam, kind);
-  Image img = ctx.read();
+  RgbaImage img = ctx.read();
   r.release();
   return img;
 }
@@ -164,7 +164,7 @@ bool near_color(const uint8_t* p, const glm::vec3& c, int tol) {
   return true;
 }
 
-size_t count_color(const Image& img, const glm::vec3& c, int tol) {
+size_t count_color(const RgbaImage& img, const glm::vec3& c, int tol) {
   size_t n = 0;
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) n += near_color(img.pixel(x, y), c, tol) ? 1 : 0;
@@ -190,9 +190,9 @@ TEST(OffscreenFrames, AnInteractiveFrameIsTheFacesOnlyFrame) {
   RenderStyle no_edges = style;
   no_edges.show_edges = false;
   no_edges.cull = CullMode::Never;
-  const Image full = draw_frame(m, cam, style, FrameKind::Full);
-  const Image moving = draw_frame(m, cam, style, FrameKind::Interactive);
-  const Image faces = draw_frame(m, cam, no_edges, FrameKind::Full);
+  const RgbaImage full = draw_frame(m, cam, style, FrameKind::Full);
+  const RgbaImage moving = draw_frame(m, cam, style, FrameKind::Interactive);
+  const RgbaImage faces = draw_frame(m, cam, no_edges, FrameKind::Full);
   ASSERT_EQ(moving.rgba.size(), faces.rgba.size());
   size_t differ = 0;
   for (size_t i = 0; i < faces.rgba.size(); i += 4)
@@ -212,8 +212,8 @@ TEST(OffscreenFrames, AReducedResolutionInteractiveFrameCoversTheSameSilhouette)
   style.moving_resolution = 0.5f;
   RenderStyle no_edges = style;
   no_edges.show_edges = false;
-  const Image moving = draw_frame(m, cam, style, FrameKind::Interactive);
-  const Image faces = draw_frame(m, cam, no_edges, FrameKind::Full);
+  const RgbaImage moving = draw_frame(m, cam, style, FrameKind::Interactive);
+  const RgbaImage faces = draw_frame(m, cam, no_edges, FrameKind::Full);
   size_t drawn = 0, silhouette_moved = 0, colour_differs = 0;
   for (int y = 0; y < cam.height; ++y)
     for (int x = 0; x < cam.width; ++x) {
@@ -254,8 +254,8 @@ TEST(OffscreenFrames, InteractiveFramesKeepTheSelectedEdges) {
   ASSERT_EQ(h.edges.size(), 1u);
   RenderStyle style;
   style.moving_resolution = 1.0f;
-  const Image moving = draw_frame(m, cam, style, FrameKind::Interactive, &h);
-  const Image plain = draw_frame(m, cam, style, FrameKind::Interactive);
+  const RgbaImage moving = draw_frame(m, cam, style, FrameKind::Interactive, &h);
+  const RgbaImage plain = draw_frame(m, cam, style, FrameKind::Interactive);
   const size_t selected = count_color(moving, style.selected_color, 10);
   // Along the edge's projected length: well over half its pixels.
   const double len = cam.project({1, 1, 1}).x - cam.project({-1, 1, 1}).x;
@@ -274,12 +274,12 @@ TEST(OffscreenFrames, CullingHidesTheInsideSoFullFramesDoNotCullByDefault) {
   cam.distance = 0.3;  // the eye at (0, 0, 0.3), looking at the face z = -1 from inside
   RenderStyle style;
   style.show_edges = false;
-  const Image full = draw_frame(m, cam, style, FrameKind::Full);
+  const RgbaImage full = draw_frame(m, cam, style, FrameKind::Full);
   const uint8_t* c = full.pixel(80, 60);
   EXPECT_GT(int(c[0]), int(c[2]) + 20);  // the reddish back colour
   EXPECT_FALSE(is_background(full, 80, 60, style));
   style.cull = CullMode::Always;
-  const Image culled = draw_frame(m, cam, style, FrameKind::Full);
+  const RgbaImage culled = draw_frame(m, cam, style, FrameKind::Full);
   EXPECT_TRUE(is_background(culled, 80, 60, style));
   // While moving, the default culls too: the inside view is one that culling changes.
   style.cull = CullMode::WhileMoving;
@@ -295,7 +295,7 @@ TEST(OffscreenFrames, MovingFramesDropIdLabelsOnlyOnBigMeshes) {
   style.show_ids = true;
   style.moving_resolution = 1.0f;
   const LabelColors ink = style.id_colors;
-  auto label_pixels = [&](const Image& img) {
+  auto label_pixels = [&](const RgbaImage& img) {
     return count_color(img, ink.vertex, 4) + count_color(img, ink.edge, 4) + count_color(img, ink.face, 4);
   };
   const Mesh small = torus_mesh(16, 10, 2.0, 0.75);  // V + E + F = 640 anchors

@@ -1,6 +1,6 @@
 // Finding and reading a mesh's texture image without GL: map_Kd lookup in MTL text
-// (options, comments, materials the faces use), image reading with errors naming the
-// file, and the status message for every way the checker pattern is shown instead.
+// (options, comments, materials the faces use) and the status message for every way the
+// checker pattern is shown instead (image reading itself: tests/image).
 #include "render/texture_image.h"
 
 #include <gtest/gtest.h>
@@ -25,8 +25,8 @@ std::string temp_dir(const std::string& name) {
 
 void write_text(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
-Image solid(int w, int h, uint8_t r, uint8_t g, uint8_t b) {
-  Image img;
+RgbaImage solid(int w, int h, uint8_t r, uint8_t g, uint8_t b) {
+  RgbaImage img;
   img.width = w;
   img.height = h;
   img.rgba.resize(size_t(w) * h * 4);
@@ -56,32 +56,6 @@ TEST(TextureImage, FindsTheDiffuseMapOfTheFirstUsedMaterial) {
   EXPECT_EQ(find_diffuse_map(mtl, {}, ""), "textures/wood grain.png");  // no used material: the first map
   EXPECT_EQ(find_diffuse_map("map_Kd orphan.png\n", {}, ""), "");       // before any newmtl: belongs to nothing
   EXPECT_EQ(find_diffuse_map("newmtl a\nMAP_KD -o 0.5 x.png\n", {"a"}, "d"), "d/x.png");
-}
-
-TEST(TextureImage, ReadsAPngExactlyAndNamesBadFiles) {
-  const std::string dir = temp_dir("read");
-  Image img = solid(3, 2, 10, 20, 30);
-  img.rgba[4] = 200;  // pixel (1, 0) red channel
-  write_png(dir + "/a.png", img);
-  const Image back = read_texture_image(dir + "/a.png");
-  EXPECT_EQ(back.width, 3);
-  EXPECT_EQ(back.height, 2);
-  EXPECT_EQ(back.rgba, img.rgba);
-  try {
-    read_texture_image(dir + "/none.png");
-    FAIL();
-  } catch (const IoError& e) {
-    EXPECT_NE(std::string(e.what()).find(dir + "/none.png"), std::string::npos) << e.what();
-  }
-  write_text(dir + "/bad.png", "not an image at all");
-  try {
-    read_texture_image(dir + "/bad.png");
-    FAIL();
-  } catch (const IoError& e) {
-    EXPECT_NE(std::string(e.what()).find(dir + "/bad.png"), std::string::npos) << e.what();
-  }
-  write_text(dir + "/empty.png", "");
-  EXPECT_THROW(read_texture_image(dir + "/empty.png"), IoError);
 }
 
 TEST(TextureImage, LoadsTheMeshTextureOrSaysWhyNot) {

@@ -9,7 +9,6 @@ topmod_test(texture_tests
     texture_test_util.cpp
     tile_texture_test.cpp
     synthesis_test.cpp
-    image_test.cpp
     seam_test.cpp
     texture_operators_test.cpp
   LIBS ${TEXTURE_TEST_LIBS})

@@ -8,9 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "image/image.h"
 #include "io/mesh_io.h"
 #include "support/mesh_fixtures.h"
-#include "texture/image.h"
 #include "texture/synthesis.h"
 #include "texture/tile_texture.h"
 #include "texture_test_util.h"

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "dlfl/mesh.h"
-#include "texture/image.h"
+#include "image/image.h"
 
 namespace topmod::testing {
 

@@ -1,4 +1,4 @@
-#include "texture/image.h"
+#include "image/image.h"
 
 #include <cstring>
 #include <limits>
@@ -33,13 +33,18 @@ void check_image(const RgbaImage& image, const std::string& name) {
                   std::to_string(image.height) + ")");
 }
 
+void write_bytes(const std::string& path, const std::vector<uint8_t>& bytes) {
+  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
 }  // namespace
 
-RgbaImage decode_image(const std::vector<uint8_t>& bytes, const std::string& name) {
+RgbaImage decode_image(std::string_view bytes, const std::string& name) {
   if (bytes.empty()) throw IoError(name + ": the image file is empty");
   if (bytes.size() > size_t(std::numeric_limits<int>::max())) throw IoError(name + ": the image file is too large");
   int w = 0, h = 0, channels = 0;
-  stbi_uc* data = stbi_load_from_memory(bytes.data(), int(bytes.size()), &w, &h, &channels, 4);
+  stbi_uc* data =
+      stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), int(bytes.size()), &w, &h, &channels, 4);
   if (!data)
     throw IoError(name + ": cannot read the image: " + std::string(stbi_failure_reason()) +
                   " (PNG, JPEG, BMP, TGA, GIF, PSD, HDR and PNM are understood)");
@@ -49,10 +54,7 @@ RgbaImage decode_image(const std::vector<uint8_t>& bytes, const std::string& nam
   return image;
 }
 
-RgbaImage read_image(const std::string& path) {
-  const std::string text = read_file(path);
-  return decode_image(std::vector<uint8_t>(text.begin(), text.end()), path);
-}
+RgbaImage read_image(const std::string& path) { return decode_image(read_file(path), path); }
 
 std::vector<uint8_t> encode_png(const RgbaImage& image) {
   check_image(image, "PNG");
@@ -62,19 +64,21 @@ std::vector<uint8_t> encode_png(const RgbaImage& image) {
   return out;
 }
 
+void write_png(const std::string& path, const RgbaImage& image) {
+  check_image(image, path);
+  write_bytes(path, encode_png(image));
+}
+
 void write_image(const std::string& path, const RgbaImage& image) {
   const std::string ext = lower_extension(path);
   check_image(image, path);
-  std::vector<uint8_t> bytes;
-  if (ext == ".png") {
-    bytes = encode_png(image);
-  } else if (ext == ".jpg" || ext == ".jpeg") {
-    if (!stbi_write_jpg_to_func(append_bytes, &bytes, image.width, image.height, 4, image.rgba.data(), 95))
-      throw IoError(path + ": cannot encode the JPEG image");
-  } else {
+  if (ext == ".png") return write_bytes(path, encode_png(image));
+  if (ext != ".jpg" && ext != ".jpeg")
     throw IoError(path + ": cannot write an image of type '" + ext + "' (known: .png, .jpg, .jpeg)");
-  }
-  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  std::vector<uint8_t> bytes;
+  if (!stbi_write_jpg_to_func(append_bytes, &bytes, image.width, image.height, 4, image.rgba.data(), 95))
+    throw IoError(path + ": cannot encode the JPEG image");
+  write_bytes(path, bytes);
 }
 
 }  // namespace topmod
