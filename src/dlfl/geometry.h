@@ -1,5 +1,8 @@
 #pragma once
-// Geometric quantities of docs/operators.md section 0.3, shared by every operator.
+// Geometric quantities of docs/operators.md section 0.3, shared by every operator, and
+// the one triangulation of a polygon that drawing, picking and the triangle exporters
+// share.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -49,5 +52,70 @@ double signed_volume(const Mesh& m);
 
 // Rodrigues rotation of v by angle (radians, right-handed) about a unit axis.
 Vec3 rotate(const Vec3& v, const Vec3& axis, double angle);
+
+// ---- Triangles of a polygon: what the renderer draws, picking hits and glTF and STL
+// export write, so that a face is exported as it is seen.
+//
+// The fan (p0, pi, pi+1) when the face is convex, ear clipping in the face's plane (the
+// plane of its Newell normal) when it is not, so that a concave face covers its own area
+// and nothing of its notches.
+//
+//   convex: the fan from p0          L-shaped: the fan from p0 covers the notch,
+//                                     ear clipping does not
+//    p3 ______ p2                      p4 __ p3
+//      |\     |                          |  |
+//      | \    |                          |  |____ p2      the fan triangle
+//      |  \   |                          |  p5   |         (p0, p4, p5) would
+//      |   \  |                        p0|_______|p1       reach into the notch
+//    p0|____\_|p1                                           when p0 is a far corner
+//
+// Always exactly d-2 triangles for a polygon of d >= 3 points, every one made of three
+// distinct polygon indices, so the draw arrays (render/draw_data.h) keep one triangle
+// per corner slot and binary STL's triangle count is known up front, whatever the
+// shape. A polygon that is not simple (self-intersecting, all points on a line,
+// repeated points) still gets d-2 triangles; they cover some of it and that is all that
+// is promised.
+//
+// Ear clipping: Meisters, "Polygons have ears", Amer. Math. Monthly 82 (1975); the
+// O(d^2) walk after Eberly, "Triangulation by ear clipping" (2002).
+
+using LocalTriangle = std::array<uint32_t, 3>;  // indices into the polygon's points
+
+// True when every turn of the polygon goes the same way as its Newell normal `n`
+// (straight turns allowed) and it winds around once: the fan from p0 is then a
+// triangulation. Polygons of fewer than four points count as convex.
+bool polygon_is_convex(const std::vector<Vec3>& poly, const Vec3& n);
+
+// d-2 triangles covering the polygon (d = poly.size(); nothing for d < 3), each wound
+// like the polygon: the fan when the polygon is convex, else ear clipping.
+// Deviation from operators.md 0.8, which fans every polygon: a concave face's fan
+// triangles reach outside it, so concave faces are ear-clipped (convex faces, all that
+// the operators make, keep the fan and their exported bytes).
+void triangulate_polygon(const std::vector<Vec3>& poly, std::vector<LocalTriangle>& out);
+
+// The same for a face of a mesh, with scratch arrays kept between calls (no allocation
+// per face once they have grown).
+class FaceTriangulator {
+ public:
+  // Fills corners() and points() (the face's corner slots and their positions, from its
+  // first corner) and, unless the face is convex, triangles(). Returns false for a
+  // convex face or one of fewer than four corners: its triangles are then the fan
+  // (0, i, i+1), and triangles() is left empty.
+  bool run(const Mesh& m, FaceId f);
+  const std::vector<uint32_t>& corners() const { return corners_; }
+  const std::vector<Vec3>& points() const { return points_; }
+  const std::vector<LocalTriangle>& triangles() const { return triangles_; }
+  // Triangle k (0 <= k < d-2) of the face last run, clipped or fanned (indices into
+  // corners() and points()).
+  LocalTriangle triangle(size_t k) const {
+    return triangles_.empty() ? LocalTriangle{0, uint32_t(k + 1), uint32_t(k + 2)} : triangles_[k];
+  }
+  size_t num_triangles() const { return corners_.size() < 3 ? 0 : corners_.size() - 2; }
+
+ private:
+  std::vector<uint32_t> corners_;
+  std::vector<Vec3> points_;
+  std::vector<LocalTriangle> triangles_;
+};
 
 }  // namespace topmod

@@ -11,7 +11,6 @@ add_library(topmod_render STATIC
   picking.cpp
   draw_data.cpp
   renderer.cpp
-  face_triangulation.cpp
   texture_image.cpp
   labels.cpp
   label_layer.cpp

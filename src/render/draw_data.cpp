@@ -5,7 +5,6 @@
 #include <cstring>
 
 #include "dlfl/geometry.h"
-#include "render/face_triangulation.h"
 
 namespace topmod {
 

@@ -7,7 +7,7 @@
 //              triangles, the i-th stored at slot ci for i = 1..n-2; the slots of c0,
 //              c(n-1) and dead corners hold a degenerate (0, 0, 0). A convex face's
 //              i-th triangle is the fan (c0, ci, ci+1); a concave one is ear-clipped in
-//              its plane (face_triangulation.h), so its i-th triangle need not contain
+//              its plane (dlfl/geometry.h), so its i-th triangle need not contain
 //              ci. Moving a vertex rewrites the triangles of its faces.
 //   lines      two indices per edge slot (== corner slot): (e, next(e)) for a live edge
 //   points     one index per vertex slot: a corner of the vertex

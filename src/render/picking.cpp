@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "render/face_triangulation.h"
+#include "dlfl/geometry.h"
 
 namespace topmod {
 
@@ -76,25 +76,16 @@ double point_segment_distance(const glm::dvec3& p, const glm::dvec3& a, const gl
 
 double intersect_face(const Mesh& mesh, FaceId f, const Ray& ray) {
   if (mesh.degree(f) < 3) return -1;
-  // A concave face is tested as the triangles the renderer draws for it (ear clipping),
-  // so a click in its notch picks what is seen there, not the face.
+  // Tested as the triangles the renderer draws for it (a concave face ear-clipped), so
+  // a click in a notch picks what is seen there, not the face.
   thread_local FaceTriangulator tri;
-  if (mesh.degree(f) >= 4 && tri.run(mesh, f)) {
-    double best = -1;
-    const auto pos = [&](uint32_t i) { return to_glm(mesh.position(mesh.vertex(CornerId(tri.corners()[i])))); };
-    for (const LocalTriangle& t : tri.triangles()) {
-      const double d = intersect_triangle(ray, pos(t[0]), pos(t[1]), pos(t[2]));
-      if (d >= 0 && (best < 0 || d < best)) best = d;
-    }
-    return best;
-  }
-  const CornerId c0 = mesh.first_corner(f);
-  const glm::dvec3 a = to_glm(mesh.position(mesh.vertex(c0)));
+  tri.run(mesh, f);
   double best = -1;
-  for (CornerId c = mesh.next(c0); mesh.next(c) != c0; c = mesh.next(c)) {
-    const double t = intersect_triangle(ray, a, to_glm(mesh.position(mesh.vertex(c))),
-                                        to_glm(mesh.position(mesh.vertex(mesh.next(c)))));
-    if (t >= 0 && (best < 0 || t < best)) best = t;
+  for (size_t k = 0; k < tri.num_triangles(); ++k) {
+    const LocalTriangle t = tri.triangle(k);
+    const auto& p = tri.points();
+    const double d = intersect_triangle(ray, to_glm(p[t[0]]), to_glm(p[t[1]]), to_glm(p[t[2]]));
+    if (d >= 0 && (best < 0 || d < best)) best = d;
   }
   return best;
 }

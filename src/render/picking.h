@@ -2,7 +2,7 @@
 // Picking by a ray cast against the mesh: a bounding-volume hierarchy over the faces
 // (median splits on the longest axis), each face tested as the triangles the renderer
 // draws for it (the fan from its first corner, or ear clipping for a concave face,
-// face_triangulation.h). A hover pick on a 1M-face mesh costs microseconds, not a redraw.
+// dlfl/geometry.h). A hover pick on a 1M-face mesh costs microseconds, not a redraw.
 //
 // From the hit face and point come the other pick targets: the face's corner whose
 // vertex is nearest the hit point (a *corner*: what insert-edge and handles take), the

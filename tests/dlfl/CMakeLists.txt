@@ -5,6 +5,7 @@ topmod_test(dlfl_tests
     paper_examples_test.cpp
     builder_test.cpp
     mesh_delta_test.cpp
+    geometry_test.cpp
   LIBS topmod_dlfl)
 
 # The process-wide memory policy gets a program of its own.

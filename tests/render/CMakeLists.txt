@@ -6,7 +6,6 @@ topmod_test(render_tests
     picking_test.cpp
     draw_data_test.cpp
     offscreen_test.cpp
-    face_triangulation_test.cpp
     labels_test.cpp
     texture_image_test.cpp
     display_features_test.cpp

@@ -14,7 +14,6 @@
 #include "dlfl/validate.h"
 #include "ops/extrude.h"
 #include "render/draw_data.h"
-#include "render/face_triangulation.h"
 #include "support/mesh_fixtures.h"
 
 namespace topmod::testing {

@@ -1,8 +1,9 @@
-// Triangulation for drawing: d-2 triangles, each of three distinct points, that cover a
-// simple polygon exactly once and nothing outside it (checked on a grid of sample
-// points against a crossing-number point-in-polygon test), the fan kept for convex
-// polygons, and no crash on polygons that are not simple.
-#include "render/face_triangulation.h"
+// The triangulation of a polygon (dlfl/geometry.h) that drawing, picking and export
+// share: d-2 triangles, each of three distinct points, that cover a simple polygon
+// exactly once and nothing outside it (checked on a grid of sample points against a
+// crossing-number point-in-polygon test), the fan kept for convex polygons, and no crash
+// on polygons that are not simple.
+#include "dlfl/geometry.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +11,6 @@
 #include <numbers>
 #include <set>
 
-#include "dlfl/geometry.h"
 #include "support/mesh_fixtures.h"
 
 namespace topmod::testing {
@@ -261,16 +261,31 @@ TEST(FaceTriangulation, MeshFaceTriangulator) {
       EXPECT_EQ(ft.corners()[k++], c.idx);
       p.push_back(m.position(m.vertex(c)));
     }
+    EXPECT_EQ(ft.points(), p);
+    // triangle(k) is what every user reads: the fan of a convex face, else the clipped.
+    ASSERT_EQ(ft.num_triangles(), m.degree(f) - 2);
+    Tris all;
+    for (size_t t = 0; t < ft.num_triangles(); ++t) all.push_back(ft.triangle(t));
+    Tris expected;
+    triangulate_polygon(p, expected);
+    EXPECT_EQ(all, expected);
     if (!clipped) {
       EXPECT_TRUE(ft.triangles().empty());
+      EXPECT_EQ(all, fan_of(p.size()));
       continue;
     }
     ++concave;
     ASSERT_EQ(m.degree(f), 6u);
+    EXPECT_EQ(all, ft.triangles());
     // The L faces lie in z = 1 and z = 0: check their cover in xy.
     expect_triangulates(p, ft.triangles());
   }
   EXPECT_EQ(concave, 2);
+  // A triangle is its own fan.
+  const Mesh tet = tetrahedron_mesh();
+  EXPECT_FALSE(ft.run(tet, *tet.faces().begin()));
+  ASSERT_EQ(ft.num_triangles(), 1u);
+  EXPECT_EQ(ft.triangle(0), (LocalTriangle{0, 1, 2}));
 }
 
 }  // namespace
