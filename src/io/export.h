@@ -4,8 +4,9 @@
 //
 // Every format here holds triangles or plain polygons, so what a polygon list cannot
 // say (point-spheres, 2-gons) is left out with a warning, as are boundary faces.
-// Triangles are fans (p0, p_i, p_(i+1)) of each face from its first corner (operators.md
-// 0.8), which is exact for the convex faces the operators make.
+// Triangles are those the renderer draws (dlfl/geometry.h): the fan (p0, p_i, p_(i+1))
+// of each convex face from its first corner (operators.md 0.8), ear clipping for a
+// concave face, whose fan would reach outside it (a deviation from 0.8).
 //
 // - OBJ + MTL (io/obj_io.cpp, with WriteOptions::texture_image): the .mtl gives each
 //   mesh material `map_Kd` the image; per-corner `vt` (and `vn` when the mesh has normals).
@@ -18,7 +19,7 @@
 //   through tinygltf, which checks nothing: the writer does. Read back: triangles of
 //   every primitive of the default scene (node transforms applied), vertices merged
 //   where their positions are equal, built like an OBJ.
-// - STL, binary (default) or ASCII: the fan triangles with their face's normal
+// - STL, binary (default) or ASCII: the face triangles with their face's normal
 //   (outward, as the mesh's faces are). Read back with vertices merged where their
 //   positions are equal.
 // - PLY, binary little-endian (default) or ASCII: vertices and polygon faces.

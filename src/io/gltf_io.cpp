@@ -1,6 +1,6 @@
 // glTF 2.0 through tinygltf (Debian's shared library). tinygltf only serialises and
-// parses: triangulation, vertex splitting, unit normals, accessor bounds, alignment and
-// every check are done here.
+// parses: triangulation (dlfl/geometry.h, as drawn), vertex splitting, unit normals,
+// accessor bounds, alignment and every check are done here.
 #include <tiny_gltf.h>
 
 #include <array>
@@ -129,6 +129,7 @@ std::string write_gltf_bytes(const Mesh& mesh, const WriteOptions& options, bool
   std::unordered_map<VertexKey, uint32_t, VertexKeyHash> ids;
   std::map<uint32_t, std::vector<uint32_t>> indices_by_material;
   std::vector<uint32_t> face_ids;
+  FaceTriangulator tri;
   for (FaceId f : mesh.faces()) {
     if (!is_exported_face(mesh, f)) continue;
     Vec3 fallback;  // for a corner whose normal is zero: the face's, else +z
@@ -163,7 +164,12 @@ std::string write_gltf_bytes(const Mesh& mesh, const WriteOptions& options, bool
       face_ids.push_back(it->second);
     }
     std::vector<uint32_t>& idx = indices_by_material[mesh.material(f)];
-    for (size_t i = 1; i + 1 < face_ids.size(); ++i) idx.insert(idx.end(), {face_ids[0], face_ids[i], face_ids[i + 1]});
+    // face_ids follows the face from its first corner, as the triangulator's indices do.
+    tri.run(mesh, f);
+    for (size_t k = 0; k < tri.num_triangles(); ++k) {
+      const LocalTriangle t = tri.triangle(k);
+      idx.insert(idx.end(), {face_ids[t[0]], face_ids[t[1]], face_ids[t[2]]});
+    }
   }
   if (positions.empty())
     throw IoError(std::string(format) + ": the mesh has no face of three or more corners to write");

@@ -1,7 +1,8 @@
-// STL for rapid prototyping: triangles only (each face fanned from its first corner,
-// operators.md 0.8), every facet with its face's outward normal; binary (80-byte
-// header, little-endian floats) or ASCII. Read back with equal positions merged, which
-// makes the triangles of a closed mesh a closed mesh again.
+// STL for rapid prototyping: triangles only, each face's as drawn (dlfl/geometry.h: the
+// fan from its first corner of operators.md 0.8 for a convex face, ear clipping for a
+// concave one), every facet with its face's outward normal; binary (80-byte header,
+// little-endian floats) or ASCII. Read back with equal positions merged, which makes
+// the triangles of a closed mesh a closed mesh again.
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -51,21 +52,21 @@ float get_f32(const char* p) {
   return f;
 }
 
-// Calls emit(normal, p0, p1, p2) for every fan triangle of every exported face.
+// Calls emit(normal, p0, p1, p2) for every triangle of every exported face: d-2 a face,
+// as the binary header counts them.
 template <class Emit>
-size_t for_each_triangle(const Mesh& mesh, Emit&& emit) {
-  size_t count = 0;
+void for_each_triangle(const Mesh& mesh, Emit&& emit) {
+  FaceTriangulator tri;
   for (FaceId f : mesh.faces()) {
     if (!is_exported_face(mesh, f)) continue;
     const Vec3 n = face_normal(mesh, f);
-    const CornerId c0 = mesh.first_corner(f);
-    const Vec3& p0 = mesh.position(mesh.vertex(c0));
-    for (CornerId c = mesh.next(c0); mesh.next(c) != c0; c = mesh.next(c)) {
-      emit(n, p0, mesh.position(mesh.vertex(c)), mesh.position(mesh.vertex(mesh.next(c))));
-      ++count;
+    tri.run(mesh, f);
+    const std::vector<Vec3>& p = tri.points();
+    for (size_t k = 0; k < tri.num_triangles(); ++k) {
+      const LocalTriangle t = tri.triangle(k);
+      emit(n, p[t[0]], p[t[1]], p[t[2]]);
     }
   }
-  return count;
 }
 
 }  // namespace
