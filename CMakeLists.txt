@@ -34,7 +34,7 @@ function(topmod_warnings target)
 endfunction()
 
 # One static library per layer; a layer links only the layers below it.
-foreach(layer dlfl io ops remesh highgenus texture render app doc cli gui)
+foreach(layer dlfl io image ops remesh highgenus texture render app doc cli gui)
   if(layer STREQUAL "gui" AND NOT TOPMOD_BUILD_GUI)
     continue()
   endif()

@@ -6,6 +6,7 @@ topmod_test(dlfl_tests
     builder_test.cpp
     mesh_delta_test.cpp
     validate_test.cpp
+    geometry_test.cpp
   LIBS topmod_dlfl)
 
 # The process-wide memory policy gets a program of its own.

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "dlfl/mesh.h"
+#include "image/image.h"
 #include "support/mesh_fixtures.h"
-#include "texture/image.h"
 
 namespace topmod::testing {
 
