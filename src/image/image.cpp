@@ -11,6 +11,10 @@
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_NO_STDIO  // files are read through io/mesh_io.h, whose errors name the file
+// Only the two decoders the formats we write need: the fewer of stb's decoders a file from
+// anywhere can reach, the smaller what must be trusted (the others are less hardened).
+#define STBI_ONLY_PNG
+#define STBI_ONLY_JPEG
 #include <stb_image.h>
 #define STB_IMAGE_WRITE_STATIC
 #define STB_IMAGE_WRITE_IMPLEMENTATION
@@ -43,11 +47,17 @@ RgbaImage decode_image(std::string_view bytes, const std::string& name) {
   if (bytes.empty()) throw IoError(name + ": the image file is empty");
   if (bytes.size() > size_t(std::numeric_limits<int>::max())) throw IoError(name + ": the image file is too large");
   int w = 0, h = 0, channels = 0;
+  // The size the header declares, checked before anything is decoded or allocated.
+  if (stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), int(bytes.size()), &w, &h, &channels) &&
+      (w <= 0 || h <= 0 || w > kMaxImageSide || h > kMaxImageSide || size_t(w) * size_t(h) > kMaxImagePixels))
+    throw IoError(name + ": the image declares " + std::to_string(w) + " x " + std::to_string(h) + " pixels; at most " +
+                  std::to_string(kMaxImageSide) + " a side and " + std::to_string(kMaxImagePixels) +
+                  " in all are read");
   stbi_uc* data =
       stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), int(bytes.size()), &w, &h, &channels, 4);
   if (!data)
     throw IoError(name + ": cannot read the image: " + std::string(stbi_failure_reason()) +
-                  " (PNG, JPEG, BMP, TGA, GIF, PSD, HDR and PNM are understood)");
+                  " (PNG and JPEG are understood)");
   RgbaImage image(w, h);
   std::memcpy(image.rgba.data(), data, image.rgba.size());
   stbi_image_free(data);

@@ -1,7 +1,7 @@
 #pragma once
 // RGBA8 images, top row first: what the renderer draws into and samples, and what
-// texturing synthesises. Read from PNG, JPEG and the other formats stb_image knows (BMP,
-// TGA, GIF, PSD, HDR, PNM); written as PNG or JPEG through stb_image_write. Both stb
+// texturing synthesises. Read from PNG and JPEG (only those two of stb_image's decoders
+// are compiled in); written as PNG or JPEG through stb_image_write. Both stb
 // implementations are compiled into image.cpp alone, with static linkage, so nothing
 // else in a program can clash with them.
 #include <cstdint>
@@ -27,6 +27,10 @@ struct RgbaImage {
 RgbaImage read_image(const std::string& path);
 // Decodes an image held in memory; `name` stands for the file in messages.
 RgbaImage decode_image(std::string_view bytes, const std::string& name);
+// The largest image read: a side of at most kMaxImageSide pixels, kMaxImagePixels in all
+// (1 GiB as RGBA); a larger declared size is refused before decoding.
+inline constexpr int kMaxImageSide = 32768;
+inline constexpr size_t kMaxImagePixels = size_t(1) << 28;
 
 // The PNG file's bytes. IoError for an empty image (or one whose pixels do not match
 // its size).

@@ -15,3 +15,10 @@ target_link_libraries(fuzz_operator_chain PRIVATE topmod_app)
 target_compile_options(fuzz_operator_chain PRIVATE -fsanitize=fuzzer)
 target_link_options(fuzz_operator_chain PRIVATE -fsanitize=fuzzer)
 topmod_warnings(fuzz_operator_chain)
+
+# Images (PNG and JPEG through the one image module).
+add_executable(fuzz_png fuzz_image.cpp)
+target_link_libraries(fuzz_png PRIVATE topmod_image)
+target_compile_options(fuzz_png PRIVATE -fsanitize=fuzzer)
+target_link_options(fuzz_png PRIVATE -fsanitize=fuzzer)
+topmod_warnings(fuzz_png)

@@ -84,7 +84,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::map<std::string, std::string> raw;
     for (const ParamSpec& p : op.params) {
       if (!p.required && in.ConsumeBool()) continue;
-      if (p.type == ParamType::Corner) raw[p.face_key] = std::to_string(in.ConsumeIntegralInRange<size_t>(0, mesh.num_faces()));
+      if (p.type == ParamType::Corner)
+        raw[p.face_key] = std::to_string(in.ConsumeIntegralInRange<size_t>(0, mesh.num_faces()));
       raw[p.name] = value_for(p, mesh, in);
     }
     const Mesh before = mesh;

@@ -140,3 +140,24 @@ TEST(Image, BadFilesGiveAnIoErrorNamingThem) {
 
 }  // namespace
 }  // namespace topmod
+
+namespace topmod {
+namespace {
+
+// A PNG whose header declares 100000 x 100000 pixels (40 GB as RGBA) over a few bytes
+// of data: refused from the header, before anything is decoded or allocated.
+TEST(Image, AHugeDeclaredSizeIsRefusedBeforeDecoding) {
+  std::string bytes =
+      read_file(std::string(TOPMOD_ASSETS_DIR) + "/../tests/fuzz/regressions/png/huge-declared-size.png");
+  try {
+    decode_image(bytes, "huge.png");
+    ADD_FAILURE() << "decoded";
+  } catch (const IoError& e) {
+    EXPECT_EQ(
+        std::string(e.what()),
+        "huge.png: the image declares 100000 x 100000 pixels; at most 32768 a side and 268435456 in all are read");
+  }
+}
+
+}  // namespace
+}  // namespace topmod
