@@ -7,33 +7,41 @@
 #include "dlfl/builder.h"
 #include "dlfl/errors.h"
 #include "dlfl/mesh.h"
+#include "highgenus/handles.h"
+#include "ops/params.h"
 
 namespace topmod::highgenus_detail {
 
+// A measured quantity in a message (not a parameter's value: those are quoted as given).
 inline std::string num(double x) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%g", x);
   return buf;
 }
 
-// Refuses a parameter outside [lo, hi] with a message naming the tool, the parameter and its range.
-inline void check_range(const char* tool, const char* param, double value, double lo, double hi) {
-  if (!(value >= lo && value <= hi))
-    throw InvalidInput(std::string(tool) + ": " + param + " = " + num(value) + " is outside its range [" + num(lo) +
-                       ", " + num(hi) + "]");
-}
-
-inline void check_face(const char* tool, const Mesh& m, FaceId f, const char* what = "face") {
-  if (!m.is_alive(f))
-    throw InvalidInput(std::string(tool) + ": " + what + " " + std::to_string(f.idx) + " does not exist");
+// Elements are named by rank, the number the CLI takes; a dead face has none to give.
+inline void check_face(const char* tool, const Mesh& m, FaceId f, const char* what = "a selected face") {
+  if (!m.is_alive(f)) throw InvalidInput(std::string(tool) + ": " + what + " does not exist");
   if (m.is_point_sphere(f))
-    throw InvalidInput(std::string(tool) + ": " + what + " " + std::to_string(f.idx) +
-                       " is an isolated vertex, not a face");
+    throw InvalidInput(std::string(tool) + ": face " + std::to_string(rank_of(m, f)) + " (" + what +
+                       ") is an isolated vertex, not a polygon");
 }
 
 inline void check_corner(const char* tool, const Mesh& m, CornerId c, const char* what) {
   if (!m.is_alive(c)) throw InvalidInput(std::string(tool) + ": " + what + " does not exist");
-  check_face(tool, m, m.face(c), what);
+  if (m.is_point_sphere(m.face(c)))
+    throw InvalidInput(std::string(tool) + ": " + what + " lies in face " + std::to_string(rank_of(m, m.face(c))) +
+                       ", an isolated vertex, not a polygon");
+}
+
+// The Scherk-Collins option of the torus and the Hermite handle (operators.md 2.9): the
+// switch, then the sc-* parameters of its holes.
+template <class P>
+ParamSet<P> with_scherk_collins(ParamSet<P> set) {
+  return std::move(set)
+      .add(&P::scherk_collins,
+           flag("scherk-collins", "Scherk-Collins holes across every band (needs an even ring size)"))
+      .add(&P::scherk, scherk_collins_band_params());
 }
 
 // The rotation taking unit vector `from` onto unit vector `to` by the smallest angle. When

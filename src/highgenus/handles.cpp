@@ -13,7 +13,6 @@
 namespace topmod {
 
 using highgenus_detail::check_corner;
-using highgenus_detail::check_range;
 using highgenus_detail::minimal_rotation;
 
 double pinch_scale(double t, double pinch, double center, double width) {
@@ -67,8 +66,6 @@ std::pair<CornerId, CornerId> prepare_faces(Mesh& m, CornerId a0, CornerId b0, c
   return {refind(a0, fa, va), refind(b0, fb, vb)};
 }
 
-void check_segments(const char* tool, int s) { check_range(tool, "segments", s, 1, 100); }
-
 std::vector<Vec3> ring_positions_forward(const Mesh& m, CornerId c) {
   std::vector<Vec3> p;
   CornerId x = c;
@@ -117,7 +114,7 @@ HandleResult build_tube(Mesh& m, CornerId a0, CornerId b0, const std::vector<std
 }
 
 // Scherk-Collins on the bands the options select (every (segment_skip + 1)-th band).
-void apply_scherk_collins(Mesh& m, HandleResult& r, const ScherkCollinsParams& p) {
+void apply_scherk_collins(Mesh& m, HandleResult& r, const ScherkCollinsBandParams& p) {
   int twist = 0;
   for (size_t i = 0; i < r.bands.size(); ++i) {
     if (i % size_t(p.segment_skip + 1) != 0) continue;
@@ -197,23 +194,11 @@ HermiteSetup hermite_setup(const Mesh& m, CornerId a0, CornerId b0, const Hermit
 }
 
 void check_hermite_params(const char* tool, const HermiteHandleParams& p) {
-  check_segments(tool, p.segments);
-  check_range(tool, "weight1", p.weight1, -100, 100);
-  check_range(tool, "weight2", p.weight2, -100, 100);
-  check_range(tool, "extra-twists", p.extra_twists, 0, 100);
-  check_range(tool, "pinch", p.pinch, -1, 10);
-  check_range(tool, "pinch-center", p.pinch_center, 0.001, 0.999);
-  check_range(tool, "bubble", p.bubble, 0.001, 10);
-  check_range(tool, "normal-twist", p.normal_twist, -1, 1);
-  if (!(p.bend_angle > 0 && p.bend_angle < 90))
-    throw InvalidInput(std::string(tool) + ": bend-angle = " + highgenus_detail::num(p.bend_angle) +
-                       " must lie strictly between 0 and 90 degrees");
+  hermite_handle_params().check(tool, p);
   if (p.bend_direction && length(*p.bend_direction) == 0)
-    throw InvalidInput(std::string(tool) + ": bend-direction must not be the zero vector");
-  if (p.scherk_collins) {
-    if (p.triangulate) throw InvalidInput(std::string(tool) + ": scherk-collins and triangulate exclude each other");
-    check_scherk_collins_params(tool, p.scherk);
-  }
+    throw InvalidInput(InvalidInput::Problem::Value, tool, "bend-direction", "0;0;0", "expected a nonzero vector");
+  if (p.scherk_collins && p.triangulate)
+    throw InvalidInput(std::string(tool) + ": scherk-collins and triangulate exclude each other");
 }
 
 // Polar form of a centred polygon in the plane perpendicular to z (after `rot`), angles
@@ -304,10 +289,7 @@ std::pair<CornerId, CornerId> closest_corners(const Mesh& m, FaceId a, FaceId b)
 
 HandleResult add_handle(Mesh& m, CornerId a0, CornerId b0, const HandleParams& p) {
   const char* tool = "add-handle";
-  check_segments(tool, p.segments);
-  check_range(tool, "pinch", p.pinch, -1, 10);
-  check_range(tool, "pinch-center", p.pinch_center, 0.1, 1);
-  check_range(tool, "pinch-width", p.pinch_width, 0.001, 10);
+  handle_params().check(tool, p);
   auto [a, b] = prepare_faces(m, a0, b0, tool);
   const std::vector<Vec3> P = ring_positions_forward(m, a), Q = ring_positions_backward(m, b);
   std::vector<std::vector<Vec3>> rings;
@@ -328,7 +310,7 @@ HandleResult add_handle_closest(Mesh& m, FaceId a, FaceId b, const ClosestHandle
   highgenus_detail::check_face(tool, m, b, "the second face");
   if (a == b)
     throw InvalidInput(std::string(tool) + ": the two faces are the same face " + std::to_string(rank_of(m, a)));
-  check_segments(tool, p.segments);
+  closest_handle_params().check(tool, p);
   auto [ca, cb] = closest_corners(m, a, b);
   HandleParams hp;
   hp.segments = p.segments;
@@ -389,11 +371,7 @@ HandleResult add_handle_hermite(Mesh& m, CornerId a0, CornerId b0, const Hermite
 
 HandleResult add_handle_bezier(Mesh& m, CornerId a0, CornerId b0, const BezierHandleParams& p) {
   const char* tool = "add-handle-bezier";
-  check_segments(tool, p.segments);
-  check_range(tool, "weight1", p.weight1, -100, 100);
-  check_range(tool, "weight2", p.weight2, -100, 100);
-  if (!(p.bend_angle > 0 && p.bend_angle < 90))
-    throw InvalidInput(std::string(tool) + ": bend-angle must lie strictly between 0 and 90 degrees");
+  bezier_handle_params().check(tool, p);
   check_corner(tool, m, a0, "the first corner");
   check_corner(tool, m, b0, "the second corner");
   const FaceId fa = m.face(a0), fb = m.face(b0);
@@ -418,18 +396,7 @@ HandleResult add_handle_bezier(Mesh& m, CornerId a0, CornerId b0, const BezierHa
   return build_tube(m, a0, b0, rings, false);
 }
 
-void check_scherk_collins_params(const char* tool, const ScherkCollinsParams& p) {
-  check_range(tool, "sc-pinch", p.pinch, -1, 10);
-  check_range(tool, "sc-pinch-center", p.pinch_center, 0.1, 1);
-  check_range(tool, "sc-pinch-width", p.pinch_width, 0.001, 10);
-  check_range(tool, "sc-segments", p.hole_segments, 1, 100);
-  check_range(tool, "sc-init-skip", p.init_skip, 0, 100);
-  check_range(tool, "sc-skip", p.skip, 0, 100);
-  check_range(tool, "sc-hole-twist", p.hole_twist, 0, 100);
-  check_range(tool, "sc-segment-skip", p.segment_skip, 0, 100);
-}
-
-int scherk_collins_band(Mesh& m, const std::vector<FaceId>& band, int twist, const ScherkCollinsParams& p) {
+int scherk_collins_band(Mesh& m, const std::vector<FaceId>& band, int twist, const ScherkCollinsBandParams& p) {
   const int n = int(band.size());
   if (n % 2 != 0)
     throw InvalidInput("scherk-collins: the band has " + std::to_string(n) + " quads; the option needs an even number");
@@ -448,6 +415,104 @@ int scherk_collins_band(Mesh& m, const std::vector<FaceId>& band, int twist, con
     ++made;
   }
   return made;
+}
+
+// A band has a hole for i = init_skip, init_skip + skip + 1, .. below n/2; every
+// (segment_skip + 1)-th band has them; a hole is a linear handle of hole_segments bands
+// between two quads (F += 4 s_h - 2).
+double scherk_collins_faces(int bands, uint32_t n, const ScherkCollinsBandParams& p) {
+  const int half = int(n / 2);
+  const int holes = half > p.init_skip ? (half - p.init_skip + p.skip) / (p.skip + 1) : 0;
+  const int holed_bands = (bands + p.segment_skip) / (p.segment_skip + 1);
+  return double(holed_bands) * holes * (4.0 * p.hole_segments - 2);
+}
+
+// ---- parameters ----------------------------------------------------------------------
+
+namespace {
+
+ParamSpec handle_segments() { return integer("segments", 1, 100, "bands of the handle"); }
+ParamSpec pinch() { return number("pinch", -1, 10, "scale of the ring at the pinch centre"); }
+ParamSpec pinch_center(double lo, double hi) {
+  return number("pinch-center", lo, hi, "where along the handle the pinch is");
+}
+ParamSpec pinch_exponent(const char* name) { return number(name, 0.001, 10, "exponent of the pinch profile"); }
+ParamSpec weight1() { return number("weight1", -100, 100, "tangent length at the first face").with_label("Weight 1"); }
+ParamSpec weight2(const char* help) { return number("weight2", -100, 100, help).with_label("Weight 2"); }
+ParamSpec bend_angle() {
+  return number("bend-angle", 0.001, 89.999, "faces pointing away from each other: angle the ends bend by (degrees)")
+      .with_label("Bend angle (degrees)");
+}
+// "sc-pinch" reads as "Scherk-Collins pinch" in a panel.
+ParamSpec scherk(ParamSpec spec, const char* label) {
+  return std::move(spec).with_label(std::string("Scherk-Collins ") + label);
+}
+
+}  // namespace
+
+const ParamSet<ScherkCollinsBandParams>& scherk_collins_band_params() {
+  using P = ScherkCollinsBandParams;
+  static const auto set =
+      ParamSet<P>()
+          .add(&P::pinch, scherk(number("sc-pinch", -1, 10, "Scherk-Collins: pinch of the hole handles"), "pinch"))
+          .add(&P::pinch_center,
+               scherk(number("sc-pinch-center", 0.1, 1, "Scherk-Collins: pinch centre"), "pinch center"))
+          .add(&P::pinch_width,
+               scherk(number("sc-pinch-width", 0.001, 10, "Scherk-Collins: pinch width (exponent)"), "pinch width"))
+          .add(&P::hole_segments,
+               scherk(integer("sc-segments", 1, 100, "Scherk-Collins: segments of each hole handle"), "segments"))
+          .add(&P::init_skip, scherk(integer("sc-init-skip", 0, 100, "Scherk-Collins: first quad paired"), "init skip"))
+          .add(&P::skip, scherk(integer("sc-skip", 0, 100, "Scherk-Collins: quads skipped between holes"), "skip"))
+          .add(&P::hole_twist,
+               scherk(integer("sc-hole-twist", 0, 100, "Scherk-Collins: twist added from band to band"), "hole twist"))
+          .add(&P::segment_skip,
+               scherk(integer("sc-segment-skip", 0, 100, "Scherk-Collins: bands skipped between holed bands"),
+                      "segment skip"));
+  return set;
+}
+
+const ParamSet<HandleParams>& handle_params() {
+  using P = HandleParams;
+  static const auto set = ParamSet<P>()
+                              .add(&P::segments, handle_segments())
+                              .add(&P::pinch, pinch())
+                              .add(&P::pinch_center, pinch_center(0.1, 1))
+                              .add(&P::pinch_width, pinch_exponent("pinch-width"));
+  return set;
+}
+
+const ParamSet<ClosestHandleParams>& closest_handle_params() {
+  static const auto set = ParamSet<ClosestHandleParams>().add(&ClosestHandleParams::segments, handle_segments());
+  return set;
+}
+
+const ParamSet<HermiteHandleParams>& hermite_handle_params() {
+  using P = HermiteHandleParams;
+  static const auto set = highgenus_detail::with_scherk_collins(
+      ParamSet<P>()
+          .add(&P::segments, handle_segments())
+          .add(&P::weight1, weight1())
+          .add(&P::weight2, weight2("tangent length at the second face (when not symmetric)"))
+          .add(&P::symmetric, flag("symmetric", "use weight1 at both ends"))
+          .add(&P::extra_twists, integer("extra-twists", 0, 100, "full turns of the correspondence"))
+          .add(&P::pinch, pinch())
+          .add(&P::pinch_center, pinch_center(0.001, 0.999))
+          .add(&P::bubble, pinch_exponent("bubble"))
+          .add(&P::triangulate, flag("triangulate", "triangulate the bands"))
+          .add(&P::normal_twist,
+               number("normal-twist", -1, 1, "turns the end directions toward or away from each other"))
+          .add(&P::bend_angle, bend_angle()));
+  return set;
+}
+
+const ParamSet<BezierHandleParams>& bezier_handle_params() {
+  using P = BezierHandleParams;
+  static const auto set = ParamSet<P>()
+                              .add(&P::segments, handle_segments())
+                              .add(&P::weight1, weight1())
+                              .add(&P::weight2, weight2("tangent length at the second face"))
+                              .add(&P::bend_angle, bend_angle());
+  return set;
 }
 
 }  // namespace topmod

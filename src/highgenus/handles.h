@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "dlfl/mesh.h"
+#include "ops/params.h"
 
 namespace topmod {
 
@@ -32,16 +33,17 @@ namespace topmod {
 // sigma(center) = pinch.
 double pinch_scale(double t, double pinch, double center, double width);
 
-// Scherk-Collins holes across a band of quads (docs/operators.md 2.9).
-struct ScherkCollinsParams {
-  double pinch = 1.0;         // [-1, 10]
-  double pinch_center = 0.5;  // [0.1, 1]
-  double pinch_width = 1.0;   // [0.001, 10]
-  int hole_segments = 2;      // s_h, 1..100
-  int init_skip = 1;          // 0..n/2
-  int skip = 0;               // 0..100
-  int hole_twist = 1;         // 0..100
-  int segment_skip = 0;       // 0..100: apply on every (segment_skip + 1)-th band
+// Scherk-Collins holes across a band of quads (docs/operators.md 2.9). Not the extrusions'
+// ScherkCollinsParams (ops/extrude.h): these also skip bands and are given as sc-*.
+struct ScherkCollinsBandParams {
+  double pinch = 1.0;
+  double pinch_center = 0.5;
+  double pinch_width = 1.0;  // the exponent
+  int hole_segments = 2;     // s_h
+  int init_skip = 1;         // first quad paired
+  int skip = 0;              // quads skipped between pairs
+  int hole_twist = 1;        // ring shift added per following band
+  int segment_skip = 0;      // apply on every (segment_skip + 1)-th band
 };
 
 struct HandleResult {
@@ -53,10 +55,10 @@ struct HandleResult {
 
 // ---- 5.2 add-handle: straight rings, the picked corners fix the correspondence ----
 struct HandleParams {
-  int segments = 10;          // s, 1..100
-  double pinch = 1.0;         // [-1, 10]
-  double pinch_center = 0.5;  // [0.1, 1]
-  double pinch_width = 1.0;   // exponent beta, [0.001, 10]
+  int segments = 10;  // s
+  double pinch = 1.0;
+  double pinch_center = 0.5;
+  double pinch_width = 1.0;  // exponent beta
 };
 // Ring i (t = i/s) is (1-t) P_k + t Q_k scaled about its centroid by pinch_scale(t).
 // Throws InvalidInput (mesh unchanged) when a0, b0 lie in the same face, a face is an
@@ -65,7 +67,7 @@ HandleResult add_handle(Mesh& m, CornerId a0, CornerId b0, const HandleParams& p
 
 // ---- 5.3 add-handle-closest: the closest pair of corners fixes the correspondence ----
 struct ClosestHandleParams {
-  int segments = 10;  // 1..100
+  int segments = 10;
 };
 // The pair (a in A, b in B) of minimal distance, first in corner order; then add-handle
 // with pinch 1.
@@ -75,22 +77,22 @@ std::pair<CornerId, CornerId> closest_corners(const Mesh& m, FaceId a, FaceId b)
 
 // ---- 5.4 add-handle-hermite: rings along a cubic Hermite curve, shapes interpolated ----
 struct HermiteHandleParams {
-  int segments = 10;          // 1..100
-  double weight1 = 25.0;      // [-100, 100], tangent length at A
-  double weight2 = 25.0;      // [-100, 100], at B (ignored when symmetric)
-  bool symmetric = true;      // weight2 := weight1
-  int extra_twists = 0;       // 0..100 full turns of the correspondence
-  double pinch = 1.0;         // [-1, 10]
-  double pinch_center = 0.5;  // [0.001, 0.999]
-  double bubble = 1.0;        // [0.001, 10], the pinch exponent ("pinch width" in the original's panel)
+  int segments = 10;
+  double weight1 = 25.0;  // tangent length at A
+  double weight2 = 25.0;  // at B (ignored when symmetric)
+  bool symmetric = true;  // weight2 := weight1
+  int extra_twists = 0;   // full turns of the correspondence
+  double pinch = 1.0;
+  double pinch_center = 0.5;
+  double bubble = 1.0;  // the pinch exponent ("pinch width" in the original's panel)
   bool triangulate = false;
-  double normal_twist = 0.0;  // [-1, 1]
+  double normal_twist = 0.0;
   // Faces pointing away from each other: the end tangents are bent by this angle
-  // (degrees, (0, 90)) toward bend_direction (default: see 5.4).
+  // (degrees) toward bend_direction (default: see 5.4).
   double bend_angle = 60.0;
-  std::optional<Vec3> bend_direction;
+  std::optional<Vec3> bend_direction{};  // not a ParamSet field: the registry's bend-direction fills it
   bool scherk_collins = false;
-  ScherkCollinsParams scherk;
+  ScherkCollinsBandParams scherk{};
 };
 // The curve runs from C(A) with tangent weight1 N(A) to C(B) with tangent weight2 (-N(B)).
 // Ring i is the polar interpolation of A's and B's shapes, centred on the curve point
@@ -111,9 +113,9 @@ HandleCurve hermite_curve(const Mesh& m, CornerId a0, CornerId b0, const Hermite
 
 // ---- 5.5 add-handle-bezier: every corresponding vertex pair follows its own curve ----
 struct BezierHandleParams {
-  int segments = 10;         // 1..100
-  double weight1 = 25.0;     // [-100, 100]
-  double weight2 = 25.0;     // [-100, 100]
+  int segments = 10;
+  double weight1 = 25.0;
+  double weight2 = 25.0;
   double bend_angle = 60.0;  // as for the Hermite handle, when the faces point away from each other
 };
 // Requires equal degrees (InvalidInput otherwise). Ring point k at t is the cubic Hermite
@@ -124,7 +126,17 @@ HandleResult add_handle_bezier(Mesh& m, CornerId a0, CornerId b0, const BezierHa
 // For i = init_skip, init_skip + skip + 1, ... < n/2, a linear handle of hole_segments
 // between H[(i + twist) mod n] and H[(n - 1 - i + init_skip + twist) mod n] (closest corners).
 // Requires an even number of quads; returns the number of handles made (each genus + 1).
-int scherk_collins_band(Mesh& m, const std::vector<FaceId>& band, int twist, const ScherkCollinsParams& params);
-void check_scherk_collins_params(const char* tool, const ScherkCollinsParams& p);
+int scherk_collins_band(Mesh& m, const std::vector<FaceId>& band, int twist, const ScherkCollinsBandParams& params);
+// The faces the Scherk-Collins holes add to `bands` bands of n quads (operators.md 2.9
+// with the counts of 5.2: 4 s_h - 2 a hole), for result-size estimates.
+double scherk_collins_faces(int bands, uint32_t n, const ScherkCollinsBandParams& params);
+
+// Each options struct's parameters, declared once (names, ranges, help; the defaults are
+// the structs' own): the registry's parameters and the range checks of the functions above.
+const ParamSet<ScherkCollinsBandParams>& scherk_collins_band_params();  // sc-pinch .. sc-segment-skip
+const ParamSet<HandleParams>& handle_params();
+const ParamSet<ClosestHandleParams>& closest_handle_params();
+const ParamSet<HermiteHandleParams>& hermite_handle_params();  // all but bend-direction
+const ParamSet<BezierHandleParams>& bezier_handle_params();
 
 }  // namespace topmod

@@ -11,8 +11,6 @@
 
 namespace topmod {
 
-using highgenus_detail::check_range;
-
 namespace {
 
 // Planar inset of corner c (4.25): toward both neighbours by t (absolute: along the unit
@@ -84,25 +82,36 @@ Mesh contract_edges(const Mesh& m, const std::vector<EdgeId>& edges) {
 
 }  // namespace
 
+const ParamSet<MengerParams>& menger_params() {
+  static const auto set =
+      ParamSet<MengerParams>()
+          .add(&MengerParams::thickness, number("thickness", 0.01, 1, "inset and depth"))
+          .add(&MengerParams::collapse_threshold,
+               number("collapse-threshold", 0, 10, "inner edges shorter than this times the thickness collapse"))
+          .add(&MengerParams::fractional,
+               flag("fractional", "thickness as a fraction of the edge lengths (needed to iterate)"));
+  return set;
+}
+
 MengerResult menger_sponge(Mesh& m, const MengerParams& p) {
   const char* tool = "menger-sponge";
-  check_range(tool, "thickness", p.thickness, 0.01, 1);
-  check_range(tool, "collapse-threshold", p.collapse_threshold, 0, 10);
+  menger_params().check(tool, p);
   if (m.empty()) throw InvalidInput("menger-sponge: the mesh is empty");
   for (FaceId f : m.faces())
     if (m.is_point_sphere(f))
       throw InvalidInput("menger-sponge: the mesh has an isolated vertex (face " + std::to_string(rank_of(m, f)) + ")");
   if (p.fractional && p.thickness >= 0.5)
-    throw InvalidInput("menger-sponge: a fractional thickness must be below 0.5 (got " +
-                       highgenus_detail::num(p.thickness) + ")");
+    throw InvalidInput(InvalidInput::Problem::Value, tool, "thickness", number_text(p.thickness),
+                       "a fractional thickness must be below 0.5");
   const double t = p.thickness;
   for (EdgeId e : m.edges()) {
     if (m.is_self_loop(e))
       throw InvalidInput("menger-sponge: edge " + std::to_string(rank_of(m, e)) + " is a self-loop");
     const double len = distance(m.position(m.edge_vertex(e, 0)), m.position(m.edge_vertex(e, 1)));
     if (!p.fractional && 2 * t >= len)
-      throw InvalidInput("menger-sponge: thickness " + highgenus_detail::num(t) + " is at least half of edge " +
-                         std::to_string(rank_of(m, e)) + " (length " + highgenus_detail::num(len) + ")");
+      throw InvalidInput(InvalidInput::Problem::Value, tool, "thickness", number_text(t),
+                         "it is at least half of edge " + std::to_string(rank_of(m, e)) + " (length " +
+                             highgenus_detail::num(len) + ")");
   }
   double mesh_edge = 0;
   for (EdgeId e : m.edges()) mesh_edge += distance(m.position(m.edge_vertex(e, 0)), m.position(m.edge_vertex(e, 1)));

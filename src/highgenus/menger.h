@@ -13,12 +13,13 @@
 // the inner shell shrink to points: V - (d - 1), E - d, F - 1 each); when every one does,
 // V' = 2V + 4E, E' = 13E, F' = 7E with E 2-gons (cube, t = 0.67: 64/156/84, genus 5).
 #include "dlfl/mesh.h"
+#include "ops/params.h"
 
 namespace topmod {
 
 struct MengerParams {
-  double thickness = 0.67;          // t, [0.01, 1]
-  double collapse_threshold = 0.0;  // k, [0, 10]: edges shorter than k t collapse (0.01 when k <= 0.001)
+  double thickness = 0.67;          // t
+  double collapse_threshold = 0.0;  // k: edges shorter than k t collapse (0.01 when k <= 0.001)
   bool fractional = false;  // t is a fraction of each edge (inset and split) and of the face's mean edge (depth)
 };
 struct MengerResult {
@@ -28,5 +29,8 @@ struct MengerResult {
 // Refuses (InvalidInput, mesh unchanged) parameters out of range, isolated vertices, and
 // fractional thickness of 0.5 or more (the two splits of an edge would cross).
 MengerResult menger_sponge(Mesh& m, const MengerParams& params = {});
+
+// The parameters of menger-sponge, declared once (the defaults are the struct's).
+const ParamSet<MengerParams>& menger_params();
 
 }  // namespace topmod

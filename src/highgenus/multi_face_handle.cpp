@@ -17,8 +17,6 @@
 
 namespace topmod {
 
-using highgenus_detail::check_range;
-
 namespace {
 
 constexpr const char* kTool = "multi-face-handle";
@@ -39,11 +37,6 @@ std::vector<Vec3> check_selection(const Mesh& m, const std::vector<FaceId>& face
     normals.push_back(n);
   }
   return normals;
-}
-
-void check_params(const MultiFaceHandleParams& p) {
-  check_range(kTool, "scale", p.scale, 0, 5);
-  check_range(kTool, "extrude-distance", p.extrude_distance, -2, 2);
 }
 
 // Drops points within squared distance 1e-4 of a point kept before (grid of cells 0.01 wide,
@@ -396,16 +389,34 @@ double max_offset(const Mesh& m, const std::vector<FaceId>& faces, size_t i, dou
 
 std::vector<Vec3> multi_face_hull_points(const Mesh& m, const std::vector<FaceId>& faces,
                                          const MultiFaceHandleParams& p) {
-  check_params(p);
+  multi_face_handle_params().check(kTool, p);
   const std::vector<Vec3> normals = check_selection(m, faces);
   return hull_points(m, faces, normals, p).points;
 }
 
 MultiFaceHandleResult multi_face_handle(Mesh& m, const std::vector<FaceId>& faces, const MultiFaceHandleParams& p) {
-  check_params(p);
+  multi_face_handle_params().check(kTool, p);
   const std::vector<Vec3> normals = check_selection(m, faces);
   if (p.method == MultiFaceHandleMethod::ClosestEdge) return closest_edge_method(m, faces);
   return convex_hull_method(m, faces, normals, p);
+}
+
+const ParamSet<MultiFaceHandleParams>& multi_face_handle_params() {
+  using P = MultiFaceHandleParams;
+  static const auto set =
+      ParamSet<P>()
+          .add(&P::method,
+               choice("method", {},
+                      "convex-hull: bridge every face to a hull of their points; closest-edge: join nearest "
+                      "facing edges"),
+               {{"convex-hull", MultiFaceHandleMethod::ConvexHull},
+                {"closest-edge", MultiFaceHandleMethod::ClosestEdge}})
+          .add(&P::scale, number("scale", 0, 5, "convex-hull: scale of the hull points about their mean"))
+          .add(&P::extrude_distance,
+               number("extrude-distance", -2, 2, "convex-hull: how far each face's points move along its normal"))
+          .add(&P::use_max_offsets,
+               flag("use-max-offsets", "convex-hull: move each face as far as it can go without crossing the others"));
+  return set;
 }
 
 }  // namespace topmod

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "dlfl/mesh.h"
+#include "ops/params.h"
 
 namespace topmod {
 
@@ -28,8 +29,8 @@ enum class MultiFaceHandleMethod { ConvexHull, ClosestEdge };
 struct MultiFaceHandleParams {
   MultiFaceHandleMethod method = MultiFaceHandleMethod::ConvexHull;
   // convex-hull only:
-  double scale = 1.0;             // s, [0, 5]: the hull points are scaled about their mean by |s|
-  double extrude_distance = 0.5;  // d, [-2, 2]: each face's points move by d N(f) first
+  double scale = 1.0;             // s: the hull points are scaled about their mean by |s|
+  double extrude_distance = 0.5;  // d: each face's points move by d N(f) first
   bool use_max_offsets = false;   // instead of d, each face's largest offset (see max_offset)
 };
 
@@ -47,6 +48,10 @@ struct MultiFaceHandleResult {
 // selected face opposite a hull face (convex-hull), or no pair of edges to join (closest-edge).
 MultiFaceHandleResult multi_face_handle(Mesh& m, const std::vector<FaceId>& faces,
                                         const MultiFaceHandleParams& params = {});
+
+// The parameters of multi-face-handle, declared once (the defaults are the struct's); the
+// faces are the function's own argument.
+const ParamSet<MultiFaceHandleParams>& multi_face_handle_params();
 
 // The points whose hull the convex-hull method builds: each selected face's corner positions
 // moved by d_i N(f_i), duplicates within squared distance 1e-4 dropped, then scaled about

@@ -21,34 +21,31 @@ OperatorSpec spec(std::string name, std::string desc, std::vector<ParamSpec> par
   return operator_spec("High genus", std::move(name), std::move(desc), std::move(params), std::move(run));
 }
 
-// The two picked corners every corner-matched handle starts from.
-std::vector<ParamSpec> handle_corners() {
-  return {corner_param("c1", "f1", "a corner of the first face"),
-          corner_param("c2", "f2", "a corner of the second face")};
+// `specs` with `extra` (parameters no struct field holds) placed before the one named
+// `before`, where the operator lists them.
+std::vector<ParamSpec> inserted_before(std::vector<ParamSpec> specs, const std::string& before,
+                                       const std::vector<ParamSpec>& extra) {
+  auto at = std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& p) { return p.name == before; });
+  specs.insert(at, extra.begin(), extra.end());
+  return specs;
 }
 
-std::vector<ParamSpec> scherk_params() {
-  return {bool_param("scherk-collins", "Scherk-Collins holes across every band (needs an even ring size)", "false"),
-          double_param("sc-pinch", "Scherk-Collins: pinch of the hole handles", "1", -1, 10),
-          double_param("sc-pinch-center", "Scherk-Collins: pinch centre", "0.5", 0.1, 1),
-          double_param("sc-pinch-width", "Scherk-Collins: pinch width (exponent)", "1", 0.001, 10),
-          int_param("sc-segments", "Scherk-Collins: segments of each hole handle", "2", 1, 100),
-          int_param("sc-init-skip", "Scherk-Collins: first quad paired", "1", 0, 100),
-          int_param("sc-skip", "Scherk-Collins: quads skipped between holes", "0", 0, 100),
-          int_param("sc-hole-twist", "Scherk-Collins: twist added from band to band", "1", 0, 100),
-          int_param("sc-segment-skip", "Scherk-Collins: bands skipped between holed bands", "0", 0, 100)};
+// The two picked corners every corner-matched handle starts from.
+std::vector<ParamSpec> handle_corners() {
+  return {corner("c1", "f1", "a corner of the first face").with_label("First corner"),
+          corner("c2", "f2", "a corner of the second face").with_label("Second corner")};
 }
-ScherkCollinsParams scherk_values(const ParamValues& v) {
-  ScherkCollinsParams s;
-  s.pinch = v.get_double("sc-pinch");
-  s.pinch_center = v.get_double("sc-pinch-center");
-  s.pinch_width = v.get_double("sc-pinch-width");
-  s.hole_segments = int(v.get_int("sc-segments"));
-  s.init_skip = int(v.get_int("sc-init-skip"));
-  s.skip = int(v.get_int("sc-skip"));
-  s.hole_twist = int(v.get_int("sc-hole-twist"));
-  s.segment_skip = int(v.get_int("sc-segment-skip"));
-  return s;
+
+// A handle's faces: the picked corners' faces (or the picked faces) and the degree both
+// have once equalised.
+uint32_t handle_degree(const Mesh& m, FaceId a, FaceId b) { return std::max(m.degree(a), m.degree(b)); }
+uint32_t corner_handle_degree(const Mesh& m, const ParamValues& v) {
+  return handle_degree(m, v.get_corner("c1").face, v.get_corner("c2").face);
+}
+
+// operators.md 5.2: F += ns - 2 (2ns - 2 triangulated) for s segments between faces of degree n.
+double handle_faces(const Mesh& m, uint32_t n, int segments, bool triangulate = false) {
+  return double(m.num_faces()) + double(n) * segments * (triangulate ? 2.0 : 1.0) - 2;
 }
 
 OperatorResult handle_result(const Mesh& m, const HandleResult& h) {
@@ -68,6 +65,19 @@ OperatorResult genus_message(const Mesh& m, const std::string& what) {
   return r;
 }
 
+// A tool that takes the whole mesh and its options and is reported by the genus it leaves.
+template <class P, class R>
+OperatorSpec genus_tool(std::string name, std::string desc, const ParamSet<P>& options, R (*tool)(Mesh&, const P&),
+                        std::string what, ResultEstimate estimate) {
+  OperatorSpec s = spec(std::move(name), std::move(desc), options.specs(),
+                        [&options, tool, what](Mesh& m, const ParamValues& v, const OperatorContext&) {
+                          tool(m, options.read(v));
+                          return genus_message(m, what);
+                        });
+  s.estimate_faces = std::move(estimate);
+  return s;
+}
+
 std::vector<FaceId> punch_list(const Mesh& m, const ParamValues& v) {
   std::vector<FaceId> faces = v.get_faces("faces");
   if (v.given("same-degree-as")) {
@@ -78,210 +88,189 @@ std::vector<FaceId> punch_list(const Mesh& m, const ParamValues& v) {
   return faces;
 }
 
+// operators.md 5.6: a shell of 2F faces, then F + n - 2 per tunnel (cleanup's walls not counted).
+double rind_faces(const Mesh& m, const ParamValues& v, double amount) {
+  if (amount == 0) return double(m.num_faces());
+  double f = 2.0 * double(m.num_faces());
+  for (FaceId x : punch_list(m, v)) f += double(m.degree(x)) - 2;
+  return f;
+}
+
+OperatorResult rind_result(const Mesh& m, const RindResult& r, size_t punched) {
+  OperatorResult res;
+  if (!r.applied) {
+    res.message = "the value 0 leaves the mesh unchanged";
+    return res;
+  }
+  res.faces = r.tunnel_faces;
+  res.message = std::to_string(punched) + " tunnel(s), genus " + std::to_string(genus(m));
+  return res;
+}
+
+size_t non_loop_edges(const Mesh& m) {
+  size_t n = 0;
+  for (EdgeId e : m.edges())
+    if (!m.is_self_loop(e)) ++n;
+  return n;
+}
+
 }  // namespace
 
 void register_highgenus_operators(Registry& reg) {
   OperatorSpec torus =
       spec("create-torus", "A torus of S bridged cross-sections, with twists, triangulation or Scherk-Collins holes",
-           joined({int_param("segments", "cross-sections round the core circle", "8", 3, 100),
-                   double_param("radius", "radius of the core circle", "4", 0.01, 10),
-                   int_param("section-vertices", "vertices of each cross-section", "8", 3, 64),
-                   double_param("section-radius", "radius of the cross-section", "2", 0.1, 5),
-                   double_param("rotation", "rotation of the cross-section (degrees)", "0", 0, 360),
-                   int_param("twists", "full twists", "0", 0, 10),
-                   int_param("partial-twists", "partial twists in steps of 1/m turn (0..m-1)", "0", 0, 63),
-                   bool_param("triangulate", "split every quad into two triangles", "false")},
-                  scherk_params()),
-           [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-             CreateTorusParams p;
-             p.segments = int(v.get_int("segments"));
-             p.radius = v.get_double("radius");
-             p.section_vertices = int(v.get_int("section-vertices"));
-             p.section_radius = v.get_double("section-radius");
-             p.rotation_degrees = v.get_double("rotation");
-             p.twists = int(v.get_int("twists"));
-             p.partial_twists = int(v.get_int("partial-twists"));
-             p.triangulate = v.get_bool("triangulate");
-             p.scherk_collins = v.get_bool("scherk-collins");
-             p.scherk = scherk_values(v);
-             auto t = create_torus(p);
+           create_torus_params().specs(), [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+             auto t = create_torus(create_torus_params().read(v));
              m = std::move(t.mesh);
              return genus_message(m, "torus");
            });
   torus.creates_mesh = true;
+  // operators.md 5.1: Sm quads (2Sm triangles), and the Scherk-Collins holes of every band.
+  torus.estimate_faces = [](const Mesh&, const ParamValues& v) {
+    const CreateTorusParams p = create_torus_params().read(v);
+    const double sm = double(p.segments) * p.section_vertices;
+    if (!p.scherk_collins) return p.triangulate ? 2 * sm : sm;
+    return sm + scherk_collins_faces(p.segments, uint32_t(p.section_vertices), p.scherk);
+  };
   reg.add(std::move(torus));
 
-  const ParamSpec segments = int_param("segments", "bands of the handle", "10", 1, 100);
-  const ParamSpec pinch = double_param("pinch", "scale of the ring at the pinch centre", "1", -1, 10);
-  const ParamSpec weight1 = double_param("weight1", "tangent length at the first face", "25", -100, 100);
-  reg.add(
-      spec("add-handle", "A straight handle between two faces; the picked corners fix the correspondence",
-           joined(handle_corners(),
-                  {segments, pinch, double_param("pinch-center", "where along the handle the pinch is", "0.5", 0.1, 1),
-                   double_param("pinch-width", "exponent of the pinch profile", "1", 0.001, 10)}),
-           [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-             HandleParams p;
-             p.segments = int(v.get_int("segments"));
-             p.pinch = v.get_double("pinch");
-             p.pinch_center = v.get_double("pinch-center");
-             p.pinch_width = v.get_double("pinch-width");
-             return handle_result(m, add_handle(m, v.get_corner("c1").corner, v.get_corner("c2").corner, p));
-           }));
-  reg.add(spec("add-handle-closest", "A straight handle between two faces, matched at their closest corners",
-               {param("f1", ParamType::Face, "the first face", "", true),
-                param("f2", ParamType::Face, "the second face", "", true), segments},
-               [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-                 ClosestHandleParams p;
-                 p.segments = int(v.get_int("segments"));
-                 return handle_result(m, add_handle_closest(m, v.get_face("f1"), v.get_face("f2"), p));
-               }));
-  reg.add(spec(
-      "add-handle-hermite", "A curved handle along a Hermite curve, the faces' shapes interpolated",
-      joined(
-          joined(handle_corners(),
-                 {segments, weight1,
-                  double_param("weight2", "tangent length at the second face (when not symmetric)", "25", -100, 100),
-                  bool_param("symmetric", "use weight1 at both ends", "true"),
-                  int_param("extra-twists", "full turns of the correspondence", "0", 0, 100), pinch,
-                  double_param("pinch-center", "where along the handle the pinch is", "0.5", 0.001, 0.999),
-                  double_param("bubble", "exponent of the pinch profile", "1", 0.001, 10),
-                  bool_param("triangulate", "triangulate the bands", "false"),
-                  double_param("normal-twist", "turns the end directions toward or away from each other", "0", -1, 1),
-                  double_param("bend-angle", "faces pointing away from each other: angle the ends bend by (degrees)",
-                               "60", 0.001, 89.999),
-                  param("bend-direction", ParamType::Vec3,
-                        "faces pointing away from each other: direction to bend toward")}),
-          scherk_params()),
-      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        HermiteHandleParams p;
-        p.segments = int(v.get_int("segments"));
-        p.weight1 = v.get_double("weight1");
-        p.weight2 = v.get_double("weight2");
-        p.symmetric = v.get_bool("symmetric");
-        p.extra_twists = int(v.get_int("extra-twists"));
-        p.pinch = v.get_double("pinch");
-        p.pinch_center = v.get_double("pinch-center");
-        p.bubble = v.get_double("bubble");
-        p.triangulate = v.get_bool("triangulate");
-        p.normal_twist = v.get_double("normal-twist");
-        p.bend_angle = v.get_double("bend-angle");
-        if (v.given("bend-direction")) p.bend_direction = v.get_vec3("bend-direction");
-        p.scherk_collins = v.get_bool("scherk-collins");
-        p.scherk = scherk_values(v);
-        return handle_result(m, add_handle_hermite(m, v.get_corner("c1").corner, v.get_corner("c2").corner, p));
-      }));
-  reg.add(
-      spec("add-handle-bezier", "A curved handle where every vertex pair follows its own cubic curve (equal degrees)",
-           joined(handle_corners(),
-                  {segments, weight1, double_param("weight2", "tangent length at the second face", "25", -100, 100)}),
-           [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-             BezierHandleParams p;
-             p.segments = int(v.get_int("segments"));
-             p.weight1 = v.get_double("weight1");
-             p.weight2 = v.get_double("weight2");
-             return handle_result(m, add_handle_bezier(m, v.get_corner("c1").corner, v.get_corner("c2").corner, p));
-           }));
-
-  // The two rinds differ in their amount parameter (and which operator it feeds).
-  auto rind_spec = [&](std::string name, std::string desc, ParamSpec amount, bool scaling) {
-    reg.add(spec(std::move(name), std::move(desc),
-                 {amount, param("faces", ParamType::Faces, "faces to punch through the rind"),
-                  param("same-degree-as", ParamType::Face, "also punch every face of this face's degree"),
-                  bool_param("cleanup", "remove the walls between tunnels through adjacent faces", "true")},
-                 [scaling](Mesh& m, const ParamValues& v, const OperatorContext&) {
-                   const std::vector<FaceId> faces = punch_list(m, v);
-                   RindResult r;
-                   if (scaling) {
-                     RindScalingParams p;
-                     p.scale = v.get_double("scale");
-                     p.cleanup = v.get_bool("cleanup");
-                     r = rind_scaling(m, faces, p);
-                   } else {
-                     RindThicknessParams p;
-                     p.thickness = v.get_double("thickness");
-                     p.cleanup = v.get_bool("cleanup");
-                     r = rind_thickness(m, faces, p);
-                   }
-                   OperatorResult res;
-                   if (!r.applied) {
-                     res.message = "the value 0 leaves the mesh unchanged";
-                     return res;
-                   }
-                   res.faces = r.tunnel_faces;
-                   res.message = std::to_string(faces.size()) + " tunnel(s), genus " + std::to_string(genus(m));
-                   return res;
-                 }));
+  OperatorSpec linear = spec(
+      "add-handle", "A straight handle between two faces; the picked corners fix the correspondence",
+      joined(handle_corners(), handle_params().specs()), [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        return handle_result(
+            m, add_handle(m, v.get_corner("c1").corner, v.get_corner("c2").corner, handle_params().read(v)));
+      });
+  linear.estimate_faces = [](const Mesh& m, const ParamValues& v) {
+    return handle_faces(m, corner_handle_degree(m, v), handle_params().read(v).segments);
   };
-  rind_spec("rind-scaling", "An inner (or outer) scaled copy as a rind, punched through at the given faces",
-            double_param("scale", "scale of the copy (< 0: the original grows by -1/s); 0 does nothing", "0.9", -1, 1),
-            true);
-  rind_spec("rind-thickness",
-            "A rind of uniform thickness along the vertex normals, punched through at the given faces",
-            double_param("thickness", "thickness (> 0 inside, < 0 outside); 0 does nothing", "0.5", -1, 1), false);
+  reg.add(std::move(linear));
 
-  const ParamSpec split_valence2 =
-      bool_param("split-valence2", "split valence-2 vertices of the face-copy mesh", "true");
-  reg.add(spec("wireframe", "Every edge a beam, every face an opening",
-               {double_param("thickness", "beam width and depth", "0.25", 0, 1), split_valence2},
-               [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-                 wireframe(m, {v.get_double("thickness"), v.get_bool("split-valence2")});
-                 return genus_message(m, "wireframe");
-               }));
-  reg.add(spec("wireframe2", "Wireframe with beam depth and width set apart",
-               {double_param("thickness", "beam depth", "0.25", 0, 1),
-                double_param("width", "beam width", "0.25", 0, 1), split_valence2},
-               [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-                 wireframe2(m, {v.get_double("thickness"), v.get_double("width"), v.get_bool("split-valence2")});
-                 return genus_message(m, "wireframe2");
-               }));
-  reg.add(spec(
-      "columns", "Round struts along the edges joined at the vertices",
-      {double_param("thickness", "strut radius", "0.25", 0, 1), int_param("segments", "sides of a strut", "4", 3, 100)},
-      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        columns(m, {v.get_double("thickness"), int(v.get_int("segments"))});
-        return genus_message(m, "columns");
-      }));
-  reg.add(spec("sierpinski", "Sierpinski construction: every vertex a corner pyramid touching its neighbours",
-               {int_param("levels", "levels to apply", "1", 1, 6)},
-               [](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
-                 SierpinskiParams p;
-                 for (long i = 0; i < v.get_int("levels"); ++i) {
-                   ctx.report(double(i) / double(v.get_int("levels")));
-                   sierpinski(m, p);
-                 }
-                 return genus_message(m, "sierpinski");
-               }));
-  reg.add(spec(
-      "menger-sponge", "Menger-like sponge: a tunnel through every face into an inner shell",
-      {double_param("thickness", "inset and depth", "0.67", 0.01, 1),
-       double_param("collapse-threshold", "inner edges shorter than this times the thickness collapse", "0", 0, 10),
-       bool_param("fractional", "thickness as a fraction of the edge lengths (needed to iterate)", "false")},
-      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        menger_sponge(m, {v.get_double("thickness"), v.get_double("collapse-threshold"), v.get_bool("fractional")});
-        return genus_message(m, "menger sponge");
-      }));
+  OperatorSpec closest =
+      spec("add-handle-closest", "A straight handle between two faces, matched at their closest corners",
+           joined({face("f1", "the first face").with_label("First face"),
+                   face("f2", "the second face").with_label("Second face")},
+                  closest_handle_params().specs()),
+           [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+             return handle_result(
+                 m, add_handle_closest(m, v.get_face("f1"), v.get_face("f2"), closest_handle_params().read(v)));
+           });
+  closest.estimate_faces = [](const Mesh& m, const ParamValues& v) {
+    return handle_faces(m, handle_degree(m, v.get_face("f1"), v.get_face("f2")),
+                        closest_handle_params().read(v).segments);
+  };
+  reg.add(std::move(closest));
 
-  ParamSpec method = param("method", ParamType::Choice,
-                           "convex-hull: bridge every face to a hull of their points; closest-edge: join nearest "
-                           "facing edges",
-                           "convex-hull");
-  method.choices = {"convex-hull", "closest-edge"};
+  // bend-direction has no default (the curve finds one), so no field holds it as a parameter.
+  const ParamSpec bend_direction =
+      vec3("bend-direction", -1e300, 1e300, "faces pointing away from each other: direction to bend toward");
+  OperatorSpec hermite = spec(
+      "add-handle-hermite", "A curved handle along a Hermite curve, the faces' shapes interpolated",
+      joined(handle_corners(), inserted_before(hermite_handle_params().specs(), "scherk-collins", {bend_direction})),
+      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        HermiteHandleParams p = hermite_handle_params().read(v);
+        if (v.given("bend-direction")) p.bend_direction = v.get_vec3("bend-direction");
+        return handle_result(m, add_handle_hermite(m, v.get_corner("c1").corner, v.get_corner("c2").corner, p));
+      });
+  hermite.estimate_faces = [](const Mesh& m, const ParamValues& v) {
+    const HermiteHandleParams p = hermite_handle_params().read(v);
+    const uint32_t n = corner_handle_degree(m, v);
+    const double f = handle_faces(m, n, p.segments, p.triangulate);
+    return p.scherk_collins ? f + scherk_collins_faces(p.segments, n, p.scherk) : f;
+  };
+  reg.add(std::move(hermite));
+
+  OperatorSpec bezier =
+      spec("add-handle-bezier", "A curved handle where every vertex pair follows its own cubic curve (equal degrees)",
+           joined(handle_corners(), bezier_handle_params().specs()),
+           [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+             return handle_result(m, add_handle_bezier(m, v.get_corner("c1").corner, v.get_corner("c2").corner,
+                                                       bezier_handle_params().read(v)));
+           });
+  bezier.estimate_faces = [](const Mesh& m, const ParamValues& v) {
+    return handle_faces(m, corner_handle_degree(m, v), bezier_handle_params().read(v).segments);
+  };
+  reg.add(std::move(bezier));
+
+  // The two rinds differ in their options (the amount first, cleanup last); the faces to
+  // punch go between.
+  auto add_rind = [&]<class P>(std::string name, std::string desc, const ParamSet<P>& options,
+                               RindResult (*rind)(Mesh&, const std::vector<FaceId>&, const P&), double P::*amount) {
+    const std::vector<ParamSpec> punch = {
+        faces("faces", "faces to punch through the rind").optional(),
+        face("same-degree-as", "also punch every face of this face's degree").optional()};
+    OperatorSpec s = spec(std::move(name), std::move(desc), inserted_before(options.specs(), "cleanup", punch),
+                          [&options, rind](Mesh& m, const ParamValues& v, const OperatorContext&) {
+                            const std::vector<FaceId> faces = punch_list(m, v);
+                            const RindResult r = rind(m, faces, options.read(v));
+                            return rind_result(m, r, faces.size());
+                          });
+    s.estimate_faces = [&options, amount](const Mesh& m, const ParamValues& v) {
+      return rind_faces(m, v, options.read(v).*amount);
+    };
+    reg.add(std::move(s));
+  };
+  add_rind("rind-scaling", "An inner (or outer) scaled copy as a rind, punched through at the given faces",
+           rind_scaling_params(), &rind_scaling, &RindScalingParams::scale);
+  add_rind("rind-thickness", "A rind of uniform thickness along the vertex normals, punched through at the given faces",
+           rind_thickness_params(), &rind_thickness, &RindThicknessParams::thickness);
+
+  // operators.md 5.7, 5.8: 4E beam quads and two faces per old vertex.
+  auto wireframe_faces = [](const Mesh& m, const ParamValues&) {
+    return 4.0 * double(m.num_edges()) + 2.0 * double(m.num_vertices());
+  };
+  reg.add(genus_tool("wireframe", "Every edge a beam, every face an opening", wireframe_params(), &wireframe,
+                     "wireframe", wireframe_faces));
+  reg.add(genus_tool("wireframe2", "Wireframe with beam depth and width set apart", wireframe2_params(), &wireframe2,
+                     "wireframe2", wireframe_faces));
+  // operators.md 5.9 gives 8E + 2V for m = 4: mE bridge quads, 2V caps, and a strip between
+  // each pair of neighbouring rings at a node (2E pairs), joining half-rings of floor(m/2)
+  // and ceil(m/2) sides: m/2 quads for an even m, else m - 1 faces.
+  reg.add(genus_tool("columns", "Round struts along the edges joined at the vertices", columns_params(), &columns,
+                     "columns", [](const Mesh& m, const ParamValues& v) {
+                       const int s = columns_params().read(v).segments;
+                       const double strip = s % 2 ? s - 1 : s / 2;
+                       return (s + 2 * strip) * double(m.num_edges()) + 2.0 * double(m.num_vertices());
+                     }));
+
+  OperatorSpec sierp =
+      spec("sierpinski", "Sierpinski construction: every vertex a corner pyramid touching its neighbours",
+           sierpinski_params().specs(), [](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
+             // One level at a time, so that progress can be told between them.
+             const int levels = sierpinski_params().read(v).levels;
+             for (int i = 0; i < levels; ++i) {
+               ctx.report(double(i) / double(levels));
+               sierpinski(m, SierpinskiParams{});
+             }
+             return genus_message(m, "sierpinski");
+           });
+  // operators.md 5.10 level by level, E_s the edges that are not self-loops: V' = V + E_s,
+  // E' = E + 4E_s (4E_s of them not loops) and genus E_s - V + 1 give F' = V + E + E_s
+  // (V + 2E on a mesh without self-loops).
+  sierp.estimate_faces = [](const Mesh& m, const ParamValues& v) {
+    double nv = double(m.num_vertices()), ne = double(m.num_edges()), ns = double(non_loop_edges(m));
+    double nf = double(m.num_faces());
+    for (int i = 0; i < sierpinski_params().read(v).levels; ++i) {
+      nf = nv + ne + ns;
+      nv += ns;
+      ne += 4 * ns;
+      ns *= 4;
+    }
+    return nf;
+  };
+  reg.add(std::move(sierp));
+
+  // operators.md 5.12 without collapses: F' = V + 7E (each collapse can only lower it).
+  reg.add(genus_tool("menger-sponge", "Menger-like sponge: a tunnel through every face into an inner shell",
+                     menger_params(), &menger_sponge, "menger sponge", [](const Mesh& m, const ParamValues&) {
+                       return double(m.num_vertices()) + 7.0 * double(m.num_edges());
+                     }));
+
   reg.add(spec(
       "multi-face-handle",
       "One junction joining three or more faces: a convex hull bridged to each, or quads between their closest edges",
-      {param("faces", ParamType::Faces, "the faces to join (at least 3)", "", true), method,
-       double_param("scale", "convex-hull: scale of the hull points about their mean", "1", 0, 5),
-       double_param("extrude-distance", "convex-hull: how far each face's points move along its normal", "0.5", -2, 2),
-       bool_param("use-max-offsets", "convex-hull: move each face as far as it can go without crossing the others",
-                  "false")},
+      joined({faces("faces", "the faces to join (at least 3)")}, multi_face_handle_params().specs()),
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        MultiFaceHandleParams p;
-        p.method = v.get_string("method") == "closest-edge" ? MultiFaceHandleMethod::ClosestEdge
-                                                            : MultiFaceHandleMethod::ConvexHull;
-        p.scale = v.get_double("scale");
-        p.extrude_distance = v.get_double("extrude-distance");
-        p.use_max_offsets = v.get_bool("use-max-offsets");
-        const MultiFaceHandleResult r = multi_face_handle(m, v.get_faces("faces"), p);
+        const MultiFaceHandleResult r = multi_face_handle(m, v.get_faces("faces"), multi_face_handle_params().read(v));
         OperatorResult res = genus_message(m, "multi-face handle");
         res.message += ", " + std::to_string(r.connections) + " connection(s)";
         if (!r.unpaired.empty())

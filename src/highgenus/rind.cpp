@@ -11,7 +11,6 @@
 
 namespace topmod {
 
-using highgenus_detail::check_range;
 using highgenus_detail::CornerMeshWriter;
 
 ShellResult make_shell(const Mesh& m) {
@@ -138,11 +137,30 @@ RindResult make_rind(Mesh& m, const std::vector<FaceId>& punch, bool cleanup, Mo
   return r;
 }
 
+ParamSpec cleanup() { return flag("cleanup", "remove the walls between tunnels through adjacent faces"); }
+
 }  // namespace
+
+const ParamSet<RindScalingParams>& rind_scaling_params() {
+  static const auto set =
+      ParamSet<RindScalingParams>()
+          .add(&RindScalingParams::scale,
+               number("scale", -1, 1, "scale of the copy (< 0: the original grows by -1/s); 0 does nothing"))
+          .add(&RindScalingParams::cleanup, cleanup());
+  return set;
+}
+
+const ParamSet<RindThicknessParams>& rind_thickness_params() {
+  static const auto set = ParamSet<RindThicknessParams>()
+                              .add(&RindThicknessParams::thickness,
+                                   number("thickness", -1, 1, "thickness (> 0 inside, < 0 outside); 0 does nothing"))
+                              .add(&RindThicknessParams::cleanup, cleanup());
+  return set;
+}
 
 RindResult rind_scaling(Mesh& m, const std::vector<FaceId>& punch, const RindScalingParams& p) {
   const char* tool = "rind-scaling";
-  check_range(tool, "scale", p.scale, -1, 1);
+  rind_scaling_params().check(tool, p);
   check_punch_list(tool, m, punch);
   if (p.scale == 0) return {};
   return make_rind(m, punch, p.cleanup, [&](const Mesh& old, ShellResult& sh) {
@@ -163,7 +181,7 @@ RindResult rind_scaling(Mesh& m, const std::vector<FaceId>& punch, const RindSca
 
 RindResult rind_thickness(Mesh& m, const std::vector<FaceId>& punch, const RindThicknessParams& p) {
   const char* tool = "rind-thickness";
-  check_range(tool, "thickness", p.thickness, -1, 1);
+  rind_thickness_params().check(tool, p);
   check_punch_list(tool, m, punch);
   if (p.thickness == 0) return {};
   return make_rind(m, punch, p.cleanup, [&](const Mesh& old, ShellResult& sh) {

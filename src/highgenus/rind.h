@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "dlfl/mesh.h"
+#include "ops/params.h"
 
 namespace topmod {
 
@@ -43,11 +44,11 @@ struct TunnelResult {
 TunnelResult punch_tunnel(Mesh& m, FaceId orig, FaceId copy, bool cleanup);
 
 struct RindScalingParams {
-  double scale = 0.9;  // [-1, 1]; 0: nothing happens. > 0: the copy shrinks; < 0: the original grows by -1/s
+  double scale = 0.9;  // 0: nothing happens. > 0: the copy shrinks; < 0: the original grows by -1/s
   bool cleanup = true;
 };
 struct RindThicknessParams {
-  double thickness = 0.5;  // [-1, 1]; 0: nothing happens. > 0: the shell forms inside; < 0: outside
+  double thickness = 0.5;  // 0: nothing happens. > 0: the shell forms inside; < 0: outside
   bool cleanup = true;
 };
 struct RindResult {
@@ -61,6 +62,11 @@ struct RindResult {
 // exist or is listed twice, or a mesh with an isolated vertex.
 RindResult rind_scaling(Mesh& m, const std::vector<FaceId>& punch, const RindScalingParams& params = {});
 RindResult rind_thickness(Mesh& m, const std::vector<FaceId>& punch, const RindThicknessParams& params = {});
+
+// The parameters of each rind, declared once (the defaults are the structs'). The faces to
+// punch are not among them: they are the functions' own argument.
+const ParamSet<RindScalingParams>& rind_scaling_params();
+const ParamSet<RindThicknessParams>& rind_thickness_params();
 
 // The offset of 5.6 for vertex v: t' = mean over its corners of t / (N(v) . n_i), so that
 // flat neighbourhoods move by exactly t from their planes.

@@ -55,8 +55,14 @@ size_t sierpinski_level(Mesh& m) {
 
 }  // namespace
 
+const ParamSet<SierpinskiParams>& sierpinski_params() {
+  static const auto set =
+      ParamSet<SierpinskiParams>().add(&SierpinskiParams::levels, integer("levels", 1, 6, "levels to apply"));
+  return set;
+}
+
 SierpinskiResult sierpinski(Mesh& m, const SierpinskiParams& p) {
-  highgenus_detail::check_range("sierpinski", "levels", p.levels, 1, 6);
+  sierpinski_params().check("sierpinski", p);
   if (m.empty()) throw InvalidInput("sierpinski: the mesh is empty");
   for (FaceId f : m.faces())
     if (m.is_point_sphere(f))

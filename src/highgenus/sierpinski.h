@@ -15,16 +15,20 @@
 // In general each level gives genus E_s - V + 1 of the mesh it is applied to, E_s its
 // edges that are not self-loops (each vertex becomes a piece, each such edge a contact).
 #include "dlfl/mesh.h"
+#include "ops/params.h"
 
 namespace topmod {
 
 struct SierpinskiParams {
-  int levels = 1;  // 1..6
+  int levels = 1;
 };
 struct SierpinskiResult {
   size_t edge_points = 0;  // over all levels
 };
 // Refuses (InvalidInput, mesh unchanged) an empty mesh, isolated vertices or levels out of range.
 SierpinskiResult sierpinski(Mesh& m, const SierpinskiParams& params = {});
+
+// The parameters of sierpinski, declared once (the default is the struct's).
+const ParamSet<SierpinskiParams>& sierpinski_params();
 
 }  // namespace topmod

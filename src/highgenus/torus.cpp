@@ -9,23 +9,32 @@
 
 namespace topmod {
 
-using highgenus_detail::check_range;
+const ParamSet<CreateTorusParams>& create_torus_params() {
+  using P = CreateTorusParams;
+  static const auto set = highgenus_detail::with_scherk_collins(
+      ParamSet<P>()
+          .add(&P::segments, integer("segments", 3, 100, "cross-sections round the core circle"))
+          .add(&P::radius, number("radius", 0.01, 10, "radius of the core circle"))
+          .add(&P::section_vertices, integer("section-vertices", 3, 64, "vertices of each cross-section"))
+          .add(&P::section_radius, number("section-radius", 0.1, 5, "radius of the cross-section"))
+          .add(&P::rotation_degrees,
+               number("rotation", 0, 360, "rotation of the cross-section (degrees)").with_label("Rotation (degrees)"))
+          .add(&P::twists, integer("twists", 0, 10, "full twists"))
+          .add(&P::partial_twists, integer("partial-twists", 0, 63, "partial twists in steps of 1/m turn (0..m-1)"))
+          .add(&P::triangulate, flag("triangulate", "split every quad into two triangles")));
+  return set;
+}
 
 CreateTorusResult create_torus(const CreateTorusParams& p) {
   const char* tool = "create-torus";
-  check_range(tool, "segments", p.segments, 3, 100);
-  check_range(tool, "radius", p.radius, 0.01, 10);
-  check_range(tool, "section-vertices", p.section_vertices, 3, 64);
-  check_range(tool, "section-radius", p.section_radius, 0.1, 5);
-  check_range(tool, "rotation", p.rotation_degrees, 0, 360);
-  check_range(tool, "twists", p.twists, 0, 10);
-  check_range(tool, "partial-twists", p.partial_twists, 0, p.section_vertices - 1);
+  create_torus_params().check(tool, p);
+  // 0..63 is the declared range; a torus of m sections takes 0..m-1.
+  check_param_range(tool, "partial-twists", p.partial_twists, 0, p.section_vertices - 1, ParamType::Int);
   if (p.scherk_collins) {
     if (p.triangulate) throw InvalidInput("create-torus: triangulate and scherk-collins exclude each other");
     if (p.section_vertices % 2 != 0)
       throw InvalidInput("create-torus: scherk-collins needs an even number of section vertices (got " +
                          std::to_string(p.section_vertices) + ")");
-    check_scherk_collins_params(tool, p.scherk);
   }
   const int S = p.segments, m = p.section_vertices, k = p.partial_twists;
   const double rho = p.rotation_degrees * M_PI / 180.0;

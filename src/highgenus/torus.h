@@ -14,16 +14,16 @@
 namespace topmod {
 
 struct CreateTorusParams {
-  int segments = 8;               // S, 3..100
-  double radius = 4.0;            // R of the core circle, [0.01, 10]
-  int section_vertices = 8;       // m, 3..64
-  double section_radius = 2.0;    // r, [0.1, 5]
-  double rotation_degrees = 0.0;  // rho, [0, 360] (the original halves it; we do not)
-  int twists = 0;                 // T, 0..10
-  int partial_twists = 0;         // k, 0..m-1
+  int segments = 8;               // S
+  double radius = 4.0;            // R of the core circle
+  int section_vertices = 8;       // m
+  double section_radius = 2.0;    // r
+  double rotation_degrees = 0.0;  // rho (the original halves it; we do not)
+  int twists = 0;                 // T
+  int partial_twists = 0;         // k, also at most m - 1
   bool triangulate = false;       // exclusive with scherk_collins
   bool scherk_collins = false;    // needs an even m
-  ScherkCollinsParams scherk;
+  ScherkCollinsBandParams scherk{};
 };
 
 struct CreateTorusResult {
@@ -34,5 +34,8 @@ struct CreateTorusResult {
 
 // Throws InvalidInput naming the parameter and its range.
 CreateTorusResult create_torus(const CreateTorusParams& params = {});
+
+// The parameters of create-torus, declared once (the defaults are the struct's).
+const ParamSet<CreateTorusParams>& create_torus_params();
 
 }  // namespace topmod

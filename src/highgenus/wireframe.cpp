@@ -11,7 +11,6 @@
 
 namespace topmod {
 
-using highgenus_detail::check_range;
 using highgenus_detail::CornerMeshWriter;
 
 namespace {
@@ -216,8 +215,39 @@ WireframeResult wireframe_impl(Mesh& m, double width, double depth) {
 
 }  // namespace
 
+namespace {
+
+ParamSpec split_valence2() {
+  return flag("split-valence2", "split valence-2 vertices of the face-copy mesh")
+      .with_label("Split valence-2 vertices");
+}
+
+}  // namespace
+
+const ParamSet<WireframeParams>& wireframe_params() {
+  static const auto set = ParamSet<WireframeParams>()
+                              .add(&WireframeParams::thickness, number("thickness", 0, 1, "beam width and depth"))
+                              .add(&WireframeParams::split_valence2, split_valence2());
+  return set;
+}
+
+const ParamSet<Wireframe2Params>& wireframe2_params() {
+  static const auto set = ParamSet<Wireframe2Params>()
+                              .add(&Wireframe2Params::thickness, number("thickness", 0, 1, "beam depth"))
+                              .add(&Wireframe2Params::width, number("width", 0, 1, "beam width"))
+                              .add(&Wireframe2Params::split_valence2, split_valence2());
+  return set;
+}
+
+const ParamSet<ColumnsParams>& columns_params() {
+  static const auto set = ParamSet<ColumnsParams>()
+                              .add(&ColumnsParams::thickness, number("thickness", 0, 1, "strut radius"))
+                              .add(&ColumnsParams::segments, integer("segments", 3, 100, "sides of a strut"));
+  return set;
+}
+
 WireframeResult wireframe(Mesh& m, const WireframeParams& p) {
-  check_range("wireframe", "thickness", p.thickness, 0, 1);
+  wireframe_params().check("wireframe", p);
   check_closed_polygons("wireframe", m);
   // The face-copy mesh built here has no valence-2 vertex (every point has valence 4), so
   // the split step of 5.7 has nothing to do; the flag is kept for the interface.
@@ -225,8 +255,7 @@ WireframeResult wireframe(Mesh& m, const WireframeParams& p) {
 }
 
 WireframeResult wireframe2(Mesh& m, const Wireframe2Params& p) {
-  check_range("wireframe2", "thickness", p.thickness, 0, 1);
-  check_range("wireframe2", "width", p.width, 0, 1);
+  wireframe2_params().check("wireframe2", p);
   check_closed_polygons("wireframe2", m);
   return wireframe_impl(m, p.width, p.thickness);
 }
@@ -268,9 +297,10 @@ void strip(PolygonMeshInput& out, const std::vector<uint32_t>& A, const std::vec
 //      bottom   R1(h) -- R2(h) -- ..            h = m/2 (rounded down)
 ColumnsResult columns(Mesh& m, const ColumnsParams& p) {
   const char* tool = "columns";
-  check_range(tool, "thickness", p.thickness, 0, 1);
-  check_range(tool, "segments", p.segments, 3, 100);
-  if (p.thickness <= 0) throw InvalidInput("columns: thickness must be greater than 0 (range (0, 1])");
+  columns_params().check(tool, p);
+  if (p.thickness <= 0)
+    throw InvalidInput(InvalidInput::Problem::Value, tool, "thickness", number_text(p.thickness),
+                       "expected a number in (0, 1]: struts of radius 0 vanish");
   if (m.empty()) throw InvalidInput("columns: the mesh is empty");
   for (FaceId f : m.faces())
     if (m.is_point_sphere(f))

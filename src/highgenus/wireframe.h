@@ -13,16 +13,17 @@
 #include <vector>
 
 #include "dlfl/mesh.h"
+#include "ops/params.h"
 
 namespace topmod {
 
 struct WireframeParams {
-  double thickness = 0.25;  // [0, 1]: beam width (the face-copy inset) and depth
+  double thickness = 0.25;  // beam width (the face-copy inset) and depth
   bool split_valence2 = true;
 };
 struct Wireframe2Params {
-  double thickness = 0.25;  // [0, 1]: beam depth
-  double width = 0.25;      // [0, 1]: beam width
+  double thickness = 0.25;  // beam depth
+  double width = 0.25;      // beam width
   bool split_valence2 = true;
 };
 struct WireframeResult {
@@ -45,8 +46,8 @@ struct FaceCopyResult {
 FaceCopyResult modified_corner_cutting_tagged(const Mesh& m, double width);
 
 struct ColumnsParams {
-  double thickness = 0.25;  // r, the strut radius, [0, 1] (0 refused: the struts would vanish)
-  int segments = 4;         // m, the sides of a strut's cross-section, 3..100
+  double thickness = 0.25;  // r, the strut radius (0 refused: the struts would vanish)
+  int segments = 4;         // m, the sides of a strut's cross-section
 };
 struct ColumnsResult {
   size_t struts = 0, nodes = 0;
@@ -55,5 +56,10 @@ struct ColumnsResult {
 // the nodes. V' = 2mE; E' - F' = (2m + 2)E - 2V; genus E - V + 1 per component.
 // With m = 4: V' = 8E, E' = 18E, F' = 8E + 2V. Refuses self-loops and edges of zero length.
 ColumnsResult columns(Mesh& m, const ColumnsParams& params = {});
+
+// The parameters of each tool, declared once (the defaults are the structs').
+const ParamSet<WireframeParams>& wireframe_params();
+const ParamSet<Wireframe2Params>& wireframe2_params();
+const ParamSet<ColumnsParams>& columns_params();
 
 }  // namespace topmod

@@ -14,5 +14,6 @@ topmod_test(highgenus_tests
     menger_test.cpp
     multi_face_handle_test.cpp
     register_test.cpp
+    params_test.cpp
   LIBS ${HG_LIBS})
 target_compile_definitions(highgenus_tests PRIVATE TOPMOD_ORIGINAL_ASSETS="${PROJECT_SOURCE_DIR}/assets/topmod")
