@@ -4,6 +4,7 @@
 
 #include "io/mesh_io.h"
 #include "texture/image.h"
+#include "texture/tile_texture.h"
 
 namespace topmod {
 
@@ -16,9 +17,7 @@ const OperatorSpec& synthesize_spec() {
   static const OperatorSpec spec = [] {
     OperatorSpec s;
     s.name = "synthesize-tiles";
-    s.params = {int_param("n", "tiling number: even, 2..8", "2", 2, 8),
-                int_param("seed", "where the edge patches come from", "1", 0, 4294967295.0),
-                int_param("tile", "texels per tile side (0: automatic)", "0", 0, 512)};
+    s.params = synthesize_tiles_params().specs();
     return s;
   }();
   return spec;
@@ -28,10 +27,10 @@ const OperatorSpec& synthesize_spec() {
 
 void OutputTexturing::note(const OperatorSpec& spec, const std::map<std::string, std::string>& raw, const Mesh& mesh) {
   if (spec.name == "tile-texture") {
-    const ParamValues v = parse_params(spec, mesh, raw);
+    const TileTextureParams t = tile_texture_params().read(parse_params(spec, mesh, raw));
     SynthesizeTilesParams p;
-    p.n = int(v.get_int("n"));
-    p.seed = uint64_t(v.get_int("seed"));
+    p.n = t.n;
+    p.seed = t.seed;
     tiles_ = p;
     unit_square_ = false;
   } else if (spec.name == "random-texture-coordinates") {
@@ -57,11 +56,7 @@ std::string OutputTexturing::image_for(const std::string& output, const std::str
 void synthesize_tiles_file(const std::string& argument, const std::string& output) {
   auto [input, raw] = split_op_argument(argument);
   if (input.empty()) throw InvalidInput("--synthesize-tiles names no input image");
-  const ParamValues v = parse_params(synthesize_spec(), Mesh(), raw);
-  SynthesizeTilesParams p;
-  p.n = int(v.get_int("n"));
-  p.seed = uint64_t(v.get_int("seed"));
-  p.tile_size = int(v.get_int("tile"));
+  const SynthesizeTilesParams p = synthesize_tiles_params().read(parse_params(synthesize_spec(), Mesh(), raw));
   const std::string ext = lower_extension(output);
   if (ext != ".png" && ext != ".jpg" && ext != ".jpeg")
     throw IoError(output + ": the atlas is an image: write it as .png or .jpg");

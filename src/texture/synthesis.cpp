@@ -8,6 +8,7 @@
 
 #include "dlfl/errors.h"
 #include "texture/random.h"
+#include "texture/tile_texture.h"
 
 namespace topmod {
 
@@ -66,14 +67,23 @@ int tile_size_for(const SynthesizeTilesParams& params) {
   return std::clamp(4096 / std::max(nn, 1), 16, 128);
 }
 
+const ParamSet<SynthesizeTilesParams>& synthesize_tiles_params() {
+  using P = SynthesizeTilesParams;
+  static const auto set = ParamSet<P>()
+                              .add(&P::n, tiling_number_param())
+                              .add(&P::seed, seed_param("where the edge patches come from"))
+                              .add(&P::tile_size, integer("tile", 0, 512, "texels per tile side (0: automatic)"));
+  return set;
+}
+
 RgbaImage synthesize_tiles(const RgbaImage& source, const SynthesizeTilesParams& params) {
   const int n = params.n;
-  if (n < 2 || n > 8 || n % 2 != 0)
-    throw InvalidInput("synthesize-tiles: n = " + std::to_string(n) +
-                       " is invalid: the tiling number must be even, from 2 to 8 (2, 4, 6 or 8)");
-  if (params.tile_size != 0 && (params.tile_size < 8 || params.tile_size > 512))
-    throw InvalidInput("synthesize-tiles: tile size " + std::to_string(params.tile_size) +
-                       " is invalid: expected 8..512 texels (or 0 for automatic)");
+  synthesize_tiles_params().check("synthesize-tiles", params);
+  require_even_tiling_number("synthesize-tiles", n);
+  // 0 is automatic; a tile of fewer than 8 texels has no room for its blends.
+  if (params.tile_size != 0 && params.tile_size < 8)
+    throw InvalidInput(InvalidInput::Problem::Value, "synthesize-tiles", "tile", std::to_string(params.tile_size),
+                       "expected 8..512 texels (or 0 for automatic)");
   if (source.empty() || source.rgba.size() != size_t(source.width) * size_t(source.height) * 4)
     throw InvalidInput("synthesize-tiles: the source image is empty");
   const int T = tile_size_for(params);

@@ -30,15 +30,20 @@
 // sampling each tile within its own texels reproduces the border values exactly.
 #include <cstdint>
 
+#include "ops/params.h"
 #include "texture/image.h"
 
 namespace topmod {
 
 struct SynthesizeTilesParams {
-  int n = 2;          // tiling number, as for tile-texture: even, 2..8
+  int n = 2;          // tiling number, as for tile-texture
   uint64_t seed = 1;  // where the edge patches come from in the source
-  int tile_size = 0;  // texels per tile side, 8..512; 0: 4096 / n^2 clamped to 16..128
+  int tile_size = 0;  // texels per tile side, 8 or more; 0: 4096 / n^2 clamped to 16..128
 };
+
+// The parameters of --synthesize-tiles (n, seed, tile), declared once (the defaults are the
+// struct's): its parsing and synthesize_tiles' range checks come from them.
+const ParamSet<SynthesizeTilesParams>& synthesize_tiles_params();
 
 // Blend widths, as fractions of a tile side.
 inline constexpr double kTileDiagonalBlend = 0.08;  // across a tile's diagonals (also the flat corner radius)

@@ -6,47 +6,30 @@
 
 namespace topmod {
 
-namespace {
-
-ParamSpec seed_param() {
-  return int_param("seed", "seed of the random choices (the same seed, the same result)", "1", 0, 4294967295.0);
-}
-
-}  // namespace
-
 void register_texture_operators(Registry& reg) {
-  {
-    OperatorSpec s;
-    s.name = "tile-texture";
-    s.category = "Texture";
-    s.description = "seamless texture coordinates into an n^2 x n^2 tile atlas (quad meshes)";
-    s.params = {int_param("n", "tiling number: even, 2..8", "2", 2, 8), seed_param()};
-    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-      TileTextureParams p;
-      p.n = int(v.get_int("n"));
-      p.seed = uint64_t(v.get_int("seed"));
-      const TileTextureResult r = tile_texture(m, p);
-      OperatorResult out;
-      out.message = std::to_string(r.faces) + " quads textured from a " + std::to_string(r.n * r.n) + " x " +
-                    std::to_string(r.n * r.n) + " tile atlas";
-      return out;
-    };
-    reg.add(std::move(s));
-  }
-  {
-    OperatorSpec s;
-    s.name = "random-texture-coordinates";
-    s.category = "Texture";
-    s.description = "each quad mapped to the unit square, turned at random (quad meshes)";
-    s.params = {seed_param()};
-    s.run = [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-      RandomTexcoordParams p;
-      p.seed = uint64_t(v.get_int("seed"));
-      random_texture_coordinates(m, p);
-      return OperatorResult{};
-    };
-    reg.add(std::move(s));
-  }
+  // Neither changes connectivity: the result has the faces the mesh has.
+  auto same_faces = [](const Mesh& m, const ParamValues&) { return double(m.num_faces()); };
+
+  OperatorSpec tile = operator_spec(
+      "Texture", "tile-texture", "seamless texture coordinates into an n^2 x n^2 tile atlas (quad meshes)",
+      tile_texture_params().specs(), [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        const TileTextureResult r = tile_texture(m, tile_texture_params().read(v));
+        OperatorResult out;
+        out.message = std::to_string(r.faces) + " quads textured from a " + std::to_string(r.n * r.n) + " x " +
+                      std::to_string(r.n * r.n) + " tile atlas";
+        return out;
+      });
+  tile.estimate_faces = same_faces;
+  reg.add(std::move(tile));
+
+  OperatorSpec random = operator_spec(
+      "Texture", "random-texture-coordinates", "each quad mapped to the unit square, turned at random (quad meshes)",
+      random_texcoord_params().specs(), [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        random_texture_coordinates(m, random_texcoord_params().read(v));
+        return OperatorResult{};
+      });
+  random.estimate_faces = same_faces;
+  reg.add(std::move(random));
 }
 
 }  // namespace topmod

@@ -39,11 +39,35 @@ std::string why_not_quad_mesh(const Mesh& mesh) {
   return "";
 }
 
+namespace {
+constexpr const char* kSeedHelp = "seed of the random choices (the same seed, the same result)";
+}  // namespace
+
+ParamSpec tiling_number_param() { return integer("n", 2, 8, "tiling number: even, 2..8").with_label("Tiling number"); }
+
+ParamSpec seed_param(std::string help) { return integer("seed", 0, 4294967295, std::move(help)); }
+
+void require_even_tiling_number(const std::string& op, int n) {
+  if (n % 2 != 0)
+    throw InvalidInput(InvalidInput::Problem::Value, op, "n", std::to_string(n), "expected an even integer in 2..8");
+}
+
+const ParamSet<TileTextureParams>& tile_texture_params() {
+  static const auto set = ParamSet<TileTextureParams>()
+                              .add(&TileTextureParams::n, tiling_number_param())
+                              .add(&TileTextureParams::seed, seed_param(kSeedHelp));
+  return set;
+}
+
+const ParamSet<RandomTexcoordParams>& random_texcoord_params() {
+  static const auto set = ParamSet<RandomTexcoordParams>().add(&RandomTexcoordParams::seed, seed_param(kSeedHelp));
+  return set;
+}
+
 TileTextureResult tile_texture(Mesh& mesh, const TileTextureParams& params) {
   const int n = params.n;
-  if (n < 2 || n > 8 || n % 2 != 0)
-    throw InvalidInput("tile-texture: n = " + std::to_string(n) +
-                       " is invalid: the tiling number must be even, from 2 to 8 (2, 4, 6 or 8)");
+  tile_texture_params().check("tile-texture", params);
+  require_even_tiling_number("tile-texture", n);
   check_quads(mesh, "tile-texture");
 
   // 1. Edge colouring: a pair {2k, 2k+1} per edge, its members given to the two sides
@@ -98,6 +122,7 @@ int tile_side_colour(const Mesh& mesh, CornerId c, int n) {
 }
 
 size_t random_texture_coordinates(Mesh& mesh, const RandomTexcoordParams& params) {
+  random_texcoord_params().check("random-texture-coordinates", params);
   check_quads(mesh, "random-texture-coordinates");
   SeededRandom rng(params.seed);
   mesh.enable_texcoords();

@@ -23,11 +23,12 @@
 
 #include "dlfl/errors.h"
 #include "dlfl/mesh.h"
+#include "ops/params.h"
 
 namespace topmod {
 
 struct TileTextureParams {
-  int n = 2;          // tiling number: even, 2..8 (the atlas has n^2 x n^2 tiles)
+  int n = 2;          // tiling number, even (the atlas has n^2 x n^2 tiles)
   uint64_t seed = 1;  // the edge colouring is random; the same seed gives the same result
 };
 
@@ -43,8 +44,8 @@ std::string why_not_quad_mesh(const Mesh& mesh);
 inline bool can_tile_texture(const Mesh& mesh) { return why_not_quad_mesh(mesh).empty(); }
 
 // Sets per-corner texture coordinates (enabling them). InvalidInput for an n that is
-// odd or outside 2..8, or a mesh with a face that is not a quad (the mesh is then not
-// changed).
+// odd or outside 2..8, a seed outside 0..2^32-1, or a mesh with a face that is not a
+// quad (the mesh is then not changed).
 TileTextureResult tile_texture(Mesh& mesh, const TileTextureParams& params = {});
 
 // The colour of the side that corner c starts, read back from the texture coordinates
@@ -58,7 +59,18 @@ struct RandomTexcoordParams {
 
 // Each quad mapped onto the whole unit square, turned by a random multiple of 90
 // degrees: corner j gets [(0,0),(1,0),(1,1),(0,1)][(s+j) mod 4], s uniform in 0..3.
-// Quads only (InvalidInput otherwise, mesh unchanged). Returns the number of faces.
+// Quads only and a seed in 0..2^32-1 (InvalidInput otherwise, mesh unchanged). Returns
+// the number of faces.
 size_t random_texture_coordinates(Mesh& mesh, const RandomTexcoordParams& params = {});
+
+// The parameters, declared once (the defaults are the structs'): the registry's and
+// --synthesize-tiles' parameters and the functions' range checks come from them.
+const ParamSet<TileTextureParams>& tile_texture_params();
+const ParamSet<RandomTexcoordParams>& random_texcoord_params();
+// The tiling number n (2..8) and a seed (0..2^32-1), shared with synthesize-tiles.
+ParamSpec tiling_number_param();
+ParamSpec seed_param(std::string help);
+// Refuses an odd tiling number, for operator `op` (the range is tiling_number_param's).
+void require_even_tiling_number(const std::string& op, int n);
 
 }  // namespace topmod

@@ -170,9 +170,21 @@ TEST(SynthesizeTiles, RefusesBadParameters) {
   EXPECT_THROW(synthesize_tiles(RgbaImage{}, {.n = 2}), InvalidInput);
   try {
     synthesize_tiles(src, {.n = 3});
+    ADD_FAILURE() << "n = 3 accepted";
   } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("n = 3"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()), "synthesize-tiles: n=3 is invalid: expected an even integer in 2..8");
   }
+  try {
+    synthesize_tiles(src, {.n = 2, .tile_size = 4});
+    ADD_FAILURE() << "a tile of 4 texels accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.kind, InvalidInput::Problem::Value);
+    EXPECT_EQ(e.param, "tile");
+    EXPECT_EQ(e.value, "4");
+  }
+  // 0 (automatic) and 8 are in range.
+  EXPECT_NO_THROW(synthesize_tiles(src, {.n = 2, .tile_size = 8}));
+  EXPECT_NO_THROW(synthesize_tiles(src, {.n = 2, .tile_size = 0}));
 }
 
 }  // namespace

@@ -150,7 +150,7 @@ TEST(TextureCli, SynthesizeTiles) {
   // Refusals: an odd n (exit 1), a missing image and bad usage (exit 2).
   r = run(cli() + " --synthesize-tiles " + q(dir + "/in.png:n=3") + " -o " + q(dir + "/x.png"));
   EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_TRUE(has(r.output, "n = 3")) << r.output;
+  EXPECT_TRUE(has(r.output, "n=3 is invalid: expected an even integer in 2..8")) << r.output;
   r = run(cli() + " --synthesize-tiles " + q(dir + "/in.png:n=10") + " -o " + q(dir + "/x.png"));
   EXPECT_EQ(r.status, 1) << r.output;
   r = run(cli() + " --synthesize-tiles " + q(dir + "/none.png") + " -o " + q(dir + "/x.png"));

@@ -46,6 +46,38 @@ TEST(TextureOperators, TileTextureThroughTheRegistryMatchesTheFunction) {
   EXPECT_EQ(d.texcoord_records(), d2.texcoord_records());
 }
 
+TEST(TextureOperators, TheCommandLineAndTheFunctionRefuseInTheSameWords) {
+  const Registry reg = texture_registry();
+  const OperatorSpec* s = reg.find("tile-texture");
+  Mesh m = cube_mesh();
+  std::string cli, cpp;
+  try {
+    parse_params(*s, m, {{"n", "10"}});
+  } catch (const InvalidInput& e) {
+    cli = e.what();
+  }
+  try {
+    tile_texture(m, {.n = 10});
+  } catch (const InvalidInput& e) {
+    cpp = e.what();
+  }
+  EXPECT_EQ(cli, "tile-texture: n=10 is invalid: expected an integer in 2..8");
+  EXPECT_EQ(cpp, cli);
+}
+
+TEST(TextureOperators, EstimatesKeepTheFaceCount) {
+  const Registry reg = texture_registry();
+  for (const char* name : {"tile-texture", "random-texture-coordinates"}) {
+    const OperatorSpec* s = reg.find(name);
+    ASSERT_TRUE(s->estimate_faces) << name;
+    Mesh m = torus_mesh(6, 4);
+    const ParamValues v = parse_params(*s, m, {});
+    EXPECT_EQ(s->estimate_faces(m, v), 24.0) << name;
+    run_operator(*s, m, v);
+    EXPECT_EQ(m.num_faces(), 24u) << name;
+  }
+}
+
 TEST(TextureOperators, RefusalsNameTheProblemAndRestoreTheMesh) {
   const Registry reg = texture_registry();
   const OperatorSpec* s = reg.find("tile-texture");

@@ -121,12 +121,31 @@ TEST(TileTexture, RefusesABadTilingNumberAndLeavesTheMeshAlone) {
       tile_texture(m, {.n = n});
       ADD_FAILURE() << "n = " << n << " accepted";
     } catch (const InvalidInput& e) {
-      const std::string msg = e.what();
-      EXPECT_NE(msg.find("n = " + std::to_string(n)), std::string::npos) << msg;
-      EXPECT_NE(msg.find("even, from 2 to 8"), std::string::npos) << msg;
+      // Outside the declared range, the range; inside it, an odd number.
+      const bool in_range = n >= 2 && n <= 8;
+      EXPECT_EQ(std::string(e.what()), "tile-texture: n=" + std::to_string(n) + " is invalid: expected " +
+                                           (in_range ? "an even integer in 2..8" : "an integer in 2..8"));
+      EXPECT_EQ(e.kind, InvalidInput::Problem::Value);
+      EXPECT_EQ(e.param, "n");
+      EXPECT_EQ(e.value, std::to_string(n));
     }
     EXPECT_TRUE(m == before);
   }
+}
+
+TEST(TileTexture, TheSeedsRangeIsTheCommandLines) {
+  Mesh m = cube_mesh();
+  const Mesh before = m;
+  EXPECT_NO_THROW(tile_texture(m, {.seed = 4294967295u}));
+  m = before;
+  try {
+    random_texture_coordinates(m, {.seed = 4294967296u});
+    ADD_FAILURE() << "a seed above 2^32 - 1 accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "random-texture-coordinates: seed=4294967296 is invalid: expected an integer in 0..4294967295");
+  }
+  EXPECT_TRUE(m == before);
 }
 
 TEST(TileTexture, RefusesAMeshWithAFaceThatIsNotAQuad) {
