@@ -41,7 +41,6 @@ const char* param_type_name(ParamType t) {
   return "?";
 }
 
-
 PickKind pick_kind(ParamType t) {
   switch (t) {
     case ParamType::Face:
@@ -106,10 +105,10 @@ ParamSpec element(std::string name, ParamType type, std::string help, const char
 
 bool is_python_keyword(const std::string& s) {
   static const std::array<const char*, 35> kKeywords = {
-      "False", "None",   "True",    "and",      "as",     "assert", "async", "await",  "break",
-      "class", "continue", "def",   "del",      "elif",   "else",   "except", "finally", "for",
-      "from",  "global", "if",      "import",   "in",     "is",     "lambda", "nonlocal", "not",
-      "or",    "pass",   "raise",   "return",   "try",    "while",  "with",  "yield"};
+      "False", "None",     "True",  "and",    "as",   "assert", "async",  "await",    "break",
+      "class", "continue", "def",   "del",    "elif", "else",   "except", "finally",  "for",
+      "from",  "global",   "if",    "import", "in",   "is",     "lambda", "nonlocal", "not",
+      "or",    "pass",     "raise", "return", "try",  "while",  "with",   "yield"};
   return std::find(kKeywords.begin(), kKeywords.end(), s) != kKeywords.end();
 }
 
@@ -141,11 +140,15 @@ ParamSpec choice(std::string name, std::vector<std::string> choices, std::string
 ParamSpec text(std::string name, std::string help) {
   return declared(std::move(name), ParamType::String, std::move(help));
 }
-ParamSpec face(std::string name, std::string help) { return element(std::move(name), ParamType::Face, std::move(help)); }
+ParamSpec face(std::string name, std::string help) {
+  return element(std::move(name), ParamType::Face, std::move(help));
+}
 ParamSpec faces(std::string name, std::string help) {
   return element(std::move(name), ParamType::Faces, std::move(help), "face");
 }
-ParamSpec edge(std::string name, std::string help) { return element(std::move(name), ParamType::Edge, std::move(help)); }
+ParamSpec edge(std::string name, std::string help) {
+  return element(std::move(name), ParamType::Edge, std::move(help));
+}
 ParamSpec edges(std::string name, std::string help) {
   return element(std::move(name), ParamType::Edges, std::move(help), "edge");
 }
@@ -324,6 +327,5 @@ CornerPick ParamValues::get_corner(const std::string& n) const {
   const auto& v = get_corners(n);
   return v.empty() ? CornerPick{} : v.front();
 }
-
 
 }  // namespace topmod

@@ -66,15 +66,15 @@ int pick_count(ParamType t);
 struct ParamSpec {
   std::string name;  // the key: `name=` on the CLI, kebab-case
   ParamType type = ParamType::Double;
-  std::string description;           // one line, shown by --list-ops and as a GUI tooltip
-  std::string default_value;         // as text; empty + required => must be given
-  double min = -1e300, max = 1e300;  // Int, Double and Vec3 ranges (inclusive): refused outside
-  std::vector<std::string> choices;  // for Choice
-  std::string face_key;              // for Corner: the key holding the face number
-  bool required = false;             // element parameters usually are
-  bool scalar_ok = false;            // Vec3 accepts a single number
-  std::string label;                 // what a panel shows ("Pinch center")
-  std::string python_name;           // the keyword in Python (snake_case)
+  std::string description;            // one line, shown by --list-ops and as a GUI tooltip
+  std::string default_value;          // as text; empty + required => must be given
+  double min = -1e300, max = 1e300;   // Int, Double and Vec3 ranges (inclusive): refused outside
+  std::vector<std::string> choices;   // for Choice
+  std::string face_key;               // for Corner: the key holding the face number
+  bool required = false;              // element parameters usually are
+  bool scalar_ok = false;             // Vec3 accepts a single number
+  std::string label;                  // what a panel shows ("Pinch center")
+  std::string python_name;            // the keyword in Python (snake_case)
   double soft_min = 0, soft_max = 0;  // a slider's span, inside [min, max]
   double step = 0;                    // a slider's step (1 for Int)
   std::vector<std::string> aliases;   // other keys it answers to (`face` for `faces`)
