@@ -9,7 +9,7 @@
 namespace topmod {
 
 Mesh double_stellate(const Mesh& m, const DoubleStellateParams& p) {
-  require_range("double-stellate", "offset", p.offset, 0.0, 1.0);
+  double_stellate_params().check("double-stellate", p);
   const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, F = d.nf, C = d.nc;
   // Vertices: old [0,V), first-level apex c_f at V+f, second-level apex d_x at V+F+x.
@@ -51,7 +51,7 @@ Mesh double_stellate(const Mesh& m, const DoubleStellateParams& p) {
 }
 
 Mesh dual_twelve_six_four(const Mesh& m, const TwelveSixFourParams& p) {
-  require_range("dual-1264", "scale", p.scale, 0.0, 1.0);
+  twelve_six_four_params().check("dual-1264", p);
   const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, E = d.ne, F = d.nf, C = d.nc;
   const double s = p.scale < 0 ? -p.scale : p.scale;
@@ -111,7 +111,7 @@ Mesh dual_twelve_six_four(const Mesh& m, const TwelveSixFourParams& p) {
 }
 
 Mesh twelve_six_four(const Mesh& m, const TwelveSixFourParams& p) {
-  require_range("1264", "scale", p.scale, 0.0, 1.0);
+  twelve_six_four_params().check("1264", p);
   return around_point_spheres(m, [&](const Mesh& x) { return dual(dual_twelve_six_four(dual(x), p)); });
 }
 
@@ -142,7 +142,7 @@ Mesh stellate_edge_removal(const Mesh& m) {
 }
 
 Mesh pentagonalization(const Mesh& m, const PentagonalizationParams& p) {
-  require_range("pentagonalization", "offset", p.offset, 0.0, 1.0);
+  pentagonalization_params().check("pentagonalization", p);
   const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, F = d.nf, C = d.nc;
   const double o = p.offset;
@@ -179,12 +179,12 @@ Mesh pentagonalization(const Mesh& m, const PentagonalizationParams& p) {
 }
 
 Mesh cubic_pentagonalization(const Mesh& m, const PentagonalizationParams& p) {
-  require_range("cubic-pentagonalization", "offset", p.offset, 0.0, 1.0);
+  pentagonalization_params().check("cubic-pentagonalization", p);
   return around_point_spheres(m, [&](const Mesh& x) { return dual(dual(pentagonalization(x, p))); });
 }
 
 Mesh dual_pentagonalization(const Mesh& m, const PentagonalizationParams& p) {
-  require_range("dual-pentagonalization", "offset", p.offset, 0.0, 1.0);
+  pentagonalization_params().check("dual-pentagonalization", p);
   return around_point_spheres(m, [&](const Mesh& x) { return dual(pentagonalization(dual(x), p)); });
 }
 

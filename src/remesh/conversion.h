@@ -19,7 +19,7 @@
 namespace topmod {
 
 struct DoubleStellateParams {
-  double offset = 0.0;  // [0,1]: first-level apexes move by offset times the face's mean corner normal
+  double offset = 0.0;  // first-level apexes move by offset times the face's mean corner normal
 };
 // Stellates every face, then every triangle of the result, then lifts the
 // first-level apexes. V' = V+F+2E, E' = 9E, F' = 6E, all triangles.
@@ -32,7 +32,7 @@ struct DoubleStellateParams {
 Mesh double_stellate(const Mesh& m, const DoubleStellateParams& p = {});
 
 struct TwelveSixFourParams {
-  double scale = 0.7;  // [0,1]: the dual-1264 face copies are scaled by |scale| about their centroid
+  double scale = 0.7;  // the dual-1264 face copies are scaled by |scale| about their centroid
 };
 // dual-1264: every face becomes a 2n-gon through its edge third-points (scaled about
 // the centroid), every edge a quad, every vertex a 2d-gon. V' = 4E, E' = 6E,
@@ -60,7 +60,7 @@ Mesh twelve_six_four(const Mesh& m, const TwelveSixFourParams& p = {});
 Mesh stellate_edge_removal(const Mesh& m);
 
 struct PentagonalizationParams {
-  double offset = 0.0;  // [0,1]: every spoke point moves this fraction toward its face centroid
+  double offset = 0.0;  // every spoke point moves this fraction toward its face centroid
 };
 // Trisects every edge and fans every face from its centroid to the first trisection
 // point of each of its edges: face f becomes n_f pentagons
@@ -79,6 +79,13 @@ Mesh cubic_pentagonalization(const Mesh& m, const PentagonalizationParams& p = {
 // dual(pentagonalization(dual(M))): every vertex valence 5; an n_f-gon per old face,
 // a d_v-gon per old vertex and 2E triangles. V' = 2E, E' = 5E, F' = V+F+2E.
 Mesh dual_pentagonalization(const Mesh& m, const PentagonalizationParams& p = {});
+
+// Each options struct's parameters, declared once (ops/params.h): the range checks of the
+// functions above (a composed scheme checks with its base scheme's) and their registry
+// entries come from them.
+const ParamSet<DoubleStellateParams>& double_stellate_params();
+const ParamSet<TwelveSixFourParams>& twelve_six_four_params();
+const ParamSet<PentagonalizationParams>& pentagonalization_params();
 
 // Registers the schemes of conversion.h, preservation.h and misc_schemes.h
 // (category "Remeshing"), each with a `levels` parameter that repeats it.

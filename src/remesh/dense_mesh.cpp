@@ -1,7 +1,5 @@
 #include "remesh/dense_mesh.h"
 
-#include <sstream>
-
 #include "dlfl/errors.h"
 
 namespace topmod {
@@ -210,14 +208,6 @@ void require_min_degree(const Mesh& mesh, const DenseMesh& d, uint32_t min_degre
     if (d.degree(f) < min_degree)
       throw InvalidInput(scheme + ": face " + std::to_string(rank_of(mesh, d.orig_face[f])) + " has " +
                          std::to_string(d.degree(f)) + " corner(s); " + why);
-}
-
-void require_range(const std::string& scheme, const std::string& name, double value, double lo, double hi) {
-  if (!(value >= lo && value <= hi)) {
-    std::ostringstream o;
-    o << scheme << ": parameter '" << name << "' = " << value << " is outside its range [" << lo << ", " << hi << "]";
-    throw InvalidInput(o.str());
-  }
 }
 
 bool has_point_spheres(const Mesh& m) {

@@ -124,10 +124,6 @@ struct Output {
 void require_min_degree(const Mesh& mesh, const DenseMesh& d, uint32_t min_degree, const std::string& scheme,
                         const std::string& why);
 
-// Refuses a parameter outside [lo, hi] (or NaN) with an InvalidInput naming the scheme,
-// the parameter and its range.
-void require_range(const std::string& scheme, const std::string& name, double value, double lo, double hi);
-
 // Whether the mesh has a point-sphere (O(F)).
 bool has_point_spheres(const Mesh& m);
 

@@ -11,6 +11,7 @@
 // V' = F, E' = E, F' = V; valences and face degrees swap; genus is preserved.
 // Works on any closed mesh, including self-loops, multi-edges and 2-gons.
 #include "dlfl/mesh.h"
+#include "ops/params.h"
 
 namespace topmod {
 
@@ -30,5 +31,8 @@ struct DualParams {
 // dual face takes the material of one old face around its vertex. A point-sphere is its
 // own dual: it is passed through unchanged (see scheme_registry.h).
 Mesh dual(const Mesh& mesh, const DualParams& params = {});
+
+// The parameters of dual(), declared once (ops/params.h).
+const ParamSet<DualParams>& dual_params();
 
 }  // namespace topmod

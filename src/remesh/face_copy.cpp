@@ -298,7 +298,7 @@ Mesh doo_sabin(const Mesh& mesh, const DooSabinParams& params) {
 }
 
 Mesh corner_cutting(const Mesh& mesh, const CornerCuttingParams& params) {
-  require_range("corner-cutting", "alpha", params.alpha, 0.333, 0.999);
+  corner_cutting_params().check("corner-cutting", params);
   const DenseMesh t = dense_view(mesh);
   require_min_degree(mesh, t, 3, "corner-cutting", "its weights are undefined for faces of fewer than three corners");
   WeightCache cache;
@@ -316,7 +316,7 @@ Mesh corner_cutting(const Mesh& mesh, const CornerCuttingParams& params) {
 }
 
 Mesh modified_corner_cutting(const Mesh& mesh, const ModifiedCornerCuttingParams& params) {
-  require_range("modified-corner-cutting", "thickness", params.thickness, 0.0, 1.0);
+  modified_corner_cutting_params().check("modified-corner-cutting", params);
   const DenseMesh t = dense_view(mesh);
   require_min_degree(mesh, t, 3, "modified-corner-cutting", "a corner needs two distinct neighbours");
   const double h = params.thickness / 2;
@@ -408,8 +408,7 @@ Mesh honeycomb(const Mesh& mesh) {
 Mesh doo_sabin_bc(const Mesh& mesh) { return doo_sabin(split_all_edges(mesh, 2), {.check = true}); }
 
 Mesh doo_sabin_bc_new(const Mesh& mesh, const DooSabinBcNewParams& params) {
-  require_range("doo-sabin-bc-new", "scale", params.scale, 0.0, 2.0);
-  require_range("doo-sabin-bc-new", "length", params.length, 0.0, 1.0);
+  doo_sabin_bc_new_params().check("doo-sabin-bc-new", params);
   const DenseMesh t = dense_view(mesh);
   const size_t N = t.nc;
   const double s = std::fabs(params.scale), lambda = params.length;
@@ -494,8 +493,7 @@ Mesh doo_sabin_bc_new(const Mesh& mesh, const DooSabinBcNewParams& params) {
 }
 
 Mesh dome(const Mesh& mesh, const DomeParams& params) {
-  require_range("dome", "height", params.height, 0.0, 2.0);
-  require_range("dome", "scale", params.scale, 0.0, 2.0);
+  dome_params().check("dome", params);
   const DenseMesh t = dense_view(mesh);
   const double h = params.height, sc = params.scale;
   const double steps[7][2] = {{0, 1.6 * sc},        {0.3 * h, 1.7 * sc},   {0.18 * h, 1.6 * sc}, {0.1 * h, 1.4 * sc},

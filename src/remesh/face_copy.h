@@ -14,6 +14,7 @@
 // keep their face's material, edge and vertex faces take an adjacent face's.
 // Point-spheres are passed through unchanged (see scheme_registry.h).
 #include "dlfl/mesh.h"
+#include "ops/params.h"
 
 namespace topmod {
 
@@ -27,13 +28,13 @@ struct DooSabinParams {
 Mesh doo_sabin(const Mesh& mesh, const DooSabinParams& params = {});
 
 struct CornerCuttingParams {
-  double alpha = 9.0 / 16.0;  // range [0.333, 0.999]
+  double alpha = 9.0 / 16.0;
 };
 // w_ii = alpha, w_ij = (1-alpha)(3 + 2cos(2pi(i-j)/n))/(3n-5). Needs faces of >= 3 corners.
 Mesh corner_cutting(const Mesh& mesh, const CornerCuttingParams& params = {});
 
 struct ModifiedCornerCuttingParams {
-  double thickness = 0.25;  // range [0, 1]
+  double thickness = 0.25;
 };
 // The new point of corner i lies inside the face at distance t/2 from both edges of the
 // corner (4.16). Needs faces of >= 3 corners.
@@ -49,8 +50,8 @@ Mesh honeycomb(const Mesh& mesh);
 Mesh doo_sabin_bc(const Mesh& mesh);
 
 struct DooSabinBcNewParams {
-  double scale = 1.0;   // range [0, 2]
-  double length = 1.0;  // range [0, 1]
+  double scale = 1.0;
+  double length = 1.0;
 };
 // Experimental scheme of 4.31. Every old face gets an inner 2n-gon (the Doo-Sabin points
 // of the edge-split face scaled by |scale| about their centroid); every old edge (a,b)
@@ -60,11 +61,19 @@ struct DooSabinBcNewParams {
 Mesh doo_sabin_bc_new(const Mesh& mesh, const DooSabinBcNewParams& params = {});
 
 struct DomeParams {
-  double height = 1.0;  // range [0, 2]
-  double scale = 1.0;   // range [0, 2]
+  double height = 1.0;
+  double scale = 1.0;
 };
 // Split every edge into 4, then a chain of 7 Doo-Sabin extrusions on every face (4.32):
 // V' = V+59E, E' = 116E, F' = F+56E (56E quads and one 4n_f-gon cap per face).
 Mesh dome(const Mesh& mesh, const DomeParams& params = {});
+
+// Each options struct's parameters, declared once (ops/params.h): the range checks of the
+// functions above and their registry entries come from them.
+const ParamSet<DooSabinParams>& doo_sabin_params();
+const ParamSet<CornerCuttingParams>& corner_cutting_params();
+const ParamSet<ModifiedCornerCuttingParams>& modified_corner_cutting_params();
+const ParamSet<DooSabinBcNewParams>& doo_sabin_bc_new_params();
+const ParamSet<DomeParams>& dome_params();
 
 }  // namespace topmod

@@ -11,8 +11,7 @@
 namespace topmod {
 
 Mesh double_stellate_misc(const Mesh& m, const DoubleStellateMiscParams& p) {
-  require_range("double-stellate-misc", "height", p.height, -1.0, 1.0);
-  require_range("double-stellate-misc", "curve", p.curve, -1.0, 1.0);
+  double_stellate_misc_params().check("double-stellate-misc", p);
   const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, F = d.nf, C = d.nc;
   // Vertices: old [0,V), first-level apex c_f = V+f, second-level apex d_x = V+F+x
@@ -60,7 +59,7 @@ Mesh double_stellate_misc(const Mesh& m, const DoubleStellateMiscParams& p) {
 }
 
 Mesh fractal(const Mesh& m, const FractalParams& p) {
-  require_range("fractal", "multiplier", p.multiplier, 0.0, 2.0);
+  fractal_params().check("fractal", p);
   const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, E = d.ne, F = d.nf, C = d.nc;
   // Vertices: old [0,V), midpoint M_e = V+e, apex a_f = V+E+f. Faces: the corner

@@ -7,12 +7,13 @@
 // multi-edges included), point-spheres pass through unchanged, a parameter out of
 // range is an InvalidInput, texture coordinates are interpolated like positions.
 #include "dlfl/mesh.h"
+#include "ops/params.h"
 
 namespace topmod {
 
 struct DoubleStellateMiscParams {
-  double height = 0.0;  // [-1,1]: first-level apexes at C(f) + height N(f)
-  double curve = 0.0;   // [-1,1]: second-level apexes at C(t) + curve N(t)
+  double height = 0.0;  // first-level apexes at C(f) + height N(f)
+  double curve = 0.0;   // second-level apexes at C(t) + curve N(t)
 };
 // Stellates every face (offset height), stellates every triangle of the result
 // (offset curve), then deletes every edge of the first stellation (old edges and
@@ -27,7 +28,7 @@ struct DoubleStellateMiscParams {
 Mesh double_stellate_misc(const Mesh& m, const DoubleStellateMiscParams& p = {});
 
 struct FractalParams {
-  double multiplier = 1.0;  // [0,2]: scales the apex height
+  double multiplier = 1.0;  // scales the apex height
 };
 // Splits every edge at its midpoint, cuts every corner and fans the central midpoint
 // n-gon of every face from an apex raised by
@@ -41,5 +42,10 @@ struct FractalParams {
 //   |                |        |     \ |  /     |
 //   p0 ---- m0 ---- p1        p0 ---- m0 ---- p1
 Mesh fractal(const Mesh& m, const FractalParams& p = {});
+
+// Each options struct's parameters, declared once (ops/params.h): the range checks of the
+// functions above and their registry entries come from them.
+const ParamSet<DoubleStellateMiscParams>& double_stellate_misc_params();
+const ParamSet<FractalParams>& fractal_params();
 
 }  // namespace topmod

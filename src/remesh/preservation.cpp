@@ -10,7 +10,7 @@
 namespace topmod {
 
 Mesh loop_style(const Mesh& m, const LoopStyleParams& p) {
-  require_range("loop-style", "length", p.length, 0.0, 1.0);
+  loop_style_params().check("loop-style", p);
   const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, E = d.ne, F = d.nf, C = d.nc;
   const double lam = p.length;
@@ -54,8 +54,7 @@ Mesh loop_style(const Mesh& m, const LoopStyleParams& p) {
 }
 
 Mesh dual_loop_style(const Mesh& m, const DualLoopStyleParams& p) {
-  require_range("dual-loop-style", "twist", p.twist, 0.0, 1.0);
-  require_range("dual-loop-style", "weight", p.weight, 0.0, 1.0);
+  dual_loop_style_params().check("dual-loop-style", p);
   const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, E = d.ne, F = d.nf, C = d.nc;
   const double tw = p.twist, a = p.weight;
@@ -109,13 +108,12 @@ Mesh dual_loop(const Mesh& m) {
 }
 
 Mesh dual_hexagon_preserving(const Mesh& m, const DualLoopStyleParams& p) {
-  require_range("dual-hexagon-preserving", "twist", p.twist, 0.0, 1.0);
-  require_range("dual-hexagon-preserving", "weight", p.weight, 0.0, 1.0);
+  dual_loop_style_params().check("dual-hexagon-preserving", p);
   return around_point_spheres(m, [&](const Mesh& x) { return dual(dual_loop_style(dual(x), p)); });
 }
 
 Mesh checkerboard(const Mesh& m, const CheckerboardParams& p) {
-  require_range("checkerboard", "thickness", p.thickness, 0.0, 0.5);
+  checkerboard_params().check("checkerboard", p);
   const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, F = d.nf, C = d.nc;
   const double t = p.thickness;
@@ -174,12 +172,12 @@ Mesh checkerboard(const Mesh& m, const CheckerboardParams& p) {
 }
 
 Mesh dual_checkerboard(const Mesh& m, const CheckerboardParams& p) {
-  require_range("dual-checkerboard", "thickness", p.thickness, 0.0, 0.5);
+  checkerboard_params().check("dual-checkerboard", p);
   return around_point_spheres(m, [&](const Mesh& x) { return dual(checkerboard(dual(x), p)); });
 }
 
 Mesh pentagon_preserving(const Mesh& m, const PentagonPreservingParams& p) {
-  require_range("pentagon-preserving", "scale", p.scale, 0.0, 1.0);
+  pentagon_preserving_params().check("pentagon-preserving", p);
   const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, E = d.ne, F = d.nf, C = d.nc;
   const double s = p.scale;
@@ -218,7 +216,7 @@ Mesh pentagon_preserving(const Mesh& m, const PentagonPreservingParams& p) {
 }
 
 Mesh dual_pentagon_preserving(const Mesh& m, const PentagonPreservingParams& p) {
-  require_range("dual-pentagon-preserving", "scale", p.scale, 0.0, 1.0);
+  pentagon_preserving_params().check("dual-pentagon-preserving", p);
   return around_point_spheres(m, [&](const Mesh& x) { return dual(pentagon_preserving(dual(x), p)); });
 }
 

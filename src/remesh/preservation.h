@@ -13,11 +13,12 @@
 // multi-edges included), point-spheres pass through unchanged, a parameter out of
 // range is an InvalidInput, texture coordinates are interpolated like positions.
 #include "dlfl/mesh.h"
+#include "ops/params.h"
 
 namespace topmod {
 
 struct LoopStyleParams {
-  double length = 1.0;  // [0,1]: old vertices move to length*p + (1-length)*mean(adjacent midpoints)
+  double length = 1.0;  // old vertices move to length*p + (1-length)*mean(adjacent midpoints)
 };
 // Splits every edge at its midpoint and cuts every corner: each face becomes its
 // central midpoint n-gon plus n corner triangles. V' = V+E, E' = 4E, F' = F+2E;
@@ -31,8 +32,8 @@ struct LoopStyleParams {
 Mesh loop_style(const Mesh& m, const LoopStyleParams& p = {});
 
 struct DualLoopStyleParams {
-  double twist = 0.0;   // [0,1]: m_i = (1-twist) p_i + twist p_i+1 before the honeycomb mask
-  double weight = 0.0;  // [0,1]: old vertices move to weight*mean(new neighbours) + (1-weight)*p
+  double twist = 0.0;   // m_i = (1-twist) p_i + twist p_i+1 before the honeycomb mask
+  double weight = 0.0;  // old vertices move to weight*mean(new neighbours) + (1-weight)*p
 };
 // dual-loop-style, also called root4 and hexagon-preserving: every face gets an
 // inner copy (q points, honeycomb mask) joined to its own corners; the old edges are
@@ -52,7 +53,7 @@ Mesh dual_loop(const Mesh& m);
 Mesh dual_hexagon_preserving(const Mesh& m, const DualLoopStyleParams& p = {});
 
 struct CheckerboardParams {
-  double thickness = 0.33;  // [0,0.5]
+  double thickness = 0.33;
 };
 // Insets every face (corner i moves by t(p_i-1 - p_i) + t(p_i+1 - p_i)), splits
 // every edge at t|e| from each end and joins the pieces so that every old corner
@@ -71,7 +72,7 @@ Mesh checkerboard(const Mesh& m, const CheckerboardParams& p = {});
 Mesh dual_checkerboard(const Mesh& m, const CheckerboardParams& p = {});
 
 struct PentagonPreservingParams {
-  double scale = 0.75;  // [0,1]: the inner copy of the midpoints is scaled about their centroid
+  double scale = 0.75;  // the inner copy of the midpoints is scaled about their centroid
 };
 // Splits every edge at its midpoint; every face gets an inner n-gon through its
 // midpoints scaled by s, joined to the midpoints: n pentagons
@@ -86,5 +87,13 @@ Mesh pentagon_preserving(const Mesh& m, const PentagonPreservingParams& p = {});
 // dual(pentagon-preserving(dual(M))): an n_f-gon per old face, a quad per old edge
 // and 2E triangles; the 2E new vertices have valence 5. V' = V+2E, E' = 6E, F' = F+3E.
 Mesh dual_pentagon_preserving(const Mesh& m, const PentagonPreservingParams& p = {});
+
+// Each options struct's parameters, declared once (ops/params.h): the range checks of the
+// functions above (a dual scheme checks with its base scheme's) and their registry
+// entries come from them.
+const ParamSet<LoopStyleParams>& loop_style_params();
+const ParamSet<DualLoopStyleParams>& dual_loop_style_params();
+const ParamSet<CheckerboardParams>& checkerboard_params();
+const ParamSet<PentagonPreservingParams>& pentagon_preserving_params();
 
 }  // namespace topmod

@@ -1,7 +1,5 @@
 #include "remesh/remesh_operators.h"
 
-#include <functional>
-
 #include "remesh/dual.h"
 #include "remesh/face_copy.h"
 #include "remesh/scheme_registry.h"
@@ -11,84 +9,140 @@
 
 namespace topmod {
 
+// ---- parameters ------------------------------------------------------------------------------
+
+const ParamSet<DualParams>& dual_params() {
+  static const auto set = ParamSet<DualParams>().add(
+      &DualParams::fast,
+      flag("fast", "rebuild directly from the faces around each vertex instead of the operator-based method")
+          .with_label("Fast method"));
+  return set;
+}
+
+const ParamSet<VertexTruncationParams>& vertex_truncation_params() {
+  static const auto set = ParamSet<VertexTruncationParams>().add(
+      &VertexTruncationParams::offset, number("offset", 0, 0.5, "fraction of each edge cut off at each end"));
+  return set;
+}
+
+const ParamSet<DooSabinParams>& doo_sabin_params() {
+  static const auto set = ParamSet<DooSabinParams>().add(
+      &DooSabinParams::check,
+      flag("check", "skip joins that would make 2-gons (multiple edges)").with_label("Check multiple edges"));
+  return set;
+}
+
+const ParamSet<CornerCuttingParams>& corner_cutting_params() {
+  static const auto set = ParamSet<CornerCuttingParams>().add(
+      &CornerCuttingParams::alpha, number("alpha", 0.333, 0.999, "weight of a corner's own point"));
+  return set;
+}
+
+const ParamSet<ModifiedCornerCuttingParams>& modified_corner_cutting_params() {
+  static const auto set = ParamSet<ModifiedCornerCuttingParams>().add(
+      &ModifiedCornerCuttingParams::thickness,
+      number("thickness", 0, 1, "twice the distance of the new points from the edges"));
+  return set;
+}
+
+const ParamSet<DooSabinBcNewParams>& doo_sabin_bc_new_params() {
+  static const auto set =
+      ParamSet<DooSabinBcNewParams>()
+          .add(&DooSabinBcNewParams::scale, number("scale", 0, 2, "scale of the inner faces"))
+          .add(&DooSabinBcNewParams::length, number("length", 0, 1, "how much old vertices keep their place"));
+  return set;
+}
+
+const ParamSet<DomeParams>& dome_params() {
+  static const auto set = ParamSet<DomeParams>()
+                              .add(&DomeParams::height, number("height", 0, 2, "height of the domes"))
+                              .add(&DomeParams::scale, number("scale", 0, 2, "scale of the domes"));
+  return set;
+}
+
+// ---- registry ----------------------------------------------------------------------------------
+
 namespace {
 
-ParamSpec number(const std::string& name, ParamType type, const std::string& desc, const std::string& def, double lo,
-                 double hi) {
-  return ranged(name, type, desc, def, lo, hi);
-}
-ParamSpec flag(const std::string& name, const std::string& desc, const std::string& def) {
-  return param(name, ParamType::Bool, desc, def);
-}
+using Counts = ElementCounts;
 
-void add(Registry& reg, const std::string& name, const std::string& group, const std::string& desc,
-         std::vector<ParamSpec> params, RemeshScheme scheme, std::vector<std::string> aliases = {}) {
-  add_remesh_scheme(reg, name, group, desc, std::move(params), std::move(scheme), std::move(aliases));
+// The count formulas of operators.md 4 that several schemes share.
+Counts stellation_counts(const Counts& c) { return {c.v + c.f, 3 * c.e, 2 * c.e}; }        // 4.2, 4.4, 4.5
+Counts truncation_counts(const Counts& c) { return {2 * c.e, 3 * c.e, c.f + c.v}; }        // 4.8, 4.9
+Counts quad_split_counts(const Counts& c) { return {c.v + c.e + c.f, 4 * c.e, 2 * c.e}; }  // a quad per corner
+Counts face_copy_counts(const Counts& c) { return {2 * c.e, 4 * c.e, c.f + c.e + c.v}; }
+
+// 4.3: a non-triangle of n corners becomes n triangles; a second level changes nothing.
+double triangulated_faces(const Mesh& m, const ParamValues&) {
+  double faces = 0;
+  for (FaceId f : m.faces()) faces += m.degree(f) == 3 || m.is_point_sphere(f) ? 1 : m.degree(f);
+  return faces;
 }
 
 }  // namespace
 
 void register_remesh_subdivision_operators(Registry& reg) {
-  add(reg, "dual", "Dual", "Dual mesh: a vertex per face, a face per vertex",
-      {flag("fast", "rebuild directly from the faces around each vertex instead of the operator-based method",
-            "false")},
-      [](const Mesh& m, const ParamValues& v) { return dual(m, {.fast = v.get_bool("fast")}); });
+  add_remesh_scheme(reg, "dual", "Dual", "Dual mesh: a vertex per face, a face per vertex", dual_params(), &dual,
+                    estimate_by_levels([](const Counts& c) {
+                      return Counts{c.f, c.e, c.v};
+                    }));
 
-  add(reg, "root3", "3-conversion", "Root-3 remeshing: dual of the honeycomb of the dual", {},
-      [](const Mesh& m, const ParamValues&) { return root3(m); });
-  add(reg, "triangulate", "3-conversion", "Fan every non-triangle face from its centroid", {},
-      [](const Mesh& m, const ParamValues&) { return triangulate(m); });
-  add(reg, "dual-vertex-truncation", "3-conversion",
-      "Pure sqrt3 remeshing: face centroids joined across every old edge, old vertices kept in place", {},
-      [](const Mesh& m, const ParamValues&) { return dual_vertex_truncation(m); });
-  add(reg, "sqrt3", "3-conversion", "Kobbelt's sqrt3 subdivision (2000)", {},
-      [](const Mesh& m, const ParamValues&) { return sqrt3(m); });
-  add(reg, "stellate", "3-conversion", "Fan every face from its centroid", {},
-      [](const Mesh& m, const ParamValues&) { return stellate(m); });
+  add_remesh_scheme(reg, "root3", "3-conversion", "Root-3 remeshing: dual of the honeycomb of the dual", &root3,
+                    estimate_by_levels(stellation_counts));
+  add_remesh_scheme(reg, "triangulate", "3-conversion", "Fan every non-triangle face from its centroid", &triangulate,
+                    triangulated_faces);
+  add_remesh_scheme(reg, "dual-vertex-truncation", "3-conversion",
+                    "Pure sqrt3 remeshing: face centroids joined across every old edge, old vertices kept in place",
+                    &dual_vertex_truncation, estimate_by_levels(stellation_counts));
+  add_remesh_scheme(reg, "sqrt3", "3-conversion", "Kobbelt's sqrt3 subdivision (2000)", &sqrt3,
+                    estimate_by_levels(stellation_counts));
+  add_remesh_scheme(reg, "stellate", "3-conversion", "Fan every face from its centroid", &stellate,
+                    estimate_by_levels(stellation_counts));
 
-  add(reg, "honeycomb", "Dual 3-conversion", "Honeycomb remeshing: face copies joined across every edge", {},
-      [](const Mesh& m, const ParamValues&) { return honeycomb(m); });
-  add(reg, "vertex-truncation", "Dual 3-conversion", "Cut off every vertex at a fraction of its edges",
-      {number("offset", ParamType::Double, "fraction of each edge cut off at each end", "0.25", 0, 0.5)},
-      [](const Mesh& m, const ParamValues& v) { return vertex_truncation(m, {.offset = v.get_double("offset")}); });
+  add_remesh_scheme(reg, "honeycomb", "Dual 3-conversion", "Honeycomb remeshing: face copies joined across every edge",
+                    &honeycomb, estimate_by_levels(truncation_counts));
+  // Offset 0 returns the mesh unchanged.
+  add_remesh_scheme(reg, "vertex-truncation", "Dual 3-conversion", "Cut off every vertex at a fraction of its edges",
+                    vertex_truncation_params(), &vertex_truncation,
+                    [by_levels = estimate_by_levels(truncation_counts)](const Mesh& m, const ParamValues& v) {
+                      return v.get_double("offset") == 0 ? double(m.num_faces()) : by_levels(m, v);
+                    });
 
-  add(reg, "linear-vertex-insertion", "4-conversion", "Quad split of every face, no smoothing", {},
-      [](const Mesh& m, const ParamValues&) { return linear_vertex_insertion(m); });
-  add(reg, "catmull-clark", "4-conversion", "Catmull-Clark subdivision (1978)", {},
-      [](const Mesh& m, const ParamValues&) { return catmull_clark(m); });
+  add_remesh_scheme(reg, "linear-vertex-insertion", "4-conversion", "Quad split of every face, no smoothing",
+                    &linear_vertex_insertion, estimate_by_levels(quad_split_counts));
+  add_remesh_scheme(reg, "catmull-clark", "4-conversion", "Catmull-Clark subdivision (1978)", &catmull_clark,
+                    estimate_by_levels(quad_split_counts));
 
-  add(reg, "doo-sabin", "Dual 4-conversion", "Doo-Sabin subdivision (1978)",
-      {flag("check", "skip joins that would make 2-gons (multiple edges)", "true")},
-      [](const Mesh& m, const ParamValues& v) { return doo_sabin(m, {.check = v.get_bool("check")}); });
-  add(reg, "corner-cutting", "Dual 4-conversion", "Corner cutting with weight alpha",
-      {number("alpha", ParamType::Double, "weight of a corner's own point", "0.5625", 0.333, 0.999)},
-      [](const Mesh& m, const ParamValues& v) { return corner_cutting(m, {.alpha = v.get_double("alpha")}); });
-  add(reg, "modified-corner-cutting", "Dual 4-conversion",
-      "Corner cutting at distance thickness/2 from the edges (planar convex faces)",
-      {number("thickness", ParamType::Double, "twice the distance of the new points from the edges", "0.25", 0, 1)},
-      [](const Mesh& m, const ParamValues& v) {
-        return modified_corner_cutting(m, {.thickness = v.get_double("thickness")});
-      });
-  add(reg, "simplest", "Dual 4-conversion", "Simplest subdivision: edge midpoints, every vertex cut off", {},
-      [](const Mesh& m, const ParamValues&) { return simplest(m); });
+  add_remesh_scheme(reg, "doo-sabin", "Dual 4-conversion", "Doo-Sabin subdivision (1978)", doo_sabin_params(),
+                    &doo_sabin, estimate_by_levels(face_copy_counts));
+  add_remesh_scheme(reg, "corner-cutting", "Dual 4-conversion", "Corner cutting with weight alpha",
+                    corner_cutting_params(), &corner_cutting, estimate_by_levels(face_copy_counts));
+  add_remesh_scheme(reg, "modified-corner-cutting", "Dual 4-conversion",
+                    "Corner cutting at distance thickness/2 from the edges (planar convex faces)",
+                    modified_corner_cutting_params(), &modified_corner_cutting, estimate_by_levels(face_copy_counts));
+  add_remesh_scheme(reg, "simplest", "Dual 4-conversion", "Simplest subdivision: edge midpoints, every vertex cut off",
+                    &simplest, estimate_by_levels([](const Counts& c) {
+                      return Counts{c.e, 2 * c.e, c.f + c.v};
+                    }));
 
-  add(reg, "loop", "3-preserving", "Loop subdivision (1987)", {},
-      [](const Mesh& m, const ParamValues&) { return loop(m); });
+  add_remesh_scheme(reg, "loop", "3-preserving", "Loop subdivision (1987)", &loop,
+                    estimate_by_levels([](const Counts& c) {
+                      return Counts{c.v + c.e, 4 * c.e, c.f + 2 * c.e};
+                    }));
 
-  add(reg, "doo-sabin-bc", "Miscellaneous", "Split every edge at its midpoint, then Doo-Sabin", {},
-      [](const Mesh& m, const ParamValues&) { return doo_sabin_bc(m); });
-  add(reg, "doo-sabin-bc-new", "Miscellaneous", "Experimental Doo-Sabin variant with edge-point pentagons",
-      {number("scale", ParamType::Double, "scale of the inner faces", "1", 0, 2),
-       number("length", ParamType::Double, "how much old vertices keep their place", "1", 0, 1)},
-      [](const Mesh& m, const ParamValues& v) {
-        return doo_sabin_bc_new(m, {.scale = v.get_double("scale"), .length = v.get_double("length")});
-      });
-  add(reg, "dome", "Miscellaneous", "A dome of seven Doo-Sabin extrusions on every face",
-      {number("height", ParamType::Double, "height of the domes", "1", 0, 2),
-       number("scale", ParamType::Double, "scale of the domes", "1", 0, 2)},
-      [](const Mesh& m, const ParamValues& v) {
-        return dome(m, {.height = v.get_double("height"), .scale = v.get_double("scale")});
-      });
+  add_remesh_scheme(reg, "doo-sabin-bc", "Miscellaneous", "Split every edge at its midpoint, then Doo-Sabin",
+                    &doo_sabin_bc, estimate_by_levels([](const Counts& c) {
+                      return Counts{4 * c.e, 7 * c.e, c.f + c.v + 2 * c.e};
+                    }));
+  add_remesh_scheme(reg, "doo-sabin-bc-new", "Miscellaneous",
+                    "Experimental Doo-Sabin variant with edge-point pentagons", doo_sabin_bc_new_params(),
+                    &doo_sabin_bc_new, estimate_by_levels([](const Counts& c) {
+                      return Counts{c.v + 4 * c.e, 7 * c.e, c.f + 2 * c.e};
+                    }));
+  add_remesh_scheme(reg, "dome", "Miscellaneous", "A dome of seven Doo-Sabin extrusions on every face", dome_params(),
+                    &dome, estimate_by_levels([](const Counts& c) {
+                      return Counts{c.v + 59 * c.e, 116 * c.e, c.f + 56 * c.e};
+                    }));
 }
 
 }  // namespace topmod

@@ -7,12 +7,26 @@
 
 namespace topmod {
 
+ResultEstimate estimate_by_levels(LevelCounts level) {
+  return [level](const Mesh& m, const ParamValues& v) {
+    // Point-spheres are set aside for all levels (see above): they count once, at the end.
+    double spheres = 0;
+    for (FaceId f : m.faces())
+      if (m.is_point_sphere(f)) spheres += 1;
+    ElementCounts c{double(m.num_vertices()) - spheres, double(m.num_edges()), double(m.num_faces()) - spheres};
+    for (long i = 0; i < v.get_int("levels"); ++i) c = level(c);
+    return c.f + spheres;
+  };
+}
+
 void add_remesh_scheme(Registry& reg, const std::string& name, const std::string& group, const std::string& description,
-                       std::vector<ParamSpec> params, RemeshScheme scheme, std::vector<std::string> aliases) {
-  params.insert(params.begin(), ranged("levels", ParamType::Int, "how many times to apply the scheme", "1", 1, 10));
+                       std::vector<ParamSpec> params, RemeshScheme scheme, ResultEstimate estimate,
+                       std::vector<std::string> aliases) {
+  params.insert(params.begin(), integer("levels", 1, 10, "how many times to apply the scheme").with_default("1"));
   OperatorSpec s = operator_spec("Remeshing", name, description, std::move(params), {});
   s.group = group;
   s.aliases = std::move(aliases);
+  s.estimate_faces = std::move(estimate);
   s.run = [scheme](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
     const long levels = v.get_int("levels");
     // Work on a copy so that a refusal or a cancel at any level leaves the mesh as it was;
@@ -40,6 +54,13 @@ void add_remesh_scheme(Registry& reg, const std::string& name, const std::string
     return r;
   };
   reg.add(std::move(s));
+}
+
+void add_remesh_scheme(Registry& reg, const std::string& name, const std::string& group, const std::string& description,
+                       Mesh (*scheme)(const Mesh&), ResultEstimate estimate, std::vector<std::string> aliases) {
+  add_remesh_scheme(
+      reg, name, group, description, std::vector<ParamSpec>{},
+      [scheme](const Mesh& m, const ParamValues&) { return scheme(m); }, std::move(estimate), std::move(aliases));
 }
 
 }  // namespace topmod

@@ -15,6 +15,7 @@
 // record-writing steps of subdivision.h set them aside with around_point_spheres).
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ops/registry.h"
@@ -23,7 +24,34 @@ namespace topmod {
 
 using RemeshScheme = std::function<Mesh(const Mesh&, const ParamValues&)>;
 
+// The element counts V, E, F of a closed surface, as one level of a scheme changes them.
+struct ElementCounts {
+  double v = 0, e = 0, f = 0;
+};
+// One level's counts from its input's: a scheme's V', E', F' formulas (operators.md 4).
+using LevelCounts = ElementCounts (*)(const ElementCounts&);
+// The result-size estimate of a scheme with count formulas: the counts of the mesh
+// without its point-spheres taken through `levels` levels, the point-spheres added back.
+ResultEstimate estimate_by_levels(LevelCounts level);
+
+// `params` follow `levels`; `estimate` may be empty (no estimate).
 void add_remesh_scheme(Registry& reg, const std::string& name, const std::string& group, const std::string& description,
-                       std::vector<ParamSpec> params, RemeshScheme scheme, std::vector<std::string> aliases = {});
+                       std::vector<ParamSpec> params, RemeshScheme scheme, ResultEstimate estimate,
+                       std::vector<std::string> aliases = {});
+
+// A scheme whose parameters are the options struct P's, read from the parsed values.
+template <class P>
+void add_remesh_scheme(Registry& reg, const std::string& name, const std::string& group, const std::string& description,
+                       const ParamSet<P>& options, Mesh (*scheme)(const Mesh&, const P&), ResultEstimate estimate,
+                       std::vector<std::string> aliases = {}) {
+  add_remesh_scheme(
+      reg, name, group, description, options.specs(),
+      [&options, scheme](const Mesh& m, const ParamValues& v) { return scheme(m, options.read(v)); },
+      std::move(estimate), std::move(aliases));
+}
+
+// A scheme without parameters (but `levels`).
+void add_remesh_scheme(Registry& reg, const std::string& name, const std::string& group, const std::string& description,
+                       Mesh (*scheme)(const Mesh&), ResultEstimate estimate, std::vector<std::string> aliases = {});
 
 }  // namespace topmod

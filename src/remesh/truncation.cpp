@@ -10,7 +10,7 @@ namespace topmod {
 // Vertex faces F+v: VF(c) at a_c for every corner c at v in rotation order, side
 // a_c -> a_(next_around c).
 Mesh vertex_truncation(const Mesh& mesh, const VertexTruncationParams& params) {
-  require_range("vertex-truncation", "offset", params.offset, 0.0, 0.5);
+  vertex_truncation_params().check("vertex-truncation", params);
   const DenseMesh t = dense_view(mesh);
   if (params.offset == 0.0) return mesh;
   if (params.offset == 0.5) return simplest(mesh);

@@ -13,14 +13,19 @@
 // simplest: V' = E, E' = 2E, F' = F+V (face faces n_f-gons, vertex faces d_v-gons,
 // valence 4).
 #include "dlfl/mesh.h"
+#include "ops/params.h"
 
 namespace topmod {
 
 struct VertexTruncationParams {
-  double offset = 0.25;  // range [0, 0.5]; 0 returns the mesh unchanged, 0.5 is simplest()
+  double offset = 0.25;  // 0 returns the mesh unchanged, 0.5 is simplest()
 };
 Mesh vertex_truncation(const Mesh& mesh, const VertexTruncationParams& params = {});
 
 Mesh simplest(const Mesh& mesh);
+
+// The parameters of vertex_truncation(), declared once (ops/params.h): its range check
+// and the registry entry come from them.
+const ParamSet<VertexTruncationParams>& vertex_truncation_params();
 
 }  // namespace topmod

@@ -5,6 +5,7 @@ topmod_test(remesh_tests
     schemes_test.cpp
     subdivision_test.cpp
     point_sphere_test.cpp
+    scheme_registry_test.cpp
     step_progress_test.cpp
   LIBS topmod_remesh
 )

@@ -94,16 +94,5 @@ TEST(HoneycombMask, EqualsTheDirectSumForEveryDegree) {
   }
 }
 
-TEST(RequireRange, NamesSchemeParameterAndRange) {
-  try {
-    require_range("checkerboard", "thickness", 0.75, 0.0, 0.5);
-    FAIL();
-  } catch (const InvalidInput& e) {
-    EXPECT_EQ(std::string(e.what()), "checkerboard: parameter 'thickness' = 0.75 is outside its range [0, 0.5]");
-  }
-  EXPECT_NO_THROW(require_range("checkerboard", "thickness", 0.5, 0.0, 0.5));
-  EXPECT_THROW(require_range("x", "y", std::nan(""), 0.0, 1.0), InvalidInput);
-}
-
 }  // namespace
 }  // namespace topmod::testing

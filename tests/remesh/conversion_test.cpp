@@ -184,12 +184,12 @@ TEST(CubicPentagonalization, IsTwoDualsOfPentagonalization) {
 
 TEST(Conversion, ParametersOutOfRangeAreRefused) {
   const Mesh cube = cube_mesh();
-  expect_invalid_input([&] { double_stellate(cube, {1.5}); }, "'offset'");
+  expect_invalid_input([&] { double_stellate(cube, {1.5}); }, "double-stellate: offset=1.5 is invalid");
   expect_invalid_input([&] { double_stellate(cube, {-0.1}); }, "[0, 1]");
-  expect_invalid_input([&] { dual_twelve_six_four(cube, {2.0}); }, "'scale'");
-  expect_invalid_input([&] { twelve_six_four(cube, {-1.0}); }, "'scale'");
-  expect_invalid_input([&] { pentagonalization(cube, {1.01}); }, "'offset'");
-  expect_invalid_input([&] { dual_pentagonalization(cube, {-1}); }, "'offset'");
+  expect_invalid_input([&] { dual_twelve_six_four(cube, {2.0}); }, "dual-1264: scale=2 is invalid");
+  expect_invalid_input([&] { twelve_six_four(cube, {-1.0}); }, "1264: scale=-1 is invalid");
+  expect_invalid_input([&] { pentagonalization(cube, {1.01}); }, "pentagonalization: offset=1.01");
+  expect_invalid_input([&] { dual_pentagonalization(cube, {-1}); }, "dual-pentagonalization: offset=-1");
 }
 
 TEST(Conversion, TextureCoordinatesAreInterpolated) {

@@ -98,8 +98,9 @@ TEST(MiscSchemes, ParametersOutOfRangeAreRefused) {
   EXPECT_TRUE(copy == cube);
   try {
     fractal(copy, {3});
+    FAIL() << "expected InvalidInput";
   } catch (const InvalidInput& e) {
-    EXPECT_EQ(std::string(e.what()), "fractal: parameter 'multiplier' = 3 is outside its range [0, 2]");
+    EXPECT_EQ(std::string(e.what()), "fractal: multiplier=3 is invalid: expected a number in [0, 2]");
   }
 }
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "dlfl/errors.h"
 #include "remesh/scheme_fixtures.h"
 
@@ -209,14 +211,30 @@ TEST(PentagonPreserving, InnerFacesAreScaledMidpoints) {
 
 TEST(Preservation, ParametersOutOfRangeAreRefused) {
   const Mesh cube = cube_mesh();
-  expect_invalid_input([&] { loop_style(cube, {1.5}); }, "'length'");
-  expect_invalid_input([&] { dual_loop_style(cube, {-0.5, 0}); }, "'twist'");
-  expect_invalid_input([&] { dual_loop_style(cube, {0, 2}); }, "'weight'");
-  expect_invalid_input([&] { dual_hexagon_preserving(cube, {0, 2}); }, "'weight'");
+  expect_invalid_input([&] { loop_style(cube, {1.5}); }, "loop-style: length=1.5");
+  expect_invalid_input([&] { dual_loop_style(cube, {-0.5, 0}); }, "dual-loop-style: twist=-0.5");
+  expect_invalid_input([&] { dual_loop_style(cube, {0, 2}); }, "dual-loop-style: weight=2");
+  expect_invalid_input([&] { dual_hexagon_preserving(cube, {0, 2}); }, "dual-hexagon-preserving: weight=2");
   expect_invalid_input([&] { checkerboard(cube, {0.6}); }, "[0, 0.5]");
-  expect_invalid_input([&] { dual_checkerboard(cube, {-0.1}); }, "'thickness'");
-  expect_invalid_input([&] { pentagon_preserving(cube, {1.1}); }, "'scale'");
-  expect_invalid_input([&] { dual_pentagon_preserving(cube, {-1}); }, "'scale'");
+  expect_invalid_input([&] { dual_checkerboard(cube, {-0.1}); }, "dual-checkerboard: thickness=-0.1");
+  expect_invalid_input([&] { pentagon_preserving(cube, {1.1}); }, "pentagon-preserving: scale=1.1");
+  expect_invalid_input([&] { dual_pentagon_preserving(cube, {-1}); }, "dual-pentagon-preserving: scale=-1");
+}
+
+// The one range check refuses with the parameter as data, the same as a parsed value.
+TEST(Preservation, RangeRefusalsCarryTheParameterAsData) {
+  try {
+    checkerboard(cube_mesh(), {0.75});
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()), "checkerboard: thickness=0.75 is invalid: expected a number in [0, 0.5]");
+    EXPECT_EQ(e.kind, InvalidInput::Problem::Value);
+    EXPECT_EQ(e.op, "checkerboard");
+    EXPECT_EQ(e.param, "thickness");
+    EXPECT_EQ(e.value, "0.75");
+  }
+  EXPECT_NO_THROW(checkerboard(cube_mesh(), {0.5}));
+  EXPECT_THROW(checkerboard(cube_mesh(), {std::nan("")}), InvalidInput);
 }
 
 TEST(Preservation, TextureCoordinatesAreInterpolated) {

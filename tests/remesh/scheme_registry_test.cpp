@@ -41,7 +41,8 @@ TEST(SchemeRegistry, EveryEstimateIsTheFaceCountOfTheRun) {
     }
     for (const char* name : {"tetrahedron", "cube-and-point-sphere"}) {
       SCOPED_TRACE(std::string(name) + ", two levels");
-      const Mesh& m = std::find_if(meshes.begin(), meshes.end(), [&](const NamedMesh& x) { return x.name == name; })->mesh;
+      const Mesh& m =
+          std::find_if(meshes.begin(), meshes.end(), [&](const NamedMesh& x) { return x.name == name; })->mesh;
       EXPECT_EQ(estimate(s, m, {{"levels", "2"}}), double(faces_made(s, m, {{"levels", "2"}})));
     }
   }
