@@ -12,6 +12,8 @@ namespace topmod {
 
 using local::name_of;
 using local::refuse;
+using local::same_face_count;
+using local::whole_mesh;
 
 // ---- collapse-edge -------------------------------------------------------------------------
 
@@ -91,7 +93,7 @@ CollapseEdgeResult collapse_edge(Mesh& m, EdgeId e) {
 std::vector<std::vector<VertexId>> subdivide_edges(Mesh& m, const std::vector<EdgeId>& edges,
                                                    const SubdivideEdgeParams& p) {
   const std::string op = "subdivide-edge";
-  local::check_int_range(op, "n", p.pieces, 2, 100);
+  subdivide_edge_params().check(op, p);
   local::require_edges(m, edges, op);
   std::vector<std::vector<VertexId>> out;
   for (EdgeId e : edges) {
@@ -189,7 +191,7 @@ size_t remove_valence2_vertices(Mesh& m) {
 }
 
 std::vector<VertexId> split_valence2_vertices(Mesh& m, const SplitValence2Params& p) {
-  local::check_range("split-valence2-vertices", "offset", p.offset, -100, 100);
+  split_valence2_params().check("split-valence2-vertices", p);
   std::vector<VertexId> vs;
   for (VertexId v : m.vertices())
     if (m.valence(v) == 2) vs.push_back(v);
@@ -362,7 +364,7 @@ void planarize(Mesh& m) {
 }
 
 void spheralize(Mesh& m, const SpheralizeParams& p) {
-  local::check_range("spheralize", "radius", p.radius, 0.001, 1000);
+  spheralize_params().check("spheralize", p);
   if (m.num_vertices() == 0) return;
   Vec3 c;
   for (VertexId v : m.vertices()) c += m.position(v);
@@ -397,11 +399,7 @@ void smooth(Mesh& m) {
 void transform(Mesh& m, const std::vector<VertexId>& vertices, const std::vector<FaceId>& faces,
                const TransformParams& p) {
   const std::string op = "transform";
-  for (int i = 0; i < 3; ++i) {
-    local::check_range(op, "translate", p.translate[i], -1e6, 1e6);
-    local::check_range(op, "rotate", p.rotate_degrees[i], -360, 360);
-    local::check_range(op, "scale", p.scale[i], 0.001, 1000);
-  }
+  transform_params().check(op, p);
   for (VertexId v : vertices) local::require_alive(m, v, op);
   for (FaceId f : faces) local::require_alive(m, f, op);
   std::vector<VertexId> sel;
@@ -426,88 +424,172 @@ void transform(Mesh& m, const std::vector<VertexId>& vertices, const std::vector
   }
 }
 
+// ---- parameters ------------------------------------------------------------------------------
+
+const ParamSet<SubdivideEdgeParams>& subdivide_edge_params() {
+  static const auto set = ParamSet<SubdivideEdgeParams>().add(
+      &SubdivideEdgeParams::pieces, integer("n", 2, 100, "number of pieces").with_label("Pieces"));
+  return set;
+}
+
+const ParamSet<SplitValence2Params>& split_valence2_params() {
+  static const auto set = ParamSet<SplitValence2Params>().add(
+      &SplitValence2Params::offset,
+      number("offset", -100, 100, "> 0: distance each copy moves; <= 0: a tenth of each edge")
+          .with_soft_range(-1, 1, 0.01));
+  return set;
+}
+
+const ParamSet<SubdivideFaceParams>& subdivide_face_params() {
+  static const auto set = ParamSet<SubdivideFaceParams>().add(
+      &SubdivideFaceParams::use_quads, flag("use-quads", "quads to the edge midpoints (false: triangles)"));
+  return set;
+}
+
+const ParamSet<SpheralizeParams>& spheralize_params() {
+  static const auto set = ParamSet<SpheralizeParams>().add(
+      &SpheralizeParams::radius, number("radius", 0.001, 1000, "sphere radius").with_soft_range(0.1, 10, 0.01));
+  return set;
+}
+
+const ParamSet<TransformParams>& transform_params() {
+  static const auto set =
+      ParamSet<TransformParams>()
+          .add(&TransformParams::translate,
+               vec3("translate", -1e6, 1e6, "translation x;y;z").with_soft_range(-10, 10, 0.01))
+          .add(&TransformParams::rotate_degrees,
+               vec3("rotate", -360, 360, "rotation in degrees about x, then y, then z")
+                   .with_label("Rotate (degrees)")
+                   .with_soft_range(-180, 180, 1))
+          .add(&TransformParams::scale, vec3("scale", 0.001, 1000, "scale about the centroid: s or x;y;z")
+                                            .with_scalar()
+                                            .with_soft_range(0.01, 5, 0.01));
+  return set;
+}
+
 // ---- registry -----------------------------------------------------------------------------------
 
+namespace {
+
+OperatorResult made_vertices(std::vector<VertexId> vertices) {
+  OperatorResult res;
+  res.vertices = std::move(vertices);
+  return res;
+}
+
+OperatorResult subdivided(const SubdivideFaceResult& r) {
+  OperatorResult res;
+  res.faces = r.faces;
+  res.vertices = r.centers;
+  return res;
+}
+
+// operators.md 1.15: a face of n corners becomes n faces, as quads or as triangles.
+double faces_after_subdivision(const Mesh& m, const ParamValues& v) {
+  double faces = double(m.num_faces());
+  for (FaceId f : v.get_faces("faces")) faces += m.degree(f) - 1.0;
+  return faces;
+}
+
+// operators.md 1.5: the edge's triangles become 2-gons and are removed; a self-loop is
+// deleted, merging its two faces or splitting its one.
+double faces_after_collapse(const Mesh& m, const ParamValues& v) {
+  const EdgeId e = v.get_edge("edge");
+  const FaceId a = m.face(m.side(e, 0)), b = m.face(m.side(e, 1));
+  double faces = double(m.num_faces());
+  if (m.is_self_loop(e)) return faces + (a == b ? 1 : -1);
+  if (m.degree(a) == 3) faces -= 1;
+  if (b != a && m.degree(b) == 3) faces -= 1;
+  return faces;
+}
+
+double faces_after_cleanup(const Mesh& m, const ParamValues&) {
+  double faces = double(m.num_faces());
+  for (FaceId f : m.faces())
+    if (m.degree(f) == 2) faces -= 1;
+  return faces;
+}
+
+}  // namespace
+
 void register_basic_operators(Registry& reg) {
-  auto add = [&](std::string name, std::string desc, std::vector<ParamSpec> params, OperatorRun run) {
-    reg.add(operator_spec("Basics", std::move(name), std::move(desc), std::move(params), std::move(run)));
+  auto add = [&](std::string name, std::string desc, std::vector<ParamSpec> params, OperatorRun run,
+                 ResultEstimate estimate = same_face_count) {
+    OperatorSpec s = operator_spec("Basics", std::move(name), std::move(desc), std::move(params), std::move(run));
+    s.estimate_faces = std::move(estimate);
+    reg.add(std::move(s));
   };
-  add("collapse-edge", "Collapse an edge to its midpoint (triangles next to it vanish)",
-      {param("edge", ParamType::Edge, "the edge to collapse", "", true)},
+  add(
+      "collapse-edge", "Collapse an edge to its midpoint (triangles next to it vanish)",
+      {edge("edge", "the edge to collapse")},
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
         auto r = collapse_edge(m, v.get_edge("edge"));
         OperatorResult res;
         if (r.vertex.valid()) res.vertices = {r.vertex};
         return res;
-      });
+      },
+      faces_after_collapse);
   add("subdivide-edge", "Split edges into n equal pieces (edges=all: every edge)",
-      {param("edges", ParamType::Edges, "the edges to subdivide (or all)", "", true),
-       ranged("n", ParamType::Int, "number of pieces", "2", 2, 100)},
+      joined({edges("edges", "the edges to subdivide (or all)")}, subdivide_edge_params().specs()),
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        auto r = subdivide_edges(m, v.get_edges("edges"), {int(v.get_int("n"))});
-        OperatorResult res;
-        for (auto& l : r) res.vertices.insert(res.vertices.end(), l.begin(), l.end());
-        return res;
+        std::vector<VertexId> made;
+        for (auto& l : subdivide_edges(m, v.get_edges("edges"), subdivide_edge_params().read(v)))
+          made.insert(made.end(), l.begin(), l.end());
+        return made_vertices(std::move(made));
       });
-  add("splice-corners", "Identify the vertices of two corners (different faces: a handle; same face: a pinch)",
-      {corner_param("c1", "f1", "first corner: corner c1 of face f1"),
-       corner_param("c2", "f2", "second corner: corner c2 of face f2")},
+  // operators.md 1.7: corners of two faces merge them, corners of one face split it.
+  add(
+      "splice-corners", "Identify the vertices of two corners (different faces: a handle; same face: a pinch)",
+      {corner("c1", "f1", "first corner: corner c1 of face f1"),
+       corner("c2", "f2", "second corner: corner c2 of face f2")},
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        auto r = splice_corners(m, v.get_corner("c1").corner, v.get_corner("c2").corner);
-        OperatorResult res;
-        res.vertices = {r.vertex};
-        return res;
+        return made_vertices({splice_corners(m, v.get_corner("c1").corner, v.get_corner("c2").corner).vertex});
+      },
+      [](const Mesh& m, const ParamValues& v) {
+        return double(m.num_faces()) + (v.get_corner("c1").face == v.get_corner("c2").face ? 1 : -1);
       });
   add("connect-edges", "Connect two edge sides with a quad (sides picked as corners: corner c starts its side)",
-      {corner_param("c1", "f1", "first side: the side started by corner c1 of face f1"),
-       corner_param("c2", "f2", "second side: the side started by corner c2 of face f2")},
+      {corner("c1", "f1", "first side: the side started by corner c1 of face f1"),
+       corner("c2", "f2", "second side: the side started by corner c2 of face f2")},
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
         auto r = connect_edges(m, v.get_corner("c1").corner, v.get_corner("c2").corner);
         OperatorResult res;
         res.edges = {r.first, r.second};
         return res;
       });
-  add("cleanup-2gons", "Remove every 2-gon (delete one of its edges)", {},
+  add(
+      "cleanup-2gons", "Remove every 2-gon (delete one of its edges)", {},
       [](Mesh& m, const ParamValues&, const OperatorContext&) {
         OperatorResult res;
         res.message = std::to_string(cleanup_2gons(m)) + " 2-gon(s) removed";
         return res;
-      });
+      },
+      faces_after_cleanup);
   add("remove-valence2-vertices", "Remove every valence-2 vertex, joining its two edges", {},
       [](Mesh& m, const ParamValues&, const OperatorContext&) {
         OperatorResult res;
         res.message = std::to_string(remove_valence2_vertices(m)) + " vertex(es) removed";
         return res;
       });
-  add("split-valence2-vertices", "Split every valence-2 vertex in two along its edges",
-      {ranged("offset", ParamType::Double, "> 0: distance each copy moves; <= 0: a tenth of each edge", "-0.1", -100,
-              100)},
+  add("split-valence2-vertices", "Split every valence-2 vertex in two along its edges", split_valence2_params().specs(),
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        OperatorResult res;
-        res.vertices = split_valence2_vertices(m, {v.get_double("offset")});
-        return res;
+        return made_vertices(split_valence2_vertices(m, split_valence2_params().read(v)));
       });
-  add("subdivide-face", "Subdivide faces around their centroids (quads to edge midpoints, or triangles)",
-      {param("faces", ParamType::Faces, "the faces (or all)", "", true),
-       param("use-quads", ParamType::Bool, "quads to the edge midpoints (false: triangles)", "true")},
+  add(
+      "subdivide-face", "Subdivide faces around their centroids (quads to edge midpoints, or triangles)",
+      joined({faces("faces", "the faces (or all)")}, subdivide_face_params().specs()),
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        auto r = subdivide_faces(m, v.get_faces("faces"), {v.get_bool("use-quads")});
-        OperatorResult res;
-        res.faces = r.faces;
-        res.vertices = r.centers;
-        return res;
-      });
-  add("triangulate-face", "Fan faces into triangles around their centroids",
-      {param("faces", ParamType::Faces, "the faces (or all)", "", true)},
+        return subdivided(subdivide_faces(m, v.get_faces("faces"), subdivide_face_params().read(v)));
+      },
+      faces_after_subdivision);
+  add(
+      "triangulate-face", "Fan faces into triangles around their centroids", {faces("faces", "the faces (or all)")},
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        auto r = subdivide_faces(m, v.get_faces("faces"), {false});
-        OperatorResult res;
-        res.faces = r.faces;
-        res.vertices = r.centers;
-        return res;
-      });
+        return subdivided(subdivide_faces(m, v.get_faces("faces"), {.use_quads = false}));
+      },
+      faces_after_subdivision);
   add("reorder-face", "Make a corner the first corner of its face",
-      {corner_param("c1", "f1", "the corner c1 of face f1 that becomes first")},
+      {corner("c1", "f1", "the corner c1 of face f1 that becomes first")},
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
         auto pick = v.get_corner("c1");
         reorder_face(m, pick.corner);
@@ -516,43 +598,22 @@ void register_basic_operators(Registry& reg) {
         return res;
       });
   add("reverse-orientation", "Reverse every face's orientation (normals flip; geometry unchanged)", {},
-      [](Mesh& m, const ParamValues&, const OperatorContext&) {
-        reverse_orientation(m);
-        return OperatorResult{};
-      });
-  add("planarize", "Move vertices toward the planes of their faces", {},
-      [](Mesh& m, const ParamValues&, const OperatorContext&) {
-        planarize(m);
-        return OperatorResult{};
-      });
-  add("spheralize", "Project every vertex on a sphere around the vertex centroid",
-      {ranged("radius", ParamType::Double, "sphere radius", "1", 0.001, 1000)},
+      whole_mesh(reverse_orientation));
+  add("planarize", "Move vertices toward the planes of their faces", {}, whole_mesh(planarize));
+  add("spheralize", "Project every vertex on a sphere around the vertex centroid", spheralize_params().specs(),
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        spheralize(m, {v.get_double("radius")});
+        spheralize(m, spheralize_params().read(v));
         return OperatorResult{};
       });
-  add("smooth", "One tangential relaxation pass toward the adjacent face centroids", {},
-      [](Mesh& m, const ParamValues&, const OperatorContext&) {
-        smooth(m);
+  add("smooth", "One tangential relaxation pass toward the adjacent face centroids", {}, whole_mesh(smooth));
+  add("transform", "Translate, rotate (degrees, x then y then z) and scale a selection about its centroid",
+      joined({vertices("vertices", "vertices to move (default: the whole mesh)").optional(),
+              faces("faces", "faces whose vertices move (default: the whole mesh)").optional()},
+             transform_params().specs()),
+      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        transform(m, v.get_vertices("vertices"), v.get_faces("faces"), transform_params().read(v));
         return OperatorResult{};
       });
-  {
-    ParamSpec scale = ranged("scale", ParamType::Vec3, "scale about the centroid: s or x;y;z", "1", 0.001, 1000);
-    scale.scalar_ok = true;
-    add("transform", "Translate, rotate (degrees, x then y then z) and scale a selection about its centroid",
-        {param("vertices", ParamType::Vertices, "vertices to move (default: the whole mesh)"),
-         param("faces", ParamType::Faces, "faces whose vertices move (default: the whole mesh)"),
-         ranged("translate", ParamType::Vec3, "translation x;y;z", "0;0;0", -1e6, 1e6),
-         ranged("rotate", ParamType::Vec3, "rotation in degrees about x, then y, then z", "0;0;0", -360, 360), scale},
-        [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-          TransformParams p;
-          p.translate = v.get_vec3("translate");
-          p.rotate_degrees = v.get_vec3("rotate");
-          p.scale = v.get_vec3("scale");
-          transform(m, v.get_vertices("vertices"), v.get_faces("faces"), p);
-          return OperatorResult{};
-        });
-  }
 }
 
 }  // namespace topmod

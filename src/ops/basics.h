@@ -41,7 +41,7 @@ CollapseEdgeResult collapse_edge(Mesh& m, EdgeId e);
 //     u ------------ v     ->     u ---- w1 ---- w2 ---- v     (n = 3)
 //
 struct SubdivideEdgeParams {
-  int pieces = 2;  // n, 2..100
+  int pieces = 2;  // n
 };
 // The new vertices of every edge, each list ordered from edge_vertex(e, 0). V+n-1, E+n-1 per edge.
 std::vector<std::vector<VertexId>> subdivide_edges(Mesh& m, const std::vector<EdgeId>& edges,
@@ -90,7 +90,7 @@ size_t remove_valence2_vertices(Mesh& m);
 //     a ---- v ---- b     ->     a ---- v - w ---- b      V+1, E+1 per vertex
 // v slides toward a, the new w toward b.
 struct SplitValence2Params {
-  double offset = -0.1;  // > 0: absolute distance; <= 0: 0.1 of each edge's length. [-100, 100]
+  double offset = -0.1;  // > 0: absolute distance; <= 0: 0.1 of each edge's length
 };
 std::vector<VertexId> split_valence2_vertices(Mesh& m, const SplitValence2Params& p = {});
 
@@ -131,7 +131,7 @@ void reverse_orientation(Mesh& m);
 void planarize(Mesh& m);
 
 struct SpheralizeParams {
-  double radius = 1.0;  // (0.001, 1000]
+  double radius = 1.0;
 };
 // p <- c + radius * unit(p - c), c the mean of all vertex positions.
 void spheralize(Mesh& m, const SpheralizeParams& p = {});
@@ -140,14 +140,22 @@ void spheralize(Mesh& m, const SpheralizeParams& p = {});
 void smooth(Mesh& m);
 
 struct TransformParams {
-  Vec3 translate{0, 0, 0};       // each component in [-1e6, 1e6]
-  Vec3 rotate_degrees{0, 0, 0};  // about x, then y, then z, through the centroid; [-360, 360]
-  Vec3 scale{1, 1, 1};           // about the centroid, each in [0.001, 1000]
+  Vec3 translate{0, 0, 0};
+  Vec3 rotate_degrees{0, 0, 0};  // about x, then y, then z, through the centroid
+  Vec3 scale{1, 1, 1};           // about the centroid
 };
 // Moves the selection (the given vertices plus the vertices of the given faces; the
 // whole mesh when both are empty): p <- c + R(S(p - c)) + t, c the selection's centroid.
 void transform(Mesh& m, const std::vector<VertexId>& vertices, const std::vector<FaceId>& faces,
                const TransformParams& p);
+
+// Each options struct's parameters, declared once (ops/params.h): the registry's parameters
+// and the range check of every function above come from these.
+const ParamSet<SubdivideEdgeParams>& subdivide_edge_params();
+const ParamSet<SplitValence2Params>& split_valence2_params();
+const ParamSet<SubdivideFaceParams>& subdivide_face_params();
+const ParamSet<SpheralizeParams>& spheralize_params();
+const ParamSet<TransformParams>& transform_params();
 
 // Registers the operators above (category "Basics").
 void register_basic_operators(Registry& reg);

@@ -13,9 +13,10 @@
 
 namespace topmod {
 
-using local::check_range;
 using local::name_of;
 using local::refuse;
+using local::same_face_count;
+using local::whole_mesh;
 
 // ---- plane cut -------------------------------------------------------------------------------------
 
@@ -180,8 +181,6 @@ CutResult run_cuts(Mesh& m, const std::vector<PlannedCut>& cuts, bool global) {
   return r;
 }
 
-void check_cut_params(const std::string& op, const CutParams& p) { check_range(op, "offset", p.offset, 0, 2); }
-
 // Adds the cut of element `what` by `plane` from `seed`. A plane whose seed is not
 // strictly on its positive side cuts nothing off: refuse.
 void plan_cut(std::vector<PlannedCut>& cuts, const std::string& op, const Mesh& m, const Plane& plane, VertexId seed,
@@ -212,7 +211,7 @@ struct OffsetMean {
 
 CutResult cut_edges(Mesh& m, const std::vector<EdgeId>& edges, const CutParams& p) {
   const std::string op = "cut-edges";
-  check_cut_params(op, p);
+  cut_params().check(op, p);
   local::require_edges(m, edges, op);
   std::vector<PlannedCut> cuts;
   for (EdgeId e : edges) {
@@ -231,7 +230,7 @@ CutResult cut_edges(Mesh& m, const std::vector<EdgeId>& edges, const CutParams& 
 
 CutResult cut_vertices(Mesh& m, const std::vector<VertexId>& vertices, const CutParams& p) {
   const std::string op = "cut-vertices";
-  check_cut_params(op, p);
+  cut_params().check(op, p);
   local::require_vertices(m, vertices, op);
   std::vector<PlannedCut> cuts;
   for (VertexId v : vertices) {
@@ -245,7 +244,7 @@ CutResult cut_vertices(Mesh& m, const std::vector<VertexId>& vertices, const Cut
 
 CutResult cut_faces(Mesh& m, const std::vector<FaceId>& faces, const CutParams& p) {
   const std::string op = "cut-faces";
-  check_cut_params(op, p);
+  cut_params().check(op, p);
   local::require_faces(m, faces, op);
   std::vector<PlannedCut> cuts;
   for (FaceId f : faces) {
@@ -487,48 +486,58 @@ void dual_convex_hull(Mesh& m) {
   m = std::move(result);
 }
 
-// ---- registry ------------------------------------------------------------------------------------------
+// ---- parameters and registry ---------------------------------------------------------------------
+
+const ParamSet<CutParams>& cut_params() {
+  static const auto set =
+      ParamSet<CutParams>()
+          .add(&CutParams::offset, number("offset", 0, 2, "fraction along the edges where the plane passes"))
+          .add(&CutParams::global, flag("global", "cut the whole mesh by each plane, not only the element's region"));
+  return set;
+}
 
 void register_conical_operators(Registry& reg) {
-  auto add = [&](std::string name, std::string desc, std::vector<ParamSpec> params, OperatorRun run) {
-    reg.add(operator_spec("Conical", std::move(name), std::move(desc), std::move(params), std::move(run)));
+  auto add = [&](std::string name, std::string desc, std::vector<ParamSpec> params, OperatorRun run,
+                 ResultEstimate estimate) {
+    OperatorSpec s = operator_spec("Conical", std::move(name), std::move(desc), std::move(params), std::move(run));
+    s.estimate_faces = std::move(estimate);
+    reg.add(std::move(s));
   };
-  const ParamSpec offset =
-      ranged("offset", ParamType::Double, "fraction along the edges where the plane passes", "0.25", 0, 2);
-  const ParamSpec global =
-      param("global", ParamType::Bool, "cut the whole mesh by each plane, not only the element's region", "false");
   auto result = [](const CutResult& r) {
     OperatorResult res;
     res.faces = r.caps;
     res.message = std::to_string(r.cuts) + " cut(s)" + (r.skipped ? ", " + std::to_string(r.skipped) + " skipped" : "");
     return res;
   };
-  auto cut_params = [](const ParamValues& v) { return CutParams{v.get_double("offset"), v.get_bool("global")}; };
-  add("cut-edges", "Chamfer edges by planes",
-      {param("edges", ParamType::Edges, "the edges (or all)", "", true), offset, global},
+  // Each cut of an edge or a vertex adds its cap; a face's cut takes the face off with the
+  // slab and leaves the cap in its place. Cuts that overlap make fewer (a cut whose seed an
+  // earlier one took off is skipped).
+  add(
+      "cut-edges", "Chamfer edges by planes", joined({edges("edges", "the edges (or all)")}, cut_params().specs()),
       [=](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        return result(cut_edges(m, v.get_edges("edges"), cut_params(v)));
-      });
-  add("cut-vertices", "Truncate vertices by planes",
-      {param("vertices", ParamType::Vertices, "the vertices (or all)", "", true), offset, global},
+        return result(cut_edges(m, v.get_edges("edges"), cut_params().read(v)));
+      },
+      [](const Mesh& m, const ParamValues& v) { return double(m.num_faces() + v.get_edges("edges").size()); });
+  add(
+      "cut-vertices", "Truncate vertices by planes",
+      joined({vertices("vertices", "the vertices (or all)")}, cut_params().specs()),
       [=](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        return result(cut_vertices(m, v.get_vertices("vertices"), cut_params(v)));
-      });
-  add("cut-faces", "Cut a slab off faces by planes parallel to them",
-      {param("faces", ParamType::Faces, "the faces (or all)", "", true), offset, global},
+        return result(cut_vertices(m, v.get_vertices("vertices"), cut_params().read(v)));
+      },
+      [](const Mesh& m, const ParamValues& v) { return double(m.num_faces() + v.get_vertices("vertices").size()); });
+  add(
+      "cut-faces", "Cut a slab off faces by planes parallel to them",
+      joined({faces("faces", "the faces (or all)")}, cut_params().specs()),
       [=](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        return result(cut_faces(m, v.get_faces("faces"), cut_params(v)));
-      });
-  add("convex-hull", "Replace the mesh by the convex hull of its vertices (triangles)", {},
-      [](Mesh& m, const ParamValues&, const OperatorContext&) {
-        convex_hull(m);
-        return OperatorResult{};
-      });
+        return result(cut_faces(m, v.get_faces("faces"), cut_params().read(v)));
+      },
+      same_face_count);
+  // A hull of V points in convex position has 2V - 4 triangles; the tangent planes of the
+  // dual hull bound one face per hull vertex.
+  add("convex-hull", "Replace the mesh by the convex hull of its vertices (triangles)", {}, whole_mesh(convex_hull),
+      [](const Mesh& m, const ParamValues&) { return std::max(0.0, 2.0 * double(m.num_vertices()) - 4); });
   add("dual-convex-hull", "Replace the mesh by the polytope of the tangent planes at its hull's vertices", {},
-      [](Mesh& m, const ParamValues&, const OperatorContext&) {
-        dual_convex_hull(m);
-        return OperatorResult{};
-      });
+      whole_mesh(dual_convex_hull), [](const Mesh& m, const ParamValues&) { return double(m.num_vertices()); });
 }
 
 }  // namespace topmod

@@ -35,7 +35,7 @@ PlaneCutResult peel(Mesh& m, const Vec3& normal, const Vec3& point);
 PlaneCutResult local_cut(Mesh& m, const Vec3& normal, const Vec3& point, VertexId seed);
 
 struct CutParams {
-  double offset = 0.25;  // fraction along the edges, [0, 2]
+  double offset = 0.25;  // fraction along the edges
   bool global = false;   // peel the whole mesh instead of the seed's region
 };
 // The planes of all selected elements are computed first, then the cuts are made one
@@ -70,6 +70,10 @@ void convex_hull(Mesh& m);
 // vertices' bounding cube enlarged (doubled until no box corner survives, at most 30
 // times), since planes through hull vertices on the bounding box would cut nothing.
 void dual_convex_hull(Mesh& m);
+
+// The parameters of the cuts, declared once (ops/params.h): the registry's parameters and
+// the range check of the three cuts come from them.
+const ParamSet<CutParams>& cut_params();
 
 // Registers the operators above (category "Conical").
 void register_conical_operators(Registry& reg);

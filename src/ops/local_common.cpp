@@ -60,11 +60,13 @@ void require_vertices(const Mesh& m, const std::vector<VertexId>& vs, const std:
   }
 }
 
-void check_range(const std::string& op, const std::string& param, double value, double lo, double hi) {
-  check_param_range(op, param, value, lo, hi);
+OperatorRun whole_mesh(void (*op)(Mesh&)) {
+  return [op](Mesh& m, const ParamValues&, const OperatorContext&) {
+    op(m);
+    return OperatorResult{};
+  };
 }
-void check_int_range(const std::string& op, const std::string& param, long value, long lo, long hi) {
-  check_param_range(op, param, double(value), double(lo), double(hi), ParamType::Int);
-}
+
+double same_face_count(const Mesh& m, const ParamValues&) { return double(m.num_faces()); }
 
 }  // namespace topmod::local

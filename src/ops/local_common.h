@@ -1,6 +1,6 @@
 #pragma once
 // Helpers shared by the local operator families (basics, extrusions, conical cuts):
-// precondition checks that name the element or parameter, and registry shorthands.
+// precondition checks that name the element, and registry shorthands.
 // Every check runs before the operator mutates anything, so a refusal leaves the
 // mesh exactly as it was.
 #include <string>
@@ -28,9 +28,9 @@ void require_faces(const Mesh& m, const std::vector<FaceId>& faces, const std::s
 void require_edges(const Mesh& m, const std::vector<EdgeId>& edges, const std::string& op);
 void require_vertices(const Mesh& m, const std::vector<VertexId>& vs, const std::string& op);
 
-void check_range(const std::string& op, const std::string& param, double value, double lo, double hi);
-void check_int_range(const std::string& op, const std::string& param, long value, long lo, long hi);
-
-// Registry shorthands: param(), ranged() and corner_param() of ops/registry.h.
+// Registry shorthands. An operator that runs `op` on the whole mesh and reports nothing
+// more, and the result-size estimate of one that keeps the number of faces.
+OperatorRun whole_mesh(void (*op)(Mesh&));
+double same_face_count(const Mesh& m, const ParamValues&);
 
 }  // namespace topmod::local

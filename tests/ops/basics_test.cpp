@@ -579,6 +579,51 @@ TEST(Transform, Refusals) {
   EXPECT_TRUE(m == before);
 }
 
+// Each estimate is the face count of the run (the counts of operators.md 1.5-1.17).
+TEST(Registry, BasicsEstimateTheFacesTheyMake) {
+  Mesh digons = cube_mesh();
+  const FaceId top = face_by_rank(digons, 0);
+  digons.insert_edge(digons.corner_at(top, 0), digons.corner_at(top, 1));
+  Mesh split = cube_mesh();
+  run_text(op("subdivide-edge"), split, "edges=0;5,n=3");
+  // Splicing the ends of the edge 0-1 leaves it a self-loop.
+  Mesh looped = cube_mesh();
+  run_text(op("splice-corners"), looped, "f1=0,c1=0,f2=2,c2=3");
+  std::string loop_arg;
+  for (EdgeId e : looped.edges())
+    if (looped.is_self_loop(e)) loop_arg = "edge=" + std::to_string(rank_of(looped, e));
+  ASSERT_FALSE(loop_arg.empty());
+  const std::vector<EstimateCase> cases = {
+      {"collapse-edge", cube_mesh(), "edge=0"},
+      {"collapse-edge", tetrahedron_mesh(), "edge=2"},
+      {"collapse-edge", prism_mesh(3), "edge=0"},
+      {"collapse-edge", looped, loop_arg},
+      {"subdivide-edge", cube_mesh(), "edges=all,n=3"},
+      {"splice-corners", cube_mesh(), "f1=0,c1=0,f2=5,c2=0"},
+      {"splice-corners", prism_mesh(7), "f1=1,c1=0,f2=1,c2=3"},
+      {"connect-edges", cube_mesh(), "f1=0,c1=0,f2=5,c2=2"},
+      {"cleanup-2gons", digons, ""},
+      {"remove-valence2-vertices", split, ""},
+      {"split-valence2-vertices", split, ""},
+      {"subdivide-face", cube_mesh(), "faces=0;1"},
+      {"subdivide-face", prism_mesh(7), "faces=all,use-quads=false"},
+      {"triangulate-face", prism_mesh(5), "faces=0;3"},
+      {"reorder-face", cube_mesh(), "f1=0,c1=2"},
+      {"reverse-orientation", cube_mesh(), ""},
+      {"planarize", cube_mesh(), ""},
+      {"spheralize", cube_mesh(), "radius=2"},
+      {"smooth", cube_mesh(), ""},
+      {"transform", cube_mesh(), "faces=0,scale=2"},
+  };
+  expect_exact_estimates(cases);
+  std::set<std::string> covered;
+  for (const EstimateCase& c : cases) covered.insert(c.op);
+  for (const OperatorSpec& s : local_registry().all())
+    if (s.category == "Basics") {
+      EXPECT_TRUE(covered.count(s.name)) << s.name;
+    }
+}
+
 TEST(Registry, BasicsAreRegisteredOnce) {
   for (const char* name : {"collapse-edge", "subdivide-edge", "splice-corners", "connect-edges", "cleanup-2gons",
                            "remove-valence2-vertices", "split-valence2-vertices", "subdivide-face", "triangulate-face",

@@ -268,5 +268,27 @@ TEST(DualConvexHull, OfATetrahedronIsTheReflectedTetrahedron) {
   for (VertexId v : t.vertices()) EXPECT_TRUE(has_vertex_at(m, t.position(v) * -3.0));
 }
 
+// Each estimate is the face count of the run: a cap per cut edge or vertex, a cap in place of
+// each cut face, 2V - 4 hull triangles for points in convex position, a face per hull vertex
+// (for cuts that do not overlap).
+TEST(Conical, EstimatesAreTheFacesTheyMake) {
+  expect_exact_estimates({
+      {"cut-edges", cube_mesh(), "edges=0;3"},
+      {"cut-edges", prism_mesh(6), "edges=0,offset=0.2"},
+      {"cut-vertices", cube_mesh(), "vertices=all"},
+      {"cut-vertices", octahedron_mesh(), "vertices=0;1"},
+      {"cut-faces", cube_mesh(), "faces=0"},
+      {"cut-faces", prism_mesh(5), "faces=0;1,offset=0.1"},
+      {"convex-hull", cube_mesh(), ""},
+      {"convex-hull", octahedron_mesh(), ""},
+      {"dual-convex-hull", octahedron_mesh(), ""},
+      {"dual-convex-hull", tetrahedron_mesh(), ""},
+  });
+  // Where a cut takes off another's seed, that one is skipped: the estimate is then a bound.
+  const auto [estimate, made] = estimated_and_made(op("cut-edges"), prism_mesh(6), "edges=all,offset=0.2");
+  EXPECT_EQ(estimate, 8 + 18);
+  EXPECT_LT(made, estimate);
+}
+
 }  // namespace
 }  // namespace topmod::testing

@@ -122,6 +122,31 @@ inline OperatorResult run_text(const OperatorSpec& spec, Mesh& m, const std::str
   return run_operator(spec, m, parse_params(spec, m, kv(args)));
 }
 
+// What the operator estimates its result's face count to be, before running, and the
+// faces its run (on a copy) makes.
+inline std::pair<double, double> estimated_and_made(const OperatorSpec& spec, const Mesh& m, const std::string& args) {
+  const ParamValues v = parse_params(spec, m, kv(args));
+  EXPECT_TRUE(spec.estimate_faces) << spec.name;
+  if (!spec.estimate_faces) return {-1, 0};
+  const double estimate = spec.estimate_faces(m, v);
+  Mesh out = m;
+  run_operator(spec, out, v);
+  return {estimate, double(out.num_faces())};
+}
+
+// An operator run from its CLI text on a mesh, for estimate_faces to predict.
+struct EstimateCase {
+  std::string op;
+  Mesh mesh;
+  std::string args;
+};
+inline void expect_exact_estimates(const std::vector<EstimateCase>& cases) {
+  for (const EstimateCase& c : cases) {
+    const auto [estimate, made] = estimated_and_made(local_op(c.op), c.mesh, c.args);
+    EXPECT_EQ(estimate, made) << c.op << ":" << c.args;
+  }
+}
+
 // The refusal contract: InvalidInput (from parsing or running) and the mesh unchanged.
 #define EXPECT_REFUSED(spec, mesh, args)                                                      \
   do {                                                                                        \
