@@ -24,18 +24,6 @@ Mesh from_lists(const std::vector<Vec3>& positions, const std::vector<std::vecto
   return build_polygon_mesh(in);
 }
 
-void check_int(const char* op, const char* name, long v, long lo, long hi) {
-  if (v < lo || v > hi)
-    throw InvalidInput(std::string(op) + ": " + name + "=" + std::to_string(v) +
-                       " is invalid: expected an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
-}
-
-void check_double(const char* op, const char* name, double v, double lo, double hi) {
-  if (!(v >= lo && v <= hi))
-    throw InvalidInput(std::string(op) + ": " + name + "=" + std::to_string(v) + " is invalid: expected a number in [" +
-                       std::to_string(lo) + ", " + std::to_string(hi) + "]");
-}
-
 // For each face slot, the face's rank among live faces (what the dual's vertex is numbered).
 std::vector<uint32_t> face_ranks(const Mesh& m) {
   std::vector<uint32_t> rank(m.face_capacity(), Mesh::kNone);
@@ -186,8 +174,8 @@ Mesh make_soccer_ball() { return truncate_at_thirds(make_icosahedron()); }
 // q in [-1,1]^3 goes to unit(tan(q pi/4)) (componentwise): the equal-angle cube map,
 // whose quads are more even than those of a plain central projection.
 Mesh make_spherical_cube(const SphericalCubeParams& params) {
+  spherical_cube_params().check("spherical-cube", params);
   const int n = params.n;
-  check_int("spherical-cube", "n", n, 1, 64);
   using Lattice = std::array<int, 3>;
   std::map<Lattice, uint32_t> index;
   PolygonMeshInput in;
@@ -229,6 +217,16 @@ Mesh make_spherical_cube(const SphericalCubeParams& params) {
 
 // ---- geodesic dome (Goldberg-Coxeter construction) ----------------------------------------
 
+namespace {
+
+// The class (h, k) within its declared ranges, and not (0, 0).
+void check_geodesic_class(const std::string& op, const GeodesicParams& p) {
+  geodesic_params().check(op, p);
+  if (p.h + p.k < 1) throw InvalidInput(op + ": h=0, k=0 is invalid: h + k must be at least 1");
+}
+
+}  // namespace
+
 // Each face (A, B, C) of the icosahedron is laid on the triangular lattice with A at
 // the origin, B at the lattice point (h, k) and C at (h, k) turned by 60 degrees
 // (Coxeter 1971, "Virus macromolecules and geodesic domes"). Lattice points use
@@ -244,10 +242,8 @@ Mesh make_spherical_cube(const SphericalCubeParams& params) {
 // edge: it is renamed in the neighbouring face, unfolded flat beside this one (its
 // third vertex D = A + B - C when the edge is AB).
 Mesh make_geodesic_dome(const GeodesicParams& params) {
+  check_geodesic_class("geodesic-dome", params);
   const long h = params.h, k = params.k;
-  check_int("geodesic-dome", "h", h, 0, 32);
-  check_int("geodesic-dome", "k", k, 0, 32);
-  if (h + k < 1) throw InvalidInput("geodesic-dome: h=0, k=0 is invalid: h + k must be at least 1");
   const long T = h * h + h * k + k * k;
 
   Mesh ico = make_icosahedron();
@@ -330,14 +326,8 @@ Mesh make_geodesic_dome(const GeodesicParams& params) {
 }
 
 Mesh make_buckminsterfullerene(const GeodesicParams& params) {
-  try {
-    return dual_on_unit_sphere(make_geodesic_dome(params));
-  } catch (const InvalidInput& e) {
-    std::string what = e.what();
-    const std::string from = "geodesic-dome:";
-    if (what.rfind(from, 0) == 0) what = "buckminsterfullerene:" + what.substr(from.size());
-    throw InvalidInput(what);
-  }
+  check_geodesic_class("buckminsterfullerene", params);
+  return dual_on_unit_sphere(make_geodesic_dome(params));
 }
 
 // ---- torus ----------------------------------------------------------------------------------
@@ -351,13 +341,9 @@ Mesh make_buckminsterfullerene(const GeodesicParams& params) {
 //      *-------------*          quad:     |              |
 //      |             |                 v(i, j) ------ v(i+1, j)
 Mesh make_torus(const TorusParams& p) {
-  check_int("torus", "segments", p.segments, 3, 100);
-  check_double("torus", "radius", p.radius, 0.01, 10);
-  check_int("torus", "cross-section-vertices", p.section_vertices, 3, 64);
-  check_double("torus", "cross-section-radius", p.section_radius, 0.1, 5);
-  check_double("torus", "rotation", p.rotation_degrees, 0, 360);
-  check_int("torus", "twists", p.twists, 0, 10);
-  check_int("torus", "partial-twists", p.partial_twists, 0, p.section_vertices - 1);
+  torus_params().check("torus", p);
+  // The declared range of the partial twist is that of the largest cross-section.
+  check_param_range("torus", "partial-twists", p.partial_twists, 0, p.section_vertices - 1, ParamType::Int);
   const int S = p.segments, m = p.section_vertices, kp = p.partial_twists;
   const double rho = p.rotation_degrees * M_PI / 180.0;
 
@@ -399,12 +385,54 @@ Mesh make_torus(const TorusParams& p) {
   return build_polygon_mesh(in);
 }
 
+// ---- parameters ---------------------------------------------------------------------------------
+
+const ParamSet<SphericalCubeParams>& spherical_cube_params() {
+  static const auto set = ParamSet<SphericalCubeParams>().add(
+      &SphericalCubeParams::n,
+      integer("n", 1, 64, "quads along each side of a cube face").with_label("Quads per side"));
+  return set;
+}
+
+const ParamSet<GeodesicParams>& geodesic_params() {
+  static const auto set =
+      ParamSet<GeodesicParams>()
+          .add(&GeodesicParams::h,
+               integer("h", 0, 32, "Goldberg-Coxeter class: first lattice step").with_label("Class h"))
+          .add(&GeodesicParams::k,
+               integer("k", 0, 32, "Goldberg-Coxeter class: second lattice step (h + k >= 1)").with_label("Class k"));
+  return set;
+}
+
+const ParamSet<TorusParams>& torus_params() {
+  static const auto set =
+      ParamSet<TorusParams>()
+          .add(&TorusParams::segments, integer("segments", 3, 100, "number of cross-sections around the core circle"))
+          .add(&TorusParams::radius, number("radius", 0.01, 10, "radius of the core circle"))
+          .add(&TorusParams::section_vertices,
+               integer("cross-section-vertices", 3, 64, "vertices of each cross-section")
+                   .with_label("Cross-section vertices"))
+          .add(&TorusParams::section_radius,
+               number("cross-section-radius", 0.1, 5, "radius of the cross-section").with_label("Cross-section radius"))
+          .add(&TorusParams::rotation_degrees, number("rotation", 0, 360, "rotation of the cross-section, in degrees")
+                                                   .with_label("Rotation (degrees)")
+                                                   .with_soft_range(0, 360, 1))
+          .add(&TorusParams::twists,
+               integer("twists", 0, 10, "full twists of the cross-section around the core circle"))
+          .add(&TorusParams::partial_twists,
+               integer("partial-twists", 0, 63, "extra twist in steps of 1/m turn (0..cross-section-vertices - 1)"))
+          .add(&TorusParams::triangulate, flag("triangulate", "split every quad into two triangles"));
+  return set;
+}
+
 // ---- registry entries ------------------------------------------------------------------------
 
 namespace {
 
+// A primitive's entry: `faces` is its face count from the parsed values (the counts above).
 void add_primitive(Registry& reg, std::string name, std::string desc, std::vector<ParamSpec> params,
-                   std::function<Mesh(const ParamValues&)> make, std::vector<std::string> aliases = {}) {
+                   std::function<Mesh(const ParamValues&)> make, std::function<double(const ParamValues&)> faces,
+                   std::vector<std::string> aliases = {}) {
   OperatorSpec s = operator_spec("Primitives", std::move(name), std::move(desc), std::move(params), {});
   s.creates_mesh = true;
   s.aliases = std::move(aliases);
@@ -415,7 +443,22 @@ void add_primitive(Registry& reg, std::string name, std::string desc, std::vecto
                 std::to_string(m.num_faces()) + " faces";
     return r;
   };
+  s.estimate_faces = [faces = std::move(faces)](const Mesh&, const ParamValues& v) { return faces(v); };
   reg.add(std::move(s));
+}
+
+// A primitive without parameters, of `faces` faces.
+void add_solid(Registry& reg, std::string name, std::string desc, Mesh (*make)(), double faces,
+               std::vector<std::string> aliases = {}) {
+  add_primitive(
+      reg, std::move(name), std::move(desc), {}, [make](const ParamValues&) { return make(); },
+      [faces](const ParamValues&) { return faces; }, std::move(aliases));
+}
+
+// T = h^2 + hk + k^2 of the Goldberg-Coxeter class.
+double lattice_triangles(const ParamValues& v) {
+  const GeodesicParams p = geodesic_params().read(v);
+  return double(p.h) * p.h + double(p.h) * p.k + double(p.k) * p.k;
 }
 
 }  // namespace
@@ -423,58 +466,43 @@ void add_primitive(Registry& reg, std::string name, std::string desc, std::vecto
 void register_primitive_operators(Registry& reg) {
   add_primitive(
       reg, "point-sphere", "A lone vertex (a point-sphere) at x, y, z",
-      {double_param("x", "x coordinate", "0", -1e300, 1e300), double_param("y", "y coordinate", "0", -1e300, 1e300),
-       double_param("z", "z coordinate", "0", -1e300, 1e300)},
+      {number("x", -1e300, 1e300, "x coordinate").with_default("0"),
+       number("y", -1e300, 1e300, "y coordinate").with_default("0"),
+       number("z", -1e300, 1e300, "z coordinate").with_default("0")},
       [](const ParamValues& v) {
         return make_point_sphere({v.get_double("x"), v.get_double("y"), v.get_double("z")});
-      });
-  add_primitive(reg, "tetrahedron", "Regular tetrahedron inscribed in the cube (4/6/4)", {},
-                [](const ParamValues&) { return make_tetrahedron(); });
-  add_primitive(reg, "cube", "Cube with corners at +-1 (8/12/6)", {}, [](const ParamValues&) { return make_cube(); });
-  add_primitive(reg, "octahedron", "Regular octahedron on the unit sphere (6/12/8)", {},
-                [](const ParamValues&) { return make_octahedron(); });
-  add_primitive(reg, "dodecahedron", "Regular dodecahedron around the cube (20/30/12)", {},
-                [](const ParamValues&) { return make_dodecahedron(); });
-  add_primitive(reg, "icosahedron", "Regular icosahedron of edge length 2 (12/30/20)", {},
-                [](const ParamValues&) { return make_icosahedron(); });
-  add_primitive(reg, "soccer-ball", "Truncated icosahedron: 12 pentagons, 20 hexagons (60/90/32)", {},
-                [](const ParamValues&) { return make_soccer_ball(); }, {"truncated-icosahedron"});
-  add_primitive(reg, "spherical-cube", "Cube of n x n quads a side on the unit sphere (n=4: 98/192/96)",
-                {int_param("n", "quads along each side of a cube face", "4", 1, 64)},
-                [](const ParamValues& v) { return make_spherical_cube({.n = int(v.get_int("n"))}); });
-  const std::vector<ParamSpec> hk{
-      int_param("h", "Goldberg-Coxeter class: first lattice step", "3", 0, 32),
-      int_param("k", "Goldberg-Coxeter class: second lattice step (h + k >= 1)", "3", 0, 32)};
+      },
+      [](const ParamValues&) { return 1.0; });
+  add_solid(reg, "tetrahedron", "Regular tetrahedron inscribed in the cube (4/6/4)", make_tetrahedron, 4);
+  add_solid(reg, "cube", "Cube with corners at +-1 (8/12/6)", make_cube, 6);
+  add_solid(reg, "octahedron", "Regular octahedron on the unit sphere (6/12/8)", make_octahedron, 8);
+  add_solid(reg, "dodecahedron", "Regular dodecahedron around the cube (20/30/12)", make_dodecahedron, 12);
+  add_solid(reg, "icosahedron", "Regular icosahedron of edge length 2 (12/30/20)", make_icosahedron, 20);
+  add_solid(reg, "soccer-ball", "Truncated icosahedron: 12 pentagons, 20 hexagons (60/90/32)", make_soccer_ball, 32,
+            {"truncated-icosahedron"});
   add_primitive(
-      reg, "geodesic-dome", "Geodesic sphere of class (h,k) on the icosahedron ((3,3): 272/810/540)", hk,
-      [](const ParamValues& v) { return make_geodesic_dome({.h = int(v.get_int("h")), .k = int(v.get_int("k"))}); });
-  add_primitive(reg, "buckminsterfullerene",
-                "Dual of the geodesic dome: 12 pentagons and 10T-10 hexagons ((3,3): 540/810/272)", hk,
-                [](const ParamValues& v) {
-                  return make_buckminsterfullerene({.h = int(v.get_int("h")), .k = int(v.get_int("k"))});
-                },
-                {"buckyball"});
+      reg, "spherical-cube", "Cube of n x n quads a side on the unit sphere (n=4: 98/192/96)",
+      spherical_cube_params().specs(),
+      [](const ParamValues& v) { return make_spherical_cube(spherical_cube_params().read(v)); },
+      [](const ParamValues& v) {
+        const double n = spherical_cube_params().read(v).n;
+        return 6 * n * n;
+      });
+  add_primitive(
+      reg, "geodesic-dome", "Geodesic sphere of class (h,k) on the icosahedron ((3,3): 272/810/540)",
+      geodesic_params().specs(), [](const ParamValues& v) { return make_geodesic_dome(geodesic_params().read(v)); },
+      [](const ParamValues& v) { return 20 * lattice_triangles(v); });
+  add_primitive(
+      reg, "buckminsterfullerene", "Dual of the geodesic dome: 12 pentagons and 10T-10 hexagons ((3,3): 540/810/272)",
+      geodesic_params().specs(),
+      [](const ParamValues& v) { return make_buckminsterfullerene(geodesic_params().read(v)); },
+      [](const ParamValues& v) { return 10 * lattice_triangles(v) + 2; }, {"buckyball"});
   add_primitive(
       reg, "torus", "Torus of segments x cross-section-vertices quads, genus 1 (8 x 8: 64/128/64)",
-      {int_param("segments", "number of cross-sections around the core circle", "8", 3, 100),
-       double_param("radius", "radius of the core circle", "4", 0.01, 10),
-       int_param("cross-section-vertices", "vertices of each cross-section", "8", 3, 64),
-       double_param("cross-section-radius", "radius of the cross-section", "2", 0.1, 5),
-       double_param("rotation", "rotation of the cross-section, in degrees", "0", 0, 360),
-       int_param("twists", "full twists of the cross-section around the core circle", "0", 0, 10),
-       int_param("partial-twists", "extra twist in steps of 1/m turn (0..cross-section-vertices - 1)", "0", 0, 63),
-       bool_param("triangulate", "split every quad into two triangles", "false")},
+      torus_params().specs(), [](const ParamValues& v) { return make_torus(torus_params().read(v)); },
       [](const ParamValues& v) {
-        TorusParams p;
-        p.segments = int(v.get_int("segments"));
-        p.radius = v.get_double("radius");
-        p.section_vertices = int(v.get_int("cross-section-vertices"));
-        p.section_radius = v.get_double("cross-section-radius");
-        p.rotation_degrees = v.get_double("rotation");
-        p.twists = int(v.get_int("twists"));
-        p.partial_twists = int(v.get_int("partial-twists"));
-        p.triangulate = v.get_bool("triangulate");
-        return make_torus(p);
+        const TorusParams p = torus_params().read(v);
+        return double(p.segments) * p.section_vertices * (p.triangulate ? 2 : 1);
       });
 }
 

@@ -9,7 +9,7 @@
 // cube, the geodesic dome and the buckminsterfullerene lie on the unit sphere.
 //
 // Every make_* throws InvalidInput, naming the parameter and its range, for a value
-// outside the ranges documented on its params struct.
+// outside the ranges declared by its params struct's ParamSet (below).
 #include "dlfl/mesh.h"
 #include "ops/registry.h"
 
@@ -32,14 +32,14 @@ Mesh make_icosahedron();
 Mesh make_soccer_ball();
 
 struct SphericalCubeParams {
-  int n = 4;  // quads along each side of a cube face, 1..64
+  int n = 4;  // quads along each side of a cube face
 };
 // The cube with n x n quads a side projected on the unit sphere (equal-angle spacing):
 // V = 6n^2 + 2, E = 12n^2, F = 6n^2 (n = 4: 98/192/96).
 Mesh make_spherical_cube(const SphericalCubeParams& params = {});
 
 struct GeodesicParams {
-  // Goldberg-Coxeter class (h, k) on the icosahedron; h, k in 0..32, h + k >= 1.
+  // Goldberg-Coxeter class (h, k) on the icosahedron; h + k >= 1.
   // T = h^2 + hk + k^2 triangles replace each of the icosahedron's faces.
   int h = 3, k = 3;
 };
@@ -53,17 +53,23 @@ Mesh make_buckminsterfullerene(const GeodesicParams& params = {});
 // The plain torus of docs/operators.md section 5.1 (create-torus without the
 // Scherk-Collins option).
 struct TorusParams {
-  int segments = 8;               // S, 3..100
-  double radius = 4.0;            // R of the core circle, [0.01, 10]
-  int section_vertices = 8;       // m, 3..64
-  double section_radius = 2.0;    // r, [0.1, 5]
-  double rotation_degrees = 0.0;  // rho, the cross-section's rotation, [0, 360]
-  int twists = 0;                 // T full twists, 0..10
-  int partial_twists = 0;         // k steps of 1/m turn, 0..m-1
+  int segments = 8;               // S
+  double radius = 4.0;            // R of the core circle
+  int section_vertices = 8;       // m
+  double section_radius = 2.0;    // r
+  double rotation_degrees = 0.0;  // rho, the cross-section's rotation
+  int twists = 0;                 // T full twists
+  int partial_twists = 0;         // k steps of 1/m turn, at most m-1
   bool triangulate = false;       // split every quad into two triangles
 };
 // V = Sm, E = 2Sm (3Sm triangulated), F = Sm quads (2Sm triangles), genus 1.
 Mesh make_torus(const TorusParams& params = {});
+
+// Each params struct's parameters, declared once (ops/params.h): the registry's parameters
+// and the range check of every make_* above come from these.
+const ParamSet<SphericalCubeParams>& spherical_cube_params();
+const ParamSet<GeodesicParams>& geodesic_params();
+const ParamSet<TorusParams>& torus_params();
 
 // The primitives as registry entries (category "Primitives", creates_mesh = true).
 void register_primitive_operators(Registry& reg);

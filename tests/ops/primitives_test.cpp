@@ -520,5 +520,60 @@ TEST(PrimitiveOperators, RefusalsNameTheParameterAndLeaveTheMesh) {
   EXPECT_TRUE(m == before);
 }
 
+// The estimate, from the parameters alone, is the primitive's face count.
+TEST(PrimitiveOperators, EstimatesAreTheFacesTheyMake) {
+  Registry reg = primitives_registry();
+  const std::vector<std::pair<std::string, std::map<std::string, std::string>>> cases = {
+      {"point-sphere", {}},
+      {"tetrahedron", {}},
+      {"cube", {}},
+      {"octahedron", {}},
+      {"dodecahedron", {}},
+      {"icosahedron", {}},
+      {"soccer-ball", {}},
+      {"spherical-cube", {{"n", "3"}}},
+      {"geodesic-dome", {{"h", "2"}, {"k", "1"}}},
+      {"buckminsterfullerene", {{"h", "1"}, {"k", "3"}}},
+      {"torus", {{"segments", "5"}, {"cross-section-vertices", "3"}}},
+      {"torus", {{"segments", "7"}, {"triangulate", "true"}}},
+  };
+  for (const auto& [name, args] : cases) {
+    SCOPED_TRACE(name);
+    const OperatorSpec* spec = reg.find(name);
+    ASSERT_TRUE(spec && spec->estimate_faces);
+    const Mesh before = make_cube();  // the estimate does not depend on what is replaced
+    const ParamValues v = parse_params(*spec, before, args);
+    Mesh m = before;
+    run_operator(*spec, m, v);
+    EXPECT_EQ(spec->estimate_faces(before, v), double(m.num_faces()));
+  }
+}
+
+// Called from C++, a construction refuses with the parameter as data, under its own name.
+TEST(PrimitiveOperators, ConstructionsRefuseWithTheParameterAsData) {
+  try {
+    make_buckminsterfullerene({.h = 33, .k = 0});
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()), "buckminsterfullerene: h=33 is invalid: expected an integer in 0..32");
+    EXPECT_EQ(e.kind, InvalidInput::Problem::Value);
+    EXPECT_EQ(e.param, "h");
+  }
+  try {
+    make_buckminsterfullerene({.h = 0, .k = 0});
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()), "buckminsterfullerene: h=0, k=0 is invalid: h + k must be at least 1");
+  }
+  try {
+    make_torus({.section_vertices = 5, .partial_twists = 5});
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()), "torus: partial-twists=5 is invalid: expected an integer in 0..4");
+    EXPECT_EQ(e.op, "torus");
+    EXPECT_EQ(e.value, "5");
+  }
+}
+
 }  // namespace
 }  // namespace topmod::testing
