@@ -235,46 +235,6 @@ void check_param_range(const std::string& op, const std::string& key, double val
   check_param_range(op, spec, value);
 }
 
-// Transitional helpers (see params.h).
-ParamSpec param(const std::string& name, ParamType type, const std::string& description,
-                const std::string& default_value, bool required) {
-  ParamSpec p;
-  p.name = name;
-  p.type = type;
-  p.description = description;
-  p.default_value = default_value;
-  p.required = required;
-  return p;
-}
-
-ParamSpec ranged(const std::string& name, ParamType type, const std::string& description,
-                 const std::string& default_value, double min, double max) {
-  ParamSpec p = param(name, type, description, default_value);
-  p.min = min;
-  p.max = max;
-  return p;
-}
-
-ParamSpec double_param(const std::string& name, const std::string& description, const std::string& default_value,
-                       double min, double max) {
-  return ranged(name, ParamType::Double, description, default_value, min, max);
-}
-
-ParamSpec int_param(const std::string& name, const std::string& description, const std::string& default_value,
-                    double min, double max) {
-  return ranged(name, ParamType::Int, description, default_value, min, max);
-}
-
-ParamSpec bool_param(const std::string& name, const std::string& description, const std::string& default_value) {
-  return param(name, ParamType::Bool, description, default_value);
-}
-
-ParamSpec corner_param(const std::string& name, const std::string& face_key, const std::string& description) {
-  ParamSpec p = param(name, ParamType::Corner, description, "", true);
-  p.face_key = face_key;
-  return p;
-}
-
 // ---- ParamValues -----------------------------------------------------------------------
 
 const ParamValue& ParamValues::at(const std::string& name) const {

@@ -291,17 +291,4 @@ class ParamSet {
 // Parameter lists joined in order (an operator's element parameters, then its options).
 std::vector<ParamSpec> joined(std::vector<ParamSpec> a, const std::vector<ParamSpec>& b);
 
-// Transitional: the older declaration helpers, until every family declares its
-// parameters with the makers above.
-ParamSpec param(const std::string& name, ParamType type, const std::string& description,
-                const std::string& default_value = "", bool required = false);
-ParamSpec ranged(const std::string& name, ParamType type, const std::string& description,
-                 const std::string& default_value, double min, double max);
-ParamSpec corner_param(const std::string& name, const std::string& face_key, const std::string& description);
-ParamSpec double_param(const std::string& name, const std::string& description, const std::string& default_value,
-                       double min, double max);
-ParamSpec int_param(const std::string& name, const std::string& description, const std::string& default_value,
-                    double min, double max);
-ParamSpec bool_param(const std::string& name, const std::string& description, const std::string& default_value);
-
 }  // namespace topmod
