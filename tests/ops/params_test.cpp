@@ -81,7 +81,8 @@ TEST(ParamSet, RefusalsAreWordedForEachFrontEnd) {
     FAIL();
   } catch (const InvalidInput& e) {
     EXPECT_EQ(word_refusal(e, &s, Wording::Cli), e.what());
-    EXPECT_EQ(word_refusal(e, &s, Wording::Panel), "Rotation (degrees): 400 is not valid: expected a number in [0, 360]");
+    EXPECT_EQ(word_refusal(e, &s, Wording::Panel),
+              "Rotation (degrees): 400 is not valid: expected a number in [0, 360]");
   }
   try {
     parse_params(s, m, {});
