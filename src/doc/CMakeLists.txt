@@ -2,6 +2,7 @@
 add_library(topmod_doc STATIC
   selection.cpp
   document.cpp
+  tool_session.cpp
 )
 if(TARGET topmod_app)
   target_link_libraries(topmod_doc PUBLIC topmod_app)

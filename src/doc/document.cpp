@@ -26,7 +26,7 @@ MeshDelta Document::record(const Mesh& now) {
 }
 
 void Document::set_selection(Selection s) {
-  s.prune(mesh_);
+  s.prune(preview_pending_ ? shadow_ : mesh_);  // picks name elements of the mesh without the preview
   selection_ = std::move(s);
 }
 
@@ -106,6 +106,7 @@ Selection selection_from_result(const Mesh& m, const OperatorResult& r, Selectio
 }
 
 OperatorResult Document::apply(const OperatorSpec& spec, const ParamValues& values, const OperatorContext& ctx) {
+  drop_preview();
   // What run_operator does (run, and on a refusal put the mesh back), with the shadow as
   // the backup: the operator works on mesh_ itself and no copy of the mesh is made.
   OperatorResult r;
@@ -128,12 +129,14 @@ OperatorResult Document::apply(const OperatorSpec& spec, const ParamValues& valu
 
 OperatorResult Document::apply(const OperatorSpec& spec, const std::map<std::string, std::string>& raw,
                                const OperatorContext& ctx) {
+  drop_preview();
   std::map<std::string, std::string> args = selection_arguments(spec, mesh_, selection_);
   for (const auto& [k, v] : raw) args[k] = v;
   return apply(spec, parse_params(spec, mesh_, args), ctx);
 }
 
 void Document::commit(const std::string& label, Mesh result, Selection selection) {
+  drop_preview();
   // `result` is another mesh: its log says nothing about shadow_, so this compares whole.
   MeshDelta delta = record(result);  // may throw (memory): nothing changed then
   Selection before = std::move(selection_);
@@ -146,6 +149,7 @@ void Document::commit(const std::string& label, Mesh result, Selection selection
 
 void Document::move_vertices(const std::string& label, const std::vector<VertexId>& vs,
                              const std::vector<Vec3>& positions) {
+  drop_preview();
   if (vs.size() != positions.size()) throw InvalidInput(label + ": as many positions as vertices are needed");
   for (VertexId v : vs)
     if (!mesh_.is_alive(v)) throw InvalidInput(label + ": vertex slot " + std::to_string(v.idx) + " does not exist");
@@ -163,7 +167,77 @@ void Document::move_vertices(const std::string& label, const std::vector<VertexI
   push_step(label, std::move(delta), selection_);
 }
 
+// ---- previews -----------------------------------------------------------------------------
+
+void Document::restore_from_shadow() {
+  // The delta from the state before to the present one, found where the log says, taken
+  // back; then the shadow, brought forward by the recording, back as well.
+  MeshDelta d;
+  try {
+    d = record(mesh_);
+  } catch (...) {
+    mesh_ = shadow_;  // the recording left the shadow as it was: copy it whole
+    synced_ = mesh_.sync_point();
+    return;
+  }
+  d.apply(mesh_);
+  try {
+    d.copy_changes(mesh_, shadow_);
+  } catch (...) {
+    shadow_ = mesh_;
+  }
+  synced_ = mesh_.sync_point();
+}
+
+OperatorResult Document::preview(const OperatorSpec& spec, const ParamValues& values, const OperatorContext& ctx) {
+  drop_preview();
+  OperatorResult r;
+  try {
+    r = spec.run(mesh_, values, ctx);
+  } catch (...) {
+    restore_from_shadow();
+    throw;
+  }
+  preview_pending_ = true;
+  preview_base_revision_ = revision_;
+  revision_ = next_revision_++;
+  return r;
+}
+
+void Document::preview_positions(const std::vector<VertexId>& vs, const std::vector<Vec3>& positions) {
+  if (vs.size() != positions.size()) throw InvalidInput("as many positions as vertices are needed");
+  for (VertexId v : vs)
+    if (!mesh_.is_alive(v)) throw InvalidInput("vertex slot " + std::to_string(v.idx) + " does not exist");
+  for (size_t i = 0; i < vs.size(); ++i) mesh_.set_position(vs[i], positions[i]);
+  if (!preview_pending_) {
+    preview_pending_ = true;
+    preview_base_revision_ = revision_;
+  }
+  revision_ = next_revision_++;
+}
+
+void Document::drop_preview() {
+  if (!preview_pending_) return;
+  restore_from_shadow();
+  preview_pending_ = false;
+  revision_ = preview_base_revision_;
+}
+
+bool Document::keep_preview(const std::string& label, Selection after) {
+  if (!preview_pending_) return false;
+  MeshDelta delta = record(mesh_);  // may throw (memory): the preview stays pending then
+  synced_ = mesh_.sync_point();
+  preview_pending_ = false;
+  revision_ = preview_base_revision_;
+  Selection before = std::move(selection_);
+  after.prune(mesh_);
+  selection_ = std::move(after);
+  push_step(label, std::move(delta), std::move(before));
+  return true;
+}
+
 bool Document::travel(bool forward) {
+  drop_preview();
   std::deque<Step>& from = forward ? redo_ : undo_;
   std::deque<Step>& to = forward ? undo_ : redo_;
   if (from.empty()) return false;
@@ -199,6 +273,7 @@ std::vector<std::string> Document::open(const std::string& path) {
 }
 
 void Document::reset(Mesh mesh, const std::string& file_name) {
+  preview_pending_ = false;  // the shadow is replaced below
   shadow_ = mesh;
   mesh_ = std::move(mesh);
   synced_ = mesh_.sync_point();
@@ -214,14 +289,15 @@ void Document::reset(Mesh mesh, const std::string& file_name) {
 std::vector<std::string> Document::save(const std::string& path) {
   const std::string target = path.empty() ? file_name_ : path;
   if (target.empty()) throw IoError("the document has no file name yet: choose one (Save As)");
-  auto warnings = write_mesh(target, mesh_);  // atomic: temporary file, then rename
+  // The shadow is the document without a pending preview (and equal to mesh_ otherwise).
+  auto warnings = write_mesh(target, preview_pending_ ? shadow_ : mesh_);  // atomic: temporary file, then rename
   file_name_ = target;
-  saved_revision_ = revision_;
+  saved_revision_ = preview_pending_ ? preview_base_revision_ : revision_;
   return warnings;
 }
 
 void Document::write_recovery(const std::string& path) const {
-  write_file_atomically(path, write_dlfl_text(mesh_));
+  write_file_atomically(path, write_dlfl_text(preview_pending_ ? shadow_ : mesh_));
   write_file_atomically(path + ".source", file_name_ + "\n");
 }
 

@@ -43,6 +43,9 @@ class Document {
   explicit Document(Mesh mesh, std::string file_name = "");
 
   const Mesh& mesh() const { return mesh_; }
+  // The mesh without a pending preview (the mesh itself when there is none): what picks
+  // and ranks refer to.
+  const Mesh& base_mesh() const { return shadow_; }
   const Selection& selection() const { return selection_; }
   // Selection changes are not undo steps (as in the original); operations record them.
   void set_selection(Selection s);
@@ -61,6 +64,27 @@ class Document {
   void commit(const std::string& label, Mesh result, Selection selection);
   // Moves vertices (the geometry tool, dragging): one step.
   void move_vertices(const std::string& label, const std::vector<VertexId>& vs, const std::vector<Vec3>& positions);
+
+  // ---- previews: a change shown on the mesh before it becomes an undo step ------------
+  // An operator run in place on the mesh, as apply() runs it, but held apart from the
+  // history: mesh() shows it; keep_preview() makes it one undo step, drop_preview() takes
+  // the mesh back byte for byte. Both cost what the preview changed (the shadow keeps the
+  // state before the preview, and the change log names what to compare), not the mesh.
+  // A new preview drops the one before. On refusal the mesh is as before the call and the
+  // exception propagates. The selection stays the picks the preview ran with.
+  //
+  // Every other change (apply, commit, move_vertices, undo, redo, reset, open) drops a
+  // pending preview first; save() and write_recovery() write the document without it;
+  // dirty() does not count it.
+  OperatorResult preview(const OperatorSpec& spec, const ParamValues& values, const OperatorContext& ctx = {});
+  // Vertex positions as a preview (a drag step): later calls move them further, still
+  // one preview.
+  void preview_positions(const std::vector<VertexId>& vs, const std::vector<Vec3>& positions);
+  bool has_preview() const { return preview_pending_; }
+  void drop_preview();
+  // Makes the preview one undo step named `label` whose selection afterwards is `after`
+  // (the selection before is the picks it ran with). False when no preview is pending.
+  bool keep_preview(const std::string& label, Selection after);
 
   // ---- undo / redo ----------------------------------------------------------------------
   bool can_undo() const { return !undo_.empty(); }
@@ -92,8 +116,9 @@ class Document {
   // Saves atomically to `path` (or the document's file when empty); clean afterwards.
   std::vector<std::string> save(const std::string& path = "");
   const std::string& file_name() const { return file_name_; }
-  bool dirty() const { return revision_ != saved_revision_; }
-  // Increases on every change of the mesh (also by undo and redo): views compare it.
+  bool dirty() const { return (preview_pending_ ? preview_base_revision_ : revision_) != saved_revision_; }
+  // Changes with every change of the mesh (also by undo, redo and previews): views
+  // compare it.
   uint64_t revision() const { return revision_; }
 
   // ---- autosave -------------------------------------------------------------------------
@@ -129,6 +154,9 @@ class Document {
   // MeshDelta::record(shadow_, now) through the change log (now is mesh_ or a result
   // about to replace it); the shadow is then equal to `now`.
   MeshDelta record(const Mesh& now);
+  // Takes mesh_ back to shadow_ where the change log says they may differ (a pending
+  // preview, a refused operator): O(what changed); a whole copy only when that fails.
+  void restore_from_shadow();
 
   Mesh mesh_;
   Mesh shadow_;  // == mesh_ between calls: what the next step is compared with
@@ -144,6 +172,10 @@ class Document {
   size_t history_bytes_ = 0;
   HistoryLimits limits_;
   uint64_t revision_ = 0, saved_revision_ = 0, next_revision_ = 1;
+  // A pending preview: mesh_ holds it, shadow_ and synced_ the state before it, whose
+  // revision is preview_base_revision_.
+  bool preview_pending_ = false;
+  uint64_t preview_base_revision_ = 0;
 };
 
 // Texts for the element parameters of `spec` taken from the selection, in selection

@@ -522,6 +522,106 @@ TEST(Document, CancelledOperationLeavesTheMeshAsItWas) {
   EXPECT_TRUE(doc.mesh() == start);
 }
 
+// ---- previews ----------------------------------------------------------------------------
+
+ParamValues args(const std::string& name, const Mesh& m, const std::map<std::string, std::string>& raw) {
+  return parse_params(op(name), m, raw);
+}
+
+TEST(Document, APreviewIsHeldApartFromTheHistoryUntilKept) {
+  Document doc(torus_mesh(48, 48));
+  doc.set_check_deltas(true);
+  const Mesh start = doc.mesh();
+  const uint64_t rev = doc.revision();
+  const ParamValues v = args("extrude-cubical", start, {{"faces", "7"}});
+  doc.preview(op("extrude-cubical"), v);
+  EXPECT_TRUE(doc.has_preview());
+  EXPECT_EQ(doc.mesh().num_faces(), start.num_faces() + 4);  // four sides around the cap
+  EXPECT_TRUE(doc.base_mesh() == start) << "the shadow keeps the state before the preview";
+  EXPECT_NE(doc.revision(), rev) << "views see the preview";
+  EXPECT_FALSE(doc.dirty());
+  EXPECT_EQ(doc.undo_steps(), 0u);
+  doc.drop_preview();
+  EXPECT_FALSE(doc.has_preview());
+  EXPECT_TRUE(doc.mesh() == start);
+  EXPECT_EQ(doc.revision(), rev);
+  // A preview made again and kept: one step, compared locally.
+  doc.preview(op("extrude-cubical"), v);
+  const Mesh shown = doc.mesh();
+  Selection after;
+  after.faces = {FaceId(7)};
+  ASSERT_TRUE(doc.keep_preview("extrude-cubical", after));
+  EXPECT_FALSE(doc.keep_preview("again", after)) << "nothing pending any more";
+  EXPECT_TRUE(doc.mesh() == shown);
+  EXPECT_EQ(doc.selection().faces, std::vector<FaceId>{FaceId(7)});
+  EXPECT_LT(doc.last_record().compared_bytes, doc.mesh().memory_bytes() / 4);
+  EXPECT_TRUE(doc.dirty());
+  ASSERT_TRUE(doc.undo());
+  EXPECT_TRUE(doc.mesh() == start);
+  ASSERT_TRUE(doc.redo());
+  EXPECT_TRUE(doc.mesh() == shown);
+  EXPECT_EQ(doc.delta_mismatches(), 0u);
+}
+
+TEST(Document, OtherChangesDropAPendingPreviewFirst) {
+  Document doc(cube_mesh());
+  doc.apply(op("create-vertex"), std::map<std::string, std::string>{});
+  const Mesh one = doc.mesh();
+  doc.preview(op("catmull-clark"), args("catmull-clark", one, {}));
+  ASSERT_TRUE(doc.undo());  // drops the preview, then undoes create-vertex
+  EXPECT_FALSE(doc.has_preview());
+  EXPECT_TRUE(doc.mesh() == cube_mesh());
+  ASSERT_TRUE(doc.redo());
+  doc.preview(op("catmull-clark"), args("catmull-clark", one, {}));
+  doc.apply(op("create-vertex"), std::map<std::string, std::string>{{"x", "2"}});
+  EXPECT_EQ(doc.mesh().num_faces(), 8u) << "applied on the mesh without the preview";
+  EXPECT_EQ(doc.undo_steps(), 2u);
+}
+
+TEST(Document, ARefusedOrCancelledPreviewChangesNothing) {
+  Document doc(torus_mesh(6, 6));
+  doc.set_check_deltas(true);
+  const Mesh start = doc.mesh();
+  OperatorContext ctx;
+  ctx.progress = [](double f) { return f == 0; };  // cancelled after the first level
+  EXPECT_THROW(doc.preview(op("catmull-clark"), args("catmull-clark", start, {{"levels", "2"}}), ctx), Cancelled);
+  EXPECT_FALSE(doc.has_preview());
+  EXPECT_TRUE(doc.mesh() == start);
+  EXPECT_TRUE(doc.base_mesh() == start);
+  // A good preview, then a refused one: the refused one leaves the state before both.
+  doc.preview(op("catmull-clark"), args("catmull-clark", start, {}));
+  EXPECT_THROW(doc.preview(op("delete-vertex"), args("delete-vertex", start, {{"v", "0"}})), InvalidInput);
+  EXPECT_FALSE(doc.has_preview());
+  EXPECT_TRUE(doc.mesh() == start);
+  EXPECT_EQ(doc.undo_steps(), 0u);
+  // The next step is recorded against the right state.
+  doc.apply(op("create-vertex"), std::map<std::string, std::string>{});
+  ASSERT_TRUE(doc.undo());
+  EXPECT_TRUE(doc.mesh() == start);
+  EXPECT_EQ(doc.delta_mismatches(), 0u);
+}
+
+TEST(Document, PositionsPreviewedThenKeptAreOneStep) {
+  Document doc(cube_mesh());
+  const std::vector<VertexId> vs{VertexId(2)};
+  for (int i = 1; i <= 3; ++i) doc.preview_positions(vs, {Vec3{0, double(i), 0}});
+  EXPECT_EQ(doc.mesh().position(VertexId(2)), (Vec3{0, 3, 0}));
+  EXPECT_EQ(doc.base_mesh().position(VertexId(2)), (Vec3{-1, 1, -1}));
+  ASSERT_TRUE(doc.keep_preview("move vertices", doc.selection()));
+  EXPECT_EQ(doc.undo_steps(), 1u);
+  ASSERT_TRUE(doc.undo());
+  EXPECT_TRUE(doc.mesh() == cube_mesh());
+}
+
+TEST(Document, RecoveryDuringAPreviewWritesTheDocumentWithoutIt) {
+  const std::string path = ::testing::TempDir() + "/topmod_doc_preview_recovery.dlfl";
+  Document doc(cube_mesh());
+  doc.preview(op("catmull-clark"), args("catmull-clark", doc.mesh(), {}));
+  doc.write_recovery(path);
+  EXPECT_TRUE(Document::read_recovery(path).first.num_faces() == 6u);
+  Document::remove_recovery(path);
+}
+
 TEST(Document, DirtyFollowsTheSavedRevisionThroughUndo) {
   Document doc(cube_mesh());
   EXPECT_FALSE(doc.dirty());
