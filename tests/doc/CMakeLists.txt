@@ -3,4 +3,5 @@ topmod_test(doc_tests
   SOURCES
     document_test.cpp
     selection_test.cpp
+    tool_session_test.cpp
   LIBS topmod_doc)
