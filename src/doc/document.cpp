@@ -340,6 +340,8 @@ std::string rank_list(const std::vector<Id>& ids, const std::vector<uint32_t>& r
   }
   return s;
 }
+}  // namespace
+
 uint32_t index_in_face(const Mesh& m, CornerId c) {
   uint32_t i = 0;
   for (CornerId k : m.face_corners(m.face(c))) {
@@ -348,7 +350,6 @@ uint32_t index_in_face(const Mesh& m, CornerId c) {
   }
   return 0;
 }
-}  // namespace
 
 std::map<std::string, std::string> selection_arguments(const OperatorSpec& spec, const Mesh& m, const Selection& sel) {
   std::map<std::string, std::string> out;
@@ -402,49 +403,6 @@ std::map<std::string, std::string> selection_arguments(const OperatorSpec& spec,
     if (!text.empty()) out[p.name] = text;
   }
   return out;
-}
-
-ToolPicks tool_picks(const OperatorSpec& spec) {
-  ToolPicks t;
-  for (const ParamSpec& p : spec.params) {
-    switch (p.type) {
-      case ParamType::Corner:
-        t.mode = SelectionMode::Corners;
-        ++t.count;
-        break;
-      case ParamType::Corners:
-        t.mode = SelectionMode::Corners;
-        t.uses_selection = true;
-        break;
-      case ParamType::Face:
-        t.mode = SelectionMode::Faces;
-        ++t.count;
-        break;
-      case ParamType::Faces:
-        t.mode = SelectionMode::Faces;
-        t.uses_selection = true;
-        break;
-      case ParamType::Edge:
-        t.mode = SelectionMode::Edges;
-        ++t.count;
-        break;
-      case ParamType::Edges:
-        t.mode = SelectionMode::Edges;
-        t.uses_selection = true;
-        break;
-      case ParamType::Vertex:
-        t.mode = SelectionMode::Vertices;
-        ++t.count;
-        break;
-      case ParamType::Vertices:
-        t.mode = SelectionMode::Vertices;
-        t.uses_selection = true;
-        break;
-      default:
-        break;
-    }
-  }
-  return t;
 }
 
 }  // namespace topmod

@@ -186,16 +186,11 @@ class Document {
 std::map<std::string, std::string> selection_arguments(const OperatorSpec& spec, const Mesh& mesh,
                                                        const Selection& sel);
 
+// The index of a corner in its face, walking from the face's first corner: how the
+// command line names a corner (f1=FACE,c1=INDEX).
+uint32_t index_in_face(const Mesh& mesh, CornerId c);
+
 // The selection an operator's result gives: its elements of the given mode.
 Selection selection_from_result(const Mesh& mesh, const OperatorResult& r, SelectionMode mode);
-
-// What a tool needs picked before it can run: the mode and how many picks (0: it uses
-// whatever is selected, or needs nothing).
-struct ToolPicks {
-  SelectionMode mode = SelectionMode::Faces;
-  int count = 0;
-  bool uses_selection = false;  // takes a list (faces=, edges=, ...) from the selection
-};
-ToolPicks tool_picks(const OperatorSpec& spec);
 
 }  // namespace topmod

@@ -79,15 +79,6 @@ std::vector<uint32_t> slots_of(const Selection& s, PickKind k) {
   return out;
 }
 
-uint32_t index_in_face(const Mesh& m, CornerId c) {
-  uint32_t i = 0;
-  for (CornerId k : m.face_corners(m.face(c))) {
-    if (k == c) return i;
-    ++i;
-  }
-  return 0;
-}
-
 // Appends `item` to a list separated by `sep`.
 void join_to(std::string& list, char sep, const std::string& item) {
   if (!list.empty()) list += sep;

@@ -14,6 +14,10 @@ topmod_warnings(topmod_gui_text)
 add_executable(topmod
   main.cpp
   main_window.cpp
+  menus.cpp
+  tool_panel.cpp
+  file_actions.cpp
+  preferences.cpp
   dialogs.cpp
   viewport.cpp
 )

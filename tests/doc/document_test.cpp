@@ -709,16 +709,6 @@ TEST(Document, PrimitiveReplacesTheMeshAsOneStep) {
   EXPECT_TRUE(doc.mesh() == cube_mesh());
 }
 
-TEST(Document, ToolPicksFollowTheParameters) {
-  ToolPicks t = tool_picks(op("insert-edge"));
-  EXPECT_EQ(t.mode, SelectionMode::Corners);
-  EXPECT_EQ(t.count, 2);
-  t = tool_picks(op("delete-edge"));
-  EXPECT_EQ(t.mode, SelectionMode::Edges);
-  EXPECT_EQ(t.count, 1);
-  EXPECT_EQ(tool_picks(op("create-vertex")).count, 0);
-}
-
 TEST(Document, SelectionArgumentsUseRanksInPickOrder) {
   Mesh m = cube_mesh();
   m.delete_edge(EdgeId(0));  // faces 0 and 1 merge: face slot 1 dies, so ranks differ from slots
