@@ -6,7 +6,7 @@ endif()
 # The modeler itself under Xvfb, driven by xdotool: one script per scenario, each with its
 # own X server and HOME. Skipped (exit 77) only when Xvfb, xdotool or ImageMagick is missing.
 if(TARGET topmod AND TARGET topmod-cli)
-  foreach(scenario scenario save_as autosave cancel preferences vertex_drag)
+  foreach(scenario scenario save_as autosave cancel preferences vertex_drag student rind_typed)
     if(scenario STREQUAL "scenario")
       set(test_name gui_scenario)
     else()
