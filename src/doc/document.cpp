@@ -1,5 +1,6 @@
 #include "doc/document.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -13,6 +14,26 @@ Document::Document() = default;
 Document::Document(Mesh mesh, std::string file_name)
     : mesh_(std::move(mesh)), shadow_(mesh_), file_name_(std::move(file_name)) {
   synced_ = mesh_.sync_point();
+  keep_headroom();
+}
+
+void Document::keep_headroom() {
+  // A local change that adds elements would otherwise reallocate its arrays, and
+  // std::vector's growth doubles them: on a 1M-face mesh a preview would then cost a
+  // copy of the mesh and hold twice its bytes (and the shadow, brought to the preview by
+  // a recording, as much again). So both keep room for a sixty-fourth more of each kind
+  // (at least 4096), made again once half of it is used; a reallocation happens here, at
+  // rest, once per that much growth. (Capacities are not visible: a reserve that changed
+  // the bytes held was one that reallocated, and then it reserves the whole room.)
+  auto keep = [](Mesh& m) {
+    auto room = [](size_t n) { return std::max<size_t>(4096, n / 64); };
+    const size_t v = m.vertex_capacity(), f = m.face_capacity(), c = m.corner_capacity();
+    const size_t held = m.memory_bytes();
+    m.reserve(v + room(v) / 2, f + room(f) / 2, c + room(c) / 2);
+    if (m.memory_bytes() != held) m.reserve(v + room(v), f + room(f), c + room(c));
+  };
+  keep(mesh_);
+  keep(shadow_);
 }
 
 MeshDelta Document::record(const Mesh& now) {
@@ -52,6 +73,7 @@ void Document::push_step(const std::string& label, MeshDelta delta, Selection be
   history_bytes_ += undo_.back().bytes;
   revision_ = next_revision_++;
   enforce_limits();
+  keep_headroom();
 }
 
 void Document::enforce_limits() {
@@ -259,6 +281,7 @@ bool Document::travel(bool forward) {
   history_bytes_ += s.bytes;
   to.push_back(std::move(s));
   enforce_limits();
+  keep_headroom();
   return true;
 }
 
@@ -284,6 +307,7 @@ void Document::reset(Mesh mesh, const std::string& file_name) {
   clear_history();
   revision_ = next_revision_++;
   saved_revision_ = revision_;
+  keep_headroom();
 }
 
 std::vector<std::string> Document::save(const std::string& path) {

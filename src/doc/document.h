@@ -157,6 +157,8 @@ class Document {
   // Takes mesh_ back to shadow_ where the change log says they may differ (a pending
   // preview, a refused operator): O(what changed); a whole copy only when that fails.
   void restore_from_shadow();
+  // Room in the mesh's and the shadow's arrays for local changes (see document.cpp).
+  void keep_headroom();
 
   Mesh mesh_;
   Mesh shadow_;  // == mesh_ between calls: what the next step is compared with

@@ -534,8 +534,11 @@ TEST(Document, APreviewIsHeldApartFromTheHistoryUntilKept) {
   const Mesh start = doc.mesh();
   const uint64_t rev = doc.revision();
   const ParamValues v = args("extrude-cubical", start, {{"faces", "7"}});
+  const size_t held = doc.mesh().memory_bytes() + doc.base_mesh().memory_bytes();
   doc.preview(op("extrude-cubical"), v);
   EXPECT_TRUE(doc.has_preview());
+  // The arrays had room: no reallocation (which doubles them) for a local preview.
+  EXPECT_LT(doc.mesh().memory_bytes() + doc.base_mesh().memory_bytes(), held + start.memory_bytes() / 10);
   EXPECT_EQ(doc.mesh().num_faces(), start.num_faces() + 4);  // four sides around the cap
   EXPECT_TRUE(doc.base_mesh() == start) << "the shadow keeps the state before the preview";
   EXPECT_NE(doc.revision(), rev) << "views see the preview";
@@ -545,6 +548,7 @@ TEST(Document, APreviewIsHeldApartFromTheHistoryUntilKept) {
   EXPECT_FALSE(doc.has_preview());
   EXPECT_TRUE(doc.mesh() == start);
   EXPECT_EQ(doc.revision(), rev);
+  EXPECT_LT(doc.mesh().memory_bytes() + doc.base_mesh().memory_bytes(), held + start.memory_bytes() / 10);
   // A preview made again and kept: one step, compared locally.
   doc.preview(op("extrude-cubical"), v);
   const Mesh shown = doc.mesh();
