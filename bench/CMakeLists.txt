@@ -24,7 +24,7 @@ topmod_bench(highgenus_bench SOURCES highgenus_bench.cpp LIBS topmod_highgenus)
 topmod_bench(doc_bench SOURCES doc_bench.cpp LIBS topmod_doc)
 
 if(TARGET topmod_render_offscreen)
-  topmod_bench(gui_bench SOURCES gui_bench.cpp LIBS topmod_render_offscreen)
+  topmod_bench(gui_bench SOURCES gui_bench.cpp LIBS topmod_render_offscreen topmod_doc)
 endif()
 
 add_executable(topmod-meshgen meshgen.cpp)

@@ -20,6 +20,12 @@
 //                           rank) and parsed back (parse_params), both O(slots)
 //   BM_RemeshDelta          the delta of a whole-mesh step (dual, 1M faces to 1M faces):
 //                           between(), its bytes, and applying it back and forth
+//   BM_ToolSessionLocal     a local tool through the tool session (extrude one face):
+//                           open and preview, change a value, Esc, Apply; what a pending
+//                           preview adds to the bytes held at rest
+//   BM_VertexDragStep       one motion step of a vertex drag, and its end
+//   BM_RemeshPreviewProgress when a remeshing preview on ~100k faces would show the
+//                           progress bar
 //
 // Counters: mesh_MB (Mesh::memory_bytes of the starting mesh), changed_bytes and
 // delta_bytes (MeshDelta::changed_bytes / memory_bytes, both sides where they differ),
@@ -35,6 +41,7 @@
 #include "dlfl/builder.h"
 #include "dlfl/mesh_delta.h"
 #include "doc/document.h"
+#include "doc/tool_session.h"
 #include "mesh_generator.h"
 
 namespace {
@@ -220,6 +227,141 @@ void BM_RemeshDelta(benchmark::State& state) {
   state.counters["faces_after"] = double(after.num_faces());
   state.counters["apply_ms_wall"] = apply_ms;
 }
+
+// ---- the tool session (docs/performance.md, "Tool session") ----------------------------------
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// What the modeler holds at rest: the mesh, the shadow copy and the history.
+size_t held_bytes(const Document& doc) {
+  return doc.mesh().memory_bytes() + doc.base_mesh().memory_bytes() + doc.history_bytes();
+}
+
+// A local tool on the 1M-face mesh as the modeler runs it: open extrude-cubical with one
+// face selected and preview it (open_preview_ms), change its length and preview again
+// (change_ms), Esc on that preview (esc_ms), preview and Apply (apply_ms; undone untimed
+// before the next iteration). Wall milliseconds per operation, averaged, and the worst
+// (max_*). first_preview_ms: the very first preview after the document was made (the
+// arrays may grow then). preview_extra: what a pending preview adds to the bytes held at
+// rest, as a fraction of Mesh::memory_bytes().
+void BM_ToolSessionLocal(benchmark::State& state) {
+  Document doc(base_mesh());
+  const OperatorSpec& ext = op("extrude-cubical");
+  Selection pick;
+  pick.faces = {FaceId(500000)};
+  double first = -1, open_ms = 0, change_ms = 0, esc_ms = 0, apply_ms = 0, extra = 0;
+  double max_open = 0, max_change = 0, max_esc = 0, max_apply = 0;
+  const size_t rest = held_bytes(doc);
+  for (auto _ : state) {
+    doc.set_selection(pick);
+    auto t0 = std::chrono::steady_clock::now();
+    ToolSession s(doc, ext);
+    if (!s.update()) state.SkipWithError(s.message().c_str());
+    const double a = ms_since(t0);
+    if (first < 0) first = a;
+    extra = std::max(extra, double(held_bytes(doc)) - double(rest));
+    t0 = std::chrono::steady_clock::now();
+    s.set_value("length", "1.25");
+    if (!s.update()) state.SkipWithError(s.message().c_str());
+    const double b = ms_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    s.cancel();
+    const double c = ms_since(t0);
+    s.update();
+    t0 = std::chrono::steady_clock::now();
+    if (!s.apply()) state.SkipWithError(s.message().c_str());
+    const double d = ms_since(t0);
+    state.PauseTiming();
+    doc.undo();
+    state.ResumeTiming();
+    open_ms += a, change_ms += b, esc_ms += c, apply_ms += d;
+    max_open = std::max(max_open, a), max_change = std::max(max_change, b);
+    max_esc = std::max(max_esc, c), max_apply = std::max(max_apply, d);
+  }
+  if (!(doc.mesh() == base_mesh())) state.SkipWithError("undo did not restore the start");
+  const double n = double(state.iterations());
+  state.counters["first_preview_ms"] = first;
+  state.counters["open_preview_ms"] = open_ms / n;
+  state.counters["change_ms"] = change_ms / n;
+  state.counters["esc_ms"] = esc_ms / n;
+  state.counters["apply_ms"] = apply_ms / n;
+  state.counters["max_open_preview_ms"] = max_open;
+  state.counters["max_change_ms"] = max_change;
+  state.counters["max_esc_ms"] = max_esc;
+  state.counters["max_apply_ms"] = max_apply;
+  state.counters["preview_extra"] = extra / double(base_mesh().memory_bytes());
+}
+
+// One vertex-drag motion step on the 1M-face mesh (VertexDrag::move: the positions in
+// place, as a preview), and the end of the drag (one undo step).
+void BM_VertexDragStep(benchmark::State& state) {
+  Document doc(base_mesh());
+  const std::vector<VertexId> vs{VertexId(300000)};
+  double finish_ms = 0;
+  int drags = 0;
+  for (auto _ : state) {
+    VertexDrag d(doc, vs);
+    for (int i = 1; i <= 100; ++i) d.move({0.001 * i, 0, 0});
+    state.PauseTiming();
+    const auto t0 = std::chrono::steady_clock::now();
+    d.finish();
+    finish_ms += ms_since(t0);
+    ++drags;
+    doc.undo();
+    state.ResumeTiming();
+  }
+  state.counters["us_per_step"] =
+      benchmark::Counter(100.0 * double(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["finish_ms"] = finish_ms / drags;
+}
+
+// How soon a remeshing preview on ~100k faces (cube:130) would show the modeler's
+// progress bar: the bar shows at the first progress report at least 0.15 s after the
+// start (MainWindow::progress_context), so bar_s is the time of that report (0 when the
+// preview ended first: no bar is needed), total_s the whole preview, max_report_gap_s the
+// longest wait between two reports. Catmull-Clark (0) or Doo-Sabin (1), `levels` levels.
+void BM_RemeshPreviewProgress(benchmark::State& state) {
+  const Mesh start = build_polygon_mesh(bench::generate_mesh("cube:130"));
+  double bar = 0, total = 0, gap = 0;
+  size_t faces = 0;
+  for (auto _ : state) {
+    Document doc(start);
+    ToolSession s(doc, op(state.range(0) ? "doo-sabin" : "catmull-clark"));
+    s.set_value("levels", std::to_string(state.range(1)));
+    const auto t0 = std::chrono::steady_clock::now();
+    double shown = 0, last = 0;
+    OperatorContext ctx;
+    ctx.progress = [&](double) {
+      const double t = ms_since(t0) / 1e3;
+      gap = std::max(gap, t - last);
+      last = t;
+      if (shown == 0 && t >= 0.15) shown = t;
+      return true;
+    };
+    if (!s.update(ctx)) state.SkipWithError(s.message().c_str());
+    total = ms_since(t0) / 1e3;
+    bar = shown;
+    faces = doc.mesh().num_faces();
+  }
+  state.counters["faces"] = double(start.num_faces());
+  state.counters["faces_after"] = double(faces);
+  state.counters["bar_s"] = bar;
+  state.counters["total_s"] = total;
+  state.counters["max_report_gap_s"] = gap;
+}
+
+BENCHMARK(BM_ToolSessionLocal)->Unit(benchmark::kMillisecond)->Iterations(20)->Repetitions(3);
+BENCHMARK(BM_VertexDragStep)->Unit(benchmark::kMillisecond)->Iterations(10)->Repetitions(3);
+BENCHMARK(BM_RemeshPreviewProgress)
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Args({1, 2})
+    ->ArgNames({"doo_sabin", "levels"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(3);
 
 BENCHMARK(BM_MeshCopy)->Unit(benchmark::kMillisecond)->Iterations(5)->Repetitions(3)->ReportAggregatesOnly(false);
 BENCHMARK(BM_LocalEditDelta)->Unit(benchmark::kMillisecond)->Iterations(10)->Repetitions(3);

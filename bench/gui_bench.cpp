@@ -1,7 +1,7 @@
 // The modeler's numbers (docs/performance.md, "Modeler"): hover-pick latency on a 1M-face
 // mesh, what a local edit re-uploads, and frames per second while orbiting 100k faces
 // in software rendering (OSMesa llvmpipe, the same renderer as the window), and what
-// a local edit costs the undo history and the draw arrays.
+// a local edit costs the undo history and the draw arrays, and one vertex-drag step.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -10,6 +10,7 @@
 
 #include "dlfl/builder.h"
 #include "dlfl/mesh_delta.h"
+#include "doc/tool_session.h"
 #include "mesh_generator.h"
 #include "render/draw_data.h"
 #include "render/gl.h"
@@ -220,6 +221,35 @@ BENCHMARK(BM_LocalEditRecordAndDraw)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(40)
     ->Repetitions(3);
+
+// One vertex-drag motion step in the modeler on the 1M-face mesh: the document's preview
+// of the positions moved in place (VertexDrag::move) and the draw arrays brought up to
+// date through the change log (MeshDrawData::update). step_us: CPU microseconds per step
+// (move_us + draw_us).
+void BM_VertexDragStepAndDraw(benchmark::State& st) {
+  Document doc(grid(int(st.range(0))));
+  MeshDrawData data;
+  data.update(doc.mesh());
+  data.take_changes();
+  const std::vector<VertexId> vs{VertexId(uint32_t(doc.mesh().num_vertices() / 2))};
+  VertexDrag drag(doc, vs);
+  double move_s = 0, draw_s = 0;
+  size_t steps = 0;
+  for (auto _ : st) {
+    const double t0 = thread_cpu_seconds();
+    drag.move({0.001 * double(steps % 100), 0, 0});
+    const double t1 = thread_cpu_seconds();
+    data.update(doc.mesh());
+    data.take_changes();
+    draw_s += thread_cpu_seconds() - t1;
+    move_s += t1 - t0;
+    ++steps;
+  }
+  st.counters["move_us"] = 1e6 * move_s / double(steps);
+  st.counters["draw_us"] = 1e6 * draw_s / double(steps);
+  st.counters["step_us"] = 1e6 * (move_s + draw_s) / double(steps);
+}
+BENCHMARK(BM_VertexDragStepAndDraw)->Arg(408)->Unit(benchmark::kMillisecond)->Iterations(200)->Repetitions(3);
 
 double process_cpu_seconds() {
   timespec t{};
