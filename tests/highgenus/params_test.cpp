@@ -164,16 +164,15 @@ TEST(HighGenusParams, TheRegistryListsEveryParameterWhereItDid) {
             (std::vector<std::string>{"scale", "faces", "same-degree-as", "cleanup"}));
   EXPECT_EQ(names(*registry().find("rind-thickness")),
             (std::vector<std::string>{"thickness", "faces", "same-degree-as", "cleanup"}));
-  const std::vector<std::string> sc = {"scherk-collins", "sc-pinch",      "sc-pinch-center", "sc-pinch-width",
-                                       "sc-segments",    "sc-init-skip",  "sc-skip",         "sc-hole-twist",
-                                       "sc-segment-skip"};
-  std::vector<std::string> hermite = {"c1",           "c2",    "segments",     "weight1",      "weight2",
-                                      "symmetric",    "extra-twists", "pinch", "pinch-center", "bubble",
-                                      "triangulate",  "normal-twist", "bend-angle", "bend-direction"};
+  const std::vector<std::string> sc = {"scherk-collins", "sc-pinch", "sc-pinch-center", "sc-pinch-width", "sc-segments",
+                                       "sc-init-skip",   "sc-skip",  "sc-hole-twist",   "sc-segment-skip"};
+  std::vector<std::string> hermite = {"c1",          "c2",           "segments",   "weight1",       "weight2",
+                                      "symmetric",   "extra-twists", "pinch",      "pinch-center",  "bubble",
+                                      "triangulate", "normal-twist", "bend-angle", "bend-direction"};
   hermite.insert(hermite.end(), sc.begin(), sc.end());
   EXPECT_EQ(names(*registry().find("add-handle-hermite")), hermite);
-  std::vector<std::string> torus = {"segments", "radius",         "section-vertices", "section-radius",
-                                    "rotation", "twists",         "partial-twists",   "triangulate"};
+  std::vector<std::string> torus = {"segments", "radius", "section-vertices", "section-radius",
+                                    "rotation", "twists", "partial-twists",   "triangulate"};
   torus.insert(torus.end(), sc.begin(), sc.end());
   EXPECT_EQ(names(*registry().find("create-torus")), torus);
   // The picked elements are required; the faces a rind punches are not.
@@ -205,7 +204,8 @@ TEST(HighGenusParams, TheBezierHandleTakesItsBendAngle) {
   const uint32_t top = face_toward(cube, {0, 1, 0}), bottom = face_toward(cube, {0, -1, 0});
   const std::string faces = "f1=" + std::to_string(top) + ",c1=0,f2=" + std::to_string(bottom) + ",c2=0";
   Mesh bent = cube, plain = cube;
-  run_operator(*registry().find("add-handle-bezier"), bent, parsed("add-handle-bezier:" + faces + ",bend-angle=30", bent));
+  run_operator(*registry().find("add-handle-bezier"), bent,
+               parsed("add-handle-bezier:" + faces + ",bend-angle=30", bent));
   run_operator(*registry().find("add-handle-bezier"), plain, parsed("add-handle-bezier:" + faces, plain));
   Mesh direct = cube;
   add_handle_bezier(direct, direct.first_corner(face_by_rank(direct, top)),
