@@ -23,13 +23,7 @@ topmod_bench(remesh_conversion_bench SOURCES remesh_conversion_bench.cpp LIBS to
 topmod_bench(highgenus_bench SOURCES highgenus_bench.cpp LIBS topmod_highgenus)
 topmod_bench(doc_bench SOURCES doc_bench.cpp LIBS topmod_doc)
 
-<<<<<<< HEAD
-topmod_bench(gui_bench SOURCES gui_bench.cpp LIBS topmod_render_offscreen)
-=======
-if(TARGET topmod_render_offscreen)
-  topmod_bench(gui_bench SOURCES gui_bench.cpp LIBS topmod_render_offscreen topmod_doc)
-endif()
->>>>>>> wip-session
+topmod_bench(gui_bench SOURCES gui_bench.cpp LIBS topmod_render_offscreen topmod_doc)
 
 add_executable(topmod-meshgen meshgen.cpp)
 target_link_libraries(topmod-meshgen PRIVATE topmod_bench_meshes topmod_io)

@@ -179,10 +179,10 @@ void complete_param(ParamSpec& p) {
     if (is_python_keyword(p.python_name)) p.python_name += "_";
   }
   if (p.has_range() && p.soft_min == 0 && p.soft_max == 0) {
-    // The whole range when it is small; otherwise a span around zero and the default
-    // wide enough to hold the default ten times over, inside the hard range.
+    // The whole range unless it is a stand-in for "unbounded"; then a span around zero and
+    // the default wide enough to hold the default ten times over, inside the hard range.
     double lo = p.min, hi = p.max;
-    if (hi - lo > 20) {
+    if (hi - lo > 1000) {
       double d = 0;
       if (!p.default_value.empty()) d = std::strtod(p.default_value.c_str(), nullptr);
       const double reach = 10 * std::max(1.0, std::abs(d));

@@ -124,13 +124,18 @@ TEST(ParamSpec, DerivedPartsFollowTheDeclaration) {
   EXPECT_EQ(p.soft_max, 1);
   EXPECT_GT(p.step, 0);
   EXPECT_LE(p.step, 0.01);
-  // A wide range gets a slider span around zero and the default, inside the hard range.
-  ParamSpec w = number("weight", -100, 100, "w").with_default("25");
+  // A range standing in for "unbounded" gets a slider span around zero and the default,
+  // inside the hard range; an angle keeps its whole range.
+  ParamSpec a = number("rotation", 0, 360, "r").with_default("0");
+  complete_param(a);
+  EXPECT_EQ(a.soft_min, 0);
+  EXPECT_EQ(a.soft_max, 360);
+  ParamSpec w = number("weight", -1e6, 1e6, "w").with_default("25");
   complete_param(w);
   EXPECT_LE(w.soft_min, 0);
   EXPECT_GE(w.soft_max, 25);
-  EXPECT_GE(w.soft_min, -100);
-  EXPECT_LE(w.soft_max, 100);
+  EXPECT_EQ(w.soft_min, -250);
+  EXPECT_EQ(w.soft_max, 275);
   // A Python keyword gets a trailing underscore.
   ParamSpec k = flag("global", "g");
   complete_param(k);
