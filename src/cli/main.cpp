@@ -7,6 +7,7 @@
 // before that operator, nothing is written); 2 a bad file or bad usage. Errors go to
 // stderr as one line starting "topmod-cli: error: ". docs/cli.md has the details.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -25,6 +26,7 @@
 #include "dlfl/stats.h"
 #include "dlfl/validate.h"
 #include "io/mesh_io.h"
+#include "ops/size_guard.h"
 #include "render/offscreen.h"      // --render
 #include "render/texture_image.h"  // --render --mode textured
 #include "texture/cli_texture.h"   // --texture, --synthesize-tiles
@@ -47,6 +49,8 @@ const char* const kUsage =
     "  -o, --output OUTPUT   write the result (.obj, .off, .dlfl)\n"
     "  --stats               print the result's statistics as one JSON object\n"
     "  --time                add the time of each step (milliseconds) to that object\n"
+    "  --max-faces N         refuse an operator whose result would have more than N faces\n"
+    "                        (estimated before it runs; default 50000000, 0: no limit)\n"
     "  --list-ops            list every operator with its parameters; --json for JSON\n"
     "  --render OUT.png      draw the result off screen (OSMesa) into a PNG, with\n"
     "     [--view front|back|left|right|side|top|bottom|iso] [--size WxH] [--mode smooth|flat|wire|textured]\n"
@@ -100,6 +104,14 @@ double parse_weld(const std::string& text) {
   return v;
 }
 
+double parse_max_faces(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != 0 || !(v >= 0) || v > 1e15 || v != std::floor(v))
+    throw UsageError("--max-faces " + text + " is invalid: expected a whole number of faces >= 0");
+  return v;
+}
+
 const std::vector<Flag>& flags() {
   static const std::vector<Flag> table{
       {{"--primitive"},
@@ -118,6 +130,7 @@ const std::vector<Flag>& flags() {
        }},
       {{"--stats"}, nullptr, [](Options& o, const std::string&) { o.stats = true; }},
       {{"--time"}, nullptr, [](Options& o, const std::string&) { o.time = true; }},
+      {{"--max-faces"}, "N", [](Options&, const std::string& v) { set_max_result_faces(parse_max_faces(v)); }},
       {{"--list-ops"}, nullptr, [](Options& o, const std::string&) { o.list_ops = true; }},
       {{"--json"}, nullptr, [](Options& o, const std::string&) { o.json = true; }},
       {{"-h", "--help"}, nullptr, [](Options& o, const std::string&) { o.help = true; }},

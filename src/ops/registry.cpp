@@ -1,10 +1,13 @@
 #include "ops/registry.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+
+#include "ops/size_guard.h"
 
 namespace topmod {
 
@@ -29,8 +32,36 @@ const ParamSpec* OperatorSpec::find_param(const std::string& key) const {
   return nullptr;
 }
 
+namespace {
+std::atomic<double> g_max_result_faces{kDefaultMaxResultFaces};
+
+std::string count_text(double n) {
+  std::string digits = std::to_string(static_cast<unsigned long long>(n));
+  for (int i = int(digits.size()) - 3; i > 0; i -= 3) digits.insert(size_t(i), ",");
+  return digits;
+}
+}  // namespace
+
+void set_max_result_faces(double faces) { g_max_result_faces = faces; }
+double max_result_faces() { return g_max_result_faces; }
+
 void Registry::add(OperatorSpec spec) {
   if (spec.label.empty()) spec.label = label_from_name(spec.name);
+  // The size guard (ops/size_guard.h) in front of the operator's own run.
+  if (spec.estimate_faces && spec.run) {
+    spec.run = [name = spec.name, estimate = spec.estimate_faces, run = std::move(spec.run)](
+                   Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
+      const double limit = max_result_faces();
+      if (limit > 0) {
+        const double faces = estimate(m, v);
+        if (faces > limit)
+          throw InvalidInput(name + ": the result would have about " + count_text(faces) +
+                             " faces, more than the limit of " + count_text(limit) +
+                             " (topmod-cli --max-faces, or the modeler's preferences); the mesh is unchanged");
+      }
+      return run(m, v, ctx);
+    };
+  }
   for (auto& p : spec.params) complete_param(p);
   // A key (or alias) may name one parameter only.
   std::map<std::string, int> keys;

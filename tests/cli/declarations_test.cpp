@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cctype>
+#include <cmath>
 #include <set>
 
 #include "app/operator_table.h"
 #include "ops/primitives.h"
+#include "ops/size_guard.h"
 
 namespace topmod {
 namespace {
@@ -55,6 +57,34 @@ TEST(Declarations, EveryDefaultParses) {
       EXPECT_EQ(e.kind, InvalidInput::Problem::Missing) << e.what();
     }
   }
+}
+
+// The size guard: a result estimated past the limit is refused before anything runs,
+// with the estimate in the message and the mesh unchanged; under the limit it runs.
+TEST(SizeGuard, ARunawayResultIsRefusedBeforeItRuns) {
+  const Registry& reg = operator_registry();
+  const OperatorSpec& cc = *reg.find("catmull-clark");
+  Mesh m = make_cube();
+  const Mesh before = m;
+  // 6 quads, four times as many per level: levels=10 gives 6,291,456 faces.
+  const ParamValues ten = parse_params(cc, m, {{"levels", "10"}});
+  EXPECT_EQ(cc.estimate_faces(m, ten), 6.0 * std::pow(4.0, 10));
+  set_max_result_faces(1e6);
+  try {
+    run_operator(cc, m, ten);
+    FAIL() << "levels=10 ran";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "catmull-clark: the result would have about 6,291,456 faces, more than the limit of 1,000,000 "
+              "(topmod-cli --max-faces, or the modeler's preferences); the mesh is unchanged");
+  }
+  EXPECT_TRUE(m == before);
+  const OperatorSpec& dome = *reg.find("dome");
+  EXPECT_THROW(run_operator(dome, m, parse_params(dome, m, {{"levels", "4"}})), InvalidInput);
+  EXPECT_TRUE(m == before);
+  run_operator(cc, m, parse_params(cc, m, {{"levels", "2"}}));
+  EXPECT_EQ(m.num_faces(), 96u);
+  set_max_result_faces(kDefaultMaxResultFaces);
 }
 
 }  // namespace
