@@ -144,8 +144,8 @@ TEST(Image, BadFilesGiveAnIoErrorNamingThem) {
 namespace topmod {
 namespace {
 
-// A PNG whose header declares 100000 x 100000 pixels (40 GB as RGBA) over a few bytes
-// of data: refused from the header, before anything is decoded or allocated.
+// A PNG whose header declares 40000 x 10 pixels over a few bytes of data (stb itself would
+// decode it): refused from the header, before anything is decoded or allocated.
 TEST(Image, AHugeDeclaredSizeIsRefusedBeforeDecoding) {
   std::string bytes =
       read_file(std::string(TOPMOD_ASSETS_DIR) + "/../tests/fuzz/regressions/png/huge-declared-size.png");
@@ -153,9 +153,8 @@ TEST(Image, AHugeDeclaredSizeIsRefusedBeforeDecoding) {
     decode_image(bytes, "huge.png");
     ADD_FAILURE() << "decoded";
   } catch (const IoError& e) {
-    EXPECT_EQ(
-        std::string(e.what()),
-        "huge.png: the image declares 100000 x 100000 pixels; at most 32768 a side and 268435456 in all are read");
+    EXPECT_EQ(std::string(e.what()),
+              "huge.png: the image declares 40000 x 10 pixels; at most 32768 a side and 268435456 in all are read");
   }
 }
 
