@@ -26,22 +26,23 @@ wait_for_write() {
   while kill -0 "$1" 2>/dev/null && ! compgen -G "$dir/target.obj.tmp-*" >/dev/null; do pause 0.0005; done
 }
 
-# The write's duration: from the temporary file's appearance to the child's end. Timed on
-# this machine now, so the kills spread over it whatever the load.
+# The write's duration: from the temporary file's appearance to its rename over the old
+# name. Timed on this machine now, so the kills spread over it whatever the load.
 cp "$dir/old.obj" "$dir/target.obj"
 "$cli" "$dir/big.dlfl" -o "$dir/target.obj" 2>/dev/null &
 child=$!
 wait_for_write "$child"
 t0=$(now)
-wait "$child"
+while compgen -G "$dir/target.obj.tmp-*" >/dev/null; do pause 0.0005; done
 write_ns=$(($(now) - t0))
+wait "$child"
 echo "crash_safety: the write takes $(seconds "$write_ns") s here"
 
 mid=0 old=0 new=0
 for ((i = 0; i < trials; i++)); do
   cp "$dir/old.obj" "$dir/target.obj"
-  # From the start of the write to a little past its end, spread evenly.
-  at=$((write_ns * 12 / 10 * i / trials))
+  # From the start of the write to its end, spread evenly.
+  at=$((write_ns * i / trials))
   at_s="$(seconds "$at")"
   "$cli" "$dir/big.dlfl" -o "$dir/target.obj" 2>/dev/null &
   child=$!
