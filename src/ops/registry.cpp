@@ -57,7 +57,7 @@ void Registry::add(OperatorSpec spec) {
         if (faces > limit)
           throw InvalidInput(name + ": the result would have about " + count_text(faces) +
                              " faces, more than the limit of " + count_text(limit) +
-                             " (topmod-cli --max-faces, or the modeler's preferences); the mesh is unchanged");
+                             " (topmod-cli --max-faces sets it); the mesh is unchanged");
       }
       return run(m, v, ctx);
     };
