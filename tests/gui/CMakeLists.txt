@@ -11,7 +11,7 @@ foreach(scenario scenario save_as autosave cancel preferences vertex_drag studen
   endif()
   add_test(NAME ${test_name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${scenario}.sh $<TARGET_FILE:topmod> $<TARGET_FILE:topmod-cli>)
-  set_tests_properties(${test_name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS gui)
+  set_tests_properties(${test_name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS gui RUN_SERIAL TRUE)
 endforeach()
 
 # Drag and drop end to end: a small XDND source (xdotool cannot drop) drops URIs on the
@@ -23,4 +23,4 @@ target_link_libraries(xdnd_drop PRIVATE ${X11_LIBRARIES})
 add_dependencies(topmod xdnd_drop)
 add_test(NAME gui_drop
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/drop.sh $<TARGET_FILE:topmod> $<TARGET_FILE:topmod-cli> $<TARGET_FILE:xdnd_drop>)
-set_tests_properties(gui_drop PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS gui)
+set_tests_properties(gui_drop PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS gui RUN_SERIAL TRUE)

@@ -61,6 +61,7 @@ line2=$(red_pixels $((vy + vh - 136 + 16)))
 cleared=$(grep -c "^tool message 1 tunnel(s), genus 0" "$log")
 type_field 2 ""
 wait_log "^tool message 1 tunnel(s), genus 0" $((cleared + 1))
+sleep 0.5  # let the field's last change settle before Apply
 key Return
 wait_log "^applied rind-scaling V=16 E=28 F=14" 1
 key ctrl+s

@@ -22,5 +22,5 @@ target_compile_definitions(io_export_tests PRIVATE
 # Saves killed mid-write or cut by a file-size limit leave the old file or the new one whole.
 if(TARGET topmod-cli)
   add_test(NAME io_crash_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/crash_safety.sh $<TARGET_FILE:topmod-cli> 200)
-  set_tests_properties(io_crash_safety PROPERTIES TIMEOUT 900 LABELS slow)
+  set_tests_properties(io_crash_safety PROPERTIES TIMEOUT 900 LABELS slow RUN_SERIAL TRUE)
 endif()

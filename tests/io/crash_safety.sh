@@ -41,8 +41,9 @@ echo "crash_safety: the write takes $(seconds "$write_ns") s here"
 mid=0 old=0 new=0
 for ((i = 0; i < trials; i++)); do
   cp "$dir/old.obj" "$dir/target.obj"
-  # From the start of the write to its end, spread evenly.
-  at=$((write_ns * i / trials))
+  # Over the first 70% of the write, spread evenly (the write's duration varies from run to
+  # run; the kills past its end would not test anything).
+  at=$((write_ns * 7 / 10 * i / trials))
   at_s="$(seconds "$at")"
   "$cli" "$dir/big.dlfl" -o "$dir/target.obj" 2>/dev/null &
   child=$!
