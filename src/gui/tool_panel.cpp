@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <sstream>
 
 namespace topmod {
@@ -96,6 +97,32 @@ std::vector<std::string> split3(const std::string& text) {
 bool is_number_type(ParamType t) { return t == ParamType::Int || t == ParamType::Double; }
 
 }  // namespace
+
+// A text field. With live previews every keystroke is already the preview's, so Enter
+// here is the panel's Apply, straight from the field that has the keyboard (not left to
+// the window's shortcut search, which depends on what is under the pointer).
+class FieldInput : public Fl_Input {
+ public:
+  FieldInput(int x, int y, int w, int h, std::function<void()> apply)
+      : Fl_Input(x, y, w, h), apply_(std::move(apply)) {}
+  ~FieldInput() override { Fl::remove_timeout(run_apply, &apply_); }
+  int handle(int e) override {
+    const bool enter = e == FL_KEYBOARD && (Fl::event_key() == FL_Enter || Fl::event_key() == FL_KP_Enter);
+    if (enter && !(when() & FL_WHEN_ENTER_KEY) && apply_) {
+      // Applying may close the tool and delete this field: run it after this event.
+      Fl::add_timeout(0.0, run_apply, &apply_);
+      return 1;
+    }
+    return Fl_Input::handle(e);
+  }
+
+ private:
+  static void run_apply(void* apply) {
+    const std::function<void()> run = *static_cast<std::function<void()>*>(apply);  // outlives the field
+    run();
+  }
+  std::function<void()> apply_;
+};
 
 struct ToolPanel::Field {
   ToolPanel* panel = nullptr;
@@ -194,7 +221,9 @@ void ToolPanel::show_session(const ToolSession* session, bool live) {
     for (const PickSlot& s : session->slots())
       if (s.param == &p) f->slot = &s;
     auto text_field = [&](int fx, int fw, int type) {
-      auto* in = new Fl_Input(fx, y, fw, 22);
+      auto* in = new FieldInput(fx, y, fw, 22, [this] {
+        if (on_apply) on_apply();
+      });
       in->type(type);
       in->when(when_text);
       in->callback(field_cb, f.get());
