@@ -1,5 +1,6 @@
 add_library(topmod_dlfl STATIC
   mesh.cpp
+  change_log.cpp
   builder.cpp
   validate.cpp
   stats.cpp

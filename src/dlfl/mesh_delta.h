@@ -21,8 +21,8 @@
 // follows an apply() with copy_changes(mesh, copy): the copy costs memory once, and no
 // step ever copies a whole mesh. Given the mesh's sync point at which the copy was last
 // equal to it, record() compares only the blocks the mesh's change log (MeshChangeLog in
-// mesh.h) names as written since, and finds the same delta; apply() and copy_changes()
-// mark what they write in their mesh's log like every other write.
+// change_log.h) names as written since, and finds the same delta; apply() and
+// copy_changes() mark what they write in their mesh's log like every other write.
 //
 // This restores a state that was valid, byte for byte (the same slots, links, free lists
 // and counters: Mesh::operator== holds); it does not go through the four operators, which
