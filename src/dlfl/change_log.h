@@ -11,7 +11,8 @@
 
 namespace topmod {
 
-// The arrays a mesh consists of, in the order MeshDelta visits them.
+// The arrays a mesh consists of, in the order of Mesh's table of arrays (mesh.h), which
+// pairs each tag with its member and checks that order at compile time.
 enum class MeshArray : int {
   kCorners,
   kFaces,
@@ -25,7 +26,7 @@ enum class MeshArray : int {
   kFreeFaces,
   kFreeCorners,
 };
-inline constexpr int kMeshArrays = 11;
+inline constexpr int kMeshArrays = int(MeshArray::kFreeCorners) + 1;
 
 // Bytes [begin, end) of one array.
 struct ByteRange {

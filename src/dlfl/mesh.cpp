@@ -11,48 +11,31 @@ namespace {
 std::string corner_name(CornerId c) { return "corner " + std::to_string(c.idx); }
 }  // namespace
 
+// ---- the arrays by tag ----------------------------------------------------------------
+
+Mesh::ArrayBytes Mesh::array_bytes(MeshArray a) const {
+  ArrayBytes r;
+  for_each_array([&](auto at) {
+    if (at.tag == a) r = bytes_of(at.of(*this));
+  });
+  return r;
+}
+
+const char* Mesh::array_name(MeshArray a) {
+  static_assert(std::tuple_size_v<decltype(array_table())> == kMeshArrays, "one entry per MeshArray");
+  const char* name = "";
+  for_each_array([&](auto at) {
+    if (at.tag == a) name = at.entry.name;
+  });
+  return name;
+}
+
 bool Mesh::changed_ranges(MeshArray a, const SyncPoint& since, std::vector<ByteRange>& out) const {
   if (since.history != log_.history() || since.stamp >= log_.stamp()) {
     out.clear();
     return false;
   }
-  size_t bytes = 0;
-  switch (a) {
-    case MeshArray::kCorners:
-      bytes = corners_.size() * sizeof(CornerRecord);
-      break;
-    case MeshArray::kFaces:
-      bytes = faces_.size() * sizeof(FaceRecord);
-      break;
-    case MeshArray::kVertexCorners:
-      bytes = vertex_corner_.size() * sizeof(uint32_t);
-      break;
-    case MeshArray::kPositions:
-      bytes = positions_.size() * sizeof(Vec3);
-      break;
-    case MeshArray::kTexcoords:
-      bytes = texcoords_.size() * sizeof(Vec2);
-      break;
-    case MeshArray::kNormals:
-      bytes = normals_.size() * sizeof(Vec3);
-      break;
-    case MeshArray::kFaceMaterials:
-      bytes = face_material_.size() * sizeof(uint32_t);
-      break;
-    case MeshArray::kFaceBoundary:
-      bytes = face_boundary_.size();
-      break;
-    case MeshArray::kFreeVertices:
-      bytes = free_vertices_.size() * sizeof(uint32_t);
-      break;
-    case MeshArray::kFreeFaces:
-      bytes = free_faces_.size() * sizeof(uint32_t);
-      break;
-    case MeshArray::kFreeCorners:
-      bytes = free_corners_.size() * sizeof(uint32_t);
-      break;
-  }
-  return log_.changed_since(a, since.stamp, bytes, out);
+  return log_.changed_since(a, since.stamp, array_bytes(a).bytes, out);
 }
 
 CornerId Mesh::corner_at(FaceId f, uint32_t c) const {
@@ -76,31 +59,26 @@ uint32_t Mesh::valence(VertexId v) const {
 void Mesh::enable_texcoords() {
   if (has_texcoords_) return;
   has_texcoords_ = true;
-  texcoords_.assign(corners_.size(), Vec2{});
-  log_.mark_all(MeshArray::kTexcoords);
+  replaced<MeshArray::kTexcoords>().assign(corners_.size(), Vec2{});
 }
 void Mesh::enable_normals() {
   if (has_normals_) return;
   has_normals_ = true;
-  normals_.assign(corners_.size(), Vec3{});
-  log_.mark_all(MeshArray::kNormals);
+  replaced<MeshArray::kNormals>().assign(corners_.size(), Vec3{});
 }
 void Mesh::disable_texcoords() {
   has_texcoords_ = false;
-  std::vector<Vec2>().swap(texcoords_);
-  log_.mark_all(MeshArray::kTexcoords);
+  std::vector<Vec2>().swap(replaced<MeshArray::kTexcoords>());
 }
 void Mesh::disable_normals() {
   has_normals_ = false;
-  std::vector<Vec3>().swap(normals_);
-  log_.mark_all(MeshArray::kNormals);
+  std::vector<Vec3>().swap(replaced<MeshArray::kNormals>());
 }
 
 void Mesh::set_material(FaceId f, uint32_t m) {
   if (face_material_.empty()) {
     if (m == 0) return;
-    face_material_.assign(faces_.size(), 0);
-    log_.mark_all(MeshArray::kFaceMaterials);
+    replaced<MeshArray::kFaceMaterials>().assign(faces_.size(), 0);
   }
   wmaterial(f.idx) = m;
 }
@@ -115,8 +93,7 @@ uint32_t Mesh::add_material(const std::string& name) {
 void Mesh::set_boundary(FaceId f, bool b) {
   if (face_boundary_.empty()) {
     if (!b) return;
-    face_boundary_.assign(faces_.size(), 0);
-    log_.mark_all(MeshArray::kFaceBoundary);
+    replaced<MeshArray::kFaceBoundary>().assign(faces_.size(), 0);
   }
   wboundary(f.idx) = b ? 1 : 0;
 }
@@ -136,8 +113,8 @@ uint32_t Mesh::alloc_vertex(const Vec3& p) {
     wposition(v) = p;
     return v;
   }
-  push(positions_, MeshArray::kPositions, p);
-  push(vertex_corner_, MeshArray::kVertexCorners, kNone);
+  push<MeshArray::kPositions>(p);
+  push<MeshArray::kVertexCorners>(kNone);
   return uint32_t(positions_.size() - 1);
 }
 
@@ -149,9 +126,9 @@ uint32_t Mesh::alloc_face() {
     free_faces_.pop_back();
   } else {
     f = uint32_t(faces_.size());
-    push(faces_, MeshArray::kFaces, {kNone, 0});
-    if (!face_material_.empty()) push(face_material_, MeshArray::kFaceMaterials, 0);
-    if (!face_boundary_.empty()) push(face_boundary_, MeshArray::kFaceBoundary, 0);
+    push<MeshArray::kFaces>({kNone, 0});
+    if (!face_material_.empty()) push<MeshArray::kFaceMaterials>(0);
+    if (!face_boundary_.empty()) push<MeshArray::kFaceBoundary>(0);
   }
   if (!face_material_.empty()) wmaterial(f) = 0;
   if (!face_boundary_.empty()) wboundary(f) = 0;
@@ -165,9 +142,9 @@ uint32_t Mesh::alloc_corner() {
     free_corners_.pop_back();
     return c;
   }
-  push(corners_, MeshArray::kCorners, {kNone, kNone, kNone, kNone, kNone});
-  if (has_texcoords_) push(texcoords_, MeshArray::kTexcoords, Vec2{});
-  if (has_normals_) push(normals_, MeshArray::kNormals, Vec3{});
+  push<MeshArray::kCorners>({kNone, kNone, kNone, kNone, kNone});
+  if (has_texcoords_) push<MeshArray::kTexcoords>(Vec2{});
+  if (has_normals_) push<MeshArray::kNormals>(Vec3{});
   return uint32_t(corners_.size() - 1);
 }
 
@@ -175,7 +152,7 @@ void Mesh::free_vertex(uint32_t v) {
   --num_vertices_;
   wvertex_corner(v) = kNone;
   wposition(v) = Vec3{};
-  push(free_vertices_, MeshArray::kFreeVertices, v);
+  push<MeshArray::kFreeVertices>(v);
 }
 
 void Mesh::free_face(uint32_t f) {
@@ -183,7 +160,7 @@ void Mesh::free_face(uint32_t f) {
   wface(f) = {kNone, 0};
   if (!face_material_.empty()) wmaterial(f) = 0;
   if (!face_boundary_.empty()) wboundary(f) = 0;
-  push(free_faces_, MeshArray::kFreeFaces, f);
+  push<MeshArray::kFreeFaces>(f);
 }
 
 void Mesh::free_corner(uint32_t c) {
@@ -191,7 +168,7 @@ void Mesh::free_corner(uint32_t c) {
   wcorner(c) = {kNone, kNone, kNone, kNone, kNone};
   if (has_texcoords_) wtexcoord(c) = Vec2{};
   if (has_normals_) wnormal(c) = Vec3{};
-  push(free_corners_, MeshArray::kFreeCorners, c);
+  push<MeshArray::kFreeCorners>(c);
 }
 
 uint32_t Mesh::assign_face(uint32_t from, uint32_t to, uint32_t f, uint32_t watch, bool* saw_watch) {
@@ -441,23 +418,20 @@ void Mesh::reserve(size_t vertices, size_t faces, size_t corners) {
 }
 
 size_t Mesh::memory_bytes() const {
-  size_t b = corners_.capacity() * sizeof(CornerRecord) + faces_.capacity() * sizeof(FaceRecord) +
-             vertex_corner_.capacity() * sizeof(uint32_t) + positions_.capacity() * sizeof(Vec3) +
-             texcoords_.capacity() * sizeof(Vec2) + normals_.capacity() * sizeof(Vec3) +
-             face_material_.capacity() * sizeof(uint32_t) + face_boundary_.capacity() +
-             (free_vertices_.capacity() + free_faces_.capacity() + free_corners_.capacity()) * sizeof(uint32_t) +
-             log_.memory_bytes();
-  return b + sizeof(Mesh);
+  size_t b = sizeof(Mesh) + log_.memory_bytes();
+  for_each_array([&](auto at) {
+    const auto& v = at.of(*this);
+    b += v.capacity() * sizeof(v[0]);
+  });
+  return b;
 }
 
 bool Mesh::operator==(const Mesh& o) const {
-  return corners_ == o.corners_ && faces_ == o.faces_ && vertex_corner_ == o.vertex_corner_ &&
-         positions_ == o.positions_ && has_texcoords_ == o.has_texcoords_ && has_normals_ == o.has_normals_ &&
-         texcoords_ == o.texcoords_ && normals_ == o.normals_ && face_material_ == o.face_material_ &&
-         face_boundary_ == o.face_boundary_ && material_names_ == o.material_names_ &&
-         free_vertices_ == o.free_vertices_ && free_faces_ == o.free_faces_ && free_corners_ == o.free_corners_ &&
-         num_vertices_ == o.num_vertices_ && num_edges_ == o.num_edges_ && num_faces_ == o.num_faces_ &&
-         num_corners_ == o.num_corners_;
+  bool same = has_texcoords_ == o.has_texcoords_ && has_normals_ == o.has_normals_ &&
+              material_names_ == o.material_names_ && num_vertices_ == o.num_vertices_ && num_edges_ == o.num_edges_ &&
+              num_faces_ == o.num_faces_ && num_corners_ == o.num_corners_;
+  for_each_array([&](auto at) { same = same && at.of(*this) == at.of(o); });
+  return same;
 }
 
 Mesh::CompactMap Mesh::compact() {
@@ -474,48 +448,51 @@ Mesh::CompactMap Mesh::compact() {
   map.corners = build_map(corners_.size(), [&](uint32_t i) { return corners_[i].face != kNone; });
   if (is_compact()) return map;
 
-  RecordArray<CornerRecord> corners(num_corners_);
-  std::vector<Vec2> tex(has_texcoords_ ? num_corners_ : 0);
-  std::vector<Vec3> nor(has_normals_ ? num_corners_ : 0);
-  for (uint32_t i = 0; i < corners_.size(); ++i) {
-    if (map.corners[i] == kNone) continue;
-    const CornerRecord& c = corners_[i];
-    CornerRecord& d = corners[map.corners[i]];
-    d.vertex = map.vertices[c.vertex];
-    d.face = map.faces[c.face];
-    d.next = map.corners[c.next];
-    d.prev = map.corners[c.prev];
-    d.mate = c.mate == kNone ? kNone : (map.corners[c.mate & kIndexMask] | (c.mate & kPrimaryBit));
-    if (has_texcoords_) tex[map.corners[i]] = texcoords_[i];
-    if (has_normals_) nor[map.corners[i]] = normals_[i];
-  }
-  RecordArray<FaceRecord> faces(num_faces_);
-  std::vector<uint32_t> mats(face_material_.empty() ? 0 : num_faces_);
-  std::vector<uint8_t> bnd(face_boundary_.empty() ? 0 : num_faces_);
-  for (uint32_t i = 0; i < faces_.size(); ++i) {
-    if (map.faces[i] == kNone) continue;
-    faces[map.faces[i]] = {map.corners[faces_[i].first], faces_[i].size};
-    if (!mats.empty()) mats[map.faces[i]] = face_material_[i];
-    if (!bnd.empty()) bnd[map.faces[i]] = face_boundary_[i];
-  }
-  std::vector<uint32_t> vc(num_vertices_);
-  std::vector<Vec3> pos(num_vertices_);
-  for (uint32_t i = 0; i < vertex_corner_.size(); ++i) {
-    if (map.vertices[i] == kNone) continue;
-    vc[map.vertices[i]] = map.corners[vertex_corner_[i]];
-    pos[map.vertices[i]] = positions_[i];
-  }
-  corners_ = std::move(corners);
-  texcoords_ = std::move(tex);
-  normals_ = std::move(nor);
-  faces_ = std::move(faces);
-  face_material_ = std::move(mats);
-  face_boundary_ = std::move(bnd);
-  vertex_corner_ = std::move(vc);
-  positions_ = std::move(pos);
-  free_vertices_.clear();
-  free_faces_.clear();
-  free_corners_.clear();
+  // Every array's live slots go to their new numbers, by the map of what its slots stand
+  // for; the links among them are renumbered on the way. All the new arrays first, so
+  // that running out of memory leaves the mesh as it was.
+  auto map_of = [&](Slots s) -> const std::vector<uint32_t>& {
+    return s == Slots::kCorner ? map.corners : s == Slots::kFace ? map.faces : map.vertices;
+  };
+  auto live_count = [&](Slots s) {
+    return s == Slots::kCorner ? num_corners_ : s == Slots::kFace ? num_faces_ : num_vertices_;
+  };
+  auto renumbered = [&](auto at, const auto& x) {
+    constexpr MeshArray a = decltype(at)::tag;
+    if constexpr (a == MeshArray::kCorners) {
+      CornerRecord d;
+      d.vertex = map.vertices[x.vertex];
+      d.face = map.faces[x.face];
+      d.next = map.corners[x.next];
+      d.prev = map.corners[x.prev];
+      d.mate = x.mate == kNone ? kNone : (map.corners[x.mate & kIndexMask] | (x.mate & kPrimaryBit));
+      return d;
+    } else if constexpr (a == MeshArray::kFaces) {
+      return FaceRecord{map.corners[x.first], x.size};
+    } else if constexpr (a == MeshArray::kVertexCorners) {
+      return map.corners[x];
+    } else {
+      return x;  // positions and attributes move unchanged
+    }
+  };
+  auto fresh = std::apply([](auto... e) { return std::tuple<typename decltype(e)::Type...>{}; }, array_table());
+  for_each_array([&](auto at) {
+    if constexpr (at.slots != Slots::kFreeList) {
+      const auto& v = at.of(*this);
+      if (v.empty()) return;  // an attribute the mesh does not have
+      const std::vector<uint32_t>& m = map_of(at.slots);
+      auto& out = std::get<size_t(at.tag)>(fresh);
+      out.resize(live_count(at.slots));
+      for (uint32_t i = 0; i < v.size(); ++i)
+        if (m[i] != kNone) out[m[i]] = renumbered(at, v[i]);
+    }
+  });
+  for_each_array([&](auto at) {
+    if constexpr (at.slots == Slots::kFreeList)
+      at.of(*this).clear();
+    else
+      at.of(*this) = std::move(std::get<size_t(at.tag)>(fresh));
+  });
   log_.mark_everything();
   return map;
 }

@@ -24,8 +24,12 @@
 //
 // Connectivity changes only through the four operators below (and the builders in
 // builder.h). Geometry and per-corner attributes have free setters.
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <tuple>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "dlfl/change_log.h"
@@ -225,7 +229,7 @@ class Mesh {
   // ---- change tracking (MeshChangeLog, dlfl/change_log.h) -------------------------------
   // A holder of a copy of the mesh's arrays remembers sync_point() when its copy was
   // equal to them; changed_ranges() then names the block-aligned byte ranges of one
-  // array (as its raw storage below) that may differ from the copy, or returns false:
+  // array (as array_bytes() below) that may differ from the copy, or returns false:
   // compare the whole array (another mesh's or a default sync point, the array replaced
   // since, or much of it changed).
   struct SyncPoint {
@@ -334,8 +338,93 @@ class Mesh {
   const std::vector<uint32_t>& free_corners() const { return free_corners_; }
 
  private:
+  // ---- the table of arrays ----------------------------------------------------------------
+  // Every array of the mesh, once, in MeshArray order: its tag, its name, what one of its
+  // slots stands for, its member. The write accessors, changed_ranges(), array_bytes(),
+  // operator==, memory_bytes(), compact() and MeshDelta go over this table, so an array
+  // added here is marked, compared, counted, compacted and recorded everywhere.
+  enum class Slots { kCorner, kFace, kVertex, kFreeList };  // compact() renumbers by these
+  template <class V>
+  struct ArrayEntry {
+    using Type = V;
+    MeshArray tag;
+    const char* name;
+    Slots slots;
+    V Mesh::*member;
+  };
+  template <class V>
+  static constexpr ArrayEntry<V> entry(MeshArray tag, const char* name, Slots slots, V Mesh::*member) {
+    return {tag, name, slots, member};
+  }
+  static constexpr auto array_table() {
+    return std::tuple{
+        entry(MeshArray::kCorners, "corner", Slots::kCorner, &Mesh::corners_),
+        entry(MeshArray::kFaces, "face", Slots::kFace, &Mesh::faces_),
+        entry(MeshArray::kVertexCorners, "vertex-corner", Slots::kVertex, &Mesh::vertex_corner_),
+        entry(MeshArray::kPositions, "position", Slots::kVertex, &Mesh::positions_),
+        entry(MeshArray::kTexcoords, "texcoord", Slots::kCorner, &Mesh::texcoords_),
+        entry(MeshArray::kNormals, "normal", Slots::kCorner, &Mesh::normals_),
+        entry(MeshArray::kFaceMaterials, "face-material", Slots::kFace, &Mesh::face_material_),
+        entry(MeshArray::kFaceBoundary, "face-boundary", Slots::kFace, &Mesh::face_boundary_),
+        entry(MeshArray::kFreeVertices, "free-vertex", Slots::kFreeList, &Mesh::free_vertices_),
+        entry(MeshArray::kFreeFaces, "free-face", Slots::kFreeList, &Mesh::free_faces_),
+        entry(MeshArray::kFreeCorners, "free-corner", Slots::kFreeList, &Mesh::free_corners_),
+    };
+  }
+  // One entry as a type, so that its tag, slots and element type are constants. (That
+  // there are no more entries than tags is checked in mesh.cpp, where the table's type
+  // is known.)
+  template <MeshArray A>
+  struct ArrayAt {
+    static constexpr auto entry = std::get<size_t(A)>(array_table());
+    static_assert(entry.tag == A, "the table lists the arrays in MeshArray order");
+    static constexpr MeshArray tag = A;
+    static constexpr Slots slots = entry.slots;
+    using Type = typename decltype(entry)::Type;
+    using Element = typename Type::value_type;
+    // Byte copies (MeshDelta) and byte comparisons (the change log's holders) are exact
+    // only for these; padding would make memcmp see differences operator== does not.
+    static_assert(std::is_trivially_copyable_v<Element> &&
+                  (std::has_unique_object_representations_v<Element> || std::is_same_v<Element, Vec3> ||
+                   std::is_same_v<Element, Vec2>));
+    template <class M>  // Mesh or const Mesh
+    static auto& of(M& m) {
+      return m.*entry.member;
+    }
+  };
+  // f(ArrayAt<A>{}) for every array, in MeshArray order.
+  template <class F>
+  static void for_each_array(F&& f) {
+    [&]<size_t... K>(std::index_sequence<K...>) { (f(ArrayAt<MeshArray(K)>{}), ...); }
+    (std::make_index_sequence<kMeshArrays>{});
+  }
+
+ public:
+  // ---- the arrays by tag (MeshArray), as the table above lists them ----------------------
+  // The array tag A names, read-only, and its type.
+  template <MeshArray A>
+  const auto& array() const {
+    return ArrayAt<A>::of(*this);
+  }
+  template <MeshArray A>
+  using Array = typename ArrayAt<A>::Type;
+  // An array's raw bytes (its size, not its capacity), for byte-wise comparisons.
+  struct ArrayBytes {
+    const unsigned char* data = nullptr;
+    size_t bytes = 0;
+  };
+  ArrayBytes array_bytes(MeshArray a) const;
+  // "corner", "face", "vertex-corner", ...: for messages.
+  static const char* array_name(MeshArray a);
+
+ private:
   friend class MeshBuilderAccess;
   friend class MeshDelta;  // restores recorded states byte for byte (dlfl/mesh_delta.h)
+
+  template <class V>
+  static ArrayBytes bytes_of(const V& v) {
+    return {reinterpret_cast<const unsigned char*>(v.data()), v.size() * sizeof(typename V::value_type)};
+  }
 
   uint32_t alloc_vertex(const Vec3& p);
   uint32_t alloc_face();
@@ -345,26 +434,33 @@ class Mesh {
   void free_corner(uint32_t c);
   // Writable elements: every write to an array goes through one of these, which marks
   // the element's block in the change log first.
-  template <class V>
-  typename V::value_type& written(V& v, MeshArray a, uint32_t i) {
-    log_.mark_element<typename V::value_type>(a, i);
-    return v[i];
+  template <MeshArray A>
+  typename ArrayAt<A>::Element& written(uint32_t i) {
+    log_.mark_element<typename ArrayAt<A>::Element>(A, i);
+    return ArrayAt<A>::of(*this)[i];
   }
-  CornerRecord& wcorner(uint32_t c) { return written(corners_, MeshArray::kCorners, c); }
-  FaceRecord& wface(uint32_t f) { return written(faces_, MeshArray::kFaces, f); }
-  uint32_t& wvertex_corner(uint32_t v) { return written(vertex_corner_, MeshArray::kVertexCorners, v); }
-  Vec3& wposition(uint32_t v) { return written(positions_, MeshArray::kPositions, v); }
-  Vec2& wtexcoord(uint32_t c) { return written(texcoords_, MeshArray::kTexcoords, c); }
-  Vec3& wnormal(uint32_t c) { return written(normals_, MeshArray::kNormals, c); }
-  uint32_t& wmaterial(uint32_t f) { return written(face_material_, MeshArray::kFaceMaterials, f); }
-  uint8_t& wboundary(uint32_t f) { return written(face_boundary_, MeshArray::kFaceBoundary, f); }
+  CornerRecord& wcorner(uint32_t c) { return written<MeshArray::kCorners>(c); }
+  FaceRecord& wface(uint32_t f) { return written<MeshArray::kFaces>(f); }
+  uint32_t& wvertex_corner(uint32_t v) { return written<MeshArray::kVertexCorners>(v); }
+  Vec3& wposition(uint32_t v) { return written<MeshArray::kPositions>(v); }
+  Vec2& wtexcoord(uint32_t c) { return written<MeshArray::kTexcoords>(c); }
+  Vec3& wnormal(uint32_t c) { return written<MeshArray::kNormals>(c); }
+  uint32_t& wmaterial(uint32_t f) { return written<MeshArray::kFaceMaterials>(f); }
+  uint8_t& wboundary(uint32_t f) { return written<MeshArray::kFaceBoundary>(f); }
   // push_back, marking the new element (room for its stamp first: the mark cannot fail).
-  template <class V>
-  void push(V& v, MeshArray a, const typename V::value_type& x) {
-    using T = typename V::value_type;
-    log_.reserve(a, (v.size() + 1) * sizeof(T));
+  template <MeshArray A>
+  void push(const typename ArrayAt<A>::Element& x) {
+    using T = typename ArrayAt<A>::Element;
+    auto& v = ArrayAt<A>::of(*this);
+    log_.reserve(A, (v.size() + 1) * sizeof(T));
     v.push_back(x);
-    log_.mark_element<T>(a, v.size() - 1);
+    log_.mark_element<T>(A, v.size() - 1);
+  }
+  // The whole array, to be replaced (assigned, emptied): marked so.
+  template <MeshArray A>
+  typename ArrayAt<A>::Type& replaced() {
+    log_.mark_all(A);
+    return ArrayAt<A>::of(*this);
   }
   void link(uint32_t a, uint32_t b) {
     wcorner(a).next = b;

@@ -1,7 +1,6 @@
 #include "dlfl/mesh_delta.h"
 
 #include <algorithm>
-#include <type_traits>
 #include <utility>
 
 #include "dlfl/errors.h"
@@ -9,10 +8,6 @@
 namespace topmod {
 
 namespace {
-// In the order of MeshDelta::visit, for error messages.
-constexpr const char* kArrayNames[] = {"corner",      "face",      "vertex-corner", "position",
-                                       "texcoord",    "normal",    "face-material", "face-boundary",
-                                       "free-vertex", "free-face", "free-corner"};
 // Makes room for n elements the way push_back does (doubling), so a copy that follows a
 // growing mesh one step at a time reallocates now and then, not on every step.
 template <class T, class A>
@@ -21,31 +16,8 @@ void grow(std::vector<T, A>& v, size_t n) {
 }
 }  // namespace
 
-template <class M, class F>
-void MeshDelta::visit(M& m, F&& f) {
-  f(m.corners_);
-  f(m.faces_);
-  f(m.vertex_corner_);
-  f(m.positions_);
-  f(m.texcoords_);
-  f(m.normals_);
-  f(m.face_material_);
-  f(m.face_boundary_);
-  f(m.free_vertices_);
-  f(m.free_faces_);
-  f(m.free_corners_);
-}
-
-void MeshDelta::views(const Mesh& m, View (&out)[kArrays]) {
-  int k = 0;
-  visit(m, [&](const auto& v) {
-    using T = typename std::decay_t<decltype(v)>::value_type;
-    // Byte copies are exact copies only for these; padding would make memcmp see
-    // differences that operator== does not (none of the records has any).
-    static_assert(std::is_trivially_copyable_v<T> &&
-                  (std::has_unique_object_representations_v<T> || std::is_same_v<T, Vec3> || std::is_same_v<T, Vec2>));
-    out[k++] = {reinterpret_cast<const unsigned char*>(v.data()), v.size() * sizeof(T)};
-  });
+void MeshDelta::views(const Mesh& m, View (&out)[kMeshArrays]) {
+  Mesh::for_each_array([&](auto at) { out[int(at.tag)] = Mesh::bytes_of(at.of(m)); });
 }
 
 MeshDelta::Scalars MeshDelta::scalars_of(const Mesh& m) {
@@ -132,11 +104,11 @@ MeshDelta::ArrayDelta MeshDelta::diff(View from, View to, const std::vector<Byte
 }
 
 MeshDelta MeshDelta::between(const Mesh& from, const Mesh& to) {
-  View vf[kArrays], vt[kArrays];
+  View vf[kMeshArrays], vt[kMeshArrays];
   views(from, vf);
   views(to, vt);
   MeshDelta d;
-  for (int k = 0; k < kArrays; ++k) d.arrays_[k] = diff(vf[k], vt[k]);
+  for (int k = 0; k < kMeshArrays; ++k) d.arrays_[k] = diff(vf[k], vt[k]);
   Scalars sf = scalars_of(from);
   if (!(sf == scalars_of(to))) {
     d.other_ = std::move(sf);
@@ -152,13 +124,13 @@ MeshDelta MeshDelta::record(Mesh& shadow, const Mesh& now) {
 }
 
 MeshDelta MeshDelta::record(Mesh& shadow, const Mesh& now, const Mesh::SyncPoint& since, RecordStats* stats) {
-  View vf[kArrays], vt[kArrays];
+  View vf[kMeshArrays], vt[kMeshArrays];
   views(shadow, vf);
   views(now, vt);
   MeshDelta d;
   RecordStats st;
   std::vector<ByteRange> ranges;
-  for (int k = 0; k < kArrays; ++k) {
+  for (int k = 0; k < kMeshArrays; ++k) {
     const bool tracked = now.changed_ranges(MeshArray(k), since, ranges);
     st.tracked_arrays += tracked;
     d.arrays_[k] = diff(vf[k], vt[k], tracked ? &ranges : nullptr, &st.compared_bytes);
@@ -174,41 +146,42 @@ MeshDelta MeshDelta::record(Mesh& shadow, const Mesh& now, const Mesh::SyncPoint
 }
 
 void MeshDelta::check_sizes(const Mesh& m, bool start) const {
-  View v[kArrays];
+  View v[kMeshArrays];
   views(m, v);
-  for (int k = 0; k < kArrays; ++k) {
+  for (int k = 0; k < kMeshArrays; ++k) {
     const size_t expected = start ? arrays_[k].size_now : arrays_[k].size_other;
     if (v[k].bytes != expected)
       throw PreconditionError(std::string("mesh delta: the mesh is not in the state this delta ") +
-                              (start ? "starts from" : "leads to") + " (its " + kArrayNames[k] + " array has " +
-                              std::to_string(v[k].bytes) + " bytes, expected " + std::to_string(expected) + ")");
+                              (start ? "starts from" : "leads to") + " (its " + Mesh::array_name(MeshArray(k)) +
+                              " array has " + std::to_string(v[k].bytes) + " bytes, expected " +
+                              std::to_string(expected) + ")");
   }
 }
 
 void MeshDelta::apply(Mesh& mesh) {
   check_sizes(mesh, true);
-  View v[kArrays];
+  View v[kMeshArrays];
   views(mesh, v);
 
   // Everything that can throw (allocation) first, so a failure leaves the mesh alone;
   // the swaps after it cannot fail.
-  Buffer new_tails[kArrays];
-  int k = 0;
-  visit(mesh, [&](auto& vec) {
-    using T = typename std::decay_t<decltype(vec)>::value_type;
+  Buffer new_tails[kMeshArrays];
+  Mesh::for_each_array([&](auto at) {
+    using T = typename decltype(at)::Element;
+    const int k = int(at.tag);
     ArrayDelta& d = arrays_[k];
     const size_t common = std::min(d.size_now, d.size_other);
     if (d.size_now > common) new_tails[k] = Buffer(v[k].data + common, d.size_now - common);
-    grow(vec, d.size_other / sizeof(T));
-    mesh.log_.reserve(MeshArray(k), std::max(d.size_now, d.size_other));  // marking cannot fail then
-    ++k;
+    grow(at.of(mesh), d.size_other / sizeof(T));
+    mesh.log_.reserve(at.tag, std::max(d.size_now, d.size_other));  // marking cannot fail then
   });
 
-  k = 0;
-  visit(mesh, [&](auto& vec) {
-    using T = typename std::decay_t<decltype(vec)>::value_type;
+  Mesh::for_each_array([&](auto at) {
+    using T = typename decltype(at)::Element;
+    const int k = int(at.tag);
+    auto& vec = at.of(mesh);
     ArrayDelta& d = arrays_[k];
-    const MeshArray array = MeshArray(k);
+    const MeshArray array = at.tag;
     unsigned char* p = reinterpret_cast<unsigned char*>(vec.data());
     unsigned char* q = d.bytes.data.get();
     for (size_t i = 0; i < d.runs.size(); i += 2) {
@@ -226,7 +199,6 @@ void MeshDelta::apply(Mesh& mesh) {
       d.tail = std::move(new_tails[k]);
       std::swap(d.size_now, d.size_other);
     }
-    ++k;
   });
   if (scalars_differ_) swap_scalars(mesh, other_);
 }
@@ -234,22 +206,22 @@ void MeshDelta::apply(Mesh& mesh) {
 void MeshDelta::copy_changes(const Mesh& from, Mesh& to) const {
   check_sizes(from, true);
   check_sizes(to, false);
-  View v[kArrays];
+  View v[kMeshArrays];
   views(from, v);
   // Allocations first, as in apply().
   Scalars s = scalars_differ_ ? scalars_of(from) : Scalars{};
-  int k = 0;
-  visit(to, [&](auto& vec) {
-    using T = typename std::decay_t<decltype(vec)>::value_type;
-    grow(vec, arrays_[k].size_now / sizeof(T));
-    to.log_.reserve(MeshArray(k), std::max(arrays_[k].size_now, arrays_[k].size_other));
-    ++k;
+  Mesh::for_each_array([&](auto at) {
+    using T = typename decltype(at)::Element;
+    const ArrayDelta& d = arrays_[int(at.tag)];
+    grow(at.of(to), d.size_now / sizeof(T));
+    to.log_.reserve(at.tag, std::max(d.size_now, d.size_other));
   });
-  k = 0;
-  visit(to, [&](auto& vec) {
-    using T = typename std::decay_t<decltype(vec)>::value_type;
+  Mesh::for_each_array([&](auto at) {
+    using T = typename decltype(at)::Element;
+    const int k = int(at.tag);
+    auto& vec = at.of(to);
     const ArrayDelta& d = arrays_[k];
-    const MeshArray array = MeshArray(k);
+    const MeshArray array = at.tag;
     vec.resize(d.size_now / sizeof(T));  // within the reserved capacity
     unsigned char* p = reinterpret_cast<unsigned char*>(vec.data());
     for (size_t i = 0; i < d.runs.size(); i += 2) {
@@ -261,7 +233,6 @@ void MeshDelta::copy_changes(const Mesh& from, Mesh& to) const {
       std::memcpy(p + common, v[k].data + common, d.size_now - common);
       to.log_.mark(array, common, d.size_now);
     }
-    ++k;
   });
   if (scalars_differ_) swap_scalars(to, s);
 }
@@ -271,7 +242,7 @@ bool MeshDelta::operator==(const MeshDelta& o) const {
   auto same = [](const Buffer& x, const Buffer& y) {
     return x.size == y.size && (x.size == 0 || std::memcmp(x.data.get(), y.data.get(), x.size) == 0);
   };
-  for (int k = 0; k < kArrays; ++k) {
+  for (int k = 0; k < kMeshArrays; ++k) {
     const ArrayDelta &x = arrays_[k], &y = o.arrays_[k];
     if (x.size_now != y.size_now || x.size_other != y.size_other || x.runs != y.runs || !same(x.bytes, y.bytes) ||
         !same(x.tail, y.tail))

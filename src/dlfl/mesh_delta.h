@@ -123,8 +123,6 @@ class MeshDelta {
     Buffer tail;                 // the other state's bytes in [min of the sizes, size_other)
     bool empty() const { return size_now == size_other && runs.empty(); }
   };
-  static constexpr int kArrays = 11;
-
   // The counters and small members, swapped whole.
   struct Scalars {
     bool has_texcoords = false, has_normals = false;
@@ -133,14 +131,9 @@ class MeshDelta {
     bool operator==(const Scalars&) const = default;
   };
 
-  struct View {
-    const unsigned char* data;
-    size_t bytes;
-  };
-  static void views(const Mesh& m, View (&out)[kArrays]);
-  // Calls f on each of the mesh's trivially copyable arrays, always in the same order.
-  template <class M, class F>
-  static void visit(M& m, F&& f);
+  // The mesh's arrays as bytes, one per MeshArray (the mesh's table of arrays).
+  using View = Mesh::ArrayBytes;
+  static void views(const Mesh& m, View (&out)[kMeshArrays]);
   static Scalars scalars_of(const Mesh& m);
   // PreconditionError unless m's array sizes are those of the state the delta starts
   // from (start) or leads to (!start).
@@ -151,7 +144,7 @@ class MeshDelta {
   static ArrayDelta diff(View from, View to, const std::vector<ByteRange>* ranges = nullptr,
                          size_t* compared = nullptr);
 
-  ArrayDelta arrays_[kArrays];
+  ArrayDelta arrays_[kMeshArrays];
   Scalars other_;
   bool scalars_differ_ = false;
 };

@@ -9,6 +9,11 @@
 
 namespace topmod {
 
+namespace {
+template <MeshArray A>
+using Tag = std::integral_constant<MeshArray, A>;
+}  // namespace
+
 uint32_t pack_normal(const Vec3& n) {
   auto q = [](double x) { return uint32_t(int32_t(std::lround(std::clamp(x, -1.0, 1.0) * 511.0)) & 0x3ff); };
   return q(n.x) | (q(n.y) << 10) | (q(n.z) << 20);
@@ -191,11 +196,7 @@ void MeshDrawData::full_rebuild(const Mesh& m) {
   for (FaceId f : m.faces()) write_face(m, f);
   for (uint32_t v = 0; v < nv; ++v) write_vertex(m, v);
   rebuild_lists();
-  shadow_corners_ = m.corner_records();
-  shadow_faces_ = m.face_records();
-  shadow_vertex_corner_ = m.vertex_corner_records();
-  shadow_positions_ = m.positions();
-  shadow_texcoords_ = m.texcoord_records();
+  shadow_.assign(m);
   synced_ = m.sync_point();
   built_ = true;
   // Selections made on the previous mesh are re-applied to this one where they exist.
@@ -206,7 +207,9 @@ void MeshDrawData::full_rebuild(const Mesh& m) {
 
 DrawUpdateStats MeshDrawData::update(const Mesh& m) {
   DrawUpdateStats stats;
-  const size_t oc = shadow_corners_.size(), of = shadow_faces_.size(), ov = shadow_positions_.size();
+  const auto& shadow_corners = shadow_.get<MeshArray::kCorners>();
+  const size_t oc = shadow_corners.size(), of = shadow_.get<MeshArray::kFaces>().size(),
+               ov = shadow_.get<MeshArray::kPositions>().size();
   const size_t nc = m.corner_capacity(), nf = m.face_capacity(), nv = m.vertex_capacity();
   if (!built_ || nc < oc || nf < of || nv < ov || m.has_texcoords() != has_texcoords_) {
     touched_faces_.clear();
@@ -226,18 +229,20 @@ DrawUpdateStats MeshDrawData::update(const Mesh& m) {
   const size_t dirty_corners_before = dirty_corners_.size(), dirty_vertices_before = dirty_vertices_.size();
 
   const auto& corners = m.corner_records();
-  const auto& faces = m.face_records();
-  const auto& vcorner = m.vertex_corner_records();
-  const auto& pos = m.positions();
-  const auto& tex = m.texcoord_records();
   std::vector<uint32_t> dirty_faces, normal_vertices, dead_corners;
 
-  // Compare in blocks first: an unchanged block (the common case) costs one memcmp.
-  // Only the slots in byte ranges the mesh's log names as written since the copies were
-  // last in step can differ (every other slot equals its copy), when it can say.
+  // Brings the copy of array A in line with the mesh, calling on_changed(i) for every
+  // slot that differs (the copy still holds the old value then) or is new. Compares in
+  // blocks first: an unchanged block (the common case) costs one memcmp. Only the slots
+  // in byte ranges the mesh's log names as written since the copies were last in step
+  // can differ (every other slot equals its copy), when it can say.
   std::vector<ByteRange> ranges;
   compared_bytes_ = 0;
-  auto changed_slots = [&](MeshArray array, const auto& now, const auto& before, size_t common, auto&& on_changed) {
+  auto follow = [&](auto array, auto&& on_changed) {
+    constexpr MeshArray kArray = decltype(array)::value;
+    const auto& now = m.array<kArray>();
+    auto& before = shadow_.get<kArray>();
+    const size_t common = std::min(before.size(), now.size());
     constexpr size_t kBlock = 256;
     const size_t size = sizeof(now[0]);
     auto scan = [&](size_t lo, size_t hi) {
@@ -246,22 +251,32 @@ DrawUpdateStats MeshDrawData::update(const Mesh& m) {
         const size_t e = std::min(hi, b + kBlock);
         if (std::memcmp(&now[b], &before[b], (e - b) * size) == 0) continue;
         for (size_t i = b; i < e; ++i)
-          if (!(now[i] == before[i])) on_changed(uint32_t(i));
+          if (!(now[i] == before[i])) {
+            on_changed(uint32_t(i));
+            before[i] = now[i];
+          }
       }
     };
-    if (!tracking_ || !m.changed_ranges(array, synced_, ranges)) return scan(0, common);
-    // Ranges at least a block (4 KiB) apart: their slots never overlap.
-    for (const ByteRange& r : ranges) {
-      const size_t lo = r.begin / size, hi = std::min(common, (r.end + size - 1) / size);
-      if (lo < hi) scan(lo, hi);
+    if (!tracking_ || !m.changed_ranges(kArray, synced_, ranges)) {
+      scan(0, common);
+    } else {
+      // Ranges at least a block (4 KiB) apart: their slots never overlap.
+      for (const ByteRange& r : ranges) {
+        const size_t lo = r.begin / size, hi = std::min(common, (r.end + size - 1) / size);
+        if (lo < hi) scan(lo, hi);
+      }
+    }
+    before.resize(now.size());
+    for (size_t i = common; i < now.size(); ++i) {
+      on_changed(uint32_t(i));
+      before[i] = now[i];
     }
   };
   auto corner_changed = [&](uint32_t c) {
     if (c < oc) {
-      const auto& old = shadow_corners_[c];
+      const auto& old = shadow_corners[c];
       if (old.face != Mesh::kNone && old.face < nf) dirty_faces.push_back(old.face);
       if (old.vertex != Mesh::kNone && old.vertex < nv) normal_vertices.push_back(old.vertex);
-      shadow_corners_[c] = corners[c];
     }
     if (corners[c].face != Mesh::kNone) {
       dirty_faces.push_back(corners[c].face);
@@ -270,46 +285,16 @@ DrawUpdateStats MeshDrawData::update(const Mesh& m) {
       dead_corners.push_back(c);
     }
   };
-  changed_slots(MeshArray::kCorners, corners, shadow_corners_, oc, corner_changed);
-  shadow_corners_.resize(nc);
-  for (uint32_t c = uint32_t(oc); c < nc; ++c) {
-    shadow_corners_[c] = corners[c];
-    corner_changed(c);
-  }
-  if (has_texcoords_) {
-    changed_slots(MeshArray::kTexcoords, tex, shadow_texcoords_, std::min(oc, tex.size()), [&](uint32_t c) {
-      shadow_texcoords_[c] = tex[c];
+  follow(Tag<MeshArray::kCorners>{}, corner_changed);
+  if (has_texcoords_)
+    follow(Tag<MeshArray::kTexcoords>{}, [&](uint32_t c) {
       if (corners[c].face != Mesh::kNone) normal_vertices.push_back(corners[c].vertex);
     });
-    shadow_texcoords_.resize(tex.size());
-    for (size_t c = oc; c < tex.size(); ++c) shadow_texcoords_[c] = tex[c];
-  }
-  changed_slots(MeshArray::kFaces, faces, shadow_faces_, of, [&](uint32_t f) {
-    shadow_faces_[f] = faces[f];
-    dirty_faces.push_back(f);
-  });
-  shadow_faces_.resize(nf);
-  for (uint32_t f = uint32_t(of); f < nf; ++f) {
-    shadow_faces_[f] = faces[f];
-    dirty_faces.push_back(f);
-  }
+  follow(Tag<MeshArray::kFaces>{}, [&](uint32_t f) { dirty_faces.push_back(f); });
   // A moved vertex changes the normals of every vertex of the faces around it.
   std::vector<uint32_t> moved;
-  changed_slots(MeshArray::kPositions, pos, shadow_positions_, ov, [&](uint32_t v) {
-    shadow_positions_[v] = pos[v];
-    moved.push_back(v);
-  });
-  changed_slots(MeshArray::kVertexCorners, vcorner, shadow_vertex_corner_, ov, [&](uint32_t v) {
-    shadow_vertex_corner_[v] = vcorner[v];
-    moved.push_back(v);
-  });
-  shadow_positions_.resize(nv);
-  shadow_vertex_corner_.resize(nv);
-  for (uint32_t v = uint32_t(ov); v < nv; ++v) {
-    shadow_positions_[v] = pos[v];
-    shadow_vertex_corner_[v] = vcorner[v];
-    moved.push_back(v);
-  }
+  follow(Tag<MeshArray::kPositions>{}, [&](uint32_t v) { moved.push_back(v); });
+  follow(Tag<MeshArray::kVertexCorners>{}, [&](uint32_t v) { moved.push_back(v); });
   synced_ = m.sync_point();  // the copies are equal to the mesh's arrays again
   touched_faces_.clear();
   for (uint32_t v : moved) {

@@ -22,7 +22,9 @@
 // time and lists the slot ranges it rewrote; the renderer uploads exactly those. When the
 // mesh is the one seen last, only the parts its change log (Mesh::changed_ranges) names
 // as written since are compared, so a local edit on a 1M-face mesh reads a few KiB.
+#include <cstddef>
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 #include "dlfl/mesh.h"
@@ -149,12 +151,30 @@ class MeshDrawData {
   CompactList<3> tri_list_;
   CompactList<2> line_list_;
 
+  // Copies of some of a mesh's arrays, by tag (Mesh::array<A>).
+  template <MeshArray... A>
+  struct ArrayCopies {
+    std::tuple<Mesh::Array<A>...> arrays;
+    template <MeshArray X>
+    auto& get() {
+      constexpr size_t i = index_of(X);
+      static_assert(i < sizeof...(A), "no copy of that array");
+      return std::get<i>(arrays);
+    }
+    static constexpr size_t index_of(MeshArray x) {
+      size_t i = 0;
+      for (MeshArray a : {A...}) {
+        if (a == x) break;
+        ++i;
+      }
+      return i;
+    }
+    void assign(const Mesh& m) { ((get<A>() = m.array<A>()), ...); }
+  };
   // The mesh as seen last: what update() compares against.
-  RecordArray<Mesh::CornerRecord> shadow_corners_;
-  RecordArray<Mesh::FaceRecord> shadow_faces_;
-  std::vector<uint32_t> shadow_vertex_corner_;
-  std::vector<Vec3> shadow_positions_;
-  std::vector<Vec2> shadow_texcoords_;
+  ArrayCopies<MeshArray::kCorners, MeshArray::kFaces, MeshArray::kVertexCorners, MeshArray::kPositions,
+              MeshArray::kTexcoords>
+      shadow_;
   // The mesh's sync point when the copies above were last equal to its arrays.
   Mesh::SyncPoint synced_;
   bool tracking_ = true;

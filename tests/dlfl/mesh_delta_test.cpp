@@ -289,37 +289,11 @@ TEST(MeshDelta, ApplyingToAMeshOfOtherSizesIsRefusedAndChangesNothing) {
 
 // ---- the change log -----------------------------------------------------------------------
 
-// One array's bytes, by MeshArray.
+// One array's bytes, by MeshArray (the mesh's table: tests/dlfl/mesh_test.cpp checks it
+// against the named accessors).
 std::pair<const unsigned char*, size_t> array_bytes(const Mesh& m, MeshArray a) {
-  auto of = [](const auto& v) {
-    return std::pair<const unsigned char*, size_t>(reinterpret_cast<const unsigned char*>(v.data()),
-                                                   v.size() * sizeof(v[0]));
-  };
-  switch (a) {
-    case MeshArray::kCorners:
-      return of(m.corner_records());
-    case MeshArray::kFaces:
-      return of(m.face_records());
-    case MeshArray::kVertexCorners:
-      return of(m.vertex_corner_records());
-    case MeshArray::kPositions:
-      return of(m.positions());
-    case MeshArray::kTexcoords:
-      return of(m.texcoord_records());
-    case MeshArray::kNormals:
-      return of(m.normal_records());
-    case MeshArray::kFaceMaterials:
-      return of(m.face_material_records());
-    case MeshArray::kFaceBoundary:
-      return of(m.face_boundary_records());
-    case MeshArray::kFreeVertices:
-      return of(m.free_vertices());
-    case MeshArray::kFreeFaces:
-      return of(m.free_faces());
-    case MeshArray::kFreeCorners:
-      return of(m.free_corners());
-  }
-  return {nullptr, 0};
+  const Mesh::ArrayBytes b = m.array_bytes(a);
+  return {b.data, b.bytes};
 }
 
 // Every block (4 KiB of an array, within the length the two have in common) where `now`
