@@ -118,7 +118,7 @@ void BM_LocalEditTrackedRecord(benchmark::State& state) {
   // Once untimed: the arrays grow (reallocate) on the first insertion only.
   m.delete_edge(m.insert_edge(m.corner_at(f, 0), m.corner_at(f, 2)).edge);
   Mesh shadow = m;
-  Mesh::SyncPoint since = m.sync_point();
+  Mesh::SyncPoint since = m.take_sync_point();
   size_t changed = 0, compared = 0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -126,13 +126,13 @@ void BM_LocalEditTrackedRecord(benchmark::State& state) {
     state.ResumeTiming();
     MeshDelta::RecordStats st;
     MeshDelta d = MeshDelta::record(shadow, m, since, &st);
-    since = m.sync_point();
+    since = m.take_sync_point();
     changed = d.changed_bytes();
     compared = st.compared_bytes;
     state.PauseTiming();
     m.delete_edge(e);  // back for the next round, recorded untimed
     MeshDelta::record(shadow, m, since);
-    since = m.sync_point();
+    since = m.take_sync_point();
     state.ResumeTiming();
   }
   if (!(shadow == m)) state.SkipWithError("the shadow did not follow");

@@ -173,7 +173,7 @@ void BM_LocalEditRecordAndDraw(benchmark::State& st) {
     m.delete_edge(m.insert_edge(c0, m.next(m.next(c0))).edge);
   }
   Mesh shadow = m;
-  Mesh::SyncPoint since = m.sync_point();
+  Mesh::SyncPoint since = m.take_sync_point();
   MeshDrawData data;
   data.set_change_tracking(tracked);
   data.update(m);
@@ -194,7 +194,7 @@ void BM_LocalEditRecordAndDraw(benchmark::State& st) {
     edit_s += t1 - t0;
     MeshDelta::RecordStats rs;
     MeshDelta d = tracked ? MeshDelta::record(shadow, m, since, &rs) : MeshDelta::record(shadow, m);
-    since = m.sync_point();
+    since = m.take_sync_point();
     double t2 = thread_cpu_seconds();
     record_s += t2 - t1;
     data.update(m);

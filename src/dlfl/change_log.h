@@ -3,7 +3,7 @@
 //
 // Every Mesh holds one log; its writes mark it, and a holder of a copy of the mesh's
 // arrays (an undo history's shadow, the renderer's arrays) asks it which parts to compare
-// (Mesh::sync_point, Mesh::changed_ranges in mesh.h).
+// (Mesh::take_sync_point, Mesh::changed_ranges in mesh.h).
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
@@ -38,9 +38,9 @@ struct ByteRange {
 // present stamp in the block or blocks the element covers and in the block's group of
 // 64 blocks (256 KiB), so finding the changed blocks reads one stamp per group plus
 // the groups that changed. Replacing an array whole stores one stamp for the array
-// instead. A holder takes Mesh::sync_point() when its copy is equal to the mesh; taking
-// one raises the stamp, so every later write is stamped above it, and the holder later
-// asks which blocks carry a stamp above its own.
+// instead. A holder takes a sync point (Mesh::take_sync_point) when its copy is equal to
+// the mesh; taking one raises the stamp, so every later write is stamped above it, and
+// the holder later asks which blocks carry a stamp above its own.
 //
 //     blocks:  | 3 | 0 | 0 | 9 | 0 |...     since 5: block 3 changed
 //     groups:  |   9   |   0   |...         (all = 1: not replaced since)
@@ -71,7 +71,9 @@ class MeshChangeLog {
   uint64_t history() const { return history_; }
   uint64_t stamp() const { return stamp_.load(std::memory_order_relaxed); }
   // The present stamp, and later writes stamped above it.
-  uint64_t take_stamp() const { return stamp_.fetch_add(1, std::memory_order_relaxed); }
+  uint64_t take_stamp() { return stamp_.fetch_add(1, std::memory_order_relaxed); }
+  // The same, for a holder that may only read the mesh (Mesh::take_sync_point_as_reader).
+  uint64_t take_stamp_as_reader() const { return stamp_.fetch_add(1, std::memory_order_relaxed); }
 
   // Bytes [begin, end) of array a were (or may have been) written; end > begin.
   void mark(MeshArray a, size_t begin, size_t end) {
@@ -132,8 +134,9 @@ class MeshChangeLog {
   static void grow(Track& t, size_t block);
 
   uint64_t history_;
-  // Raised by taking a sync point (a const query, hence mutable; atomic so that two
-  // readers of one const mesh may both take one).
+  // Mutable for take_stamp_as_reader() alone: the stamp is bookkeeping, not part of the
+  // mesh's value (nothing compares or copies it). Atomic so that two readers of one
+  // const mesh may both take one.
   mutable std::atomic<uint64_t> stamp_{1};
   Track tracks_[kMeshArrays];
 };

@@ -227,16 +227,22 @@ class Mesh {
   bool operator==(const Mesh& o) const;
 
   // ---- change tracking (MeshChangeLog, dlfl/change_log.h) -------------------------------
-  // A holder of a copy of the mesh's arrays remembers sync_point() when its copy was
-  // equal to them; changed_ranges() then names the block-aligned byte ranges of one
-  // array (as array_bytes() below) that may differ from the copy, or returns false:
-  // compare the whole array (another mesh's or a default sync point, the array replaced
-  // since, or much of it changed).
+  // A holder of a copy of the mesh's arrays takes a sync point when its copy is equal to
+  // them; changed_ranges() then names the block-aligned byte ranges of one array (as
+  // array_bytes() below) that may differ from the copy, or returns false: compare the
+  // whole array (another mesh's or a default sync point, the array replaced since, or
+  // much of it changed).
   struct SyncPoint {
     uint64_t history = 0, stamp = 0;
   };
-  // Later writes are stamped above the point taken (the call raises the log's stamp).
-  SyncPoint sync_point() const { return {log_.history(), log_.take_stamp()}; }
+  // Raises the log's stamp, so that later writes are stamped above the point taken.
+  SyncPoint take_sync_point() { return {log_.history(), log_.take_stamp()}; }
+  // The same for a holder that may only read the mesh (the renderer is handed a const
+  // Mesh&): a point must still raise the stamp, or the next write would carry the
+  // point's own stamp and go unseen. The stamp is bookkeeping, not part of the mesh's
+  // value (operator== and copies ignore it), so this one write is allowed on a const
+  // mesh, and it is atomic: two readers of one mesh may take points at once.
+  SyncPoint take_sync_point_as_reader() const { return {log_.history(), log_.take_stamp_as_reader()}; }
   bool changed_ranges(MeshArray a, const SyncPoint& since, std::vector<ByteRange>& out) const;
 
   // ---- iteration over live elements -------------------------------------------------

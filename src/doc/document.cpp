@@ -12,7 +12,7 @@ Document::Document() = default;
 
 Document::Document(Mesh mesh, std::string file_name)
     : mesh_(std::move(mesh)), shadow_(mesh_), file_name_(std::move(file_name)) {
-  synced_ = mesh_.sync_point();
+  synced_ = mesh_.take_sync_point();
 }
 
 MeshDelta Document::record(const Mesh& now) {
@@ -115,10 +115,10 @@ OperatorResult Document::apply(const OperatorSpec& spec, const ParamValues& valu
     delta = record(mesh_);  // strong guarantee: shadow_ unchanged if it throws
   } catch (...) {
     mesh_ = shadow_;  // copy assignment into mesh_'s own storage
-    synced_ = mesh_.sync_point();
+    synced_ = mesh_.take_sync_point();
     throw;
   }
-  synced_ = mesh_.sync_point();
+  synced_ = mesh_.take_sync_point();
   Selection sel = selection_from_result(mesh_, r, selection_.mode);
   Selection before = std::move(selection_);
   selection_ = std::move(sel);
@@ -138,7 +138,7 @@ void Document::commit(const std::string& label, Mesh result, Selection selection
   MeshDelta delta = record(result);  // may throw (memory): nothing changed then
   Selection before = std::move(selection_);
   mesh_ = std::move(result);
-  synced_ = mesh_.sync_point();
+  synced_ = mesh_.take_sync_point();
   selection.prune(mesh_);
   selection_ = std::move(selection);
   push_step(label, std::move(delta), std::move(before));
@@ -159,7 +159,7 @@ void Document::move_vertices(const std::string& label, const std::vector<VertexI
     for (VertexId v : vs) mesh_.set_position(v, shadow_.position(v));
     throw;
   }
-  synced_ = mesh_.sync_point();
+  synced_ = mesh_.take_sync_point();
   push_step(label, std::move(delta), selection_);
 }
 
@@ -175,7 +175,7 @@ bool Document::travel(bool forward) {
     delta.apply(mesh_);  // back to shadow_'s state; synced_ stays valid
     throw;
   }
-  synced_ = mesh_.sync_point();
+  synced_ = mesh_.take_sync_point();
   Step s = std::move(from.back());
   from.pop_back();
   history_bytes_ -= s.bytes;
@@ -201,7 +201,7 @@ std::vector<std::string> Document::open(const std::string& path) {
 void Document::reset(Mesh mesh, const std::string& file_name) {
   shadow_ = mesh;
   mesh_ = std::move(mesh);
-  synced_ = mesh_.sync_point();
+  synced_ = mesh_.take_sync_point();
   Selection s;
   s.mode = selection_.mode;
   selection_ = s;

@@ -17,7 +17,7 @@
 // peak during a step is lower than before.
 //
 // The comparison itself is local too: the document remembers the mesh's sync point
-// (Mesh::sync_point) at which the shadow was last equal to the mesh, and a step compares
+// (Mesh::take_sync_point) at which the shadow was last equal to the mesh, and a step compares
 // only the blocks the mesh's change log names as written since (MeshDelta::record with a
 // sync point), so a local edit on a 1M-face mesh reads a few KiB, not both meshes.
 #include <cstdint>
@@ -134,7 +134,7 @@ class Document {
   Mesh shadow_;  // == mesh_ between calls: what the next step is compared with
   // mesh_'s sync point when shadow_ was last made equal to it: every byte where they may
   // differ lies in a block mesh_'s log marks as written since.
-  Mesh::SyncPoint synced_ = mesh_.sync_point();
+  Mesh::SyncPoint synced_ = mesh_.take_sync_point();
   MeshDelta::RecordStats last_record_;
   bool check_deltas_ = false;
   size_t delta_mismatches_ = 0;

@@ -197,7 +197,8 @@ void MeshDrawData::full_rebuild(const Mesh& m) {
   for (uint32_t v = 0; v < nv; ++v) write_vertex(m, v);
   rebuild_lists();
   shadow_.assign(m);
-  synced_ = m.sync_point();
+  // The renderer is handed a const mesh: it reads it, and takes its point as a reader.
+  synced_ = m.take_sync_point_as_reader();
   built_ = true;
   // Selections made on the previous mesh are re-applied to this one where they exist.
   Highlight h = highlight_;
@@ -295,7 +296,7 @@ DrawUpdateStats MeshDrawData::update(const Mesh& m) {
   std::vector<uint32_t> moved;
   follow(Tag<MeshArray::kPositions>{}, [&](uint32_t v) { moved.push_back(v); });
   follow(Tag<MeshArray::kVertexCorners>{}, [&](uint32_t v) { moved.push_back(v); });
-  synced_ = m.sync_point();  // the copies are equal to the mesh's arrays again
+  synced_ = m.take_sync_point_as_reader();  // the copies are equal to the mesh's arrays again
   touched_faces_.clear();
   for (uint32_t v : moved) {
     normal_vertices.push_back(v);

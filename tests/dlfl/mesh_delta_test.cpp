@@ -370,7 +370,7 @@ std::string random_mutation(Mesh& m, Recorder& rec, std::mt19937& rng, const Mes
     from.pop_back();
     d.apply(m);
     d.copy_changes(m, rec.shadow);
-    rec.since = m.sync_point();
+    rec.since = m.take_sync_point();
     to.push_back(std::move(d));
   };
   if (kind < 7 && !rec.undo.empty()) {
@@ -405,12 +405,12 @@ TEST(MeshChangeLog, EveryWriteIsReportedAndTrackedRecordEqualsTheWholeComparison
     std::mt19937 rng(100 + uint32_t(si));
     Mesh m = starts[si].mesh;
     const Mesh other = starts[(si + 1) % starts.size()].mesh;
-    Recorder rec{m, m.sync_point(), {}, {}};
+    Recorder rec{m, m.take_sync_point(), {}, {}};
     std::vector<Holder> holders;
-    for (int every : {1, 3, 11}) holders.push_back({every, m, m.sync_point()});
+    for (int every : {1, 3, 11}) holders.push_back({every, m, m.take_sync_point()});
     // The recorder's shadow is written by record() and copy_changes(): its own log must
     // say where, for a holder of a copy of it in turn.
-    Holder of_shadow{2, rec.shadow, rec.shadow.sync_point()};
+    Holder of_shadow{2, rec.shadow, rec.shadow.take_sync_point()};
     for (int step = 0; step < 400; ++step) {
       const std::string name = random_mutation(m, rec, rng, other);
       if (name == "none") continue;
@@ -429,7 +429,7 @@ TEST(MeshChangeLog, EveryWriteIsReportedAndTrackedRecordEqualsTheWholeComparison
         const MeshDelta tracked = MeshDelta::record(h.copy, m, h.since, &st);
         ASSERT_TRUE(tracked == whole) << what << ", holder every " << h.every;
         ASSERT_TRUE(h.copy == m) << what;
-        h.since = m.sync_point();
+        h.since = m.take_sync_point();
         tracked_steps += st.tracked_arrays > 0;
       }
       auto check_shadow = [&] {
@@ -437,7 +437,7 @@ TEST(MeshChangeLog, EveryWriteIsReportedAndTrackedRecordEqualsTheWholeComparison
         if (step % of_shadow.every != 0) return;
         const MeshDelta whole = MeshDelta::between(of_shadow.copy, rec.shadow);
         ASSERT_TRUE(MeshDelta::record(of_shadow.copy, rec.shadow, of_shadow.since) == whole) << what;
-        of_shadow.since = rec.shadow.sync_point();
+        of_shadow.since = rec.shadow.take_sync_point();
       };
       if (name == "undo" || name == "redo") {  // the recorder moved with it
         check_shadow();
@@ -449,7 +449,7 @@ TEST(MeshChangeLog, EveryWriteIsReportedAndTrackedRecordEqualsTheWholeComparison
       MeshDelta d = MeshDelta::record(rec.shadow, m, rec.since, &st);
       ASSERT_TRUE(d == whole) << what << ", recorder";
       ASSERT_TRUE(rec.shadow == m) << what;
-      rec.since = m.sync_point();
+      rec.since = m.take_sync_point();
       check_shadow();
       size_t total = 0;
       for (int k = 0; k < kMeshArrays; ++k) total += array_bytes(m, MeshArray(k)).second;
@@ -471,7 +471,7 @@ TEST(MeshChangeLog, EveryWriteIsReportedAndTrackedRecordEqualsTheWholeComparison
 TEST(MeshChangeLog, ALocalEditIsFoundInAFewBlocks) {
   Mesh m = torus_mesh(100, 100);  // 40,000 corner records: 800 KB, 196 blocks
   Mesh shadow = m;
-  Mesh::SyncPoint since = m.sync_point();
+  Mesh::SyncPoint since = m.take_sync_point();
   const Mesh before = m;
   const FaceId f(5000);
   // The split writes the corners of face 5000 (links and face fields) and the two new
@@ -510,35 +510,71 @@ TEST(MeshChangeLog, ALocalEditIsFoundInAFewBlocks) {
 
 TEST(MeshChangeLog, AnotherMeshsSyncPointOrAReplacedArrayMeansCompareEverything) {
   Mesh a = torus_mesh(30, 30);
-  const Mesh::SyncPoint at = a.sync_point();
+  const Mesh::SyncPoint at = a.take_sync_point();
   std::vector<ByteRange> ranges;
   EXPECT_TRUE(a.changed_ranges(MeshArray::kCorners, at, ranges));
   EXPECT_TRUE(ranges.empty());
   // A copy has a history of its own.
   Mesh b = a;
-  EXPECT_NE(b.sync_point().history, at.history);
+  EXPECT_NE(b.take_sync_point().history, at.history);
   EXPECT_FALSE(b.changed_ranges(MeshArray::kCorners, at, ranges));
   EXPECT_FALSE(a.changed_ranges(MeshArray::kCorners, Mesh::SyncPoint{}, ranges));
   // Assigning keeps the history and marks everything.
   a = b;
-  EXPECT_EQ(a.sync_point().history, at.history);
+  EXPECT_EQ(a.take_sync_point().history, at.history);
   EXPECT_FALSE(a.changed_ranges(MeshArray::kCorners, at, ranges));
   EXPECT_FALSE(a.changed_ranges(MeshArray::kFreeCorners, at, ranges));
   // And so does being moved from.
-  const Mesh::SyncPoint bt = b.sync_point();
+  const Mesh::SyncPoint bt = b.take_sync_point();
   Mesh c = std::move(b);
   EXPECT_FALSE(b.changed_ranges(MeshArray::kPositions, bt, ranges));
   // Compaction replaces the arrays.
-  const Mesh::SyncPoint ct = c.sync_point();
+  const Mesh::SyncPoint ct = c.take_sync_point();
   c.delete_edge(*c.edges().begin());
   c.compact();
   EXPECT_FALSE(c.changed_ranges(MeshArray::kFaces, ct, ranges));
   // Many changes: past half of an array the answer is "everything".
-  const Mesh::SyncPoint dt = c.sync_point();
+  const Mesh::SyncPoint dt = c.take_sync_point();
   for (VertexId v : c.vertices()) c.set_position(v, c.position(v) * 2.0);
   EXPECT_FALSE(c.changed_ranges(MeshArray::kPositions, dt, ranges));
   EXPECT_TRUE(c.changed_ranges(MeshArray::kCorners, dt, ranges));
   EXPECT_TRUE(ranges.empty());
+}
+
+TEST(MeshChangeLog, AReaderOfAConstMeshTakesPointsThatLaterWritesPass) {
+  Mesh m = torus_mesh(60, 60);  // 3600 vertices: 86 KB of positions, 22 blocks
+  const Mesh& view = m;         // what the renderer is handed
+  const Mesh::SyncPoint p = view.take_sync_point_as_reader();
+  std::vector<ByteRange> ranges;
+  ASSERT_TRUE(m.changed_ranges(MeshArray::kPositions, p, ranges));
+  EXPECT_TRUE(ranges.empty());
+  // A write right after the point is stamped above it.
+  const VertexId v(3000);
+  m.set_position(v, {1, 2, 3});
+  ASSERT_TRUE(m.changed_ranges(MeshArray::kPositions, p, ranges));
+  ASSERT_EQ(ranges.size(), 1u);
+  const size_t at = v.idx * sizeof(Vec3);
+  EXPECT_LE(ranges[0].begin, at);
+  EXPECT_GE(ranges[0].end, at + sizeof(Vec3));
+  EXPECT_LE(ranges[0].end - ranges[0].begin, 2 * MeshDelta::kBlockBytes);
+  // Points of readers and of the owner interleave on one stamp: each later point is
+  // above the last, and sees nothing written before it.
+  const Mesh::SyncPoint q = view.take_sync_point_as_reader();
+  const Mesh::SyncPoint r = m.take_sync_point();
+  EXPECT_EQ(q.history, p.history);
+  EXPECT_EQ(r.history, p.history);
+  EXPECT_GT(q.stamp, p.stamp);
+  EXPECT_GT(r.stamp, q.stamp);
+  for (const Mesh::SyncPoint& s : {q, r}) {
+    ASSERT_TRUE(m.changed_ranges(MeshArray::kPositions, s, ranges));
+    EXPECT_TRUE(ranges.empty());
+  }
+  m.set_position(VertexId(10), {4, 5, 6});
+  for (const Mesh::SyncPoint& s : {q, r}) {
+    ASSERT_TRUE(m.changed_ranges(MeshArray::kPositions, s, ranges));
+    ASSERT_EQ(ranges.size(), 1u);
+    EXPECT_EQ(ranges[0].begin, 0u);
+  }
 }
 
 }  // namespace

@@ -188,7 +188,7 @@ TEST(DrawData, TrackedUpdatesFindExactlyWhatTheWholeComparisonFinds) {
   };
   std::vector<MeshDelta> undo;
   Mesh shadow = m;
-  Mesh::SyncPoint since = m.sync_point();
+  Mesh::SyncPoint since = m.take_sync_point();
   int local = 0, edits = 0;
   for (int step = 0; step < 300; ++step) {
     const int kind = int(rng() % 12);
@@ -211,7 +211,7 @@ TEST(DrawData, TrackedUpdatesFindExactlyWhatTheWholeComparisonFinds) {
       // An undo through MeshDelta, as the document makes it.
       undo.back().apply(m);
       undo.back().copy_changes(m, shadow);
-      since = m.sync_point();
+      since = m.take_sync_point();
       undo.pop_back();
     } else if (kind == 9 && rng() % 4 == 0) {
       // Another mesh object, then assigned back: both mean "compare everything".
@@ -229,7 +229,7 @@ TEST(DrawData, TrackedUpdatesFindExactlyWhatTheWholeComparisonFinds) {
     ASSERT_VALID(m);
     if (kind != 8) {
       undo.push_back(MeshDelta::record(shadow, m, since));
-      since = m.sync_point();
+      since = m.take_sync_point();
     }
     const DrawUpdateStats a = tracked.update(m), b = whole.update(m);
     ++edits;
