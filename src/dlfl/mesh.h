@@ -24,11 +24,15 @@
 //
 // Connectivity changes only through the four operators below (and the builders in
 // builder.h). Geometry and per-corner attributes have free setters.
-#include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <tuple>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
+#include "dlfl/change_log.h"
 #include "dlfl/handles.h"
 #include "dlfl/record_array.h"
 #include "dlfl/vec.h"
@@ -67,135 +71,6 @@ struct DeleteEdgeResult {
   VertexId point_sphere_vertices[2];
   Vec3 point_sphere_positions[2];
   int point_spheres = 0;
-};
-
-// The arrays a mesh consists of, in the order MeshDelta visits them.
-enum class MeshArray : int {
-  kCorners,
-  kFaces,
-  kVertexCorners,
-  kPositions,
-  kTexcoords,
-  kNormals,
-  kFaceMaterials,
-  kFaceBoundary,
-  kFreeVertices,
-  kFreeFaces,
-  kFreeCorners,
-};
-inline constexpr int kMeshArrays = 11;
-
-// Bytes [begin, end) of one array.
-struct ByteRange {
-  size_t begin = 0, end = 0;
-  bool operator==(const ByteRange&) const = default;
-};
-
-// Where a mesh's arrays changed, so that a holder of a copy (an undo history's shadow,
-// the renderer's arrays) compares only those parts instead of the whole mesh.
-//
-// Each array's bytes are cut into 4 KiB blocks; every write to an element stores the
-// present stamp in the block or blocks the element covers and in the block's group of
-// 64 blocks (256 KiB), so finding the changed blocks reads one stamp per group plus
-// the groups that changed. Replacing an array whole stores one stamp for the array
-// instead. A holder takes Mesh::sync_point() when its copy is equal to the mesh; taking
-// one raises the stamp, so every later write is stamped above it, and the holder later
-// asks which blocks carry a stamp above its own.
-//
-//     blocks:  | 3 | 0 | 0 | 9 | 0 |...     since 5: block 3 changed
-//     groups:  |   9   |   0   |...         (all = 1: not replaced since)
-//
-// A copy of a mesh starts a history of its own (a sync point of another mesh names
-// another history and means "compare everything"); assigning to a mesh keeps its
-// history and marks everything changed. A write costs a few stores and no allocation,
-// except the stamps' own growth when an array grows past its blocks.
-class MeshChangeLog {
- public:
-  static constexpr size_t kBlockShift = 12;  // 4 KiB blocks (MeshDelta::kBlockBytes)
-  static constexpr size_t kBlockBytes = size_t(1) << kBlockShift;
-  static constexpr size_t kGroupShift = 6;  // 64 blocks a group
-
-  MeshChangeLog();
-  MeshChangeLog(const MeshChangeLog&) : MeshChangeLog() {}
-  MeshChangeLog(MeshChangeLog&& o) noexcept : MeshChangeLog() { o.mark_everything(); }
-  MeshChangeLog& operator=(const MeshChangeLog&) noexcept {
-    mark_everything();
-    return *this;
-  }
-  MeshChangeLog& operator=(MeshChangeLog&& o) noexcept {
-    mark_everything();
-    if (&o != this) o.mark_everything();
-    return *this;
-  }
-
-  uint64_t history() const { return history_; }
-  uint64_t stamp() const { return stamp_.load(std::memory_order_relaxed); }
-  // The present stamp, and later writes stamped above it.
-  uint64_t take_stamp() const { return stamp_.fetch_add(1, std::memory_order_relaxed); }
-
-  // Bytes [begin, end) of array a were (or may have been) written; end > begin.
-  void mark(MeshArray a, size_t begin, size_t end) {
-    const uint64_t s = stamp();
-    Track& t = tracks_[int(a)];
-    const size_t lo = begin >> kBlockShift, hi = (end - 1) >> kBlockShift;
-    if (hi >= t.blocks.size()) grow(t, hi);
-    for (size_t b = lo; b <= hi; ++b) t.blocks[b] = s;
-    for (size_t g = lo >> kGroupShift; g <= hi >> kGroupShift; ++g) t.groups[g] = s;
-  }
-  // Element i of an array of T was written: at most two blocks and two groups.
-  template <class T>
-  void mark_element(MeshArray a, size_t i) {
-    static_assert(sizeof(T) <= kBlockBytes);
-    const uint64_t s = stamp();
-    Track& t = tracks_[int(a)];
-    const size_t lo = (i * sizeof(T)) >> kBlockShift;
-    if constexpr (kBlockBytes % sizeof(T) == 0) {  // never across a block boundary
-      if (lo >= t.blocks.size()) [[unlikely]]
-        grow(t, lo);
-      t.blocks.data()[lo] = s;
-      t.groups.data()[lo >> kGroupShift] = s;
-    } else {
-      const size_t hi = ((i + 1) * sizeof(T) - 1) >> kBlockShift;
-      if (hi >= t.blocks.size()) [[unlikely]]
-        grow(t, hi);
-      uint64_t* b = t.blocks.data();
-      uint64_t* g = t.groups.data();
-      b[lo] = s;
-      b[hi] = s;
-      g[lo >> kGroupShift] = s;
-      g[hi >> kGroupShift] = s;
-    }
-  }
-  // Makes room for the stamps of an array of `bytes` bytes, so that marking within it
-  // cannot fail (allocate) after the write it marks.
-  void reserve(MeshArray a, size_t bytes) {
-    Track& t = tracks_[int(a)];
-    if (bytes > 0 && ((bytes - 1) >> kBlockShift) >= t.blocks.size()) grow(t, (bytes - 1) >> kBlockShift);
-  }
-  // Array a was replaced whole (or resized in a way not marked element by element).
-  void mark_all(MeshArray a) { tracks_[int(a)].all = stamp(); }
-  void mark_everything();
-
-  // The blocks of array a (of `bytes` bytes now) written since stamp `since`, as
-  // block-aligned ranges clipped to `bytes`, ascending, adjacent ones merged, into
-  // `out`. False when the answer is "compare everything": the array was replaced since,
-  // or the changed blocks are more than half of it.
-  bool changed_since(MeshArray a, uint64_t since, size_t bytes, std::vector<ByteRange>& out) const;
-
-  size_t memory_bytes() const;
-
- private:
-  struct Track {
-    std::vector<uint64_t> blocks, groups;  // stamp of the last write, per block / group
-    uint64_t all = 0;                      // stamp of the last whole replacement
-  };
-  static void grow(Track& t, size_t block);
-
-  uint64_t history_;
-  // Raised by taking a sync point (a const query, hence mutable; atomic so that two
-  // readers of one const mesh may both take one).
-  mutable std::atomic<uint64_t> stamp_{1};
-  Track tracks_[kMeshArrays];
 };
 
 class Mesh {
@@ -351,17 +226,23 @@ class Mesh {
   // (The change log below is bookkeeping, not state: it is not compared.)
   bool operator==(const Mesh& o) const;
 
-  // ---- change tracking (MeshChangeLog) ------------------------------------------------
-  // A holder of a copy of the mesh's arrays remembers sync_point() when its copy was
-  // equal to them; changed_ranges() then names the block-aligned byte ranges of one
-  // array (as its raw storage below) that may differ from the copy, or returns false:
-  // compare the whole array (another mesh's or a default sync point, the array replaced
-  // since, or much of it changed).
+  // ---- change tracking (MeshChangeLog, dlfl/change_log.h) -------------------------------
+  // A holder of a copy of the mesh's arrays takes a sync point when its copy is equal to
+  // them; changed_ranges() then names the block-aligned byte ranges of one array (as
+  // array_bytes() below) that may differ from the copy, or returns false: compare the
+  // whole array (another mesh's or a default sync point, the array replaced since, or
+  // much of it changed).
   struct SyncPoint {
     uint64_t history = 0, stamp = 0;
   };
-  // Later writes are stamped above the point taken (the call raises the log's stamp).
-  SyncPoint sync_point() const { return {log_.history(), log_.take_stamp()}; }
+  // Raises the log's stamp, so that later writes are stamped above the point taken.
+  SyncPoint take_sync_point() { return {log_.history(), log_.take_stamp()}; }
+  // The same for a holder that may only read the mesh (the renderer is handed a const
+  // Mesh&): a point must still raise the stamp, or the next write would carry the
+  // point's own stamp and go unseen. The stamp is bookkeeping, not part of the mesh's
+  // value (operator== and copies ignore it), so this one write is allowed on a const
+  // mesh, and it is atomic: two readers of one mesh may take points at once.
+  SyncPoint take_sync_point_as_reader() const { return {log_.history(), log_.take_stamp_as_reader()}; }
   bool changed_ranges(MeshArray a, const SyncPoint& since, std::vector<ByteRange>& out) const;
 
   // ---- iteration over live elements -------------------------------------------------
@@ -463,8 +344,93 @@ class Mesh {
   const std::vector<uint32_t>& free_corners() const { return free_corners_; }
 
  private:
+  // ---- the table of arrays ----------------------------------------------------------------
+  // Every array of the mesh, once, in MeshArray order: its tag, its name, what one of its
+  // slots stands for, its member. The write accessors, changed_ranges(), array_bytes(),
+  // operator==, memory_bytes(), compact() and MeshDelta go over this table, so an array
+  // added here is marked, compared, counted, compacted and recorded everywhere.
+  enum class Slots { kCorner, kFace, kVertex, kFreeList };  // compact() renumbers by these
+  template <class V>
+  struct ArrayEntry {
+    using Type = V;
+    MeshArray tag;
+    const char* name;
+    Slots slots;
+    V Mesh::*member;
+  };
+  template <class V>
+  static constexpr ArrayEntry<V> entry(MeshArray tag, const char* name, Slots slots, V Mesh::*member) {
+    return {tag, name, slots, member};
+  }
+  static constexpr auto array_table() {
+    return std::tuple{
+        entry(MeshArray::kCorners, "corner", Slots::kCorner, &Mesh::corners_),
+        entry(MeshArray::kFaces, "face", Slots::kFace, &Mesh::faces_),
+        entry(MeshArray::kVertexCorners, "vertex-corner", Slots::kVertex, &Mesh::vertex_corner_),
+        entry(MeshArray::kPositions, "position", Slots::kVertex, &Mesh::positions_),
+        entry(MeshArray::kTexcoords, "texcoord", Slots::kCorner, &Mesh::texcoords_),
+        entry(MeshArray::kNormals, "normal", Slots::kCorner, &Mesh::normals_),
+        entry(MeshArray::kFaceMaterials, "face-material", Slots::kFace, &Mesh::face_material_),
+        entry(MeshArray::kFaceBoundary, "face-boundary", Slots::kFace, &Mesh::face_boundary_),
+        entry(MeshArray::kFreeVertices, "free-vertex", Slots::kFreeList, &Mesh::free_vertices_),
+        entry(MeshArray::kFreeFaces, "free-face", Slots::kFreeList, &Mesh::free_faces_),
+        entry(MeshArray::kFreeCorners, "free-corner", Slots::kFreeList, &Mesh::free_corners_),
+    };
+  }
+  // One entry as a type, so that its tag, slots and element type are constants. (That
+  // there are no more entries than tags is checked in mesh.cpp, where the table's type
+  // is known.)
+  template <MeshArray A>
+  struct ArrayAt {
+    static constexpr auto entry = std::get<size_t(A)>(array_table());
+    static_assert(entry.tag == A, "the table lists the arrays in MeshArray order");
+    static constexpr MeshArray tag = A;
+    static constexpr Slots slots = entry.slots;
+    using Type = typename decltype(entry)::Type;
+    using Element = typename Type::value_type;
+    // Byte copies (MeshDelta) and byte comparisons (the change log's holders) are exact
+    // only for these; padding would make memcmp see differences operator== does not.
+    static_assert(std::is_trivially_copyable_v<Element> &&
+                  (std::has_unique_object_representations_v<Element> || std::is_same_v<Element, Vec3> ||
+                   std::is_same_v<Element, Vec2>));
+    template <class M>  // Mesh or const Mesh
+    static auto& of(M& m) {
+      return m.*entry.member;
+    }
+  };
+  // f(ArrayAt<A>{}) for every array, in MeshArray order.
+  template <class F>
+  static void for_each_array(F&& f) {
+    [&]<size_t... K>(std::index_sequence<K...>) { (f(ArrayAt<MeshArray(K)>{}), ...); }
+    (std::make_index_sequence<kMeshArrays>{});
+  }
+
+ public:
+  // ---- the arrays by tag (MeshArray), as the table above lists them ----------------------
+  // The array tag A names, read-only, and its type.
+  template <MeshArray A>
+  const auto& array() const {
+    return ArrayAt<A>::of(*this);
+  }
+  template <MeshArray A>
+  using Array = typename ArrayAt<A>::Type;
+  // An array's raw bytes (its size, not its capacity), for byte-wise comparisons.
+  struct ArrayBytes {
+    const unsigned char* data = nullptr;
+    size_t bytes = 0;
+  };
+  ArrayBytes array_bytes(MeshArray a) const;
+  // "corner", "face", "vertex-corner", ...: for messages.
+  static const char* array_name(MeshArray a);
+
+ private:
   friend class MeshBuilderAccess;
   friend class MeshDelta;  // restores recorded states byte for byte (dlfl/mesh_delta.h)
+
+  template <class V>
+  static ArrayBytes bytes_of(const V& v) {
+    return {reinterpret_cast<const unsigned char*>(v.data()), v.size() * sizeof(typename V::value_type)};
+  }
 
   uint32_t alloc_vertex(const Vec3& p);
   uint32_t alloc_face();
@@ -474,26 +440,33 @@ class Mesh {
   void free_corner(uint32_t c);
   // Writable elements: every write to an array goes through one of these, which marks
   // the element's block in the change log first.
-  template <class V>
-  typename V::value_type& written(V& v, MeshArray a, uint32_t i) {
-    log_.mark_element<typename V::value_type>(a, i);
-    return v[i];
+  template <MeshArray A>
+  typename ArrayAt<A>::Element& written(uint32_t i) {
+    log_.mark_element<typename ArrayAt<A>::Element>(A, i);
+    return ArrayAt<A>::of(*this)[i];
   }
-  CornerRecord& wcorner(uint32_t c) { return written(corners_, MeshArray::kCorners, c); }
-  FaceRecord& wface(uint32_t f) { return written(faces_, MeshArray::kFaces, f); }
-  uint32_t& wvertex_corner(uint32_t v) { return written(vertex_corner_, MeshArray::kVertexCorners, v); }
-  Vec3& wposition(uint32_t v) { return written(positions_, MeshArray::kPositions, v); }
-  Vec2& wtexcoord(uint32_t c) { return written(texcoords_, MeshArray::kTexcoords, c); }
-  Vec3& wnormal(uint32_t c) { return written(normals_, MeshArray::kNormals, c); }
-  uint32_t& wmaterial(uint32_t f) { return written(face_material_, MeshArray::kFaceMaterials, f); }
-  uint8_t& wboundary(uint32_t f) { return written(face_boundary_, MeshArray::kFaceBoundary, f); }
+  CornerRecord& wcorner(uint32_t c) { return written<MeshArray::kCorners>(c); }
+  FaceRecord& wface(uint32_t f) { return written<MeshArray::kFaces>(f); }
+  uint32_t& wvertex_corner(uint32_t v) { return written<MeshArray::kVertexCorners>(v); }
+  Vec3& wposition(uint32_t v) { return written<MeshArray::kPositions>(v); }
+  Vec2& wtexcoord(uint32_t c) { return written<MeshArray::kTexcoords>(c); }
+  Vec3& wnormal(uint32_t c) { return written<MeshArray::kNormals>(c); }
+  uint32_t& wmaterial(uint32_t f) { return written<MeshArray::kFaceMaterials>(f); }
+  uint8_t& wboundary(uint32_t f) { return written<MeshArray::kFaceBoundary>(f); }
   // push_back, marking the new element (room for its stamp first: the mark cannot fail).
-  template <class V>
-  void push(V& v, MeshArray a, const typename V::value_type& x) {
-    using T = typename V::value_type;
-    log_.reserve(a, (v.size() + 1) * sizeof(T));
+  template <MeshArray A>
+  void push(const typename ArrayAt<A>::Element& x) {
+    using T = typename ArrayAt<A>::Element;
+    auto& v = ArrayAt<A>::of(*this);
+    log_.reserve(A, (v.size() + 1) * sizeof(T));
     v.push_back(x);
-    log_.mark_element<T>(a, v.size() - 1);
+    log_.mark_element<T>(A, v.size() - 1);
+  }
+  // The whole array, to be replaced (assigned, emptied): marked so.
+  template <MeshArray A>
+  typename ArrayAt<A>::Type& replaced() {
+    log_.mark_all(A);
+    return ArrayAt<A>::of(*this);
   }
   void link(uint32_t a, uint32_t b) {
     wcorner(a).next = b;

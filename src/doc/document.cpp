@@ -13,7 +13,7 @@ Document::Document() = default;
 
 Document::Document(Mesh mesh, std::string file_name)
     : mesh_(std::move(mesh)), shadow_(mesh_), file_name_(std::move(file_name)) {
-  synced_ = mesh_.sync_point();
+  synced_ = mesh_.take_sync_point();
   keep_headroom();
 }
 
@@ -138,10 +138,10 @@ OperatorResult Document::apply(const OperatorSpec& spec, const ParamValues& valu
     delta = record(mesh_);  // strong guarantee: shadow_ unchanged if it throws
   } catch (...) {
     mesh_ = shadow_;  // copy assignment into mesh_'s own storage
-    synced_ = mesh_.sync_point();
+    synced_ = mesh_.take_sync_point();
     throw;
   }
-  synced_ = mesh_.sync_point();
+  synced_ = mesh_.take_sync_point();
   Selection sel = selection_from_result(mesh_, r, selection_.mode);
   Selection before = std::move(selection_);
   selection_ = std::move(sel);
@@ -163,7 +163,7 @@ void Document::commit(const std::string& label, Mesh result, Selection selection
   MeshDelta delta = record(result);  // may throw (memory): nothing changed then
   Selection before = std::move(selection_);
   mesh_ = std::move(result);
-  synced_ = mesh_.sync_point();
+  synced_ = mesh_.take_sync_point();
   selection.prune(mesh_);
   selection_ = std::move(selection);
   push_step(label, std::move(delta), std::move(before));
@@ -185,7 +185,7 @@ void Document::move_vertices(const std::string& label, const std::vector<VertexI
     for (VertexId v : vs) mesh_.set_position(v, shadow_.position(v));
     throw;
   }
-  synced_ = mesh_.sync_point();
+  synced_ = mesh_.take_sync_point();
   push_step(label, std::move(delta), selection_);
 }
 
@@ -199,7 +199,7 @@ void Document::restore_from_shadow() {
     d = record(mesh_);
   } catch (...) {
     mesh_ = shadow_;  // the recording left the shadow as it was: copy it whole
-    synced_ = mesh_.sync_point();
+    synced_ = mesh_.take_sync_point();
     return;
   }
   d.apply(mesh_);
@@ -208,7 +208,7 @@ void Document::restore_from_shadow() {
   } catch (...) {
     shadow_ = mesh_;
   }
-  synced_ = mesh_.sync_point();
+  synced_ = mesh_.take_sync_point();
 }
 
 OperatorResult Document::preview(const OperatorSpec& spec, const ParamValues& values, const OperatorContext& ctx) {
@@ -248,7 +248,7 @@ void Document::drop_preview() {
 bool Document::keep_preview(const std::string& label, Selection after) {
   if (!preview_pending_) return false;
   MeshDelta delta = record(mesh_);  // may throw (memory): the preview stays pending then
-  synced_ = mesh_.sync_point();
+  synced_ = mesh_.take_sync_point();
   preview_pending_ = false;
   revision_ = preview_base_revision_;
   Selection before = std::move(selection_);
@@ -271,7 +271,7 @@ bool Document::travel(bool forward) {
     delta.apply(mesh_);  // back to shadow_'s state; synced_ stays valid
     throw;
   }
-  synced_ = mesh_.sync_point();
+  synced_ = mesh_.take_sync_point();
   Step s = std::move(from.back());
   from.pop_back();
   history_bytes_ -= s.bytes;
@@ -299,7 +299,7 @@ void Document::reset(Mesh mesh, const std::string& file_name) {
   preview_pending_ = false;  // the shadow is replaced below
   shadow_ = mesh;
   mesh_ = std::move(mesh);
-  synced_ = mesh_.sync_point();
+  synced_ = mesh_.take_sync_point();
   Selection s;
   s.mode = selection_.mode;
   selection_ = s;
