@@ -4,6 +4,7 @@
 #include <numeric>
 #include <string>
 
+#include "dlfl/memory.h"
 #include "dlfl/validate.h"
 
 namespace topmod {
@@ -24,6 +25,29 @@ class MeshBuilderAccess {
     m.positions_ = std::move(positions);
     for (MeshArray a : {MeshArray::kCorners, MeshArray::kFaces, MeshArray::kVertexCorners, MeshArray::kPositions})
       m.log_.mark_all(a);
+  }
+  // adopt_mesh_arrays(): the tallies of the writes (each index was checked as it was written).
+  static void adopt(Mesh& m, MeshArrays&& a) {
+    const size_t NC = a.nc_, NF = a.nf_, NV = a.nv_;
+    if (a.corners_.size() != NC || a.faces_.size() != NF || a.vertex_corner_.size() != NV)
+      throw BuildError("the corner, face or vertex records were not all begun");
+    if (a.positions.size() != NV) throw BuildError("positions do not match the vertices");
+    if (!a.texcoords.empty() && a.texcoords.size() != NC)
+      throw BuildError("texture coordinates do not match the corners");
+    if (!a.face_materials.empty() && a.face_materials.size() != NF)
+      throw BuildError("materials do not match the faces");
+    if (a.face_sizes_ != NC)
+      throw BuildError("the faces have " + std::to_string(a.face_sizes_) + " corners in all, not " +
+                       std::to_string(NC));
+    if ((NC - a.point_spheres_) % 2 != 0)
+      throw BuildError(std::to_string(NC - a.point_spheres_) + " corners with an edge cannot pair up");
+    assign(m, std::move(a.corners_), std::move(a.faces_), std::move(a.vertex_corner_), std::move(a.positions),
+           (NC - a.point_spheres_) / 2);
+    if (!a.texcoords.empty()) set_texcoords(m, std::move(a.texcoords));
+    if (!a.face_materials.empty() || !a.material_names.empty()) {
+      a.face_materials.resize(NF, 0);
+      set_materials(m, std::move(a.face_materials), std::move(a.material_names));
+    }
   }
   static void set_texcoords(Mesh& m, std::vector<Vec2> t) {
     m.has_texcoords_ = true;
@@ -659,25 +683,59 @@ Mesh build_corner_mesh(CornerMeshInput in, bool check) {
   return mesh;
 }
 
+MeshArrays::MeshArrays(size_t vertices, size_t faces, size_t corners) : nv_(vertices), nf_(faces), nc_(corners) {
+  if (corners >= kMaxCorners || faces >= kMaxCorners || vertices >= kMaxCorners)
+    throw BuildError("too many corners, faces or vertices");
+}
+
+void MeshArrays::begin_corners() {
+  corners_.resize(nc_);
+  corner_slots_ = nc_;
+}
+void MeshArrays::begin_faces() {
+  faces_.resize(nf_);
+  face_slots_ = nf_;
+}
+void MeshArrays::begin_vertex_corners() {
+  vertex_corner_.reserve(nv_);
+  advise_huge_pages(vertex_corner_.data(), nv_ * sizeof(uint32_t));  // before resize() touches it
+  vertex_corner_.resize(nv_);
+  vertex_slots_ = nv_;
+}
+
+void MeshArrays::refuse_corner(uint32_t c, uint32_t vertex, uint32_t face, uint32_t next, uint32_t prev,
+                               uint32_t mate) const {
+  const std::string at = "corner " + std::to_string(c);
+  if (c >= corner_slots_)
+    throw BuildError(at + " is out of range (" + std::to_string(corner_slots_) + " corner records begun)");
+  if (vertex >= nv_) throw BuildError(at + " is at vertex " + std::to_string(vertex) + ", out of range");
+  if (face >= nf_) throw BuildError(at + " is in face " + std::to_string(face) + ", out of range");
+  if (next >= nc_ || prev >= nc_) throw BuildError(at + " links to a corner out of range");
+  if (mate == c) throw BuildError(at + " is paired with itself");
+  throw BuildError(at + " is paired with corner " + std::to_string(mate) + ", out of range");
+}
+
+void MeshArrays::refuse_face(uint32_t f, uint32_t first, uint32_t size) const {
+  const std::string at = "face " + std::to_string(f);
+  if (f >= face_slots_)
+    throw BuildError(at + " is out of range (" + std::to_string(face_slots_) + " face records begun)");
+  if (first >= nc_) throw BuildError(at + " starts at corner " + std::to_string(first) + ", out of range", f);
+  throw BuildError(at + " has " + std::to_string(size) + " corners", f);
+}
+
+void MeshArrays::refuse_vertex(uint32_t v, uint32_t c) const {
+  if (v >= vertex_slots_)
+    throw BuildError("vertex " + std::to_string(v) + " is out of range (" + std::to_string(vertex_slots_) +
+                     " vertex records begun)");
+  throw BuildError("vertex " + std::to_string(v) + " starts at corner " + std::to_string(c) + ", out of range");
+}
+
 Mesh adopt_mesh_arrays(MeshArrays&& a, bool check) {
 #ifndef NDEBUG
   check = true;
 #endif
-  const size_t NC = a.corners.size(), NF = a.faces.size(), NV = a.positions.size();
-  if (NC >= Mesh::kIndexMask) throw BuildError("too many corners");
-  if (a.vertex_corner.size() != NV) throw BuildError("vertex corners do not match the positions");
-  if (!a.texcoords.empty() && a.texcoords.size() != NC)
-    throw BuildError("texture coordinates do not match the corners");
-  if (!a.face_materials.empty() && a.face_materials.size() != NF) throw BuildError("materials do not match the faces");
-  if (a.num_edges * 2 > NC) throw BuildError("more edges than pairs of corners");
   Mesh mesh;
-  MeshBuilderAccess::assign(mesh, std::move(a.corners), std::move(a.faces), std::move(a.vertex_corner),
-                            std::move(a.positions), a.num_edges);
-  if (!a.texcoords.empty()) MeshBuilderAccess::set_texcoords(mesh, std::move(a.texcoords));
-  if (!a.face_materials.empty() || !a.material_names.empty()) {
-    a.face_materials.resize(NF, 0);
-    MeshBuilderAccess::set_materials(mesh, std::move(a.face_materials), std::move(a.material_names));
-  }
+  MeshBuilderAccess::adopt(mesh, std::move(a));
   if (check) {
     const ValidationReport r = validate(mesh);
     if (!r.ok()) throw BuildError(r.problems.front());

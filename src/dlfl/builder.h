@@ -11,12 +11,16 @@
 // build_corner_mesh() takes faces of corners plus an explicit pairing of edge sides
 // (what a .dlfl file holds, and what a remeshing scheme knows by construction), so
 // no hashing is needed.
+//
+// adopt_mesh_arrays() takes the mesh's own records, written in final order by a dense
+// builder (dlfl/mesh_records.h), and checks them cheaply before it moves them in.
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "dlfl/errors.h"
 #include "dlfl/mesh.h"
+#include "dlfl/mesh_records.h"
 
 namespace topmod {
 
@@ -87,23 +91,15 @@ struct CornerMeshInput {
 // anyway, and tests call validate() on the result.
 Mesh build_corner_mesh(CornerMeshInput in, bool check = true);
 
-// Ready-made mesh records, for code that already knows the whole result in the mesh's own
-// storage form (a remeshing scheme writing its output in final order). Every slot is live:
-// corners [0, corners.size()), faces, vertices [0, positions.size()).
-struct MeshArrays {
-  RecordArray<Mesh::CornerRecord> corners;  // next/prev/face/vertex and mate | kPrimaryBit
-  RecordArray<Mesh::FaceRecord> faces;
-  std::vector<uint32_t> vertex_corner;      // one per vertex: a corner at it
-  std::vector<Vec3> positions;              // one per vertex
-  std::vector<Vec2> texcoords;              // empty, or one per corner
-  std::vector<uint32_t> face_materials;     // empty, or one per face
-  std::vector<std::string> material_names;  // empty means {"default"}
-  size_t num_edges = 0;                     // the number of primary corners
-};
-
-// Moves the arrays into a mesh, with no conversion. The array sizes are always checked.
-// check = true also runs validate() on the result and throws BuildError with its first
-// problem; check = false trusts the caller (release builds only: debug builds check anyway).
+// Moves a dense builder's records (dlfl/mesh_records.h) into a mesh, with no conversion.
+// Checked in every build, at no cost per record: the record arrays all begun, the positions
+// (and texture coordinates, materials) as many as declared, the faces' sizes adding up to
+// the corners, the corners with an edge pairing up; a violation throws BuildError. The
+// records themselves (indices in range, mates mutual with one primary side, face cycles,
+// one fan per vertex) are checked by validate() when check = true, and always in debug
+// builds, where MeshArrays also checks every index as it is written. A linear pass over
+// the records in release builds would cost a remeshing step a third to nine tenths of its
+// time (docs/core.md), so a step trusts its layout there, as its tests have checked it.
 Mesh adopt_mesh_arrays(MeshArrays&& arrays, bool check = true);
 
 }  // namespace topmod

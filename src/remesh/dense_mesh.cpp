@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "dlfl/errors.h"
+#include "dlfl/mesh_records.h"
 
 namespace topmod {
 
@@ -48,7 +49,7 @@ DenseMesh dense_view(const Mesh& m) {
     std::vector<uint8_t> sphere(spheres ? m.vertex_capacity() : 0, 0);
     if (spheres)
       for (const Mesh::FaceRecord& f : fr)
-        if (f.first != kNone && f.size == 1 && cr[f.first].mate == kNone) sphere[cr[f.first].vertex] = 1;
+        if (f.first != kNone && f.size == 1 && !record_has_mate(cr[f.first])) sphere[cr[f.first].vertex] = 1;
     d.pos.reserve(m.num_vertices());
     for (uint32_t v = 0; v < vc.size(); ++v) {
       if (vc[v] == kNone || (spheres && sphere[v])) continue;
@@ -84,7 +85,7 @@ DenseMesh dense_view(const Mesh& m) {
   for (uint32_t f = 0; f < fr.size(); ++f) {
     const uint32_t first = fr[f].first, n = fr[f].size;
     if (first == kNone) continue;
-    if (n == 1 && cr[first].mate == kNone) {
+    if (n == 1 && !record_has_mate(cr[first])) {
       d.ps_pos.push_back(positions[cr[first].vertex]);
       d.ps_tex.push_back(m.texcoord(CornerId(first)));
       d.ps_material.push_back(m.material(FaceId(f)));
@@ -121,10 +122,10 @@ DenseMesh dense_view(const Mesh& m) {
   d.edge_corner.reserve(x / 2);
   d.vertex_corner.assign(d.nv, kNone);
   for (uint32_t y = 0; y < x; ++y) {
-    const uint32_t mate = cr[d.orig_corner[y].idx].mate;
-    const uint32_t my = in_order ? mate & Mesh::kIndexMask : corner_map[mate & Mesh::kIndexMask];
+    const Mesh::CornerRecord& r = cr[d.orig_corner[y].idx];
+    const uint32_t my = in_order ? record_mate(r) : corner_map[record_mate(r)];
     d.mt[y] = my;
-    d.primary[y] = (mate & Mesh::kPrimaryBit) ? 1 : 0;
+    d.primary[y] = record_is_primary(r) ? 1 : 0;
     if (d.primary[y]) {
       d.ed[y] = d.ed[my] = d.ne++;
       d.edge_corner.push_back(y);
@@ -223,7 +224,7 @@ void require_range(const std::string& scheme, const std::string& name, double va
 bool has_point_spheres(const Mesh& m) {
   const auto& cr = m.corner_records();
   for (const Mesh::FaceRecord& f : m.face_records())
-    if (f.first != kNone && f.size == 1 && cr[f.first].mate == kNone) return true;
+    if (f.first != kNone && f.size == 1 && !record_has_mate(cr[f.first])) return true;
   return false;
 }
 

@@ -134,55 +134,54 @@ struct WeightCache {
 // Face-face corner k pairs with the quad side N + 4 eid(k) + (k primary ? 0 : 2).
 MeshArrays face_copy_records(const RecordView& in, const std::vector<uint32_t>& eid, const std::vector<uint32_t>& deg,
                              std::vector<Vec3>&& q, std::vector<Vec2>&& tq) {
-  constexpr uint32_t kIndex = Mesh::kIndexMask, kPrimary = Mesh::kPrimaryBit;
   const uint32_t N = in.N, F = in.F, E = in.E, V = in.V;
   const Mesh::CornerRecord* cr = in.cr;
-  MeshArrays out;
-  out.num_edges = 2 * size_t(N);
+  MeshArrays out(N, size_t(F) + E + V, 4 * size_t(N));  // each record written once below
   out.positions = std::move(q);
-  Mesh::CornerRecord* oc = sized_output(out.corners, 4 * size_t(N));  // each written once below
-  // Face faces: every face-face corner is below its quad mate, so primary.
+  out.begin_corners();
+  // Face faces: every face-face corner is below its quad mate, so primary (the primary sides
+  // are named below rather than compared: the compare is measurable in these loops).
   for (uint32_t k = 0; k < N; ++k) {
     step_progress(k, N, 0, 0.5);
     const Mesh::CornerRecord& c = cr[k];
-    const uint32_t m = N + 4 * eid[k] + ((c.mate & kPrimary) ? 0 : 2);
-    oc[k] = {k, c.face, c.next, c.prev, m | kPrimary};
+    out.set_corner(k, k, c.face, c.next, c.prev, N + 4 * eid[k] + (in.primary(k) ? 0 : 2), /*primary=*/true);
   }
   // Edge quads (q_(nx k), q_k, q_(nx j), q_j), k the primary side, j its mate; each side
   // is above its face-face mate and below its vertex-face mate.
   for (uint32_t k = 0; k < N; ++k) {
     step_progress(k, N, 0.5, 1);
-    const Mesh::CornerRecord& c = cr[k];
-    if (!(c.mate & kPrimary)) continue;
-    const uint32_t j = c.mate & kIndex, nk = c.next, nj = cr[j].next;
+    prefetch_mate(in, k);
+    if (!in.primary(k)) continue;
+    const uint32_t j = in.mate(k), nk = cr[k].next, nj = cr[j].next;
     const uint32_t o = N + 4 * eid[k], face = F + eid[k];  // edges in order of their primary corner
-    oc[o] = {nk, face, o + 1, o + 3, k};
-    oc[o + 1] = {k, face, o + 2, o, (3 * N + nj) | kPrimary};
-    oc[o + 2] = {nj, face, o + 3, o + 1, j};
-    oc[o + 3] = {j, face, o, o + 2, (3 * N + nk) | kPrimary};
+    out.set_corner(o, nk, face, o + 1, o + 3, k, false);
+    out.set_corner(o + 1, k, face, o + 2, o, 3 * N + nj, true);
+    out.set_corner(o + 2, nj, face, o + 3, o + 1, j, false);
+    out.set_corner(o + 3, j, face, o, o + 2, 3 * N + nk, true);
   }
   // Vertex faces.
   for (uint32_t x = 0; x < N; ++x) {
+    prefetch_mate(in, x);
     const Mesh::CornerRecord& c = cr[x];
     const uint32_t pv = c.prev;
-    const uint32_t m = N + 4 * eid[pv] + ((cr[pv].mate & kPrimary) ? 3 : 1);
-    oc[3 * N + x] = {x, F + E + c.vertex, 3 * N + (cr[pv].mate & kIndex), 3 * N + cr[c.mate & kIndex].next, m};
+    const uint32_t m = N + 4 * eid[pv] + (in.primary(pv) ? 3 : 1);
+    out.set_corner(3 * N + x, x, F + E + c.vertex, 3 * N + in.mate(pv), 3 * N + cr[in.mate(x)].next, m, false);
   }
-  Mesh::FaceRecord* of = sized_output(out.faces, size_t(F) + E + V);
-  std::copy(in.fr, in.fr + F, of);
-  for (uint32_t e = 0; e < E; ++e) of[F + e] = {N + 4 * e, 4};
-  for (uint32_t v = 0; v < V; ++v) of[F + E + v] = {3 * N + in.vc[v], deg[v]};
-  uint32_t* ovc = sized_output(out.vertex_corner, N);
-  for (uint32_t k = 0; k < N; ++k) ovc[k] = k;
+  out.begin_faces();
+  for (uint32_t f = 0; f < F; ++f) out.set_face(f, in.fr[f].first, in.fr[f].size);
+  for (uint32_t e = 0; e < E; ++e) out.set_face(F + e, N + 4 * e, 4);
+  for (uint32_t v = 0; v < V; ++v) out.set_face(F + E + v, 3 * N + in.vc[v], deg[v]);
+  out.begin_vertex_corners();
+  for (uint32_t k = 0; k < N; ++k) out.set_vertex_corner(k, k);
   if (!tq.empty()) {
     reserve_output(out.texcoords, 4 * size_t(N));
-    for (const Mesh::CornerRecord& c : out.corners) out.texcoords.push_back(tq[c.vertex]);
+    for (uint32_t c = 0; c < 4 * N; ++c) out.texcoords.push_back(tq[out.corner_vertex(c)]);
   }
   if (in.mat) {
     out.face_materials.reserve(size_t(F) + E + V);
     for (uint32_t f = 0; f < F; ++f) out.face_materials.push_back(in.mat[f]);
     for (uint32_t k = 0; k < N; ++k)
-      if (cr[k].mate & kPrimary) out.face_materials.push_back(in.mat[cr[k].face]);
+      if (in.primary(k)) out.face_materials.push_back(in.mat[cr[k].face]);
     for (uint32_t v = 0; v < V; ++v) out.face_materials.push_back(in.mat[cr[in.vc[v]].face]);
     copy_material_names(in, out);
   }

@@ -7,10 +7,6 @@
 
 namespace topmod {
 
-namespace {
-constexpr uint32_t kNone = Mesh::kNone;
-}
-
 RecordView record_view(const Mesh& mesh, Mesh& storage, const std::string& scheme) {
   const Mesh* m = &mesh;
   if (!mesh.is_compact()) {
@@ -33,7 +29,7 @@ RecordView record_view(const Mesh& mesh, Mesh& storage, const std::string& schem
   in.all_triangles = true;
   for (uint32_t f = 0; f < in.F; ++f) {
     in.all_triangles &= in.fr[f].size == 3;
-    if (in.fr[f].size == 1 && in.cr[in.fr[f].first].mate == kNone)
+    if (in.fr[f].size == 1 && !record_has_mate(in.cr[in.fr[f].first]))
       throw InvalidInput(scheme + ": the mesh has an isolated vertex (point-sphere at vertex " +
                          std::to_string(in.cr[in.fr[f].first].vertex) +
                          "); remeshing schemes need a closed surface, delete it first");
@@ -61,7 +57,7 @@ void fix_late_edge_numbers(const RecordView& in, std::span<uint32_t> eid) {
 }
 
 void require_output_size(const std::string& scheme, size_t corners) {
-  if (corners >= Mesh::kIndexMask)
+  if (corners >= kMaxCorners)
     throw InvalidInput(scheme + ": the result would have " + std::to_string(corners) +
                        " corners, more than a mesh can index (2^31 - 1)");
 }

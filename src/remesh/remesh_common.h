@@ -17,15 +17,17 @@
 #include "dlfl/geometry.h"
 #include "dlfl/memory.h"
 #include "dlfl/mesh.h"
+#include "dlfl/mesh_records.h"
 #include "remesh/dense_mesh.h"
 
 namespace topmod {
 
 // ---- direct output of mesh records (the subdivision steps) ------------------------------
 // The fastest schemes skip DenseMesh and CornerMeshInput: they read the input's own records
-// and write the output's Mesh::CornerRecord / FaceRecord arrays in final order, then hand
-// them to adopt_mesh_arrays(). On a compact mesh every index is already dense (corners,
-// faces and vertices numbered by slot; a face's corners need not be consecutive).
+// (through the record_* readers of dlfl/mesh_records.h) and write the output's records in
+// final order through MeshArrays, then hand them to adopt_mesh_arrays(). On a compact mesh
+// every index is already dense (corners, faces and vertices numbered by slot; a face's
+// corners need not be consecutive).
 struct RecordView {
   const Mesh::CornerRecord* cr = nullptr;
   const Mesh::FaceRecord* fr = nullptr;
@@ -37,10 +39,17 @@ struct RecordView {
   uint32_t V = 0, E = 0, F = 0, N = 0;
   bool all_triangles = false;  // every face has three corners
 
-  uint32_t mate(uint32_t k) const { return cr[k].mate & Mesh::kIndexMask; }
-  bool primary(uint32_t k) const { return (cr[k].mate & Mesh::kPrimaryBit) != 0; }
+  uint32_t mate(uint32_t k) const { return record_mate(cr[k]); }
+  bool primary(uint32_t k) const { return record_is_primary(cr[k]); }
   uint32_t material(uint32_t f) const { return mat ? mat[f] : 0; }
 };
+
+// Prefetches the mate of corner k + 16, for a pass over the corners that reads each one's
+// mate (a random access: the prefetch keeps several in flight).
+inline void prefetch_mate(const RecordView& in, uint32_t k) {
+  constexpr uint32_t kAhead = 16;
+  if (k + kAhead < in.N) __builtin_prefetch(&in.cr[in.mate(k + kAhead)]);
+}
 
 // A view of `mesh`, or of a compacted copy of it kept in `storage` when it has dead slots.
 // Refuses a point-sphere (InvalidInput naming the scheme and the vertex).
@@ -62,16 +71,6 @@ template <class T, class A>
 void reserve_output(std::vector<T, A>& v, size_t n) {
   v.reserve(n);
   if constexpr (!std::is_same_v<A, DefaultInitAllocator<T>>) advise_huge_pages(v.data(), n * sizeof(T));
-}
-
-// Sizes an output array to n elements and returns the first, for a step that writes every
-// one of them in place. A RecordArray of plain records is not zeroed first (the point:
-// a step's output is 100 MB that would be written twice); a std::vector is.
-template <class T, class A>
-T* sized_output(std::vector<T, A>& v, size_t n) {
-  reserve_output(v, n);
-  v.resize(n);
-  return v.data();
 }
 
 // Copies the material names of the input into an output, when it has materials.

@@ -12,21 +12,6 @@ namespace topmod {
 
 namespace {
 
-constexpr uint32_t kIndex = Mesh::kIndexMask;
-constexpr uint32_t kPrimary = Mesh::kPrimaryBit;
-
-// One output corner record: the lower corner of a pair is the edge's primary side.
-inline Mesh::CornerRecord corner(uint32_t self, uint32_t vertex, uint32_t face, uint32_t next, uint32_t prev,
-                                 uint32_t mate) {
-  return {vertex, face, next, prev, mate > self ? mate | kPrimary : mate};
-}
-
-// How far ahead the passes that follow mates (random accesses) prefetch.
-constexpr uint32_t kAhead = 16;
-inline void prefetch_mate(const RecordView& in, uint32_t k) {
-  if (k + kAhead < in.N) __builtin_prefetch(&in.cr[in.cr[k + kAhead].mate & kIndex]);
-}
-
 // A vertex rule p' = self(d) p + neighbours(d) (sum of the d neighbours), its two weights
 // tabled for the common valences (the same expression either way, so the same bits).
 struct VertexWeights {
@@ -98,18 +83,16 @@ Mesh quad_split(const Mesh& mesh, bool smooth, const char* name) {
   require_output_size(name, 4 * size_t(in.N));
   const uint32_t V = in.V, E = in.E, N = in.N, F = in.F, eb = V, fb = V + E;
   const Mesh::CornerRecord* cr = in.cr;
-  MeshArrays out;
-  out.num_edges = 2 * size_t(N);
+  MeshArrays out(size_t(V) + E + F, N, 4 * size_t(N));
   // Positions: face points first (the other points use them).
   std::vector<Vec3>& pos = out.positions;
   reserve_output(pos, size_t(V) + E + F);
   pos.resize(size_t(V) + E + F);
   Vec3* p = pos.data();
   face_points(in, p, fb);
-  out.vertex_corner.resize(size_t(V) + E + F);
-  uint32_t* vc = out.vertex_corner.data();
-  for (uint32_t v = 0; v < V; ++v) vc[v] = 4 * in.vc[v];
-  for (uint32_t f = 0; f < F; ++f) vc[fb + f] = 4 * in.fr[f].first + 2;
+  out.begin_vertex_corners();
+  for (uint32_t v = 0; v < V; ++v) out.set_vertex_corner(v, 4 * in.vc[v]);
+  for (uint32_t f = 0; f < F; ++f) out.set_vertex_corner(fb + f, 4 * in.fr[f].first + 2);
   // One pass over the corners: edge numbers, edge points (the midpoint, or
   // (P1 + P2 + C(f1) + C(f2)) / 4), and for the vertex points, with Qs = sum of the face
   // points and Ns = sum of the neighbours over the d corners at v: Q = Qs/d,
@@ -128,15 +111,16 @@ Mesh quad_split(const Mesh& mesh, bool smooth, const char* name) {
       p[c.vertex] += p[fb + c.face] + in.pos[cr[c.next].vertex];
       ++d[c.vertex];
     }
-    if (!(c.mate & kPrimary)) {
-      late |= c.mate > k;
-      eid.push_back(c.mate < k ? eid[c.mate] : 0);
+    const uint32_t mate = in.mate(k);
+    if (!in.primary(k)) {
+      late |= mate > k;
+      eid.push_back(mate < k ? eid[mate] : 0);
       continue;
     }
-    const Mesh::CornerRecord& m = cr[c.mate & kIndex];
+    const Mesh::CornerRecord& m = cr[mate];
     const Vec3 ends = in.pos[c.vertex] + in.pos[m.vertex];
     p[eb + e] = smooth ? (ends + p[fb + c.face] + p[fb + m.face]) * 0.25 : ends * 0.5;
-    vc[eb + e] = 4 * k + 1;
+    out.set_vertex_corner(eb + e, 4 * k + 1);
     eid.push_back(e++);
   }
   if (late) fix_late_edge_numbers(in, eid);
@@ -148,20 +132,20 @@ Mesh quad_split(const Mesh& mesh, bool smooth, const char* name) {
       p[v] = p[v] / (dv * dv) + in.pos[v] * ((dv - 2) / dv);
     }
   }
-  Mesh::CornerRecord* oc = sized_output(out.corners, 4 * size_t(N));
+  out.begin_corners();
   for (uint32_t k = 0; k < N; ++k) {
     step_progress(k, N, 0.5, 1);
     prefetch_mate(in, k);
     const Mesh::CornerRecord& c = cr[k];
     const uint32_t o = 4 * k;
-    const uint32_t m = c.mate & kIndex, pv = c.prev;
-    oc[o] = corner(o, c.vertex, k, o + 1, o + 3, 4 * cr[m].next + 3);
-    oc[o + 1] = corner(o + 1, eb + eid[k], k, o + 2, o, 4 * c.next + 2);
-    oc[o + 2] = corner(o + 2, fb + c.face, k, o + 3, o + 1, 4 * pv + 1);
-    oc[o + 3] = corner(o + 3, eb + eid[pv], k, o, o + 2, 4 * (cr[pv].mate & kIndex));
+    const uint32_t m = in.mate(k), pv = c.prev;
+    out.set_corner(o, c.vertex, k, o + 1, o + 3, 4 * cr[m].next + 3);
+    out.set_corner(o + 1, eb + eid[k], k, o + 2, o, 4 * c.next + 2);
+    out.set_corner(o + 2, fb + c.face, k, o + 3, o + 1, 4 * pv + 1);
+    out.set_corner(o + 3, eb + eid[pv], k, o, o + 2, 4 * in.mate(pv));
   }
-  Mesh::FaceRecord* of = sized_output(out.faces, N);
-  for (uint32_t k = 0; k < N; ++k) of[k] = {4 * k, 4};
+  out.begin_faces();
+  for (uint32_t k = 0; k < N; ++k) out.set_face(k, 4 * k, 4);
   if (in.tex) {
     const std::vector<Vec2> fc = texcoord_centroids(in);
     reserve_output(out.texcoords, 4 * size_t(N));
@@ -192,13 +176,11 @@ Mesh quad_split(const Mesh& mesh, bool smooth, const char* name) {
 Mesh loop_impl(const RecordView& in) {
   const uint32_t V = in.V, N = in.N, F = in.F, E = in.E;
   const Mesh::CornerRecord* cr = in.cr;
-  MeshArrays out;
-  out.num_edges = 2 * size_t(N);
-  // Every record below is written exactly once, in place (RecordArray: sizing them does
-  // not zero them first).
-  Mesh::CornerRecord* oc = sized_output(out.corners, 4 * size_t(N));
-  uint32_t* ovc = sized_output(out.vertex_corner, size_t(V) + E);
-  for (uint32_t v = 0; v < V; ++v) ovc[v] = N + 3 * in.vc[v];
+  // Every record below is written exactly once, in place (the records are not zeroed first).
+  MeshArrays out(size_t(V) + E, size_t(F) + N, 4 * size_t(N));
+  out.begin_corners();
+  out.begin_vertex_corners();
+  for (uint32_t v = 0; v < V; ++v) out.set_vertex_corner(v, N + 3 * in.vc[v]);
   // Pass 1: edge numbers and the central polygons (a sequential read and write).
   RecordArray<uint32_t> eid(N);
   uint32_t e = 0;
@@ -206,22 +188,23 @@ Mesh loop_impl(const RecordView& in) {
   for (uint32_t k = 0; k < N; ++k) {
     step_progress(k, N, 0, 0.3);
     const Mesh::CornerRecord& c = cr[k];
+    const uint32_t mate = in.mate(k);
     uint32_t id = 0;
-    if (c.mate & kPrimary) {
-      ovc[V + e] = k;
+    if (in.primary(k)) {
+      out.set_vertex_corner(V + e, k);
       id = e++;
-    } else if (c.mate < k) {
-      id = eid[c.mate];
+    } else if (mate < k) {
+      id = eid[mate];
     } else {
       late = true;  // numbered once its primary side is
     }
     eid[k] = id;
     // Its mate, a corner triangle's side, is numbered above N > k: this side is primary.
-    oc[k] = {V + id, c.face, c.next, c.prev, (N + 3 * c.next + 1) | kPrimary};
+    out.set_corner(k, V + id, c.face, c.next, c.prev, N + 3 * c.next + 1, /*primary=*/true);
   }
   if (late) {
     fix_late_edge_numbers(in, eid);
-    for (uint32_t k = 0; k < N; ++k) oc[k].vertex = V + eid[k];
+    for (uint32_t k = 0; k < N; ++k) out.set_corner_vertex(k, V + eid[k]);
   }
   // On an all-triangle mesh (the usual input) the two far corners of a side are the same
   // corner, so an edge point needs neither the second far corner nor its face walk.
@@ -242,12 +225,12 @@ Mesh loop_impl(const RecordView& in) {
     step_progress(k, N, 0.3, 1);
     prefetch_mate(in, k);
     const Mesh::CornerRecord& c = cr[k];
-    const Mesh::CornerRecord& m = cr[c.mate & kIndex];
+    const Mesh::CornerRecord& m = cr[in.mate(k)];
     const uint32_t o = N + 3 * k, pv = c.prev, face = F + k;
-    oc[o] = corner(o, c.vertex, face, o + 1, o + 2, N + 3 * m.next + 2);
-    oc[o + 1] = {V + eid[k], face, o + 2, o, pv};  // its mate, central corner pv < N <= o
-    oc[o + 2] = corner(o + 2, V + eid[pv], face, o, o + 1, N + 3 * (cr[pv].mate & kIndex));
-    if (c.mate & kPrimary) {
+    out.set_corner(o, c.vertex, face, o + 1, o + 2, N + 3 * m.next + 2);
+    out.set_corner(o + 1, V + eid[k], face, o + 2, o, pv, /*primary=*/false);  // its mate: central corner pv < N <= o
+    out.set_corner(o + 2, V + eid[pv], face, o, o + 1, N + 3 * in.mate(pv));
+    if (in.primary(k)) {
       const Vec3& a = in.pos[c.vertex];
       const Vec3& b = in.pos[m.vertex];
       const Vec3 far = triangles ? (in.pos[cr[pv].vertex] + in.pos[cr[m.prev].vertex]) * 2.0
@@ -266,9 +249,9 @@ Mesh loop_impl(const RecordView& in) {
     const VertexWeights w = weights(d[v]);
     pos[v] = in.pos[v] * w.self + sum[v] * w.neighbours;  // sum[v] is pos[v]
   }
-  Mesh::FaceRecord* of = sized_output(out.faces, size_t(F) + N);
-  std::copy(in.fr, in.fr + F, of);
-  for (uint32_t k = 0; k < N; ++k) of[F + k] = {N + 3 * k, 3};
+  out.begin_faces();
+  for (uint32_t f = 0; f < F; ++f) out.set_face(f, in.fr[f].first, in.fr[f].size);
+  for (uint32_t k = 0; k < N; ++k) out.set_face(F + k, N + 3 * k, 3);
   if (in.tex) {
     reserve_output(out.texcoords, 4 * size_t(N));
     for (uint32_t k = 0; k < N; ++k) out.texcoords.push_back((in.tex[k] + in.tex[cr[k].next]) * 0.5);
@@ -302,20 +285,19 @@ Mesh sqrt3_impl(const Mesh& mesh, bool smooth, const char* name) {
   require_output_size(name, 3 * size_t(in.N));
   const uint32_t V = in.V, N = in.N, F = in.F;
   const Mesh::CornerRecord* cr = in.cr;
-  MeshArrays out;
-  out.num_edges = 3 * size_t(N) / 2;
-  Mesh::CornerRecord* oc = sized_output(out.corners, 3 * size_t(N));
+  MeshArrays out(size_t(V) + F, N, 3 * size_t(N));
+  out.begin_corners();
   std::vector<Vec3> sum(smooth ? V : 0);
   std::vector<uint32_t> d(smooth ? V : 0, 0);
   for (uint32_t k = 0; k < N; ++k) {
     step_progress(k, N);
     prefetch_mate(in, k);
     const Mesh::CornerRecord& c = cr[k];
-    const uint32_t m = c.mate & kIndex, o = 3 * k;
+    const uint32_t m = in.mate(k), o = 3 * k;
     const Mesh::CornerRecord& cm = cr[m];
-    oc[o] = corner(o, c.vertex, k, o + 1, o + 2, 3 * cm.next + 2);
-    oc[o + 1] = corner(o + 1, V + cm.face, k, o + 2, o, 3 * m + 1);
-    oc[o + 2] = corner(o + 2, V + c.face, k, o, o + 1, 3 * (cr[c.prev].mate & kIndex));
+    out.set_corner(o, c.vertex, k, o + 1, o + 2, 3 * cm.next + 2);
+    out.set_corner(o + 1, V + cm.face, k, o + 2, o, 3 * m + 1);
+    out.set_corner(o + 2, V + c.face, k, o, o + 1, 3 * in.mate(c.prev));
     if (smooth) {
       sum[c.vertex] += in.pos[cm.vertex];  // the neighbour across k's side: vertex(nx k)
       ++d[c.vertex];
@@ -340,17 +322,17 @@ Mesh sqrt3_impl(const Mesh& mesh, bool smooth, const char* name) {
     for (uint32_t i = 0; i < in.fr[f].size; ++i, k = cr[k].next) c += in.pos[cr[k].vertex];
     pos.push_back(c / double(in.fr[f].size));
   }
-  Mesh::FaceRecord* of = sized_output(out.faces, N);
-  for (uint32_t k = 0; k < N; ++k) of[k] = {3 * k, 3};
-  reserve_output(out.vertex_corner, size_t(V) + F);
-  for (uint32_t v = 0; v < V; ++v) out.vertex_corner.push_back(3 * in.vc[v]);
-  for (uint32_t f = 0; f < F; ++f) out.vertex_corner.push_back(3 * in.fr[f].first + 2);
+  out.begin_faces();
+  for (uint32_t k = 0; k < N; ++k) out.set_face(k, 3 * k, 3);
+  out.begin_vertex_corners();
+  for (uint32_t v = 0; v < V; ++v) out.set_vertex_corner(v, 3 * in.vc[v]);
+  for (uint32_t f = 0; f < F; ++f) out.set_vertex_corner(V + f, 3 * in.fr[f].first + 2);
   if (in.tex) {
     const std::vector<Vec2> fc = texcoord_centroids(in);
     reserve_output(out.texcoords, 3 * size_t(N));
     for (uint32_t k = 0; k < N; ++k) {
       out.texcoords.push_back(in.tex[k]);
-      out.texcoords.push_back(fc[cr[cr[k].mate & kIndex].face]);
+      out.texcoords.push_back(fc[cr[in.mate(k)].face]);
       out.texcoords.push_back(fc[cr[k].face]);
     }
   }

@@ -1,5 +1,6 @@
-// adopt_mesh_arrays(): ready-made records become a mesh as they are; broken records are
-// refused with a BuildError when checked.
+// adopt_mesh_arrays() and the record writer of dlfl/mesh_records.h: ready-made records
+// become a mesh as they are; broken records are refused with a BuildError, what costs
+// nothing per record always, the rest when checked.
 #include "dlfl/builder.h"
 
 #include <gtest/gtest.h>
@@ -9,13 +10,24 @@
 namespace topmod::testing {
 namespace {
 
+// The records of a compact mesh, written back through the record writer (the reading
+// functions of dlfl/mesh_records.h give each corner's mate and primary side).
 MeshArrays arrays_of(const Mesh& m) {
-  MeshArrays a;
-  a.corners = m.corner_records();
-  a.faces = m.face_records();
-  a.vertex_corner = m.vertex_corner_records();
+  MeshArrays a(m.num_vertices(), m.num_faces(), m.num_corners());
+  a.begin_corners();
+  const auto& cr = m.corner_records();
+  for (uint32_t c = 0; c < cr.size(); ++c) {
+    const Mesh::CornerRecord& r = cr[c];
+    if (record_has_mate(r))
+      a.set_corner(c, r.vertex, r.face, r.next, r.prev, record_mate(r), record_is_primary(r));
+    else
+      a.set_point_sphere_corner(c, r.vertex, r.face);
+  }
+  a.begin_faces();
+  for (uint32_t f = 0; f < m.num_faces(); ++f) a.set_face(f, m.face_records()[f].first, m.face_records()[f].size);
+  a.begin_vertex_corners();
+  for (uint32_t v = 0; v < m.num_vertices(); ++v) a.set_vertex_corner(v, m.vertex_corner_records()[v]);
   a.positions = m.positions();
-  a.num_edges = m.num_edges();
   if (m.has_texcoords()) a.texcoords = m.texcoord_records();
   if (m.has_materials()) {
     a.face_materials = m.face_material_records();
@@ -27,15 +39,21 @@ MeshArrays arrays_of(const Mesh& m) {
 // The 2-gon sphere: vertices 0 (at z = -1) and 1 (z = +1), faces (0 1) and (1 0).
 // Face 0 owns corners 0 (at 0) and 1 (at 1); face 1 owns 2 (at 1) and 3 (at 0).
 // Sides 0 and 3 run 0->1, sides 1 and 2 run 1->0, so the sides facing each other are
-// (0, 2) and (1, 3).
+// (0, 2) and (1, 3); the lower corner of each pair, 0 and 1, is primary.
 MeshArrays digon_sphere() {
-  MeshArrays a;
-  const uint32_t P = Mesh::kPrimaryBit;
-  a.corners = {{0, 0, 1, 1, 2 | P}, {1, 0, 0, 0, 3 | P}, {1, 1, 3, 3, 0}, {0, 1, 2, 2, 1}};
-  a.faces = {{0, 2}, {2, 2}};
-  a.vertex_corner = {0, 1};
+  MeshArrays a(2, 2, 4);
+  a.begin_corners();
+  a.set_corner(0, 0, 0, 1, 1, 2);
+  a.set_corner(1, 1, 0, 0, 0, 3);
+  a.set_corner(2, 1, 1, 3, 3, 0);
+  a.set_corner(3, 0, 1, 2, 2, 1);
+  a.begin_faces();
+  a.set_face(0, 0, 2);
+  a.set_face(1, 2, 2);
+  a.begin_vertex_corners();
+  a.set_vertex_corner(0, 0);
+  a.set_vertex_corner(1, 1);
   a.positions = {{0, 0, -1}, {0, 0, 1}};
-  a.num_edges = 2;
   return a;
 }
 
@@ -76,28 +94,29 @@ TEST(AdoptMeshArrays, CarriesTexcoordsAndMaterials) {
 TEST(AdoptMeshArrays, RefusesBrokenRecordsWhenChecked) {
   {
     MeshArrays a = digon_sphere();
-    a.corners[2].mate = 1;  // 0 -> 2 but 2 -> 1: not paired both ways
+    a.set_corner(2, 1, 1, 3, 3, 1);  // 0 -> 2 but 2 -> 1: not paired both ways
+    EXPECT_THROW(adopt_mesh_arrays(std::move(a), true), BuildError);
+  }
+  {
+    MeshArrays a = digon_sphere();  // sides 0 and 3 run the same way
+    a.set_corner(0, 0, 0, 1, 1, 3);
+    a.set_corner(3, 0, 1, 2, 2, 0);
+    a.set_corner(1, 1, 0, 0, 0, 2);
+    a.set_corner(2, 1, 1, 3, 3, 1);
     EXPECT_THROW(adopt_mesh_arrays(std::move(a), true), BuildError);
   }
   {
     MeshArrays a = digon_sphere();
-    a.corners[0].mate = 3 | Mesh::kPrimaryBit;  // sides 0 and 3 run the same way
-    a.corners[3].mate = 0;
-    a.corners[1].mate = 2 | Mesh::kPrimaryBit;
-    a.corners[2].mate = 1;
-    EXPECT_THROW(adopt_mesh_arrays(std::move(a), true), BuildError);
-  }
-  {
-    MeshArrays a = digon_sphere();
-    a.num_edges = 1;  // two primary corners
+    a.set_corner(2, 1, 1, 3, 3, 0, /*primary=*/true);  // both sides of edge 0 primary
     EXPECT_THROW(adopt_mesh_arrays(std::move(a), true), BuildError);
   }
 }
 
+// The checks that cost nothing per record hold in every build, check or not.
 TEST(AdoptMeshArrays, RefusesMismatchedSizesAlways) {
   {
     MeshArrays a = digon_sphere();
-    a.vertex_corner.pop_back();
+    a.positions.pop_back();
     EXPECT_THROW(adopt_mesh_arrays(std::move(a), false), BuildError);
   }
   {
@@ -110,11 +129,74 @@ TEST(AdoptMeshArrays, RefusesMismatchedSizesAlways) {
     a.face_materials = {0, 0, 0};
     EXPECT_THROW(adopt_mesh_arrays(std::move(a), false), BuildError);
   }
+  {
+    MeshArrays a = digon_sphere();
+    a.set_face(1, 2, 1);  // the faces hold 3 of the 4 corners
+    EXPECT_THROW(adopt_mesh_arrays(std::move(a), false), BuildError);
+  }
+  {
+    MeshArrays a(2, 2, 4);  // records never begun
+    a.positions = {{0, 0, -1}, {0, 0, 1}};
+    EXPECT_THROW(adopt_mesh_arrays(std::move(a), false), BuildError);
+  }
+  {
+    // Three corners with an edge cannot pair up (corner 2, alone in its face, claims one).
+    MeshArrays a(2, 2, 3);
+    a.begin_corners();
+    a.set_corner(0, 0, 0, 1, 1, 1);
+    a.set_corner(1, 1, 0, 0, 0, 0);
+    a.set_corner(2, 1, 1, 2, 2, 0);
+    a.begin_faces();
+    a.set_face(0, 0, 2);
+    a.set_face(1, 2, 1);
+    a.begin_vertex_corners();
+    a.set_vertex_corner(0, 0);
+    a.set_vertex_corner(1, 1);
+    a.positions = {{0, 0, 0}, {1, 0, 0}};
+    EXPECT_THROW(adopt_mesh_arrays(std::move(a), false), BuildError);
+  }
+}
+
+TEST(AdoptMeshArrays, PointSphereCorner) {
+  MeshArrays a(1, 1, 1);
+  a.begin_corners();
+  a.set_point_sphere_corner(0, 0, 0);
+  a.begin_faces();
+  a.set_face(0, 0, 1);
+  a.begin_vertex_corners();
+  a.set_vertex_corner(0, 0);
+  a.positions = {{1, 2, 3}};
+  const Mesh m = adopt_mesh_arrays(std::move(a), true);
+  EXPECT_VALID(m);
+  EXPECT_EQ(counts(m), (Counts{1, 0, 1, 1, 0}));
+  EXPECT_TRUE(m.is_point_sphere(VertexId(0)));
+  // A point-sphere's corner is refused out of range in every build.
+  MeshArrays b(1, 1, 1);
+  b.begin_corners();
+  EXPECT_THROW(b.set_point_sphere_corner(0, 1, 0), BuildError);
+}
+
+// The writer makes the lower corner of each pair primary, and the readers give back what
+// was written, whatever the packing.
+TEST(MeshRecords, LowerCornerIsPrimaryAndReadsBack) {
+  const Mesh m = adopt_mesh_arrays(digon_sphere(), true);
+  const auto& cr = m.corner_records();
+  const uint32_t mates[4] = {2, 3, 0, 1};
+  for (uint32_t c = 0; c < 4; ++c) {
+    ASSERT_TRUE(record_has_mate(cr[c]));
+    EXPECT_EQ(record_mate(cr[c]), mates[c]);
+    EXPECT_EQ(record_is_primary(cr[c]), c < mates[c]);
+    EXPECT_EQ(m.is_primary(CornerId(c)), c < mates[c]);
+  }
+  EXPECT_EQ(m.num_edges(), 2u);
+  Mesh p;
+  const CreateVertexResult r = p.create_vertex({0, 0, 0});
+  EXPECT_FALSE(record_has_mate(p.corner_records()[r.corner.idx]));
 }
 
 TEST(AdoptMeshArrays, MessageNamesTheProblem) {
   MeshArrays a = digon_sphere();
-  a.corners[2].mate = 1;
+  a.set_corner(2, 1, 1, 3, 3, 1);
   try {
     adopt_mesh_arrays(std::move(a), true);
     FAIL() << "no error";
