@@ -84,6 +84,10 @@ class MeshArrays {
     if (kCheckWrites && (c >= corner_slots_ || vertex >= nv_)) refuse_corner(c, vertex, 0, 0, 0, 0);
     corners_[c].vertex = vertex;
   }
+  // What was written, for a step that reworks its own records (read a corner's mate with
+  // the record_* functions above).
+  const Mesh::CornerRecord& corner_record(uint32_t c) const { return corners_[c]; }
+  const Mesh::FaceRecord& face_record(uint32_t f) const { return faces_[f]; }
   uint32_t corner_vertex(uint32_t c) const { return corners_[c].vertex; }
   // Face f: `size` corners, walked from `first` by next.
   void set_face(uint32_t f, uint32_t first, uint32_t size) {

@@ -132,8 +132,10 @@ void require_range(const std::string& scheme, const std::string& name, double va
 bool has_point_spheres(const Mesh& m);
 
 // Runs `scheme` on the mesh without its point-spheres, then puts them back unchanged
-// (position, texture coordinate, material) after the result's own elements. For
-// schemes built from others that refuse point-spheres; free when there are none.
+// (position, texture coordinate, material) after the result's own elements, as the dense
+// view and finish_output() do: for the steps that read records (which refuse
+// point-spheres) and for schemes built from core operators or other schemes. Free when
+// there are none.
 Mesh around_point_spheres(const Mesh& m, const std::function<Mesh(const Mesh&)>& scheme);
 
 // Splits every edge into `pieces` equal parts (operators.md 1.6 applied to every
@@ -143,11 +145,5 @@ Mesh around_point_spheres(const Mesh& m, const std::function<Mesh(const Mesh&)>&
 //   a ------------- b        a --x1--x2-- b      (pieces = 3: two new vertices
 //   (one edge)          ->   (three edges)        per edge, each of valence 2)
 Mesh split_all_edges(const Mesh& mesh, uint32_t pieces);
-
-// Removes the 2-corner faces marked in `remove` by gluing their two sides' mates
-// together (the two edges of each 2-gon become one). Chains of adjacent 2-gons
-// collapse to one edge; a 2-gon whose two sides are each other's mate is kept.
-// Renumbers faces and corners; vertices are unchanged.
-void collapse_digons(CornerMeshInput& out, const std::vector<uint8_t>& remove);
 
 }  // namespace topmod

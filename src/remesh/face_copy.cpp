@@ -19,8 +19,8 @@ namespace {
 //     order, side q_x -> q_(next_around x)
 // The quad side q_k -> q_(nx j) pairs with the vertex-face side q_(nx j) -> q_k (since
 // next_around(nx j) = mate(j) = k), and q_j -> q_(nx k) with the one from q_(nx k).
-// With `check`, 2-gon face and vertex faces are removed by gluing their two edges.
-Mesh build_face_copy(const DenseMesh& t, std::vector<Vec3> q, const std::vector<Vec2>& tq, bool check) {
+// (Doo-Sabin writes the same connectivity as records: face_copy_records below.)
+Mesh build_face_copy(const DenseMesh& t, std::vector<Vec3> q, const std::vector<Vec2>& tq) {
   const size_t N = t.nc;
   const VertexBlocks b = vertex_blocks(t, /*forward=*/true);
   CornerMeshInput out = begin_output(t, N, size_t(t.nf) + t.ne + t.nv, 4 * N);
@@ -61,69 +61,39 @@ Mesh build_face_copy(const DenseMesh& t, std::vector<Vec3> q, const std::vector<
     for (uint32_t e = 0; e < t.ne; ++e) out.face_materials[t.nf + e] = t.material[t.fc[t.edge_corner[e]]];
     for (uint32_t v = 0; v < t.nv; ++v) out.face_materials[t.nf + t.ne + v] = t.material[t.fc[t.vertex_corner[v]]];
   }
-  if (check) {
-    std::vector<uint8_t> remove(out.face_offsets.size() - 1, 0);
-    bool any = false;
-    for (size_t f = 0; f + 1 < out.face_offsets.size(); ++f)
-      if (out.face_offsets[f + 1] - out.face_offsets[f] == 2) remove[f] = 1, any = true;
-    if (any) collapse_digons(out, remove);
-  }
   return finish_output(std::move(out), t);
 }
 
-// Applies `rule(points, out)` to every face's corner positions (and, when textured,
-// `rule` to the texture coordinates) to get one new point per corner.
-template <class Rule>
-void per_face_points(const DenseMesh& t, Rule&& rule, std::vector<Vec3>& q, std::vector<Vec2>& tq) {
+// Applies the mask `w` to every face's corner positions (and texture coordinates, when the
+// input has them), after `prepare(points, n)` has turned a face's n points into the n
+// points the mask reads (e.g. edge midpoints): one new point per corner.
+template <class Prepare>
+void masked_face_points(const DenseMesh& t, MaskWeights& w, Prepare&& prepare, std::vector<Vec3>& q,
+                        std::vector<Vec2>& tq) {
   q.resize(t.nc);
   if (t.has_tex) tq.resize(t.nc);
-  std::vector<Vec3> p, r;
-  std::vector<Vec2> tp, tr;
+  std::vector<Vec3> p;
+  std::vector<Vec2> tp;
   for (uint32_t f = 0; f < t.nf; ++f) {
     const uint32_t b = t.face_begin[f], n = t.degree(f);
-    p.resize(n);
+    p.assign(n, Vec3{});
     for (uint32_t i = 0; i < n; ++i) p[i] = t.p(b + i);
-    rule(p, r);
-    for (uint32_t i = 0; i < n; ++i) q[b + i] = r[i];
+    prepare(p, n);
+    apply_mask(p.data(), n, w.row(n), q.data() + b);
     if (t.has_tex) {
       tp.assign(t.tex.begin() + b, t.tex.begin() + b + n);
-      rule(tp, tr);
-      for (uint32_t i = 0; i < n; ++i) tq[b + i] = tr[i];
+      prepare(tp, n);
+      apply_mask(tp.data(), n, w.row(n), tq.data() + b);
     }
-  }
-}
-
-// out_i = sum_j w[(j - i) mod n] in_j.
-template <class T>
-void circulant(const std::vector<T>& in, const std::vector<double>& w, std::vector<T>& out) {
-  const size_t n = in.size();
-  out.assign(n, T{});
-  for (size_t i = 0; i < n; ++i) {
-    T s{};
-    for (size_t j = 0; j < n; ++j) s += in[j] * w[(j + n - i) % n];
-    out[i] = s;
   }
 }
 
 // Weights of corner cutting (4.15) and honeycomb (4.8): w_0 = a,
 // w_k = (1-a)(3 + 2cos(2 pi k/n))/(3n-5).
-std::vector<double> corner_cutting_weights(uint32_t n, double a) {
-  std::vector<double> w(n);
-  w[0] = a;
-  for (uint32_t k = 1; k < n; ++k) w[k] = (1 - a) * (3 + 2 * std::cos(2 * std::numbers::pi * k / n)) / (3.0 * n - 5);
-  return w;
+double corner_cutting_weight(uint32_t n, uint32_t k, double a) {
+  if (k == 0) return a;
+  return (1 - a) * (3 + 2 * std::cos(2 * std::numbers::pi * k / n)) / (3.0 * n - 5);
 }
-
-// Caches the weight row per face degree.
-struct WeightCache {
-  std::vector<std::vector<double>> rows;
-  template <class Make>
-  const std::vector<double>& get(uint32_t n, Make&& make) {
-    if (rows.size() <= n) rows.resize(n + 1);
-    if (rows[n].empty()) rows[n] = make(n);
-    return rows[n];
-  }
-};
 
 // The face-copy connectivity written straight as mesh records, for inputs read through a
 // RecordView (no 2-gons to collapse). Output vertex k is q_k; the layout is that of
@@ -188,16 +158,70 @@ MeshArrays face_copy_records(const RecordView& in, const std::vector<uint32_t>& 
   return out;
 }
 
-// Doo-Sabin points q_k of every corner, in corner order (positions or texcoords).
+// Removes the 2-gons of a face-copy result (Doo-Sabin's `check`) by gluing the mates of
+// each one's two sides together: the two edges of the 2-gon become one. Chains of 2-gons
+// collapse to one edge; a 2-gon whose two sides are each other's mate is kept. Faces and
+// corners keep their order without the removed ones; vertices are unchanged, each starting
+// at its lowest corner left.
+MeshArrays glue_digons(MeshArrays&& in) {
+  const uint32_t NC = uint32_t(in.num_corners()), NF = uint32_t(in.num_faces()), NV = uint32_t(in.num_vertices());
+  auto face_of = [&](uint32_t c) { return in.corner_record(c).face; };
+  std::vector<uint8_t> removed(NF, 0);
+  bool any = false;
+  for (uint32_t f = 0; f < NF; ++f) {
+    const Mesh::FaceRecord& r = in.face_record(f);
+    removed[f] = r.size == 2 && record_mate(in.corner_record(r.first)) != in.corner_record(r.first).next;
+    any |= removed[f] != 0;
+  }
+  if (!any) return std::move(in);
+  std::vector<uint32_t> new_corner(NC, Mesh::kNone), new_face(NF, Mesh::kNone);
+  uint32_t nc = 0, nf = 0;
+  for (uint32_t c = 0; c < NC; ++c)
+    if (!removed[face_of(c)]) new_corner[c] = nc++;
+  for (uint32_t f = 0; f < NF; ++f)
+    if (!removed[f]) new_face[f] = nf++;
+  MeshArrays out(NV, nf, nc);
+  out.positions = std::move(in.positions);
+  out.material_names = std::move(in.material_names);
+  out.begin_corners();
+  std::vector<uint32_t> lowest(NV, Mesh::kNone);
+  for (uint32_t c = NC; c-- > 0;) {
+    if (new_corner[c] == Mesh::kNone) continue;
+    const Mesh::CornerRecord& r = in.corner_record(c);
+    // Enter each 2-gon by one side and leave by the other until a face that stays.
+    uint32_t m = record_mate(r);
+    while (removed[face_of(m)]) m = record_mate(in.corner_record(in.corner_record(m).next));
+    out.set_corner(new_corner[c], r.vertex, new_face[r.face], new_corner[r.next], new_corner[r.prev], new_corner[m]);
+    lowest[r.vertex] = new_corner[c];
+  }
+  out.begin_faces();
+  for (uint32_t f = 0; f < NF; ++f)
+    if (!removed[f]) out.set_face(new_face[f], new_corner[in.face_record(f).first], in.face_record(f).size);
+  out.begin_vertex_corners();
+  for (uint32_t v = 0; v < NV; ++v) out.set_vertex_corner(v, lowest[v]);
+  if (!in.texcoords.empty()) {
+    out.texcoords.reserve(nc);
+    for (uint32_t c = 0; c < NC; ++c)
+      if (new_corner[c] != Mesh::kNone) out.texcoords.push_back(in.texcoords[c]);
+  }
+  if (!in.face_materials.empty()) {
+    out.face_materials.reserve(nf);
+    for (uint32_t f = 0; f < NF; ++f)
+      if (!removed[f]) out.face_materials.push_back(in.face_materials[f]);
+  }
+  return out;
+}
+
+// Doo-Sabin points q_k of every corner, in corner order (positions or texcoords), with the
+// weights w of doo_sabin_weight(). Quads, the common case, take the mask's four weights
+// 9/16, 3/16, 1/16, 3/16 written out, without the per-face buffers.
 template <class T, class Get>
-void doo_sabin_points(const RecordView& in, Get&& get, std::vector<T>& q) {
+void doo_sabin_points(const RecordView& in, MaskWeights& w, Get&& get, std::vector<T>& q) {
   reserve_output(q, in.N);
   q.resize(in.N);
-  // w(4, k) for quads: 9/16, 3/16, 1/16, 3/16.
   constexpr double a = 9.0 / 16, b = 3.0 / 16, c = 1.0 / 16;
-  std::vector<std::vector<double>> rows;
   std::vector<uint32_t> ids;
-  std::vector<T> p;
+  std::vector<T> p, r;
   for (uint32_t f = 0; f < in.F; ++f) {
     const uint32_t n = in.fr[f].size;
     uint32_t k = in.fr[f].first;
@@ -210,108 +234,67 @@ void doo_sabin_points(const RecordView& in, Get&& get, std::vector<T>& q) {
       q[k3] = p3 * a + (p0 + p2) * b + p1 * c;
       continue;
     }
-    if (rows.size() <= n) rows.resize(n + 1);
-    std::vector<double>& w = rows[n];
-    if (w.empty())
-      for (uint32_t i = 0; i < n; ++i) w.push_back(doo_sabin_weight(n, i));
-    ids.clear();
-    p.clear();
+    ids.resize(n);
+    p.resize(n);
+    r.resize(n);
     for (uint32_t i = 0; i < n; ++i, k = in.cr[k].next) {
-      ids.push_back(k);
-      p.push_back(get(k));
+      ids[i] = k;
+      p[i] = get(k);
     }
-    for (uint32_t i = 0; i < n; ++i) {
-      T s{};
-      for (uint32_t j = 0; j < n; ++j) s += p[j] * w[(j + n - i) % n];
-      q[ids[i]] = s;
-    }
+    apply_mask(p.data(), n, w.row(n), r.data());
+    for (uint32_t i = 0; i < n; ++i) q[ids[i]] = r[i];
   }
+}
+
+// One Doo-Sabin step on a mesh without point-spheres: the face-copy records of
+// face_copy_records(), and with `check` the 2-gons among them glued away.
+Mesh doo_sabin_surface(const Mesh& mesh, bool check) {
+  Mesh storage;
+  const RecordView in = record_view(mesh, storage, "doo-sabin");
+  bool digons = false;
+  for (uint32_t f = 0; f < in.F; ++f) {
+    if (in.fr[f].size < 2)
+      throw InvalidInput("doo-sabin: face " + std::to_string(f) + " has " + std::to_string(in.fr[f].size) +
+                         " corner(s); the Doo-Sabin weights need at least two corners");
+    digons |= in.fr[f].size == 2;
+  }
+  std::vector<uint32_t> deg(in.V, 0);
+  for (uint32_t k = 0; k < in.N; ++k) ++deg[in.cr[k].vertex];
+  // A 2-gon face or a vertex of valence 2 gives a 2-gon in the result.
+  for (uint32_t v = 0; v < in.V && !digons; ++v) digons = deg[v] == 2;
+  require_output_size("doo-sabin", 4 * size_t(in.N));
+  const std::vector<uint32_t> eid = edge_numbers(in);
+  MaskWeights w(doo_sabin_weight);
+  std::vector<Vec3> q;
+  std::vector<Vec2> tq;
+  doo_sabin_points(
+      in, w, [&](uint32_t k) { return in.pos[in.cr[k].vertex]; }, q);
+  if (in.tex)
+    doo_sabin_points(
+        in, w, [&](uint32_t k) { return in.tex[k]; }, tq);
+  MeshArrays out = face_copy_records(in, eid, deg, std::move(q), std::move(tq));
+  if (check && digons) out = glue_digons(std::move(out));
+  return adopt_mesh_arrays(std::move(out), false);
 }
 
 }  // namespace
 
+// Point-spheres pass through (scheme_registry.h): the record-writing step sees only the
+// surface.
 Mesh doo_sabin(const Mesh& mesh, const DooSabinParams& params) {
-  // The records path reads the input in place; point-spheres (passed through) and, with
-  // check, 2-gons to glue away take the dense path below.
-  if (!has_point_spheres(mesh)) {
-    Mesh storage;
-    const RecordView in = record_view(mesh, storage, "doo-sabin");
-    bool digons = false;
-    for (uint32_t f = 0; f < in.F; ++f) {
-      if (in.fr[f].size < 2)
-        throw InvalidInput("doo-sabin: face " + std::to_string(f) + " has " + std::to_string(in.fr[f].size) +
-                           " corner(s); the Doo-Sabin weights need at least two corners");
-      digons |= in.fr[f].size == 2;
-    }
-    std::vector<uint32_t> deg(in.V, 0);
-    for (uint32_t k = 0; k < in.N; ++k) ++deg[in.cr[k].vertex];
-    if (params.check)
-      for (uint32_t v = 0; v < in.V && !digons; ++v) digons = deg[v] == 2;
-    // With check, 2-gon face and vertex faces are glued away: the general path below.
-    if (!params.check || !digons) {
-      require_output_size("doo-sabin", 4 * size_t(in.N));
-      const std::vector<uint32_t> eid = edge_numbers(in);
-      std::vector<Vec3> q;
-      std::vector<Vec2> tq;
-      doo_sabin_points(
-          in, [&](uint32_t k) { return in.pos[in.cr[k].vertex]; }, q);
-      if (in.tex)
-        doo_sabin_points(
-            in, [&](uint32_t k) { return in.tex[k]; }, tq);
-      return adopt_mesh_arrays(face_copy_records(in, eid, deg, std::move(q), std::move(tq)), false);
-    }
-  }
-  const DenseMesh t = dense_view(mesh);
-  require_min_degree(mesh, t, 2, "doo-sabin", "the Doo-Sabin weights need at least two corners");
-  std::vector<Vec3> q(t.nc);
-  std::vector<Vec2> tq;
-  WeightCache cache;
-  auto make = [](uint32_t n) {
-    std::vector<double> w(n);
-    for (uint32_t k = 0; k < n; ++k) w[k] = doo_sabin_weight(n, k);
-    return w;
-  };
-  // Quads (the common case, and the benchmark's) without the per-face buffers.
-  for (uint32_t f = 0; f < t.nf; ++f) {
-    const uint32_t b = t.face_begin[f], n = t.degree(f);
-    const std::vector<double>& w = cache.get(n, make);
-    for (uint32_t i = 0; i < n; ++i) {
-      Vec3 s;
-      for (uint32_t j = 0; j < n; ++j) s += t.p(b + j) * w[(j + n - i) % n];
-      q[b + i] = s;
-    }
-  }
-  if (t.has_tex) {
-    tq.resize(t.nc);
-    for (uint32_t f = 0; f < t.nf; ++f) {
-      const uint32_t b = t.face_begin[f], n = t.degree(f);
-      const std::vector<double>& w = cache.get(n, make);
-      for (uint32_t i = 0; i < n; ++i) {
-        Vec2 s;
-        for (uint32_t j = 0; j < n; ++j) s += t.tex[b + j] * w[(j + n - i) % n];
-        tq[b + i] = s;
-      }
-    }
-  }
-  return build_face_copy(t, std::move(q), tq, params.check);
+  return around_point_spheres(mesh, [&](const Mesh& m) { return doo_sabin_surface(m, params.check); });
 }
 
 Mesh corner_cutting(const Mesh& mesh, const CornerCuttingParams& params) {
   require_range("corner-cutting", "alpha", params.alpha, 0.333, 0.999);
   const DenseMesh t = dense_view(mesh);
   require_min_degree(mesh, t, 3, "corner-cutting", "its weights are undefined for faces of fewer than three corners");
-  WeightCache cache;
+  MaskWeights w([a = params.alpha](uint32_t n, uint32_t k) { return corner_cutting_weight(n, k, a); });
   std::vector<Vec3> q;
   std::vector<Vec2> tq;
-  per_face_points(
-      t,
-      [&](const auto& in, auto& out) {
-        circulant(in,
-                  cache.get(uint32_t(in.size()), [&](uint32_t n) { return corner_cutting_weights(n, params.alpha); }),
-                  out);
-      },
-      q, tq);
-  return build_face_copy(t, std::move(q), tq, false);
+  masked_face_points(
+      t, w, [](auto&, uint32_t) {}, q, tq);
+  return build_face_copy(t, std::move(q), tq);
 }
 
 Mesh modified_corner_cutting(const Mesh& mesh, const ModifiedCornerCuttingParams& params) {
@@ -352,7 +335,7 @@ Mesh modified_corner_cutting(const Mesh& mesh, const ModifiedCornerCuttingParams
       }
     }
   }
-  return build_face_copy(t, std::move(q), tq, false);
+  return build_face_copy(t, std::move(q), tq);
 }
 
 // Honeycomb connectivity. Output vertex k is q_k (the point of edge k of its face).
@@ -364,18 +347,17 @@ Mesh modified_corner_cutting(const Mesh& mesh, const ModifiedCornerCuttingParams
 Mesh honeycomb(const Mesh& mesh) {
   const DenseMesh t = dense_view(mesh);
   require_min_degree(mesh, t, 2, "honeycomb", "its weights need at least two corners");
-  WeightCache cache;
-  auto weights = [&](uint32_t n) { return corner_cutting_weights(n, 1 / std::sqrt(2.0) - 0.25 + 5.0 / (4.0 * n)); };
+  MaskWeights w(
+      [](uint32_t n, uint32_t k) { return corner_cutting_weight(n, k, 1 / std::sqrt(2.0) - 0.25 + 5.0 / (4.0 * n)); });
   std::vector<Vec3> q;
   std::vector<Vec2> tq;
-  per_face_points(
-      t,
-      [&](const auto& in, auto& out) {
-        using T = std::decay_t<decltype(in[0])>;
-        const size_t n = in.size();
-        std::vector<T> mid(n);
-        for (size_t i = 0; i < n; ++i) mid[i] = (in[i] + in[(i + 1) % n]) * 0.5;
-        circulant(mid, cache.get(uint32_t(n), weights), out);
+  // The mask reads the face's edge midpoints.
+  masked_face_points(
+      t, w,
+      [](auto& p, uint32_t n) {
+        const auto first = p[0];
+        for (uint32_t i = 0; i + 1 < n; ++i) p[i] = (p[i] + p[i + 1]) * 0.5;
+        p[n - 1] = (p[n - 1] + first) * 0.5;
       },
       q, tq);
   const size_t N = t.nc;

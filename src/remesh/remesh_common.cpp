@@ -66,10 +66,6 @@ void copy_material_names(const RecordView& in, MeshArrays& out) {
   if (in.mat) out.material_names = *in.material_names;
 }
 
-}  // namespace topmod
-
-namespace topmod {
-
 double doo_sabin_weight(uint32_t n, uint32_t k) {
   if (k == 0) return 0.25 + 5.0 / (4.0 * n);
   return (3.0 + 2.0 * std::cos(2.0 * std::numbers::pi * k / n)) / (4.0 * n);
@@ -77,16 +73,10 @@ double doo_sabin_weight(uint32_t n, uint32_t k) {
 
 template <class T>
 void doo_sabin_mask(const std::vector<T>& in, std::vector<T>& out) {
+  thread_local MaskWeights weights(doo_sabin_weight);
   const uint32_t n = uint32_t(in.size());
-  out.assign(n, T{});
-  thread_local std::vector<double> w;
-  w.resize(n);
-  for (uint32_t k = 0; k < n; ++k) w[k] = doo_sabin_weight(n, k);
-  for (uint32_t i = 0; i < n; ++i) {
-    T s{};
-    for (uint32_t j = 0; j < n; ++j) s += in[j] * w[(j + n - i) % n];
-    out[i] = s;
-  }
+  out.resize(n);
+  apply_mask(in.data(), n, weights.row(n), out.data());
 }
 template void doo_sabin_mask<Vec3>(const std::vector<Vec3>&, std::vector<Vec3>&);
 template void doo_sabin_mask<Vec2>(const std::vector<Vec2>&, std::vector<Vec2>&);

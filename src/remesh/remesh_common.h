@@ -1,12 +1,15 @@
 #pragma once
 // Shared machinery of the whole-mesh remeshing schemes.
 //
-// Two ways to read the input and write the result:
+// Each scheme reads its input and writes its result in one way, of two:
 //   - the dense view and corner-layout output of remesh/dense_mesh.h (included here),
-//     used by every scheme except the fastest subdivision steps;
-//   - the mesh's own records (RecordView below), read in place and written as final
-//     Mesh records, for the subdivision steps.
+//     for every scheme but the five below;
+//   - the mesh's own records (RecordView below), read in place and written as final mesh
+//     records through MeshArrays, for the speed-critical steps: linear vertex insertion
+//     and Catmull-Clark, Loop, dual-vertex-truncation and sqrt3 (subdivision.h), and
+//     Doo-Sabin (face_copy.h).
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <type_traits>
@@ -76,19 +79,45 @@ void reserve_output(std::vector<T, A>& v, size_t n) {
 // Copies the material names of the input into an output, when it has materials.
 void copy_material_names(const RecordView& in, MeshArrays& out);
 
-}  // namespace topmod
-
-namespace topmod {
-
 // polygon_normal() (the face normal of operators.md 0.3 for a polygon given by its
 // points) comes from dlfl/geometry.h.
+
+// ---- circulant masks (the face-copy schemes) ----------------------------------------------
+// A face-copy scheme makes a new point for each corner of an n-gon as a weighted sum of the
+// face's points, the weight depending only on how many steps round the face the point is:
+// out_i = sum_j w[(j - i) mod n] p_j. This is the one loop that applies such a mask.
+template <class T>
+void apply_mask(const T* p, uint32_t n, const double* w, T* out) {
+  for (uint32_t i = 0; i < n; ++i) {
+    T s{};
+    for (uint32_t j = 0; j < n; ++j) s += p[j] * w[(j + n - i) % n];
+    out[i] = s;
+  }
+}
+
+// The weight rows w(n, 0..n-1) of one mask, made on first use for each face degree n.
+// `weight(n, k)` is the weight of the point k steps away in an n-gon.
+class MaskWeights {
+ public:
+  explicit MaskWeights(std::function<double(uint32_t n, uint32_t k)> weight) : weight_(std::move(weight)) {}
+  const double* row(uint32_t n) {
+    if (rows_.size() <= n) rows_.resize(n + 1);
+    std::vector<double>& r = rows_[n];
+    if (r.empty())
+      for (uint32_t k = 0; k < n; ++k) r.push_back(weight_(n, k));
+    return r.data();
+  }
+
+ private:
+  std::function<double(uint32_t, uint32_t)> weight_;
+  std::vector<std::vector<double>> rows_;
+};
 
 // Weights of the Doo-Sabin mask for an n-gon: w(n, 0) = 1/4 + 5/(4n),
 // w(n, k) = (3 + 2cos(2 pi k/n))/(4n) for the corner k steps away.
 double doo_sabin_weight(uint32_t n, uint32_t k);
 
-// Applies the Doo-Sabin mask to a polygon (positions or texture coordinates):
-// out_i = sum_j w(n, (j-i) mod n) in_j.
+// Applies the Doo-Sabin mask to a polygon (positions or texture coordinates).
 template <class T>
 void doo_sabin_mask(const std::vector<T>& in, std::vector<T>& out);
 

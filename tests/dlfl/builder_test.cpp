@@ -140,19 +140,8 @@ TEST(AdoptMeshArrays, RefusesMismatchedSizesAlways) {
     EXPECT_THROW(adopt_mesh_arrays(std::move(a), false), BuildError);
   }
   {
-    // Three corners with an edge cannot pair up (corner 2, alone in its face, claims one).
-    MeshArrays a(2, 2, 3);
-    a.begin_corners();
-    a.set_corner(0, 0, 0, 1, 1, 1);
-    a.set_corner(1, 1, 0, 0, 0, 0);
-    a.set_corner(2, 1, 1, 2, 2, 0);
-    a.begin_faces();
-    a.set_face(0, 0, 2);
-    a.set_face(1, 2, 1);
-    a.begin_vertex_corners();
-    a.set_vertex_corner(0, 0);
-    a.set_vertex_corner(1, 1);
-    a.positions = {{0, 0, 0}, {1, 0, 0}};
+    MeshArrays a = digon_sphere();
+    a.set_point_sphere_corner(3, 0, 1);  // three corners with an edge cannot pair up
     EXPECT_THROW(adopt_mesh_arrays(std::move(a), false), BuildError);
   }
 }

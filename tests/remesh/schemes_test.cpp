@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "dlfl/errors.h"
+#include "remesh/dense_mesh.h"
 #include "remesh/dual.h"
 #include "remesh/face_copy.h"
 #include "remesh/scheme_fixtures.h"
@@ -281,6 +282,30 @@ TEST(Schemes, CubeExamplesOfTheSpecification) {
   EXPECT_EQ(counts(dome(c)), (Counts{716, 1392, 678, 1, 0}));
   // A triangle mesh is returned unchanged by triangulate.
   EXPECT_EQ(counts(triangulate(tetrahedron_mesh())), (Counts{4, 6, 4, 1, 0}));
+}
+
+// Doo-Sabin's check glues away the 2-gons of its result (one per 2-gon face and per
+// valence-2 vertex of the input): each takes one edge and one face with it, and no vertex
+// moves. On the cube with split edges (12 valence-2 vertices) and on the cube with a 2-gon,
+// in storage order or after edits (operators append their corners out of face order).
+TEST(Schemes, DooSabinCheckGluesAwayTheTwoGons) {
+  Mesh edited = split_all_edges(cube_mesh(), 2);
+  edited.insert_edge(edited.first_corner(FaceId(0)), edited.next(edited.next(edited.first_corner(FaceId(0)))));
+  for (const Mesh& m : {split_all_edges(cube_mesh(), 2), digon_cube_mesh(), edited}) {
+    const Mesh all = doo_sabin(m, {.check = false});
+    const Mesh glued = doo_sabin(m, {.check = true});
+    EXPECT_VALID(glued);
+    long digons = 0;
+    for (FaceId f : all.faces()) digons += all.degree(f) == 2;
+    ASSERT_GT(digons, 0);
+    EXPECT_EQ(counts(glued),
+              (Counts{long(all.num_vertices()), long(all.num_edges()) - digons, long(all.num_faces()) - digons, 1, 0}));
+    for (FaceId f : glued.faces()) EXPECT_NE(glued.degree(f), 2u);
+    std::vector<Vec3> a, g;
+    for (VertexId v : all.vertices()) a.push_back(all.position(v));
+    for (VertexId v : glued.vertices()) g.push_back(glued.position(v));
+    EXPECT_EQ(g, a);
+  }
 }
 
 TEST(Schemes, CatmullClarkTwiceOnTheCube) {
