@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "remesh/dense_mesh.h"
 #include "remesh/step_progress.h"
 
 namespace topmod {
@@ -15,24 +14,22 @@ void add_remesh_scheme(Registry& reg, const std::string& name, const std::string
   s.aliases = std::move(aliases);
   s.run = [scheme](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
     const long levels = v.get_int("levels");
-    // Work on a copy so that a refusal or a cancel at any level leaves the mesh as it was;
-    // point-spheres are set aside for all levels and put back after the last.
-    m = around_point_spheres(m, [&](const Mesh& surface) {
-      Mesh cur = surface;
-      for (long i = 0; i < levels; ++i) {
-        ctx.report(double(i) / double(levels));
-        // Inside the step too (remesh/step_progress.h), never going back: a scheme made of
-        // others may start a part's count again.
-        double done = 0;
-        const std::function<void(double)> within = [&](double f) {
-          done = std::max(done, f);
-          ctx.report((double(i) + done) / double(levels));
-        };
-        StepProgressScope scope(within);
-        cur = scheme(cur, v);
-      }
-      return cur;
-    });
+    // Work on a copy so that a refusal or a cancel at any level leaves the mesh as it was.
+    // Point-spheres are the scheme function's to pass through (scheme_registry.h).
+    Mesh cur = m;
+    for (long i = 0; i < levels; ++i) {
+      ctx.report(double(i) / double(levels));
+      // Inside the step too (remesh/step_progress.h), never going back: a scheme made of
+      // others may start a part's count again.
+      double done = 0;
+      const std::function<void(double)> within = [&](double f) {
+        done = std::max(done, f);
+        ctx.report((double(i) + done) / double(levels));
+      };
+      StepProgressScope scope(within);
+      cur = scheme(cur, v);
+    }
+    m = std::move(cur);
     ctx.report(1.0);
     OperatorResult r;
     r.message = std::to_string(m.num_vertices()) + " vertices, " + std::to_string(m.num_edges()) + " edges, " +

@@ -3,16 +3,19 @@
 // catalogue group, a `levels` parameter (1..10) that repeats it with progress and
 // cancellation between levels, and a message with the result's counts.
 //
-// Point-spheres (isolated vertices) in the input: every scheme of the catalogue leaves
-// them as they are and remeshes the rest. docs/operators.md gives its counts for closed
-// surfaces without point-spheres; a point-sphere is a component of its own (one vertex,
-// one face, no edge), and a subdivision of a mesh with an isolated vertex is expected to
-// subdivide the surface around it, not to refuse it. Each point-sphere keeps its
-// position, texture coordinate and material, and comes after the remeshed part (the
-// result's last vertices and faces, in their input order). The entry applies the rule
-// itself, around all levels, so it holds whatever the scheme function does. Called
-// directly, every scheme function passes point-spheres through in the same way (the
-// record-writing steps of subdivision.h set them aside with around_point_spheres).
+// Point-spheres (isolated vertices) in the input, one rule for every scheme of the
+// catalogue: the scheme function leaves them as they are and remeshes the rest, whether it
+// is called through its registry entry or directly. docs/operators.md gives its counts for
+// closed surfaces without point-spheres; a point-sphere is a component of its own (one
+// vertex, one face, no edge), and a subdivision of a mesh with an isolated vertex is
+// expected to subdivide the surface around it, not to refuse it. Each point-sphere keeps
+// its position, texture coordinate and material, and comes after the remeshed part (the
+// result's last vertices and faces, in their input order). The dense view sets them aside
+// and the corner-layout output appends them (remesh/dense_mesh.h); the record-writing
+// steps and the schemes made of core operators or of other schemes run on the surface
+// inside around_point_spheres(). The registry entry only repeats the function: with the
+// point-spheres last after every level, its `levels` give the same result as setting them
+// aside around all levels.
 #include <functional>
 #include <string>
 #include <vector>

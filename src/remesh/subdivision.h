@@ -2,8 +2,8 @@
 // Subdivision schemes with vertex/edge/face points (operators.md 4.4, 4.11, 4.12, 4.22).
 // Each returns a new mesh; the input is not changed. Per-corner texture coordinates are
 // interpolated like the linear positions (so a textured mesh stays textured, seams
-// included); faces made inside an old face keep its material. A point-sphere in the
-// input is refused with InvalidInput.
+// included); faces made inside an old face keep its material. Point-spheres in the input
+// are passed through unchanged (see scheme_registry.h).
 #include "dlfl/mesh.h"
 
 namespace topmod {

@@ -6,7 +6,7 @@ topmod_test(remesh_tests
     subdivision_test.cpp
     point_sphere_test.cpp
     step_progress_test.cpp
-  LIBS topmod_remesh
+  LIBS topmod_remesh topmod_io
 )
 
 # Conversion, preservation and miscellaneous stellation schemes.

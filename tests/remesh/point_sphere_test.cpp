@@ -9,8 +9,10 @@
 #include <functional>
 
 #include "dlfl/stats.h"
+#include "io/mesh_io.h"
 #include "ops/registry.h"
 #include "remesh/conversion.h"
+#include "remesh/dense_mesh.h"
 #include "remesh/dual.h"
 #include "remesh/face_copy.h"
 #include "remesh/misc_schemes.h"
@@ -207,6 +209,16 @@ TEST(PointSpheres, SchemeFunctionsPassThemThrough) {
       Mesh out;
       ASSERT_NO_THROW(out = fn(in));
       expect_surface_plus_point_sphere(fn(cube_mesh()), out, {5, 6, 7});
+      // Set aside by the scheme itself or around it, the point-sphere comes back the same
+      // (the registry entry leaves the rule to the function: scheme_registry.h). Compared
+      // as written, with a texture coordinate and a material only the point-sphere uses.
+      Mesh textured = in;
+      textured.enable_texcoords();
+      const VertexId ps = first ? VertexId(0) : VertexId(8);
+      ASSERT_TRUE(textured.is_point_sphere(ps));
+      textured.set_texcoord(textured.corner(ps), {0.25, 0.75});
+      textured.set_material(textured.face(textured.corner(ps)), textured.add_material("red"));
+      EXPECT_EQ(write_dlfl_text(fn(textured)), write_dlfl_text(around_point_spheres(textured, fn)));
     }
 }
 
