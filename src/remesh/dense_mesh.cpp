@@ -1,6 +1,7 @@
 #include "remesh/dense_mesh.h"
 
 #include "dlfl/errors.h"
+#include "dlfl/mesh_records.h"
 
 namespace topmod {
 
@@ -46,7 +47,7 @@ DenseMesh dense_view(const Mesh& m) {
     std::vector<uint8_t> sphere(spheres ? m.vertex_capacity() : 0, 0);
     if (spheres)
       for (const Mesh::FaceRecord& f : fr)
-        if (f.first != kNone && f.size == 1 && cr[f.first].mate == kNone) sphere[cr[f.first].vertex] = 1;
+        if (f.first != kNone && f.size == 1 && !record_has_mate(cr[f.first])) sphere[cr[f.first].vertex] = 1;
     d.pos.reserve(m.num_vertices());
     for (uint32_t v = 0; v < vc.size(); ++v) {
       if (vc[v] == kNone || (spheres && sphere[v])) continue;
@@ -82,7 +83,7 @@ DenseMesh dense_view(const Mesh& m) {
   for (uint32_t f = 0; f < fr.size(); ++f) {
     const uint32_t first = fr[f].first, n = fr[f].size;
     if (first == kNone) continue;
-    if (n == 1 && cr[first].mate == kNone) {
+    if (n == 1 && !record_has_mate(cr[first])) {
       d.ps_pos.push_back(positions[cr[first].vertex]);
       d.ps_tex.push_back(m.texcoord(CornerId(first)));
       d.ps_material.push_back(m.material(FaceId(f)));
@@ -119,10 +120,10 @@ DenseMesh dense_view(const Mesh& m) {
   d.edge_corner.reserve(x / 2);
   d.vertex_corner.assign(d.nv, kNone);
   for (uint32_t y = 0; y < x; ++y) {
-    const uint32_t mate = cr[d.orig_corner[y].idx].mate;
-    const uint32_t my = in_order ? mate & Mesh::kIndexMask : corner_map[mate & Mesh::kIndexMask];
+    const Mesh::CornerRecord& r = cr[d.orig_corner[y].idx];
+    const uint32_t my = in_order ? record_mate(r) : corner_map[record_mate(r)];
     d.mt[y] = my;
-    d.primary[y] = (mate & Mesh::kPrimaryBit) ? 1 : 0;
+    d.primary[y] = record_is_primary(r) ? 1 : 0;
     if (d.primary[y]) {
       d.ed[y] = d.ed[my] = d.ne++;
       d.edge_corner.push_back(y);
@@ -213,7 +214,7 @@ void require_min_degree(const Mesh& mesh, const DenseMesh& d, uint32_t min_degre
 bool has_point_spheres(const Mesh& m) {
   const auto& cr = m.corner_records();
   for (const Mesh::FaceRecord& f : m.face_records())
-    if (f.first != kNone && f.size == 1 && cr[f.first].mate == kNone) return true;
+    if (f.first != kNone && f.size == 1 && !record_has_mate(cr[f.first])) return true;
   return false;
 }
 
@@ -274,56 +275,6 @@ Mesh split_all_edges(const Mesh& mesh, uint32_t pieces) {
   if (d.has_mat)
     for (uint32_t f = 0; f < d.nf; ++f) out.face_materials[f] = d.material[f];
   return finish_output(std::move(out), d);
-}
-
-void collapse_digons(CornerMeshInput& out, const std::vector<uint8_t>& remove_in) {
-  const uint32_t F = uint32_t(out.face_offsets.size() - 1);
-  const uint32_t NC = uint32_t(out.corner_vertex.size());
-  std::vector<uint8_t> remove(F, 0);
-  bool any = false;
-  for (uint32_t f = 0; f < F; ++f) {
-    if (!remove_in[f]) continue;
-    const uint32_t a = out.face_offsets[f];
-    if (out.face_offsets[f + 1] - a != 2) continue;
-    if (out.corner_mate[a] == a + 1) continue;  // both sides are one edge: nothing to glue
-    remove[f] = 1;
-    any = true;
-  }
-  if (!any) return;
-  std::vector<uint32_t> face_of(NC);
-  for (uint32_t f = 0; f < F; ++f)
-    for (uint32_t c = out.face_offsets[f]; c < out.face_offsets[f + 1]; ++c) face_of[c] = f;
-  // New mates of surviving corners: walk through removed 2-gons (enter at one side,
-  // leave by the other) until a surviving corner is reached.
-  std::vector<uint32_t> new_index(NC, Mesh::kNone);
-  uint32_t n = 0;
-  for (uint32_t c = 0; c < NC; ++c)
-    if (!remove[face_of[c]]) new_index[c] = n++;
-  CornerMeshInput r;
-  r.positions = std::move(out.positions);
-  r.material_names = std::move(out.material_names);
-  r.corner_vertex.reserve(n);
-  r.corner_mate.reserve(n);
-  if (!out.texcoords.empty()) r.texcoords.reserve(n);
-  r.face_offsets.clear();
-  r.face_offsets.push_back(0);
-  for (uint32_t f = 0; f < F; ++f) {
-    if (remove[f]) continue;
-    for (uint32_t c = out.face_offsets[f]; c < out.face_offsets[f + 1]; ++c) {
-      uint32_t m = out.corner_mate[c];
-      while (remove[face_of[m]]) {
-        const uint32_t b = out.face_offsets[face_of[m]];
-        const uint32_t other = m == b ? b + 1 : b;
-        m = out.corner_mate[other];
-      }
-      r.corner_vertex.push_back(out.corner_vertex[c]);
-      r.corner_mate.push_back(new_index[m]);
-      if (!out.texcoords.empty()) r.texcoords.push_back(out.texcoords[c]);
-    }
-    r.face_offsets.push_back(uint32_t(r.corner_vertex.size()));
-    if (!out.face_materials.empty()) r.face_materials.push_back(out.face_materials[f]);
-  }
-  out = std::move(r);
 }
 
 }  // namespace topmod

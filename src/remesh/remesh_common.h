@@ -1,12 +1,15 @@
 #pragma once
 // Shared machinery of the whole-mesh remeshing schemes.
 //
-// Two ways to read the input and write the result:
+// Each scheme reads its input and writes its result in one way, of two:
 //   - the dense view and corner-layout output of remesh/dense_mesh.h (included here),
-//     used by every scheme except the fastest subdivision steps;
-//   - the mesh's own records (RecordView below), read in place and written as final
-//     Mesh records, for the subdivision steps.
+//     for every scheme but the five below;
+//   - the mesh's own records (RecordView below), read in place and written as final mesh
+//     records through MeshArrays, for the speed-critical steps: linear vertex insertion
+//     and Catmull-Clark, Loop, dual-vertex-truncation and sqrt3 (subdivision.h), and
+//     Doo-Sabin (face_copy.h).
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <type_traits>
@@ -17,15 +20,17 @@
 #include "dlfl/geometry.h"
 #include "dlfl/memory.h"
 #include "dlfl/mesh.h"
+#include "dlfl/mesh_records.h"
 #include "remesh/dense_mesh.h"
 
 namespace topmod {
 
 // ---- direct output of mesh records (the subdivision steps) ------------------------------
 // The fastest schemes skip DenseMesh and CornerMeshInput: they read the input's own records
-// and write the output's Mesh::CornerRecord / FaceRecord arrays in final order, then hand
-// them to adopt_mesh_arrays(). On a compact mesh every index is already dense (corners,
-// faces and vertices numbered by slot; a face's corners need not be consecutive).
+// (through the record_* readers of dlfl/mesh_records.h) and write the output's records in
+// final order through MeshArrays, then hand them to adopt_mesh_arrays(). On a compact mesh
+// every index is already dense (corners, faces and vertices numbered by slot; a face's
+// corners need not be consecutive).
 struct RecordView {
   const Mesh::CornerRecord* cr = nullptr;
   const Mesh::FaceRecord* fr = nullptr;
@@ -37,10 +42,17 @@ struct RecordView {
   uint32_t V = 0, E = 0, F = 0, N = 0;
   bool all_triangles = false;  // every face has three corners
 
-  uint32_t mate(uint32_t k) const { return cr[k].mate & Mesh::kIndexMask; }
-  bool primary(uint32_t k) const { return (cr[k].mate & Mesh::kPrimaryBit) != 0; }
+  uint32_t mate(uint32_t k) const { return record_mate(cr[k]); }
+  bool primary(uint32_t k) const { return record_is_primary(cr[k]); }
   uint32_t material(uint32_t f) const { return mat ? mat[f] : 0; }
 };
+
+// Prefetches the mate of corner k + 16, for a pass over the corners that reads each one's
+// mate (a random access: the prefetch keeps several in flight).
+inline void prefetch_mate(const RecordView& in, uint32_t k) {
+  constexpr uint32_t kAhead = 16;
+  if (k + kAhead < in.N) __builtin_prefetch(&in.cr[in.mate(k + kAhead)]);
+}
 
 // A view of `mesh`, or of a compacted copy of it kept in `storage` when it has dead slots.
 // Refuses a point-sphere (InvalidInput naming the scheme and the vertex).
@@ -64,32 +76,48 @@ void reserve_output(std::vector<T, A>& v, size_t n) {
   if constexpr (!std::is_same_v<A, DefaultInitAllocator<T>>) advise_huge_pages(v.data(), n * sizeof(T));
 }
 
-// Sizes an output array to n elements and returns the first, for a step that writes every
-// one of them in place. A RecordArray of plain records is not zeroed first (the point:
-// a step's output is 100 MB that would be written twice); a std::vector is.
-template <class T, class A>
-T* sized_output(std::vector<T, A>& v, size_t n) {
-  reserve_output(v, n);
-  v.resize(n);
-  return v.data();
-}
-
 // Copies the material names of the input into an output, when it has materials.
 void copy_material_names(const RecordView& in, MeshArrays& out);
 
-}  // namespace topmod
-
-namespace topmod {
-
 // polygon_normal() (the face normal of operators.md 0.3 for a polygon given by its
 // points) comes from dlfl/geometry.h.
+
+// ---- circulant masks (the face-copy schemes) ----------------------------------------------
+// A face-copy scheme makes a new point for each corner of an n-gon as a weighted sum of the
+// face's points, the weight depending only on how many steps round the face the point is:
+// out_i = sum_j w[(j - i) mod n] p_j. This is the one loop that applies such a mask.
+template <class T>
+void apply_mask(const T* p, uint32_t n, const double* w, T* out) {
+  for (uint32_t i = 0; i < n; ++i) {
+    T s{};
+    for (uint32_t j = 0; j < n; ++j) s += p[j] * w[(j + n - i) % n];
+    out[i] = s;
+  }
+}
+
+// The weight rows w(n, 0..n-1) of one mask, made on first use for each face degree n.
+// `weight(n, k)` is the weight of the point k steps away in an n-gon.
+class MaskWeights {
+ public:
+  explicit MaskWeights(std::function<double(uint32_t n, uint32_t k)> weight) : weight_(std::move(weight)) {}
+  const double* row(uint32_t n) {
+    if (rows_.size() <= n) rows_.resize(n + 1);
+    std::vector<double>& r = rows_[n];
+    if (r.empty())
+      for (uint32_t k = 0; k < n; ++k) r.push_back(weight_(n, k));
+    return r.data();
+  }
+
+ private:
+  std::function<double(uint32_t, uint32_t)> weight_;
+  std::vector<std::vector<double>> rows_;
+};
 
 // Weights of the Doo-Sabin mask for an n-gon: w(n, 0) = 1/4 + 5/(4n),
 // w(n, k) = (3 + 2cos(2 pi k/n))/(4n) for the corner k steps away.
 double doo_sabin_weight(uint32_t n, uint32_t k);
 
-// Applies the Doo-Sabin mask to a polygon (positions or texture coordinates):
-// out_i = sum_j w(n, (j-i) mod n) in_j.
+// Applies the Doo-Sabin mask to a polygon (positions or texture coordinates).
 template <class T>
 void doo_sabin_mask(const std::vector<T>& in, std::vector<T>& out);
 

@@ -7,7 +7,7 @@ topmod_test(remesh_tests
     point_sphere_test.cpp
     scheme_registry_test.cpp
     step_progress_test.cpp
-  LIBS topmod_remesh
+  LIBS topmod_remesh topmod_io
 )
 
 # Conversion, preservation and miscellaneous stellation schemes.
