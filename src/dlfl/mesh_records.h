@@ -108,6 +108,7 @@ class MeshArrays {
 
  private:
   friend class MeshBuilderAccess;
+  friend struct MeshArraysTestAccess;  // validate()'s tests break written records on purpose
   [[noreturn]] void refuse_corner(uint32_t c, uint32_t vertex, uint32_t face, uint32_t next, uint32_t prev,
                                   uint32_t mate) const;
   [[noreturn]] void refuse_face(uint32_t f, uint32_t first, uint32_t size) const;

@@ -10,32 +10,6 @@
 namespace topmod::testing {
 namespace {
 
-// The records of a compact mesh, written back through the record writer (the reading
-// functions of dlfl/mesh_records.h give each corner's mate and primary side).
-MeshArrays arrays_of(const Mesh& m) {
-  MeshArrays a(m.num_vertices(), m.num_faces(), m.num_corners());
-  a.begin_corners();
-  const auto& cr = m.corner_records();
-  for (uint32_t c = 0; c < cr.size(); ++c) {
-    const Mesh::CornerRecord& r = cr[c];
-    if (record_has_mate(r))
-      a.set_corner(c, r.vertex, r.face, r.next, r.prev, record_mate(r), record_is_primary(r));
-    else
-      a.set_point_sphere_corner(c, r.vertex, r.face);
-  }
-  a.begin_faces();
-  for (uint32_t f = 0; f < m.num_faces(); ++f) a.set_face(f, m.face_records()[f].first, m.face_records()[f].size);
-  a.begin_vertex_corners();
-  for (uint32_t v = 0; v < m.num_vertices(); ++v) a.set_vertex_corner(v, m.vertex_corner_records()[v]);
-  a.positions = m.positions();
-  if (m.has_texcoords()) a.texcoords = m.texcoord_records();
-  if (m.has_materials()) {
-    a.face_materials = m.face_material_records();
-    a.material_names = m.material_names();
-  }
-  return a;
-}
-
 // The 2-gon sphere: vertices 0 (at z = -1) and 1 (z = +1), faces (0 1) and (1 0).
 // Face 0 owns corners 0 (at 0) and 1 (at 1); face 1 owns 2 (at 1) and 3 (at 0).
 // Sides 0 and 3 run 0->1, sides 1 and 2 run 1->0, so the sides facing each other are

@@ -3,9 +3,10 @@
 //
 // The records reach validate() through adopt_mesh_arrays(check = false), the one path
 // that builds a mesh from records as they are (the operators and setters cannot break
-// connectivity). Its arrays hold live slots only and sizes it checks itself, so the
-// free-list and array-size checks cannot be broken this way, and the Euler check cannot
-// fail once every other check passes; those are not exercised here.
+// connectivity). Its arrays hold live slots only and sizes and tallies it checks itself
+// in every build, so the free-list, array-size and edge-count checks cannot be broken
+// this way (the last test shows the refusal instead), and the Euler check cannot fail
+// once every other check passes; those are not exercised here.
 #include "dlfl/validate.h"
 
 #include <gtest/gtest.h>
@@ -18,7 +19,25 @@
 #include "support/mesh_fixtures.h"
 
 namespace topmod::testing {
+namespace {}  // namespace
+}  // namespace topmod::testing
+
+namespace topmod {
+// The written records of a MeshArrays, open to the tests below (a builder can only write
+// them through its setters).
+struct MeshArraysTestAccess {
+  static RecordArray<Mesh::CornerRecord>& corners(MeshArrays& a) { return a.corners_; }
+  static RecordArray<Mesh::FaceRecord>& faces(MeshArrays& a) { return a.faces_; }
+  static std::vector<uint32_t>& vertex_corners(MeshArrays& a) { return a.vertex_corner_; }
+};
+}  // namespace topmod
+
+namespace topmod::testing {
 namespace {
+
+RecordArray<Mesh::CornerRecord>& corner_records(MeshArrays& a) { return MeshArraysTestAccess::corners(a); }
+RecordArray<Mesh::FaceRecord>& face_records(MeshArrays& a) { return MeshArraysTestAccess::faces(a); }
+std::vector<uint32_t>& vertex_corners(MeshArrays& a) { return MeshArraysTestAccess::vertex_corners(a); }
 
 constexpr uint32_t kNone = Mesh::kNone;
 constexpr uint32_t kPrimary = Mesh::kPrimaryBit;
@@ -85,12 +104,12 @@ TEST(Validate, ValidMeshesWithDeadSlotsAndPointSpheresPass) {
 TEST(Validate, CornerAtAMissingOrDeadVertex) {
   {
     CubeRecords k;
-    k.a.corners[0].vertex = uint32_t(k.a.positions.size());
+    corner_records(k.a)[0].vertex = uint32_t(k.a.positions.size());
     EXPECT_TRUE(reports(report_of(std::move(k.a)), corner(0), "refers to a dead or missing vertex"));
   }
   {
     CubeRecords k;
-    k.a.vertex_corner[k.a.corners[0].vertex] = kNone;
+    vertex_corners(k.a)[corner_records(k.a)[0].vertex] = kNone;
     EXPECT_TRUE(reports(report_of(std::move(k.a)), corner(0), "refers to a dead or missing vertex"));
   }
 }
@@ -98,12 +117,12 @@ TEST(Validate, CornerAtAMissingOrDeadVertex) {
 TEST(Validate, CornerInAMissingOrDeadFace) {
   {
     CubeRecords k;
-    k.a.corners[0].face = uint32_t(k.a.faces.size());
+    corner_records(k.a)[0].face = uint32_t(face_records(k.a).size());
     EXPECT_TRUE(reports(report_of(std::move(k.a)), corner(0), "refers to a dead or missing face"));
   }
   {
     CubeRecords k;
-    k.a.faces[k.a.corners[0].face].first = kNone;
+    face_records(k.a)[corner_records(k.a)[0].face].first = kNone;
     EXPECT_TRUE(reports(report_of(std::move(k.a)), corner(0), "refers to a dead or missing face"));
   }
 }
@@ -111,7 +130,7 @@ TEST(Validate, CornerInAMissingOrDeadFace) {
 TEST(Validate, CornerLinkedToAMissingCorner) {
   for (bool next : {true, false}) {
     CubeRecords k;
-    (next ? k.a.corners[0].next : k.a.corners[0].prev) = uint32_t(k.a.corners.size());
+    (next ? corner_records(k.a)[0].next : corner_records(k.a)[0].prev) = uint32_t(corner_records(k.a).size());
     EXPECT_TRUE(reports(report_of(std::move(k.a)), corner(0), "links to a dead corner"));
   }
 }
@@ -119,12 +138,12 @@ TEST(Validate, CornerLinkedToAMissingCorner) {
 TEST(Validate, NextAndPrevThatAreNotInverse) {
   {
     CubeRecords k;
-    k.a.corners[0].next = k.a.corners[k.next].next;  // skips a corner, which still points back
+    corner_records(k.a)[0].next = corner_records(k.a)[k.next].next;  // skips a corner, which still points back
     EXPECT_TRUE(reports(report_of(std::move(k.a)), corner(0), "next(c).prev != c"));
   }
   {
     CubeRecords k;
-    k.a.corners[0].prev = k.next;
+    corner_records(k.a)[0].prev = k.next;
     EXPECT_TRUE(reports(report_of(std::move(k.a)), corner(0), "prev(c).next != c"));
   }
 }
@@ -132,33 +151,33 @@ TEST(Validate, NextAndPrevThatAreNotInverse) {
 TEST(Validate, SuccessorInAnotherFace) {
   CubeRecords k;
   // Corner 0 and its mate's successor x (another face) linked both ways.
-  const uint32_t x = k.a.corners[k.mate].next;
-  ASSERT_NE(k.a.corners[x].face, k.a.corners[0].face);
-  k.a.corners[0].next = x;
-  k.a.corners[x].prev = 0;
+  const uint32_t x = corner_records(k.a)[k.mate].next;
+  ASSERT_NE(corner_records(k.a)[x].face, corner_records(k.a)[0].face);
+  corner_records(k.a)[0].next = x;
+  corner_records(k.a)[x].prev = 0;
   EXPECT_TRUE(reports(report_of(std::move(k.a)), corner(0), "lie in different faces"));
 }
 
 TEST(Validate, CornerWithoutAnEdgeOutsideAPointSphere) {
   CubeRecords k;
-  k.a.corners[0].mate = kNone;
+  corner_records(k.a)[0].mate = kNone;
   EXPECT_TRUE(reports(report_of(std::move(k.a)), corner(0), "starts no edge but is not the corner of a point-sphere"));
 }
 
 TEST(Validate, MateThatIsMissingItselfOrOneSided) {
   {
     CubeRecords k;
-    k.a.corners[0].mate = uint32_t(k.a.corners.size()) | (k.a.corners[0].mate & kPrimary);
+    corner_records(k.a)[0].mate = uint32_t(corner_records(k.a).size()) | (corner_records(k.a)[0].mate & kPrimary);
     EXPECT_TRUE(reports(report_of(std::move(k.a)), corner(0), "is paired with a dead corner"));
   }
   {
     CubeRecords k;
-    k.a.corners[0].mate = 0 | (k.a.corners[0].mate & kPrimary);
+    corner_records(k.a)[0].mate = 0 | (corner_records(k.a)[0].mate & kPrimary);
     EXPECT_TRUE(reports(report_of(std::move(k.a)), corner(0), "is paired with itself"));
   }
   {
     CubeRecords k;
-    k.a.corners[0].mate = k.next | (k.a.corners[0].mate & kPrimary);  // next(0)'s mate is not 0
+    corner_records(k.a)[0].mate = k.next | (corner_records(k.a)[0].mate & kPrimary);  // next(0)'s mate is not 0
     EXPECT_TRUE(reports(report_of(std::move(k.a)), corner(0), "its mate is not paired back with it"));
   }
 }
@@ -166,8 +185,8 @@ TEST(Validate, MateThatIsMissingItselfOrOneSided) {
 TEST(Validate, EdgeWithTwoOrNoPrimarySides) {
   for (bool both : {true, false}) {
     CubeRecords k;
-    uint32_t& a = k.a.corners[0].mate;
-    uint32_t& b = k.a.corners[k.mate].mate;
+    uint32_t& a = corner_records(k.a)[0].mate;
+    uint32_t& b = corner_records(k.a)[k.mate].mate;
     // Give both sides the primary bit, or take it from both.
     if (both) {
       a |= kPrimary;
@@ -184,12 +203,12 @@ TEST(Validate, MatesRunningTheSameWay) {
   CubeRecords k;
   // Corners 0 and next(0) trade mates: every pair is still symmetric with one primary
   // side, but 0 is paired with a side that does not come back from vertex(next(0)).
-  const uint32_t q = k.mate, r = k.next, s = k.a.corners[r].mate & Mesh::kIndexMask;
-  const uint32_t p0 = k.a.corners[0].mate & kPrimary, pr = k.a.corners[r].mate & kPrimary;
-  k.a.corners[0].mate = s | p0;
-  k.a.corners[s].mate = 0 | (p0 ^ kPrimary);
-  k.a.corners[r].mate = q | pr;
-  k.a.corners[q].mate = r | (pr ^ kPrimary);
+  const uint32_t q = k.mate, r = k.next, s = corner_records(k.a)[r].mate & Mesh::kIndexMask;
+  const uint32_t p0 = corner_records(k.a)[0].mate & kPrimary, pr = corner_records(k.a)[r].mate & kPrimary;
+  corner_records(k.a)[0].mate = s | p0;
+  corner_records(k.a)[s].mate = 0 | (p0 ^ kPrimary);
+  corner_records(k.a)[r].mate = q | pr;
+  corner_records(k.a)[q].mate = r | (pr ^ kPrimary);
   const ValidationReport rep = report_of(std::move(k.a));
   EXPECT_TRUE(reports(rep, corner(0), "and its mate " + corner(s) + " do not run in opposite directions"));
 }
@@ -198,15 +217,15 @@ TEST(Validate, MatesRunningTheSameWay) {
 
 TEST(Validate, FaceWhoseFirstCornerIsElsewhere) {
   CubeRecords k;
-  const uint32_t f = k.a.corners[0].face;
-  k.a.faces[f].first = k.mate;
+  const uint32_t f = corner_records(k.a)[0].face;
+  face_records(k.a)[f].first = k.mate;
   EXPECT_TRUE(reports(report_of(std::move(k.a)), "face " + std::to_string(f), "its first corner is not in it"));
 }
 
 TEST(Validate, FaceSizeThatIsNotItsCycle) {
   CubeRecords k;
-  const uint32_t f = k.a.corners[0].face;
-  k.a.faces[f].size += 1;
+  const uint32_t f = corner_records(k.a)[0].face;
+  face_records(k.a)[f].size += 1;
   EXPECT_TRUE(reports(report_of(std::move(k.a)), "face " + std::to_string(f), "has 4 corners but records 5"));
 }
 
@@ -218,11 +237,11 @@ TEST(Validate, CornersOutsideEveryFaceCycle) {
   ASSERT_EQ(counts(torus), (Counts{1, 2, 1, 1, 1}));
   MeshArrays a = mesh_arrays_of(torus);
   const uint32_t c0 = torus.first_corner(FaceId(0)).idx;
-  const uint32_t c1 = a.corners[c0].next, c2 = a.corners[c1].next, c3 = a.corners[c2].next;
-  a.corners[c1].next = c0;
-  a.corners[c0].prev = c1;
-  a.corners[c3].next = c2;
-  a.corners[c2].prev = c3;
+  const uint32_t c1 = corner_records(a)[c0].next, c2 = corner_records(a)[c1].next, c3 = corner_records(a)[c2].next;
+  corner_records(a)[c1].next = c0;
+  corner_records(a)[c0].prev = c1;
+  corner_records(a)[c3].next = c2;
+  corner_records(a)[c2].prev = c3;
   const ValidationReport r = report_of(std::move(a));
   EXPECT_TRUE(reports(r, "face 0", "has 2 corners but records 4"));
 #ifdef NDEBUG  // a debug build reports the first problem only
@@ -235,8 +254,8 @@ TEST(Validate, CornersOutsideEveryFaceCycle) {
 
 TEST(Validate, VertexWhoseCornerIsElsewhere) {
   CubeRecords k;
-  const uint32_t v = k.a.corners[0].vertex;
-  k.a.vertex_corner[v] = k.next;
+  const uint32_t v = corner_records(k.a)[0].vertex;
+  vertex_corners(k.a)[v] = k.next;
   EXPECT_TRUE(reports(report_of(std::move(k.a)), "vertex " + std::to_string(v), "its corner is not at it"));
 }
 
@@ -246,9 +265,9 @@ TEST(Validate, PointSphereVertexWithOtherCorners) {
   Mesh m = cube_mesh();
   const uint32_t ps = m.create_vertex({5, 5, 5}).corner.idx;
   MeshArrays a = mesh_arrays_of(m);
-  const uint32_t v = a.corners[0].vertex;
-  a.corners[ps].vertex = v;
-  a.vertex_corner[v] = ps;
+  const uint32_t v = corner_records(a)[0].vertex;
+  corner_records(a)[ps].vertex = v;
+  vertex_corners(a)[v] = ps;
   EXPECT_TRUE(
       reports(report_of(std::move(a)), "vertex " + std::to_string(v), "is a point-sphere but has other corners"));
 }
@@ -263,7 +282,7 @@ TEST(Validate, TwoVerticesPinchedIntoOne) {
   for (VertexId w : m.vertices())
     if (m.position(w) == -m.position(v)) far = w;
   ASSERT_TRUE(far.valid());
-  for (auto& r : a.corners)
+  for (auto& r : corner_records(a))
     if (r.vertex == far.idx) r.vertex = v.idx;
   EXPECT_TRUE(reports(report_of(std::move(a)), "vertex " + std::to_string(v.idx),
                       "is non-manifold: its rotation visits 3 of its 6 corners"));
@@ -280,31 +299,26 @@ TEST(Validate, NonFinitePosition) {
 
 // ---- slots and counts -----------------------------------------------------------------------
 
-TEST(Validate, DeadSlotsMissingFromTheFreeLists) {
-  // A dead slot of each kind appended, on no free list: the live count is one short too.
-  const auto expect = [](MeshArrays a, const std::string& kind) {
-    const ValidationReport r = report_of(std::move(a));
-    EXPECT_TRUE(reports(r, "", "dead " + kind + " slots missing from the free list"));
-#ifdef NDEBUG  // a debug build reports the first problem only
-    EXPECT_TRUE(reports(r, "", kind + " count is wrong"));
-#endif
-  };
-  CubeRecords corners, faces, vertices;
-  corners.a.corners.push_back({0, kNone, kNone, kNone, kNone});
-  expect(std::move(corners.a), "corner");
-  faces.a.faces.push_back({kNone, 0});
-  expect(std::move(faces.a), "face");
-  vertices.a.vertex_corner.push_back(kNone);
-  vertices.a.positions.push_back({0, 0, 0});
-  expect(std::move(vertices.a), "vertex");
-}
-
-TEST(Validate, WrongEdgeCount) {
+TEST(Validate, RecordsWhoseCountsDoNotAddUpAreRefusedBeforeValidation) {
+  // adopt_mesh_arrays() checks sizes and tallies in every build, so a dead slot on no free
+  // list or a wrong edge count cannot be written: validate()'s checks of those guard the
+  // operators' own bookkeeping, not what a builder hands in.
+  for (int which = 0; which < 3; ++which) {
+    CubeRecords k;
+    if (which == 0) corner_records(k.a).push_back({0, kNone, kNone, kNone, kNone});
+    if (which == 1) face_records(k.a).push_back({kNone, 0});
+    if (which == 2) vertex_corners(k.a).push_back(kNone);
+    EXPECT_THROW(adopt_mesh_arrays(std::move(k.a), false), BuildError) << which;
+  }
   CubeRecords k;
-  k.a.num_edges -= 1;
-  const ValidationReport r = report_of(std::move(k.a));
-  EXPECT_TRUE(reports(r, "", "edge count is wrong"));
-  EXPECT_EQ(r.problems.size(), 1u) << r.text();
+  const Mesh::FaceRecord f0 = face_records(k.a)[0];
+  k.a.set_face(0, f0.first, f0.size);  // written twice: the faces' tally has 4 corners too many
+  try {
+    adopt_mesh_arrays(std::move(k.a), false);
+    ADD_FAILURE() << "the faces' corner tally was not checked";
+  } catch (const BuildError& e) {
+    EXPECT_STREQ(e.what(), "the faces have 28 corners in all, not 24");
+  }
 }
 
 // ---- the report -----------------------------------------------------------------------------

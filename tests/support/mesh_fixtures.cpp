@@ -116,12 +116,21 @@ Mesh one_vertex_torus() {
 }
 
 MeshArrays mesh_arrays_of(const Mesh& m) {
-  MeshArrays a;
-  a.corners = m.corner_records();
-  a.faces = m.face_records();
-  a.vertex_corner = m.vertex_corner_records();
+  MeshArrays a(m.num_vertices(), m.num_faces(), m.num_corners());
+  a.begin_corners();
+  const auto& cr = m.corner_records();
+  for (uint32_t c = 0; c < cr.size(); ++c) {
+    const Mesh::CornerRecord& r = cr[c];
+    if (record_has_mate(r))
+      a.set_corner(c, r.vertex, r.face, r.next, r.prev, record_mate(r), record_is_primary(r));
+    else
+      a.set_point_sphere_corner(c, r.vertex, r.face);
+  }
+  a.begin_faces();
+  for (uint32_t f = 0; f < m.num_faces(); ++f) a.set_face(f, m.face_records()[f].first, m.face_records()[f].size);
+  a.begin_vertex_corners();
+  for (uint32_t v = 0; v < m.num_vertices(); ++v) a.set_vertex_corner(v, m.vertex_corner_records()[v]);
   a.positions = m.positions();
-  a.num_edges = m.num_edges();
   if (m.has_texcoords()) a.texcoords = m.texcoord_records();
   if (m.has_materials()) {
     a.face_materials = m.face_material_records();
