@@ -362,42 +362,15 @@ class Mesh {
   static constexpr ArrayEntry<V> entry(MeshArray tag, const char* name, Slots slots, V Mesh::*member) {
     return {tag, name, slots, member};
   }
-  static constexpr auto array_table() {
-    return std::tuple{
-        entry(MeshArray::kCorners, "corner", Slots::kCorner, &Mesh::corners_),
-        entry(MeshArray::kFaces, "face", Slots::kFace, &Mesh::faces_),
-        entry(MeshArray::kVertexCorners, "vertex-corner", Slots::kVertex, &Mesh::vertex_corner_),
-        entry(MeshArray::kPositions, "position", Slots::kVertex, &Mesh::positions_),
-        entry(MeshArray::kTexcoords, "texcoord", Slots::kCorner, &Mesh::texcoords_),
-        entry(MeshArray::kNormals, "normal", Slots::kCorner, &Mesh::normals_),
-        entry(MeshArray::kFaceMaterials, "face-material", Slots::kFace, &Mesh::face_material_),
-        entry(MeshArray::kFaceBoundary, "face-boundary", Slots::kFace, &Mesh::face_boundary_),
-        entry(MeshArray::kFreeVertices, "free-vertex", Slots::kFreeList, &Mesh::free_vertices_),
-        entry(MeshArray::kFreeFaces, "free-face", Slots::kFreeList, &Mesh::free_faces_),
-        entry(MeshArray::kFreeCorners, "free-corner", Slots::kFreeList, &Mesh::free_corners_),
-    };
-  }
+  // The table itself, and ArrayAt below, are defined after the class: they name its
+  // members, and a compiler may not look into a member function's body (array_table's
+  // deduced type) before the class is complete.
+  static constexpr auto array_table();
   // One entry as a type, so that its tag, slots and element type are constants. (That
   // there are no more entries than tags is checked in mesh.cpp, where the table's type
   // is known.)
   template <MeshArray A>
-  struct ArrayAt {
-    static constexpr auto entry = std::get<size_t(A)>(array_table());
-    static_assert(entry.tag == A, "the table lists the arrays in MeshArray order");
-    static constexpr MeshArray tag = A;
-    static constexpr Slots slots = entry.slots;
-    using Type = typename decltype(entry)::Type;
-    using Element = typename Type::value_type;
-    // Byte copies (MeshDelta) and byte comparisons (the change log's holders) are exact
-    // only for these; padding would make memcmp see differences operator== does not.
-    static_assert(std::is_trivially_copyable_v<Element> &&
-                  (std::has_unique_object_representations_v<Element> || std::is_same_v<Element, Vec3> ||
-                   std::is_same_v<Element, Vec2>));
-    template <class M>  // Mesh or const Mesh
-    static auto& of(M& m) {
-      return m.*entry.member;
-    }
-  };
+  struct ArrayAt;
   // f(ArrayAt<A>{}) for every array, in MeshArray order.
   template <class F>
   static void for_each_array(F&& f) {
@@ -438,36 +411,21 @@ class Mesh {
   void free_vertex(uint32_t v);
   void free_face(uint32_t f);
   void free_corner(uint32_t c);
-  // Writable elements: every write to an array goes through one of these, which marks
-  // the element's block in the change log first.
+  // Writable elements, the whole-array writes (defined after the class, with the table).
   template <MeshArray A>
-  typename ArrayAt<A>::Element& written(uint32_t i) {
-    log_.mark_element<typename ArrayAt<A>::Element>(A, i);
-    return ArrayAt<A>::of(*this)[i];
-  }
-  CornerRecord& wcorner(uint32_t c) { return written<MeshArray::kCorners>(c); }
-  FaceRecord& wface(uint32_t f) { return written<MeshArray::kFaces>(f); }
-  uint32_t& wvertex_corner(uint32_t v) { return written<MeshArray::kVertexCorners>(v); }
-  Vec3& wposition(uint32_t v) { return written<MeshArray::kPositions>(v); }
-  Vec2& wtexcoord(uint32_t c) { return written<MeshArray::kTexcoords>(c); }
-  Vec3& wnormal(uint32_t c) { return written<MeshArray::kNormals>(c); }
-  uint32_t& wmaterial(uint32_t f) { return written<MeshArray::kFaceMaterials>(f); }
-  uint8_t& wboundary(uint32_t f) { return written<MeshArray::kFaceBoundary>(f); }
-  // push_back, marking the new element (room for its stamp first: the mark cannot fail).
+  typename ArrayAt<A>::Element& written(uint32_t i);
+  CornerRecord& wcorner(uint32_t c);
+  FaceRecord& wface(uint32_t f);
+  uint32_t& wvertex_corner(uint32_t v);
+  Vec3& wposition(uint32_t v);
+  Vec2& wtexcoord(uint32_t c);
+  Vec3& wnormal(uint32_t c);
+  uint32_t& wmaterial(uint32_t f);
+  uint8_t& wboundary(uint32_t f);
   template <MeshArray A>
-  void push(const typename ArrayAt<A>::Element& x) {
-    using T = typename ArrayAt<A>::Element;
-    auto& v = ArrayAt<A>::of(*this);
-    log_.reserve(A, (v.size() + 1) * sizeof(T));
-    v.push_back(x);
-    log_.mark_element<T>(A, v.size() - 1);
-  }
-  // The whole array, to be replaced (assigned, emptied): marked so.
+  void push(const typename ArrayAt<A>::Element& x);
   template <MeshArray A>
-  typename ArrayAt<A>::Type& replaced() {
-    log_.mark_all(A);
-    return ArrayAt<A>::of(*this);
-  }
+  typename ArrayAt<A>::Type& replaced();
   void link(uint32_t a, uint32_t b) {
     wcorner(a).next = b;
     wcorner(b).prev = a;
@@ -498,6 +456,74 @@ class Mesh {
   std::vector<uint32_t> free_vertices_, free_faces_, free_corners_;
   size_t num_vertices_ = 0, num_edges_ = 0, num_faces_ = 0, num_corners_ = 0;
 };
+
+// ---- the table of arrays, and the writes that go through it ------------------------------
+
+constexpr auto Mesh::array_table() {
+  return std::tuple{
+      entry(MeshArray::kCorners, "corner", Slots::kCorner, &Mesh::corners_),
+      entry(MeshArray::kFaces, "face", Slots::kFace, &Mesh::faces_),
+      entry(MeshArray::kVertexCorners, "vertex-corner", Slots::kVertex, &Mesh::vertex_corner_),
+      entry(MeshArray::kPositions, "position", Slots::kVertex, &Mesh::positions_),
+      entry(MeshArray::kTexcoords, "texcoord", Slots::kCorner, &Mesh::texcoords_),
+      entry(MeshArray::kNormals, "normal", Slots::kCorner, &Mesh::normals_),
+      entry(MeshArray::kFaceMaterials, "face-material", Slots::kFace, &Mesh::face_material_),
+      entry(MeshArray::kFaceBoundary, "face-boundary", Slots::kFace, &Mesh::face_boundary_),
+      entry(MeshArray::kFreeVertices, "free-vertex", Slots::kFreeList, &Mesh::free_vertices_),
+      entry(MeshArray::kFreeFaces, "free-face", Slots::kFreeList, &Mesh::free_faces_),
+      entry(MeshArray::kFreeCorners, "free-corner", Slots::kFreeList, &Mesh::free_corners_),
+  };
+}
+
+template <MeshArray A>
+struct Mesh::ArrayAt {
+  static constexpr auto entry = std::get<size_t(A)>(array_table());
+  static_assert(entry.tag == A, "the table lists the arrays in MeshArray order");
+  static constexpr MeshArray tag = A;
+  static constexpr Slots slots = entry.slots;
+  using Type = typename decltype(entry)::Type;
+  using Element = typename Type::value_type;
+  // Byte copies (MeshDelta) and byte comparisons (the change log's holders) are exact
+  // only for these; padding would make memcmp see differences operator== does not.
+  static_assert(std::is_trivially_copyable_v<Element> &&
+                (std::has_unique_object_representations_v<Element> || std::is_same_v<Element, Vec3> ||
+                 std::is_same_v<Element, Vec2>));
+  template <class M>  // Mesh or const Mesh
+  static auto& of(M& m) {
+    return m.*entry.member;
+  }
+};
+
+// Writable elements: every write to an array goes through one of these, which marks the
+// element's block in the change log first.
+template <MeshArray A>
+typename Mesh::ArrayAt<A>::Element& Mesh::written(uint32_t i) {
+  log_.mark_element<typename ArrayAt<A>::Element>(A, i);
+  return ArrayAt<A>::of(*this)[i];
+}
+inline Mesh::CornerRecord& Mesh::wcorner(uint32_t c) { return written<MeshArray::kCorners>(c); }
+inline Mesh::FaceRecord& Mesh::wface(uint32_t f) { return written<MeshArray::kFaces>(f); }
+inline uint32_t& Mesh::wvertex_corner(uint32_t v) { return written<MeshArray::kVertexCorners>(v); }
+inline Vec3& Mesh::wposition(uint32_t v) { return written<MeshArray::kPositions>(v); }
+inline Vec2& Mesh::wtexcoord(uint32_t c) { return written<MeshArray::kTexcoords>(c); }
+inline Vec3& Mesh::wnormal(uint32_t c) { return written<MeshArray::kNormals>(c); }
+inline uint32_t& Mesh::wmaterial(uint32_t f) { return written<MeshArray::kFaceMaterials>(f); }
+inline uint8_t& Mesh::wboundary(uint32_t f) { return written<MeshArray::kFaceBoundary>(f); }
+// push_back, marking the new element (room for its stamp first: the mark cannot fail).
+template <MeshArray A>
+void Mesh::push(const typename ArrayAt<A>::Element& x) {
+  using T = typename ArrayAt<A>::Element;
+  auto& v = ArrayAt<A>::of(*this);
+  log_.reserve(A, (v.size() + 1) * sizeof(T));
+  v.push_back(x);
+  log_.mark_element<T>(A, v.size() - 1);
+}
+// The whole array, to be replaced (assigned, emptied): marked so.
+template <MeshArray A>
+typename Mesh::ArrayAt<A>::Type& Mesh::replaced() {
+  log_.mark_all(A);
+  return ArrayAt<A>::of(*this);
+}
 
 // The rank of a live element among the live elements of its kind in storage order
 // (the number a user sees), and back. O(capacity).

@@ -82,8 +82,9 @@ ValidationReport validate(const Mesh& m) {
     else if (((cr[mt].mate ^ r.mate) & Mesh::kPrimaryBit) == 0)
       k.fail(C(c) + ": exactly one side of an edge must be primary");
     if (r.mate & Mesh::kPrimaryBit) ++primaries;
-    // Orientability: the two sides run in opposite directions.
-    if (cr[mt].vertex != cr[r.next].vertex || cr[cr[mt].next].vertex != r.vertex)
+    // Orientability: the two sides run in opposite directions. (The mate's own links are
+    // checked on its turn; one that leaves the array is not followed here.)
+    if (cr[mt].next < NC && (cr[mt].vertex != cr[r.next].vertex || cr[cr[mt].next].vertex != r.vertex))
       k.fail(C(c) + " and its mate " + C(mt) + " do not run in opposite directions");
   }
   if (!k.report.ok()) return k.report;

@@ -1,6 +1,7 @@
 // The modeler's preferences: kept in FLTK's user preferences (camera bindings, shading,
 // display flags, colours, autosave, undo steps, recent files), and their dialog.
 #include <FL/Fl.H>
+#include <FL/Fl_Box.H>
 #include <FL/Fl_Button.H>
 #include <FL/Fl_Choice.H>
 #include <FL/Fl_Color_Chooser.H>
@@ -10,10 +11,12 @@
 #include <FL/Fl_Window.H>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
 #include "gui/main_window.h"
+#include "ops/size_guard.h"
 
 namespace topmod {
 
@@ -51,6 +54,9 @@ void MainWindow::load_preferences() {
   p.get("shade_mode", mode, mode);
   p.get("autosave_minutes", autosave_minutes_, 3);
   p.get("undo_limit", undo, undo);
+  double max_faces = kDefaultMaxResultFaces;
+  p.get("max_result_faces", max_faces, max_faces);
+  set_max_result_faces(std::isfinite(max_faces) && max_faces >= 0 ? std::floor(max_faces) : kDefaultMaxResultFaces);
   get_color(p, "face_color", style_.face_color);
   get_color(p, "background", style_.background);
   get_color(p, "edge_color", style_.edge_color);
@@ -83,8 +89,9 @@ void MainWindow::load_preferences() {
   }
   view_->set_style(style_);
   if (trace())
-    std::fprintf(stderr, "preferences camera_preset=%d undo_limit=%zu autosave_minutes=%d shade_mode=%d\n",
-                 camera_preset_, doc_.history_limits().max_steps, autosave_minutes_, int(style_.mode));
+    std::fprintf(
+        stderr, "preferences camera_preset=%d undo_limit=%zu autosave_minutes=%d shade_mode=%d max_faces=%.0f\n",
+        camera_preset_, doc_.history_limits().max_steps, autosave_minutes_, int(style_.mode), max_result_faces());
 }
 
 void MainWindow::save_preferences() {
@@ -93,6 +100,7 @@ void MainWindow::save_preferences() {
   p.set("shade_mode", int(style_.mode));
   p.set("autosave_minutes", autosave_minutes_);
   p.set("undo_limit", int(doc_.history_limits().max_steps));
+  p.set("max_result_faces", max_result_faces());
   set_color(p, "face_color", style_.face_color);
   set_color(p, "background", style_.background);
   set_color(p, "edge_color", style_.edge_color);
@@ -119,6 +127,15 @@ void MainWindow::action_preferences() {
   Fl_Value_Input undo(150, 85, 80, 25, "Undo steps");
   undo.value(double(doc_.history_limits().max_steps));
   undo.step(1);
+  // The size guard's limit (ops/size_guard.h): a mistyped level count is refused, not run.
+  Fl_Value_Input max_faces(150, 160, 120, 25, "Largest result");
+  max_faces.value(max_result_faces());
+  max_faces.step(1);
+  max_faces.bounds(0, 4e9);
+  max_faces.tooltip(
+      "An operator whose result would have more faces than this is refused, the mesh unchanged (0: no limit)");
+  Fl_Box max_faces_unit(275, 160, 70, 25, "faces");
+  max_faces_unit.align(FL_ALIGN_INSIDE | FL_ALIGN_LEFT);
   Fl_Button face(150, 120, 90, 25, "Face colour");
   Fl_Button back(250, 120, 90, 25, "Background");
   face.callback(
@@ -147,6 +164,7 @@ void MainWindow::action_preferences() {
   HistoryLimits l = doc_.history_limits();
   l.max_steps = size_t(std::max(1.0, undo.value()));
   doc_.set_history_limits(l);
+  set_max_result_faces(std::clamp(std::floor(max_faces.value()), 0.0, 4e9));
   view_->set_style(style_);
   save_preferences();
   schedule_autosave();

@@ -55,9 +55,10 @@ void Registry::add(OperatorSpec spec) {
       if (limit > 0) {
         const double faces = estimate(m, v);
         if (faces > limit)
-          throw InvalidInput(name + ": the result would have about " + count_text(faces) +
-                             " faces, more than the limit of " + count_text(limit) +
-                             " (topmod-cli --max-faces sets it); the mesh is unchanged");
+          throw InvalidInput(
+              name + ": the result would have about " + count_text(faces) + " faces, more than the limit of " +
+              count_text(limit) +
+              " (set by topmod-cli --max-faces and in the modeler's Preferences); the mesh is unchanged");
       }
       return run(m, v, ctx);
     };

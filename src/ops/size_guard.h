@@ -9,7 +9,7 @@ namespace topmod {
 
 inline constexpr double kDefaultMaxResultFaces = 50e6;
 
-// The process-wide limit (topmod-cli --max-faces; the modeler keeps the default); 0 turns the
+// The process-wide limit (topmod-cli --max-faces, the modeler's Preferences); 0 turns the
 // guard off.
 void set_max_result_faces(double faces);
 double max_result_faces();

@@ -152,11 +152,9 @@ TEST_F(Cli, CubeStatsAreExact) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   Json j = r.json();
-  std::vector<std::string> keys;
-  for (const auto& [k, v] : j.fields) keys.push_back(k);
-  EXPECT_EQ(keys, (std::vector<std::string>{"vertices", "edges", "faces", "corners", "components", "genus",
-                                            "component_genus", "euler", "point_spheres", "boundary_faces",
-                                            "face_degrees", "valences", "valid"}));
+  EXPECT_EQ(j.keys, (std::vector<std::string>{"vertices", "edges", "faces", "corners", "components", "genus",
+                                              "component_genus", "euler", "point_spheres", "boundary_faces",
+                                              "face_degrees", "valences", "valid"}));
   expect_counts(j, 8, 12, 6, 0);
   EXPECT_EQ(j["corners"].integer(), 24);
   EXPECT_EQ(j["components"].integer(), 1);
@@ -639,7 +637,8 @@ TEST_F(Cli, RenderTexturedSamplesTheInputsMaterialImage) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("no material library"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("checker"), std::string::npos) << r.err;
-  const uint8_t* q = read_image(png).pixel(100, 80);
+  const RgbaImage plain = read_image(png);
+  const uint8_t* q = plain.pixel(100, 80);
   EXPECT_LT(std::abs(int(q[0]) - int(q[2])), 30);  // greyish: the face colour, not the image's
 
   // --texture names the image outright; an unreadable one is a usage error naming it.

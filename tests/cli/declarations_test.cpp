@@ -76,7 +76,7 @@ TEST(SizeGuard, ARunawayResultIsRefusedBeforeItRuns) {
   } catch (const InvalidInput& e) {
     EXPECT_EQ(std::string(e.what()),
               "catmull-clark: the result would have about 6,291,456 faces, more than the limit of 1,000,000 "
-              "(topmod-cli --max-faces sets it); the mesh is unchanged");
+              "(set by topmod-cli --max-faces and in the modeler's Preferences); the mesh is unchanged");
   }
   EXPECT_TRUE(m == before);
   const OperatorSpec& dome = *reg.find("dome");

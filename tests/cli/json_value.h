@@ -17,17 +17,19 @@ struct Json {
   bool b = false;
   double number = 0;
   std::string text;
-  std::vector<Json> items;                           // Array
-  std::vector<std::pair<std::string, Json>> fields;  // Object, in order
+  std::vector<Json> items;  // Array
+  // Object: keys[i] names values[i], in order (two vectors: a pair would need Json complete).
+  std::vector<std::string> keys;
+  std::vector<Json> values;
 
   bool has(const std::string& key) const {
-    for (const auto& [k, v] : fields)
+    for (const std::string& k : keys)
       if (k == key) return true;
     return false;
   }
   const Json& operator[](const std::string& key) const {
-    for (const auto& [k, v] : fields)
-      if (k == key) return v;
+    for (size_t n = 0; n < keys.size(); ++n)
+      if (keys[n] == key) return values[n];
     throw std::out_of_range("no key '" + key + "'");
   }
   const Json& operator[](size_t i) const { return items.at(i); }
@@ -38,7 +40,7 @@ struct Json {
   // An object of integers, as a map (the histograms).
   std::map<std::string, long> int_map() const {
     std::map<std::string, long> m;
-    for (const auto& [k, v] : fields) m[k] = v.integer();
+    for (size_t n = 0; n < keys.size(); ++n) m[keys[n]] = values[n].integer();
     return m;
   }
   std::vector<long> int_list() const {
@@ -107,7 +109,8 @@ struct Json {
       for (;;) {
         std::string key = string(s, i);
         expect(s, i, ':');
-        j.fields.emplace_back(key, value(s, i));
+        j.keys.push_back(key);
+        j.values.push_back(value(s, i));
         space(s, i);
         if (s[i] == ',') {
           ++i;

@@ -17,6 +17,13 @@ namespace {
 
 #if defined(__GLIBC__)
 TEST(RetainFreedMemory, BigBlocksComeFromTheHeapAndStayForReuse) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer has its own allocator: glibc's heap policy is not in use";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  GTEST_SKIP() << "AddressSanitizer has its own allocator: glibc's heap policy is not in use";
+#endif
+#endif
   ASSERT_TRUE(retain_freed_memory(size_t(512) << 20));
   constexpr size_t kBytes = size_t(96) << 20;  // over glibc's largest mmap threshold (32 MB)
   const struct mallinfo2 before = mallinfo2();

@@ -83,13 +83,18 @@ void expect_surface_plus_point_sphere(const Mesh& alone, const Mesh& with, const
   std::vector<FaceId> fa, fb;
   for (FaceId f : alone.faces()) fa.push_back(f);
   for (FaceId f : with.faces()) fb.push_back(f);
-  auto rank = [](const std::vector<VertexId>& vs, VertexId v) {
-    return uint32_t(std::find(vs.begin(), vs.end(), v) - vs.begin());
+  // Each vertex's rank among its mesh's vertices, by slot (a search per corner would make
+  // this check quadratic).
+  auto ranks = [](const Mesh& m, const std::vector<VertexId>& vs) {
+    std::vector<uint32_t> r(m.vertex_capacity(), ~0u);
+    for (size_t i = 0; i < vs.size(); ++i) r[vs[i].idx] = uint32_t(i);
+    return r;
   };
+  const std::vector<uint32_t> ra = ranks(alone, va), rb = ranks(with, vb);
   for (size_t i = 0; i < fa.size(); ++i) {
     std::vector<uint32_t> ca, cb;
-    for (CornerId c : alone.face_corners(fa[i])) ca.push_back(rank(va, alone.vertex(c)));
-    for (CornerId c : with.face_corners(fb[i])) cb.push_back(rank(vb, with.vertex(c)));
+    for (CornerId c : alone.face_corners(fa[i])) ca.push_back(ra[alone.vertex(c).idx]);
+    for (CornerId c : with.face_corners(fb[i])) cb.push_back(rb[with.vertex(c).idx]);
     ASSERT_EQ(cb, ca) << "face " << i;
   }
   EXPECT_TRUE(with.is_point_sphere(fb.back()));
