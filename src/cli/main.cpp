@@ -42,11 +42,12 @@ const char* const kUsage =
     "usage: topmod-cli [INPUT | --primitive NAME[:k=v,...]] [--weld EPS] [--op NAME[:k=v,...]]...\n"
     "                  [-o OUTPUT] [--stats] [--time] [--list-ops [--json]]\n"
     "\n"
-    "  INPUT                 a mesh file: .obj, .off or .dlfl (without INPUT or --primitive: an empty mesh)\n"
+    "  INPUT                 a mesh file: .obj, .off, .dlfl, .gltf, .glb, .stl or .ply\n"
+    "                        (without INPUT or --primitive: an empty mesh)\n"
     "  --primitive NAME:...  start from a primitive (see the Primitives of --list-ops)\n"
     "  --weld EPS            when reading INPUT, merge vertices closer than EPS\n"
     "  --op NAME:k=v,...     apply an operator; repeat to apply several, in order\n"
-    "  -o, --output OUTPUT   write the result (.obj, .off, .dlfl)\n"
+    "  -o, --output OUTPUT   write the result (.obj, .off, .dlfl, .gltf, .glb, .stl, .ply)\n"
     "  --stats               print the result's statistics as one JSON object\n"
     "  --time                add the time of each step (milliseconds) to that object\n"
     "  --max-faces N         refuse an operator whose result would have more than N faces\n"
@@ -60,6 +61,8 @@ const char* const kUsage =
     "                        written beside it; .gltf: referred to; .glb: embedded); after tile-texture\n"
     "                        without --texture, an atlas is made beside the output (OUTPUT_atlas.png)\n"
     "  --ascii               write .stl and .ply as text rather than binary\n"
+    "  --up y|z              the up axis of .stl and .ply files read and written (default z:\n"
+    "                        written (x, y, z) -> (x, -z, y), read back the other way; y: as they are)\n"
     "  --synthesize-tiles IN.png[:n=2,seed=1,tile=T]\n"
     "                        make tile-texture's atlas from an image into -o OUT.png (nothing else)\n"
     "  -h, --help            this text\n"
@@ -83,6 +86,7 @@ struct Options {
   // Texturing (src/texture): --texture, --ascii, --synthesize-tiles.
   std::string texture, synthesize;
   bool ascii = false;
+  UpAxis up = UpAxis::z;  // --up: STL and PLY, read and written
   // --render and its options (the off-screen renderer of src/render).
   std::string render, render_view, render_size, render_mode;
   bool render_ids = false;
@@ -137,6 +141,12 @@ const std::vector<Flag>& flags() {
       // ---- texturing and export ----
       {{"--texture"}, "IMAGE", [](Options& o, const std::string& v) { o.texture = v; }},
       {{"--ascii"}, nullptr, [](Options& o, const std::string&) { o.ascii = true; }},
+      {{"--up"},
+       "y|z",
+       [](Options& o, const std::string& v) {
+         if (v != "y" && v != "z") throw UsageError("--up " + v + " is invalid: expected y or z");
+         o.up = v == "y" ? UpAxis::y : UpAxis::z;
+       }},
       {{"--synthesize-tiles"},
        "IN.png[:n=2,seed=1,tile=T]",
        [](Options& o, const std::string& v) { o.synthesize = v; }},
@@ -386,6 +396,7 @@ int run(int argc, char** argv) {
   if (!opt.input.empty()) {
     ReadOptions ro;
     if (opt.weld) ro.weld_epsilon = *opt.weld;
+    ro.up = opt.up;
     try {
       ReadResult r = read_mesh(opt.input, ro);
       warn(r.warnings);
@@ -427,6 +438,7 @@ int run(int argc, char** argv) {
     try {
       WriteOptions wo;
       wo.ascii = opt.ascii;
+      wo.up = opt.up;
       wo.texture_image = texturing.image_for(opt.output, opt.texture, mesh);  // may write an atlas
       output_image = wo.texture_image;
       warn(write_mesh(opt.output, mesh, wo));

@@ -22,7 +22,13 @@
 // - STL, binary (default) or ASCII: the face triangles with their face's normal
 //   (outward, as the mesh's faces are). Read back with vertices merged where their
 //   positions are equal.
-// - PLY, binary little-endian (default) or ASCII: vertices and polygon faces.
+// - PLY, binary little-endian (default) or ASCII: vertices and polygon faces. Read:
+//   ASCII and binary of either byte order, any scalar types, vertex x y z with optional
+//   nx ny nz and texture coordinates (s t, u v or texture_u texture_v; per vertex, so
+//   every corner of a vertex gets its vertex's), faces from the list vertex_indices (or
+//   vertex_index); other elements and properties are skipped by their declared types.
+// STL and PLY are Z-up (UpAxis in io/mesh_io.h): `up` says how positions and normals
+// turn between the mesh's Y-up and the file.
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -43,23 +49,33 @@ ReadResult read_gltf_bytes(std::string_view bytes, const std::string& name, cons
                            const ReadOptions& options = {});
 
 // STL. ASCII starts "solid", binary has an 80-byte header and a triangle count.
-std::string write_stl_bytes(const Mesh& mesh, bool ascii, std::vector<std::string>* warnings = nullptr);
+std::string write_stl_bytes(const Mesh& mesh, bool ascii, std::vector<std::string>* warnings = nullptr,
+                            UpAxis up = UpAxis::z);
 struct StlTriangle {
   Vec3 normal;
   Vec3 p[3];
 };
-// The triangles as stored (either encoding). Throws IoError "NAME:LINE: ..." (ASCII) or
+// The triangles as stored (either encoding; in the file's axes). Throws IoError "NAME:LINE: ..." (ASCII) or
 // "NAME: ..." (binary).
 std::vector<StlTriangle> read_stl_triangles(std::string_view bytes, const std::string& name);
 ReadResult read_stl_bytes(std::string_view bytes, const std::string& name, const ReadOptions& options = {});
 
 // PLY: vertex x y z (float), face vertex_indices (uchar count, int indices).
-std::string write_ply_bytes(const Mesh& mesh, bool ascii, std::vector<std::string>* warnings = nullptr);
+std::string write_ply_bytes(const Mesh& mesh, bool ascii, std::vector<std::string>* warnings = nullptr,
+                            UpAxis up = UpAxis::z);
+// Any PLY (see above). Throws IoError "NAME:LINE: ..." (header, ASCII data) or
+// "NAME: ELEMENT N: ..." (binary data).
+ReadResult read_ply_bytes(std::string_view bytes, const std::string& name, const ReadOptions& options = {});
 
 // The .mtl text for a mesh's materials, each with map_Kd `texture_image`.
 std::string write_mtl_text(const Mesh& mesh, const std::string& texture_image);
 
 namespace io_detail {
+
+// A mesh position (or normal) in the axes of an STL or PLY file, and back. Zeros stay
+// +0 (0.0 - 0.0), so that no -0 reaches a file.
+inline Vec3 to_file_axes(const Vec3& p, UpAxis up) { return up == UpAxis::z ? Vec3(p.x, 0.0 - p.z, p.y) : p; }
+inline Vec3 from_file_axes(const Vec3& p, UpAxis up) { return up == UpAxis::z ? Vec3(p.x, p.z, 0.0 - p.y) : p; }
 
 // What the exporters write: live faces of three or more corners that are not boundary faces.
 inline bool is_exported_face(const Mesh& m, FaceId f) { return m.degree(f) >= 3 && !m.is_boundary(f); }

@@ -19,7 +19,7 @@ namespace {
 [[noreturn]] void unknown_type(const std::string& path) {
   const std::string ext = lower_extension(path);
   throw IoError(path + ": " + (ext.empty() ? std::string("no file extension") : "unknown file type '" + ext + "'") +
-                " (known: .obj, .off, .dlfl, .gltf, .glb, .stl; written also: .ply)");
+                " (known: .obj, .off, .dlfl, .gltf, .glb, .stl, .ply)");
 }
 
 std::string errno_text(int e) { return std::strerror(e); }
@@ -193,7 +193,8 @@ void io_detail::write_file_atomically(const std::string& path,
 
 ReadResult read_mesh(const std::string& path, const ReadOptions& options) {
   const std::string ext = lower_extension(path);
-  if (ext != ".obj" && ext != ".off" && ext != ".dlfl" && ext != ".gltf" && ext != ".glb" && ext != ".stl")
+  if (ext != ".obj" && ext != ".off" && ext != ".dlfl" && ext != ".gltf" && ext != ".glb" && ext != ".stl" &&
+      ext != ".ply")
     unknown_type(path);
   // A file that cannot be mapped (empty, a pipe, ...) is read the ordinary way, which
   // also words the error when it cannot be opened at all.
@@ -209,6 +210,7 @@ ReadResult read_mesh(const std::string& path, const ReadOptions& options) {
   // Export formats (io/export.h).
   if (ext == ".gltf" || ext == ".glb") return read_gltf_bytes(text, path, folder_of(path), options);
   if (ext == ".stl") return read_stl_bytes(text, path, options);
+  if (ext == ".ply") return read_ply_bytes(text, path, options);
   if (ext == ".obj") return read_obj_text(text, path, options);
   if (ext == ".off") return read_off_text(text, path, options);
   return read_dlfl_text(text, path);
@@ -235,9 +237,9 @@ std::vector<std::string> write_mesh(const std::string& path, const Mesh& mesh, c
   } else if (ext == ".gltf" || ext == ".glb")
     text = write_gltf_bytes(mesh, options, ext == ".glb", folder_of(path), &warnings);
   else if (ext == ".stl")
-    text = write_stl_bytes(mesh, options.ascii, &warnings);
+    text = write_stl_bytes(mesh, options.ascii, &warnings, options.up);
   else if (ext == ".ply")
-    text = write_ply_bytes(mesh, options.ascii, &warnings);
+    text = write_ply_bytes(mesh, options.ascii, &warnings, options.up);
   else if (ext == ".off")
     text = write_off_text(mesh, &warnings);
   else if (ext == ".dlfl")

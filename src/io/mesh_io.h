@@ -22,6 +22,12 @@
 
 namespace topmod {
 
+// Which axis points up in an STL or PLY file. TopMod is Y-up; STL is Z-up by convention
+// (slicers and Blender lay a Y-up file on its side), so by default those two formats are
+// written (x, y, z) -> (x, -z, y) and read back with the inverse (x, y, z) -> (x, z, -y).
+// glTF is Y-up by definition and OBJ, OFF and .dlfl keep the coordinates as they are.
+enum class UpAxis { y, z };
+
 struct ReadOptions {
   // > 0: merge every vertex into the first earlier one closer than this before building
   // (OBJ, OFF); corners made equal to their neighbour go, and faces left with fewer
@@ -29,6 +35,7 @@ struct ReadOptions {
   double weld_epsilon = 0;
   bool reorient = true;          // turn inconsistently wound faces to agree with the first face
   bool close_boundaries = true;  // close each boundary loop with a face marked as a boundary face
+  UpAxis up = UpAxis::z;         // STL and PLY: the file's up axis (see UpAxis)
 };
 
 struct ReadResult {
@@ -53,14 +60,15 @@ struct WriteOptions {
   // `map_Kd` this image, and the .obj gets `mtllib` and a `usemtl` for every face group;
   // .gltf refers to the image by uri, .glb embeds it (io/export.h).
   std::string texture_image;
-  bool ascii = false;  // STL and PLY: ASCII instead of binary
+  bool ascii = false;     // STL and PLY: ASCII instead of binary
+  UpAxis up = UpAxis::z;  // STL and PLY: the file's up axis (see UpAxis)
 };
 
 // The extension of the file name in `path` ("x/a.OBJ" -> ".obj"; "" when it has none),
 // lower-cased, as the readers and writers below choose by it.
 std::string lower_extension(const std::string& path);
 
-// Reads by extension (.obj, .off, .dlfl, and .gltf, .glb, .stl: io/export.h;
+// Reads by extension (.obj, .off, .dlfl, and .gltf, .glb, .stl, .ply: io/export.h;
 // case-insensitive). Throws IoError.
 ReadResult read_mesh(const std::string& path, const ReadOptions& options = {});
 // Writes by extension (.obj, .off, .dlfl, and .gltf, .glb, .stl, .ply: io/export.h);

@@ -2,7 +2,8 @@
 // fan from its first corner of operators.md 0.8 for a convex face, ear clipping for a
 // concave one), every facet with its face's outward normal; binary (80-byte header,
 // little-endian floats) or ASCII. Read back with equal positions merged, which makes
-// the triangles of a closed mesh a closed mesh again.
+// the triangles of a closed mesh a closed mesh again. Z-up unless told otherwise
+// (UpAxis, io/mesh_io.h).
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -53,25 +54,25 @@ float get_f32(const char* p) {
 }
 
 // Calls emit(normal, p0, p1, p2) for every triangle of every exported face: d-2 a face,
-// as the binary header counts them.
+// as the binary header counts them; in the file's axes.
 template <class Emit>
-void for_each_triangle(const Mesh& mesh, Emit&& emit) {
+void for_each_triangle(const Mesh& mesh, UpAxis up, Emit&& emit) {
   FaceTriangulator tri;
   for (FaceId f : mesh.faces()) {
     if (!is_exported_face(mesh, f)) continue;
-    const Vec3 n = face_normal(mesh, f);
+    const Vec3 n = to_file_axes(face_normal(mesh, f), up);
     tri.run(mesh, f);
     const std::vector<Vec3>& p = tri.points();
     for (size_t k = 0; k < tri.num_triangles(); ++k) {
       const LocalTriangle t = tri.triangle(k);
-      emit(n, p[t[0]], p[t[1]], p[t[2]]);
+      emit(n, to_file_axes(p[t[0]], up), to_file_axes(p[t[1]], up), to_file_axes(p[t[2]], up));
     }
   }
 }
 
 }  // namespace
 
-std::string write_stl_bytes(const Mesh& mesh, bool ascii, std::vector<std::string>* warnings) {
+std::string write_stl_bytes(const Mesh& mesh, bool ascii, std::vector<std::string>* warnings, UpAxis up) {
   if (warnings) add_exactness_warnings(mesh, "STL", *warnings);
   if (ascii) {
     OutBuffer out(mesh.num_faces() * 400 + 64);
@@ -84,7 +85,7 @@ std::string write_stl_bytes(const Mesh& mesh, bool ascii, std::vector<std::strin
       out.put_double(v.z);
       out.put_char('\n');
     };
-    for_each_triangle(mesh, [&](const Vec3& n, const Vec3& a, const Vec3& b, const Vec3& c) {
+    for_each_triangle(mesh, up, [&](const Vec3& n, const Vec3& a, const Vec3& b, const Vec3& c) {
       out.append("  facet normal ");
       vec(n);
       out.append("    outer loop\n      vertex ");
@@ -111,7 +112,7 @@ std::string write_stl_bytes(const Mesh& mesh, bool ascii, std::vector<std::strin
   out += header;
   const uint32_t count = uint32_t(triangles);
   out.append(reinterpret_cast<const char*>(&count), 4);
-  for_each_triangle(mesh, [&](const Vec3& n, const Vec3& a, const Vec3& b, const Vec3& c) {
+  for_each_triangle(mesh, up, [&](const Vec3& n, const Vec3& a, const Vec3& b, const Vec3& c) {
     for (const Vec3* v : {&n, &a, &b, &c}) {
       put_f32(out, v->x);
       put_f32(out, v->y);
@@ -248,7 +249,9 @@ ReadResult read_stl_bytes(std::string_view bytes, const std::string& name, const
   PositionWelder weld(src.input.positions);
   size_t degenerate = 0;
   for (size_t i = 0; i < tris.size(); ++i) {
-    const uint32_t a = weld.id(tris[i].p[0]), b = weld.id(tris[i].p[1]), c = weld.id(tris[i].p[2]);
+    const uint32_t a = weld.id(from_file_axes(tris[i].p[0], options.up)),
+                   b = weld.id(from_file_axes(tris[i].p[1], options.up)),
+                   c = weld.id(from_file_axes(tris[i].p[2], options.up));
     if (a == b || b == c || c == a) {
       ++degenerate;
       continue;

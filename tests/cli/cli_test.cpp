@@ -203,6 +203,29 @@ TEST_F(Cli, ReadWarningsAndOperatorMessages) {
   expect_counts(same.json(), 8, 12, 6, 0);
 }
 
+// PLY in and out; STL and PLY Z-up unless --up y.
+TEST_F(Cli, PlyAndTheUpAxis) {
+  ASSERT_EQ(run(cube() + " --ascii -o '" + path("z.ply") + "'").code, 0);
+  ASSERT_EQ(run(cube() + " --ascii --up y -o '" + path("y.ply") + "'").code, 0);
+  // The cube's first vertex, (1, 1, 1), and its second, (1, 1, -1): Z-up (x, -z, y).
+  const std::string z = read_text(path("z.ply")), y = read_text(path("y.ply"));
+  EXPECT_NE(z.find("end_header\n1 -1 1\n1 1 1\n"), std::string::npos) << z;
+  EXPECT_NE(y.find("end_header\n1 1 1\n1 1 -1\n"), std::string::npos) << y;
+  // Read back with the same axis: the same cube.
+  for (const char* f : {"z.ply", "y.ply"}) {
+    Result r =
+        run("'" + path(f) + "'" + (std::string(f) == "y.ply" ? " --up y" : "") + " -o '" + path("back.obj") + "'");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(read_text(path("back.obj")).find("v 1 1 1\nv 1 1 -1\nv -1 1 -1\n"), std::string::npos) << f;
+  }
+  Result bad = run(cube() + " --up x -o '" + path("x.stl") + "'");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.err, "topmod-cli: error: --up x is invalid: expected y or z\n");
+  Result help = run("--help");
+  for (const char* word : {".obj", ".off", ".dlfl", ".gltf", ".glb", ".stl", ".ply", "--up y|z"})
+    EXPECT_NE(help.out.find(word), std::string::npos) << word;
+}
+
 TEST_F(Cli, NoInputStartsFromAnEmptyMesh) {
   Json j = stats("--op create-vertex:x=1 --op create-vertex:x=2");
   expect_counts(j, 2, 0, 2, 0);

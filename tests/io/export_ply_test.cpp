@@ -71,7 +71,11 @@ TEST(ExportPly, VerticesAndPolygonsComeBackExactly) {
       ASSERT_EQ(p.vertices.size(), m.num_vertices());
       ASSERT_EQ(p.faces.size(), m.num_faces());
       size_t i = 0;
-      for (VertexId v : m.vertices()) EXPECT_LT(distance(p.vertices[i++], m.position(v)), 1e-6);
+      // Z-up in the file: (x, y, z) -> (x, -z, y).
+      for (VertexId v : m.vertices()) {
+        const Vec3& q = m.position(v);
+        EXPECT_LT(distance(p.vertices[i++], Vec3(q.x, -q.z, q.y)), 1e-6);
+      }
       i = 0;
       for (FaceId f : m.faces()) {
         std::vector<int32_t> want;

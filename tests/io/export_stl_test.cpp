@@ -44,9 +44,12 @@ TEST(ExportStl, FacetsAreTheFanTrianglesWithOutwardFaceNormals) {
       ASSERT_EQ(long(tris.size()), fan_triangles(m));
       size_t i = 0;
       const double tol = ascii ? 1e-12 : 1e-6;  // binary STL holds floats
+      // Z-up in the file: (x, y, z) -> (x, -z, y), normals too.
+      auto z_up = [](const Vec3& q) { return Vec3(q.x, -q.z, q.y); };
       for (FaceId f : m.faces()) {
-        const Vec3 n = face_normal(m, f);
-        const auto ps = face_positions(m, f);
+        const Vec3 n = z_up(face_normal(m, f));
+        auto ps = face_positions(m, f);
+        for (Vec3& q : ps) q = z_up(q);
         for (size_t k = 1; k + 1 < ps.size(); ++k, ++i) {
           const StlTriangle& s = tris[i];
           EXPECT_LT(distance(s.normal, n), tol);

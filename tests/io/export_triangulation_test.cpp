@@ -128,7 +128,8 @@ std::multiset<TriKey> expected_triangles(const Mesh& m) {
 
 std::vector<Tri> stl_triangles(const Mesh& m, bool ascii) {
   std::vector<Tri> out;
-  for (const StlTriangle& s : read_stl_triangles(write_stl_bytes(m, ascii), "m.stl"))
+  // Y-up: the triangles in the mesh's own axes.
+  for (const StlTriangle& s : read_stl_triangles(write_stl_bytes(m, ascii, nullptr, UpAxis::y), "m.stl"))
     out.push_back({s.p[0], s.p[1], s.p[2]});
   return out;
 }
@@ -219,9 +220,10 @@ TEST(ExportTriangulation, ConvexFacesKeepTheFanAndTheirBytes) {
     }
     EXPECT_EQ(i, tris.size());
   }
-  // And byte for byte the files the writers wrote when they fanned every face.
-  EXPECT_EQ(fnv1a(write_stl_bytes(m, false)), 0xd6f19bfb909314e1ull);
-  EXPECT_EQ(fnv1a(write_stl_bytes(m, true)), 0x6c5264ca3990b2b2ull);
+  // And byte for byte the files the writers wrote when they fanned every face (STL
+  // then kept the mesh's Y-up axes).
+  EXPECT_EQ(fnv1a(write_stl_bytes(m, false, nullptr, UpAxis::y)), 0xd6f19bfb909314e1ull);
+  EXPECT_EQ(fnv1a(write_stl_bytes(m, true, nullptr, UpAxis::y)), 0x6c5264ca3990b2b2ull);
   EXPECT_EQ(fnv1a(write_gltf_bytes(m, {}, false, "")), 0x8d660350c9077a5cull);
   EXPECT_EQ(fnv1a(write_gltf_bytes(m, {}, true, "")), 0xfac1c2f5f0f3e308ull);
 }
