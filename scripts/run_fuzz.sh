@@ -11,7 +11,7 @@ runs="${FUZZ_RUNS:-20000}"
 seconds="${FUZZ_SECONDS:-15}"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-targets=(obj off dlfl gltf glb stl png operator_chain)
+targets=(obj off dlfl gltf glb stl ply png operator_chain)
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
 for t in "${targets[@]}"; do

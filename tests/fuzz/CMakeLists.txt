@@ -1,7 +1,7 @@
 # libFuzzer targets (clang, TOPMOD_FUZZ=ON): one per reader and one of operator chains.
 # scripts/run_fuzz.sh replays the corpora in corpus/<target>/ and the regression inputs in
 # regressions/<target>/, then fuzzes each target for a fixed seed and number of runs.
-foreach(reader obj off dlfl gltf glb stl)
+foreach(reader obj off dlfl gltf glb stl ply)
   add_executable(fuzz_${reader} fuzz_reader.cpp)
   target_compile_definitions(fuzz_${reader} PRIVATE TOPMOD_FUZZ_READER_${reader}=1)
   target_link_libraries(fuzz_${reader} PRIVATE topmod_io)

@@ -1,5 +1,5 @@
 // libFuzzer target for one mesh reader, chosen at compile time by TOPMOD_FUZZ_READER
-// (obj, off, dlfl, gltf, glb, stl). Any input either reads into a mesh that validate()
+// (obj, off, dlfl, gltf, glb, stl, ply). Any input either reads into a mesh that validate()
 // accepts or is refused with the reader's IoError; anything else (a crash, a sanitizer
 // report, another exception, an invalid mesh) is a finding.
 #include <cstdint>
@@ -26,6 +26,8 @@ topmod::ReadResult read(std::string_view bytes) {
   return read_gltf_bytes(bytes, "fuzz.gltf", "/nonexistent-fuzz-dir");
 #elif TOPMOD_FUZZ_READER_stl
   return read_stl_bytes(bytes, "fuzz.stl");
+#elif TOPMOD_FUZZ_READER_ply
+  return read_ply_bytes(bytes, "fuzz.ply");
 #else
 #error "TOPMOD_FUZZ_READER_<format> must be defined"
 #endif
