@@ -107,9 +107,7 @@ TEST(PlyRead, StlAndPlyAreZUpAndRoundTripEqual) {
       std::vector<Vec3> want, got;
       for (VertexId v : tall.vertices()) want.push_back(tall.position(v));
       for (VertexId v : r.mesh.vertices()) got.push_back(r.mesh.position(v));
-      auto less = [](const Vec3& a, const Vec3& b) {
-        return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
-      };
+      auto less = [](const Vec3& a, const Vec3& b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); };
       std::sort(want.begin(), want.end(), less);
       std::sort(got.begin(), got.end(), less);
       EXPECT_EQ(got, want);
@@ -206,18 +204,17 @@ struct Bin {
 // A cube, big-endian or little: double positions, uint list counts and ushort indices,
 // with normals and s t texture coordinates per vertex, and an extra element.
 std::string binary_cube(bool big) {
-  Bin b{big,
-        std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
-            " 1.0\n"
-            "element vertex 8\n"
-            "property float64 x\nproperty float64 y\nproperty float64 z\n"
-            "property float nx\nproperty float ny\nproperty float nz\n"
-            "property short s\nproperty int8 t\n"
-            "element face 6\n"
-            "property list uint ushort vertex_indices\n"
-            "property list ushort double weights\n"
-            "element tail 1\nproperty uint16 n\n"
-            "end_header\n"};
+  Bin b{big, std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+                 " 1.0\n"
+                 "element vertex 8\n"
+                 "property float64 x\nproperty float64 y\nproperty float64 z\n"
+                 "property float nx\nproperty float ny\nproperty float nz\n"
+                 "property short s\nproperty int8 t\n"
+                 "element face 6\n"
+                 "property list uint ushort vertex_indices\n"
+                 "property list ushort double weights\n"
+                 "element tail 1\nproperty uint16 n\n"
+                 "end_header\n"};
   const Mesh cube = cube_mesh();
   int i = 0;
   for (VertexId v : cube.vertices()) {
@@ -282,8 +279,7 @@ TEST(PlyRead, BinaryOfEitherByteOrderWithNormalsAndTextureCoordinates) {
 std::string ascii_tri(const std::string& vertex_count, const std::string& body,
                       const std::string& face_decl = "property list uchar int vertex_indices\n") {
   return "ply\nformat ascii 1.0\nelement vertex " + vertex_count +
-         "\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n" + face_decl + "end_header\n" +
-         body;
+         "\nproperty float x\nproperty float y\nproperty float z\nelement face 1\n" + face_decl + "end_header\n" + body;
 }
 const char* const kTriBody = "0 0 0\n1 0 0\n0 1 0\n";
 
@@ -295,7 +291,8 @@ TEST(PlyRead, HostileCountsAreRefusedBeforeAllocating) {
   EXPECT_EQ(io_error([] { read_ply_bytes(ascii_tri("1000000000000", kTriBody), "big.ply"); }),
             "big.ply:3: element 'vertex' declares 1000000000000 records of at least 6 bytes (as text), more than "
             "the 18 bytes left in the file");
-  const std::string vdecl = "element vertex 4611686018427387904\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string vdecl =
+      "element vertex 4611686018427387904\nproperty float x\nproperty float y\nproperty float z\n";
   EXPECT_EQ(io_error([&] { read_ply_bytes(binary_header(vdecl) + std::string(24, '\0'), "huge.ply"); }),
             "huge.ply:3: element 'vertex' declares 4611686018427387904 records of at least 12 bytes, more than the "
             "24 bytes left in the file");
@@ -338,8 +335,9 @@ TEST(PlyRead, BadIndicesAndFacesAreRefusedWithTheirLineOrRecord) {
   EXPECT_EQ(io_error([] { read_ply_bytes(ascii_tri("3", "0 0 0\n1 0 0\n0 1 nan\n3 0 1 2\n"), "f.ply"); }),
             "f.ply:12: vertex 2: the position has a coordinate that is not a finite number (NaN or infinity)");
   // Binary: the record's number, no line.
-  Bin b{true, "ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-              "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n"};
+  Bin b{true,
+        "ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n"};
   for (int i = 0; i < 9; ++i) b.put(float(i % 4 == 0));
   b.put(uint8_t(3)).put(int32_t(0)).put(int32_t(1)).put(int32_t(2));
   b.put(uint8_t(3)).put(int32_t(0)).put(int32_t(-7)).put(int32_t(1));
@@ -384,9 +382,10 @@ TEST(PlyRead, TruncatedFilesAndBadHeadersAreRefused) {
   EXPECT_EQ(io_error([] { read_ply_bytes(ascii_tri("3", kTriBody, "property list uchar int corners\n"), "nl.ply"); }),
             "nl.ply:7: element 'face' has no list property 'vertex_indices' (or 'vertex_index')");
   EXPECT_EQ(io_error([] {
-              read_ply_bytes("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
-                             "end_header\n0 0\n",
-                             "nz.ply");
+              read_ply_bytes(
+                  "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                  "end_header\n0 0\n",
+                  "nz.ply");
             }),
             "nz.ply:3: element 'vertex' has no property 'z'");
   EXPECT_EQ(io_error([] { read_ply_bytes(ascii_tri("3", kTriBody, ""), "nofaces.ply"); }),
