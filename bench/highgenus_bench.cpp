@@ -9,6 +9,8 @@
 //   sierpinski, levels 3, 4, 5 from the tetrahedron
 //   add-handle-hermite with 100 segments between two adjacent faces of the cube
 //   multi-face-handle (convex hull) joining six cubes
+//   multi-face-handle (closest edge) joining every face of a 60 x 43 torus (2,580 quads) and of
+//   the spherical cube of 41 x 41 quads a side (10,086 quads)
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -23,6 +25,7 @@
 #include "highgenus/menger.h"
 #include "highgenus/multi_face_handle.h"
 #include "highgenus/sierpinski.h"
+#include "highgenus/torus.h"
 #include "highgenus/wireframe.h"
 #include "mesh_generator.h"
 #include "ops/primitives.h"
@@ -134,6 +137,24 @@ void BM_MultiFaceHandle_six_cubes(benchmark::State& state) {
   run(state, six, [&](Mesh& m) { multi_face_handle(m, inner); });
 }
 BENCHMARK(BM_MultiFaceHandle_six_cubes)->Apply(configure);
+
+// closest-edge with every face selected: each face pairs with its neighbours, and the joins
+// leave long faces behind.
+void closest_edge_all_faces(benchmark::State& state, const Mesh& input) {
+  std::vector<FaceId> all;
+  for (FaceId f : input.faces()) all.push_back(f);
+  run(state, input, [&](Mesh& m) { multi_face_handle(m, all, {.method = MultiFaceHandleMethod::ClosestEdge}); });
+}
+void BM_MultiFaceHandleClosestEdge_torus2580(benchmark::State& state) {
+  static const Mesh torus = create_torus({.segments = 60, .section_vertices = 43}).mesh;
+  closest_edge_all_faces(state, torus);
+}
+BENCHMARK(BM_MultiFaceHandleClosestEdge_torus2580)->Apply(configure);
+void BM_MultiFaceHandleClosestEdge_sphere10086(benchmark::State& state) {
+  static const Mesh sphere = make_spherical_cube({.n = 41});
+  closest_edge_all_faces(state, sphere);
+}
+BENCHMARK(BM_MultiFaceHandleClosestEdge_sphere10086)->Apply(configure);
 
 }  // namespace
 

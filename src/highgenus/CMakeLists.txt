@@ -1,6 +1,7 @@
 # High-genus tools (docs/operators.md section 5): handles, tori, rinds, wireframes,
 # columns, Sierpinski and Menger constructions, multi-face handles.
 add_library(topmod_highgenus STATIC
+  closest_edge.cpp
   detail.cpp
   handles.cpp
   menger.cpp

@@ -10,6 +10,7 @@
 #include "dlfl/builder.h"
 #include "dlfl/errors.h"
 #include "dlfl/geometry.h"
+#include "highgenus/closest_edge.h"
 #include "highgenus/detail.h"
 #include "highgenus/handles.h"
 #include "ops/conical.h"
@@ -287,81 +288,10 @@ MultiFaceHandleResult convex_hull_method(Mesh& m, const std::vector<FaceId>& fac
   });
 }
 
-// ---- closest-edge ---------------------------------------------------------------------
-
-struct EdgePair {
-  CornerId a, b;  // sides in two different selected faces
-  double distance;
-};
-
-MultiFaceHandleResult closest_edge_method(Mesh& m, const std::vector<FaceId>& faces) {
-  const double cos5 = std::cos(5.0 * M_PI / 180.0);
-  Vec3 g;
-  std::vector<Vec3> centres;
-  for (FaceId f : faces) {
-    centres.push_back(centroid(m, f));
-    g += centres.back();
-  }
-  g /= double(faces.size());
-  std::vector<EdgePair> pairs;
-  for (size_t i = 0; i < faces.size(); ++i)
-    for (size_t j = i + 1; j < faces.size(); ++j) {
-      // The plane through the global centroid and the two faces' centroids (none when they
-      // are on a line).
-      const Vec3 np = cross(centres[i] - g, centres[j] - g);
-      const Vec3 np_unit = length(np) > 1e-12 * (1 + dot(centres[i] - g, centres[i] - g)) ? unit(np) : Vec3{};
-      for (CornerId ca : m.face_corners(faces[i]))
-        for (CornerId cb : m.face_corners(faces[j])) {
-          const Vec3 a0 = m.position(m.vertex(ca)), a1 = m.position(m.vertex(m.next(ca)));
-          const Vec3 b0 = m.position(m.vertex(cb)), b1 = m.position(m.vertex(m.next(cb)));
-          // The quad (a0 a1 b0 b1) connect-sides makes, sampled at 1/4 and 3/4 of each edge
-          // so that edges sharing a vertex still give a proper quad.
-          const Vec3 A0 = lerp(a0, a1, 0.25), A1 = lerp(a0, a1, 0.75), B0 = lerp(b0, b1, 0.25), B1 = lerp(b0, b1, 0.75);
-          const Vec3 na = unit(cross(A1 - A0, B1 - A0)), nb = unit(cross(B1 - B0, A1 - B0));
-          if (length(na) == 0 || length(nb) == 0 || dot(na, nb) <= cos5) continue;
-          if (length(np_unit) > 0 && std::fabs(dot(unit(na + nb), np_unit)) > cos5) continue;
-          pairs.push_back({ca, cb, distance((a0 + a1) * 0.5, (b0 + b1) * 0.5)});
-        }
-    }
+MultiFaceHandleResult closest_edge_method(Mesh& m, const std::vector<FaceId>& faces, const OperatorContext& ctx) {
+  const std::vector<EdgePair> pairs = closest_edge_pairs(m, faces, ctx);
   if (pairs.empty()) refuse("no two edges of different selected faces span a near-planar quad that could join them");
-  std::stable_sort(pairs.begin(), pairs.end(),
-                   [](const EdgePair& x, const EdgePair& y) { return x.distance < y.distance; });
-  return transaction(m, [&] {
-    MultiFaceHandleResult r;
-    // A side's corner keeps starting its side while edges are inserted elsewhere, so the
-    // corners collected above stay valid handles of the selected faces' edges.
-    std::set<uint32_t> taken;  // edges already connected
-    std::vector<EdgeId> made;
-    for (const EdgePair& p : pairs) {
-      const EdgeId ea = m.edge(p.a), eb = m.edge(p.b);
-      if (taken.count(ea.idx) || taken.count(eb.idx)) continue;
-      taken.insert(ea.idx);
-      taken.insert(eb.idx);
-      // connect-sides with the check, so that neighbouring quads share their connecting edge
-      // instead of doubling it.
-      const ConnectSidesResult cs = connect_sides(m, p.a, p.b, /*check=*/true);
-      for (EdgeId e : {cs.first, cs.second})
-        if (e.valid()) made.push_back(e);
-      ++r.connections;
-    }
-    // Finally remove the new edges between coplanar faces.
-    for (EdgeId e : made) {
-      if (!m.is_alive(e)) continue;
-      const FaceId a = m.face(m.side(e, 0)), b = m.face(m.side(e, 1));
-      if (a != b && length(face_normal(m, a) - face_normal(m, b)) < kNormalTolerance) {
-        m.delete_edge(e, true);
-        continue;
-      }
-      r.edges.push_back(e);
-    }
-    std::set<uint32_t> out;
-    for (EdgeId e : r.edges)
-      for (int s = 0; s < 2; ++s) {
-        const FaceId f = m.face(m.side(e, s));
-        if (m.degree(f) == 4 && out.insert(f.idx).second) r.faces.push_back(f);
-      }
-    return r;
-  });
+  return transaction(m, [&] { return join_edge_pairs(m, pairs, ctx); });
 }
 
 }  // namespace
@@ -394,10 +324,11 @@ std::vector<Vec3> multi_face_hull_points(const Mesh& m, const std::vector<FaceId
   return hull_points(m, faces, normals, p).points;
 }
 
-MultiFaceHandleResult multi_face_handle(Mesh& m, const std::vector<FaceId>& faces, const MultiFaceHandleParams& p) {
+MultiFaceHandleResult multi_face_handle(Mesh& m, const std::vector<FaceId>& faces, const MultiFaceHandleParams& p,
+                                        const OperatorContext& ctx) {
   multi_face_handle_params().check(kTool, p);
   const std::vector<Vec3> normals = check_selection(m, faces);
-  if (p.method == MultiFaceHandleMethod::ClosestEdge) return closest_edge_method(m, faces);
+  if (p.method == MultiFaceHandleMethod::ClosestEdge) return closest_edge_method(m, faces, ctx);
   return convex_hull_method(m, faces, normals, p);
 }
 

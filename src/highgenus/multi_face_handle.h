@@ -21,6 +21,7 @@
 
 #include "dlfl/mesh.h"
 #include "ops/params.h"
+#include "ops/registry.h"
 
 namespace topmod {
 
@@ -46,8 +47,9 @@ struct MultiFaceHandleResult {
 // faces, a face listed twice, a face that does not exist, is an isolated vertex or has no
 // normal, a parameter out of range, points without a solid hull (all on a plane, say), no
 // selected face opposite a hull face (convex-hull), or no pair of edges to join (closest-edge).
+// closest-edge reports progress through ctx and stops (Cancelled, m unchanged) when asked.
 MultiFaceHandleResult multi_face_handle(Mesh& m, const std::vector<FaceId>& faces,
-                                        const MultiFaceHandleParams& params = {});
+                                        const MultiFaceHandleParams& params = {}, const OperatorContext& ctx = {});
 
 // The parameters of multi-face-handle, declared once (the defaults are the struct's); the
 // faces are the function's own argument.

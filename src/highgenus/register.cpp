@@ -269,8 +269,9 @@ void register_highgenus_operators(Registry& reg) {
       "multi-face-handle",
       "One junction joining three or more faces: a convex hull bridged to each, or quads between their closest edges",
       joined({faces("faces", "the faces to join (at least 3)")}, multi_face_handle_params().specs()),
-      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-        const MultiFaceHandleResult r = multi_face_handle(m, v.get_faces("faces"), multi_face_handle_params().read(v));
+      [](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
+        const MultiFaceHandleResult r =
+            multi_face_handle(m, v.get_faces("faces"), multi_face_handle_params().read(v), ctx);
         OperatorResult res = genus_message(m, "multi-face handle");
         res.message += ", " + std::to_string(r.connections) + " connection(s)";
         if (!r.unpaired.empty())

@@ -10,6 +10,7 @@ topmod_test(highgenus_tests
     sierpinski_test.cpp
     menger_test.cpp
     multi_face_handle_test.cpp
+    closest_edge_test.cpp
     register_test.cpp
     params_test.cpp
   LIBS topmod_highgenus topmod_io topmod_remesh)
