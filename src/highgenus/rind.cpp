@@ -6,6 +6,7 @@
 
 #include "dlfl/errors.h"
 #include "dlfl/geometry.h"
+#include "dlfl/stats.h"
 #include "highgenus/detail.h"
 #include "ops/elementary.h"
 
@@ -121,17 +122,54 @@ void check_punch_list(const char* tool, const Mesh& m, const std::vector<FaceId>
       throw InvalidInput(std::string(tool) + ": the mesh has an isolated vertex; a rind needs a closed surface");
 }
 
+// The faces that punching and cleanup made and left: every live face but those of the shell
+// that were not punched (punching touches only the punched faces and their tunnels). Cleanup
+// deletes walls, and with them tunnel quads named earlier, whose slots the faces a later
+// deletion splits off may take again; so the list keeps the order faces were named in, drops
+// the dead and repeated ones and adds the split-off faces last.
+std::vector<FaceId> surviving_tunnel_faces(const Mesh& m, const std::vector<uint8_t>& kept_shell_face,
+                                           const std::vector<FaceId>& named) {
+  auto is_tunnel = [&](FaceId f) { return f.idx >= kept_shell_face.size() || !kept_shell_face[f.idx]; };
+  std::vector<uint8_t> listed(m.face_capacity(), 0);
+  std::vector<FaceId> out;
+  for (FaceId f : named)
+    if (m.is_alive(f) && is_tunnel(f) && !listed[f.idx]) listed[f.idx] = 1, out.push_back(f);
+  for (FaceId f : m.faces())
+    if (is_tunnel(f) && !listed[f.idx]) listed[f.idx] = 1, out.push_back(f);
+  return out;
+}
+
 template <class Move>
-RindResult make_rind(Mesh& m, const std::vector<FaceId>& punch, bool cleanup, Move move) {
+RindResult make_rind(const char* tool, Mesh& m, const std::vector<FaceId>& punch, bool cleanup, Move move) {
   ShellResult sh = make_shell(m);
   move(m, sh);
   RindResult r;
   r.applied = true;
+  std::vector<uint8_t> kept_shell_face(sh.mesh.face_capacity(), 1);
+  for (FaceId f : punch) {
+    const FaceId nf = sh.face_of[f.idx];
+    kept_shell_face[nf.idx] = kept_shell_face[sh.copy_face[nf.idx].idx] = 0;
+  }
   for (FaceId f : punch) {
     const FaceId nf = sh.face_of[f.idx];
     auto t = punch_tunnel(sh.mesh, nf, sh.copy_face[nf.idx], cleanup);
     r.tunnel_faces.insert(r.tunnel_faces.end(), t.faces.begin(), t.faces.end());
     r.walls_removed += t.walls_removed;
+  }
+  if (cleanup) {
+    // With every face of a component punched, cleanup removes every wall between its tunnels
+    // and nothing of that component is left (the whole mesh, for a single surface).
+    std::vector<uint32_t> component;
+    const size_t n = label_components(m, component);
+    std::vector<uint8_t> left(n, 0);
+    for (VertexId v : m.vertices())
+      if (sh.mesh.is_alive(sh.vertex_of[v.idx]) || sh.mesh.is_alive(sh.copy_vertex[sh.vertex_of[v.idx].idx]))
+        left[component[v.idx]] = 1;
+    if (std::find(left.begin(), left.end(), 0) != left.end())
+      throw InvalidInput(std::string(tool) +
+                         ": punching every face of a component with cleanup removes all its walls and leaves "
+                         "nothing of it; leave a face of it unpunched or set cleanup=false");
+    r.tunnel_faces = surviving_tunnel_faces(sh.mesh, kept_shell_face, r.tunnel_faces);
   }
   m = std::move(sh.mesh);
   return r;
@@ -163,7 +201,7 @@ RindResult rind_scaling(Mesh& m, const std::vector<FaceId>& punch, const RindSca
   rind_scaling_params().check(tool, p);
   check_punch_list(tool, m, punch);
   if (p.scale == 0) return {};
-  return make_rind(m, punch, p.cleanup, [&](const Mesh& old, ShellResult& sh) {
+  return make_rind(tool, m, punch, p.cleanup, [&](const Mesh& old, ShellResult& sh) {
     Vec3 c;
     for (VertexId v : old.vertices()) c += old.position(v);
     c /= double(sh.original_vertices);
@@ -184,7 +222,7 @@ RindResult rind_thickness(Mesh& m, const std::vector<FaceId>& punch, const RindT
   rind_thickness_params().check(tool, p);
   check_punch_list(tool, m, punch);
   if (p.thickness == 0) return {};
-  return make_rind(m, punch, p.cleanup, [&](const Mesh& old, ShellResult& sh) {
+  return make_rind(tool, m, punch, p.cleanup, [&](const Mesh& old, ShellResult& sh) {
     for (VertexId v : old.vertices()) {
       const VertexId nv = sh.vertex_of[v.idx];
       const Vec3 nbar = vertex_normal(old, v);

@@ -52,14 +52,15 @@ struct RindThicknessParams {
   bool cleanup = true;
 };
 struct RindResult {
-  std::vector<FaceId> tunnel_faces;
+  std::vector<FaceId> tunnel_faces;  // the tunnels' faces that remain (cleanup deletes some)
   int walls_removed = 0;
   bool applied = false;  // false for the no-op parameter value 0
 };
 
 // `punch` are faces of m (each at most once). The mesh is replaced by the rind.
 // Throws InvalidInput (mesh unchanged) for a parameter out of range, a face that does not
-// exist or is listed twice, or a mesh with an isolated vertex.
+// exist or is listed twice, a mesh with an isolated vertex, or, with cleanup, every face of a
+// component punched (all its walls would go, leaving nothing of it).
 RindResult rind_scaling(Mesh& m, const std::vector<FaceId>& punch, const RindScalingParams& params = {});
 RindResult rind_thickness(Mesh& m, const std::vector<FaceId>& punch, const RindThicknessParams& params = {});
 

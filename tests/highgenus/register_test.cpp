@@ -40,6 +40,12 @@ TEST(HighGenusRegistry, CommandLineForms) {
   EXPECT_EQ(counts(h).genus, 1);
   Mesh r = run(reg, make_octahedron(), "rind-thickness:thickness=0.2,faces=0;2");
   EXPECT_VALID(r);
+  // The faces a rind reports are alive although cleanup deleted some of those it made.
+  const OperatorSpec* rind = reg.find("rind-scaling");
+  Mesh c = make_cube();
+  const OperatorResult res = run_operator(*rind, c, parse_params(*rind, c, {{"faces", "0;1"}}));
+  EXPECT_EQ(res.faces.size(), 6u);
+  for (FaceId f : res.faces) EXPECT_TRUE(c.is_alive(f));
   Mesh t = run(reg, Mesh(), "create-torus:segments=5,section-vertices=4");
   EXPECT_EQ(counts(t), (Counts{20, 40, 20, 1, 1}));
   Mesh s = run(reg, make_tetrahedron(), "sierpinski:levels=2");
@@ -50,10 +56,10 @@ TEST(HighGenusRegistry, RefusalsLeaveTheMeshUnchanged) {
   Registry reg;
   register_highgenus_operators(reg);
   const Mesh cube = make_cube();
-  for (const char* arg :
-       {"add-handle:f1=0,c1=0,f2=0,c2=2", "add-handle:f1=0,c1=0,f2=1,c2=0,segments=0",
-        "add-handle-hermite:f1=0,c1=0,f2=0,c2=1", "wireframe:thickness=2", "columns:segments=2",
-        "rind-thickness:thickness=1.5", "menger-sponge:thickness=0", "add-handle-closest:f1=3,f2=3"}) {
+  for (const char* arg : {"add-handle:f1=0,c1=0,f2=0,c2=2", "add-handle:f1=0,c1=0,f2=1,c2=0,segments=0",
+                          "add-handle-hermite:f1=0,c1=0,f2=0,c2=1", "wireframe:thickness=2", "columns:segments=2",
+                          "rind-thickness:thickness=1.5", "menger-sponge:thickness=0", "add-handle-closest:f1=3,f2=3",
+                          "rind-scaling:faces=0;1;2;3;4;5", "rind-thickness:faces=all"}) {
     Mesh m = cube;
     EXPECT_THROW(run(reg, m, arg), InvalidInput) << arg;
     auto [name, raw] = split_op_argument(arg);

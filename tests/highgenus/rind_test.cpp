@@ -3,8 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include "dlfl/geometry.h"
 #include "hg_support.h"
+#include "io/mesh_io.h"
 #include "ops/primitives.h"
 
 namespace topmod::testing {
@@ -77,6 +81,90 @@ TEST(Rind, CleanupRemovesTheWallBetweenAdjacentTunnels) {
   // Cleanup: the quad wall goes, E - 4, F - 2, genus - 1.
   EXPECT_EQ(r.walls_removed, 1);
   EXPECT_EQ(counts(with), (Counts{16, 28, 14, 1, 0}));
+}
+
+// The rind's vertices are numbered originals first, then their copies: a tunnel face is a
+// face with vertices of both halves, a face of the shell has one half only.
+std::set<uint32_t> faces_joining_the_halves(const Mesh& m, uint32_t originals) {
+  std::set<uint32_t> out;
+  for (FaceId f : m.faces()) {
+    bool inner = false, outer = false;
+    for (VertexId v : face_vertices(m, f)) (v.idx < originals ? outer : inner) = true;
+    if (inner && outer) out.insert(f.idx);
+  }
+  return out;
+}
+
+// Cleanup deletes tunnel quads after they were made; the result names the faces that remain,
+// each once: exactly the faces joining the two halves.
+TEST(Rind, TunnelFacesAfterCleanupAreTheLiveOnes) {
+  const Mesh cube = make_cube(), octa = make_octahedron();
+  struct Case {
+    const Mesh* mesh;
+    std::vector<uint32_t> ranks;
+    size_t tunnel_faces;
+  };
+  // Cube, faces 0 and 1 (sharing an edge): 8 quads, the wall's two go: 16/28/14 of which the
+  // 8 unpunched shell faces are not tunnel faces. Five faces: only face 5 and its copy stay,
+  // joined by 4 walls (8/12/6). Octahedron, two faces sharing an edge: 6 - 2 = 4.
+  for (const Case& c : std::vector<Case>{{&cube, {0, 1}, 6},
+                                         {&cube, {0, 1, 2}, 6},
+                                         {&cube, {0, 1, 2, 3, 4}, 4},
+                                         {&octa, {0, 1}, 4},
+                                         {&octa, {0, 2}, 6}}) {
+    std::vector<FaceId> punch;
+    for (uint32_t k : c.ranks) punch.push_back(face_by_rank(*c.mesh, k));
+    for (bool scaling : {true, false}) {
+      Mesh m = *c.mesh;
+      const RindResult r = scaling ? rind_scaling(m, punch) : rind_thickness(m, punch, {0.3, true});
+      ASSERT_VALID(m);
+      std::set<uint32_t> named;
+      for (FaceId f : r.tunnel_faces) {
+        EXPECT_TRUE(m.is_alive(f)) << c.ranks.size() << " faces";
+        named.insert(f.idx);
+      }
+      EXPECT_EQ(named.size(), r.tunnel_faces.size()) << "a face named twice";
+      EXPECT_EQ(r.tunnel_faces.size(), c.tunnel_faces) << c.ranks.size() << " faces";
+      EXPECT_EQ(named, faces_joining_the_halves(m, uint32_t(c.mesh->num_vertices())));
+    }
+  }
+  // Without cleanup nothing is deleted: all 24 quads of six tunnels, in the order made.
+  Mesh m = cube;
+  std::vector<FaceId> all;
+  for (FaceId f : cube.faces()) all.push_back(f);
+  const RindResult r = rind_scaling(m, all, {0.9, false});
+  ASSERT_EQ(r.tunnel_faces.size(), 24u);
+  for (FaceId f : r.tunnel_faces) EXPECT_TRUE(m.is_alive(f));
+  EXPECT_EQ(counts(m), (Counts{16, 48, 24, 1, 5}));
+}
+
+// Punching every face with cleanup would delete every wall and so the whole rind: refused,
+// the mesh left as it was, byte for byte. On two cubes, all faces of one of them is enough.
+TEST(Rind, RefusesToPunchEveryFaceOfAComponentWithCleanup) {
+  const Mesh two = copies(make_cube(), 2, {5, 0, 0});
+  // Each mesh with the number of its first faces to punch (the first cube's six on two).
+  for (const auto& [base, n] : std::vector<std::pair<Mesh, size_t>>{
+           {make_cube(), 6}, {make_octahedron(), 8}, {torus_mesh(6, 4), 24}, {genus3_mesh(), 68}, {two, 6}}) {
+    ASSERT_LE(n, base.num_faces());
+    std::vector<FaceId> punch;
+    for (FaceId f : base.faces())
+      if (punch.size() < n) punch.push_back(f);
+    const std::string bytes = write_dlfl_text(base);
+    Mesh m = base;
+    EXPECT_THROW(rind_scaling(m, punch), InvalidInput);
+    EXPECT_THROW(rind_thickness(m, punch, {0.2, true}), InvalidInput);
+    EXPECT_EQ(m, base);
+    EXPECT_EQ(write_dlfl_text(m), bytes);
+    // One face fewer leaves something, and without cleanup every face can go.
+    Mesh fewer = base;
+    const std::vector<FaceId> but_one(punch.begin(), punch.end() - 1);
+    rind_scaling(fewer, but_one);
+    EXPECT_TRUE(validate(fewer).ok());
+    EXPECT_GT(fewer.num_faces(), 0u);
+    Mesh kept = base;
+    rind_thickness(kept, punch, {0.2, false});
+    EXPECT_TRUE(validate(kept).ok());
+  }
 }
 
 TEST(Rind, ThicknessIsTheOffsetAlongTheVertexNormals) {
