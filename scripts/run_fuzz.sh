@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build-asan}"
-runs="${FUZZ_RUNS:-20000}"
+runs="${FUZZ_RUNS:-500000}"
 seconds="${FUZZ_SECONDS:-15}"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
