@@ -127,6 +127,15 @@ Selection selection_from_result(const Mesh& m, const OperatorResult& r, Selectio
   return s;
 }
 
+// Marks an operator's run on mesh_, also when it throws.
+struct Document::RunningOperator {
+  explicit RunningOperator(Document& d) : doc(d) { doc.operator_running_ = true; }
+  ~RunningOperator() { doc.operator_running_ = false; }
+  RunningOperator(const RunningOperator&) = delete;
+  RunningOperator& operator=(const RunningOperator&) = delete;
+  Document& doc;
+};
+
 OperatorResult Document::apply(const OperatorSpec& spec, const ParamValues& values, const OperatorContext& ctx) {
   drop_preview();
   // What run_operator does (run, and on a refusal put the mesh back), with the shadow as
@@ -134,6 +143,7 @@ OperatorResult Document::apply(const OperatorSpec& spec, const ParamValues& valu
   OperatorResult r;
   MeshDelta delta;
   try {
+    const RunningOperator running(*this);
     r = spec.run(mesh_, values, ctx);
     delta = record(mesh_);  // strong guarantee: shadow_ unchanged if it throws
   } catch (...) {
@@ -215,6 +225,7 @@ OperatorResult Document::preview(const OperatorSpec& spec, const ParamValues& va
   drop_preview();
   OperatorResult r;
   try {
+    const RunningOperator running(*this);
     r = spec.run(mesh_, values, ctx);
   } catch (...) {
     restore_from_shadow();
@@ -314,14 +325,14 @@ std::vector<std::string> Document::save(const std::string& path) {
   const std::string target = path.empty() ? file_name_ : path;
   if (target.empty()) throw IoError("the document has no file name yet: choose one (Save As)");
   // The shadow is the document without a pending preview (and equal to mesh_ otherwise).
-  auto warnings = write_mesh(target, preview_pending_ ? shadow_ : mesh_);  // atomic: temporary file, then rename
+  auto warnings = write_mesh(target, work_mesh());  // atomic: temporary file, then rename
   file_name_ = target;
   saved_revision_ = preview_pending_ ? preview_base_revision_ : revision_;
   return warnings;
 }
 
 void Document::write_recovery(const std::string& path) const {
-  write_file_atomically(path, write_dlfl_text(preview_pending_ ? shadow_ : mesh_));
+  write_file_atomically(path, write_dlfl_text(work_mesh()));
   write_file_atomically(path + ".source", file_name_ + "\n");
 }
 

@@ -178,6 +178,12 @@ class Document {
   // revision is preview_base_revision_.
   bool preview_pending_ = false;
   uint64_t preview_base_revision_ = 0;
+  // An operator is working on mesh_ (its progress calls let the event loop run, and an
+  // autosave in): until it returns, the document's work is the shadow.
+  bool operator_running_ = false;
+  struct RunningOperator;
+  // The work as it stands without a preview or a running operator: what is saved.
+  const Mesh& work_mesh() const { return preview_pending_ || operator_running_ ? shadow_ : mesh_; }
 };
 
 // Texts for the element parameters of `spec` taken from the selection, in selection

@@ -626,6 +626,40 @@ TEST(Document, RecoveryDuringAPreviewWritesTheDocumentWithoutIt) {
   Document::remove_recovery(path);
 }
 
+TEST(Document, RecoveryAndSaveWhileAnOperatorRunsWriteTheWorkBeforeIt) {
+  // The modeler's progress calls run the event loop, so an autosave (or a save) can come
+  // while an operator is half way through the mesh: what is written is the work before it.
+  // Catmull-Clark, three levels: at its progress calls the mesh holds a finished level.
+  const std::string path = ::testing::TempDir() + "/topmod_doc_running_recovery.dlfl";
+  const std::string saved = ::testing::TempDir() + "/topmod_doc_running_save.dlfl";
+  const std::string expected = write_dlfl_text(torus_mesh(6, 6));
+  for (bool as_preview : {false, true}) {
+    SCOPED_TRACE(as_preview ? "preview" : "apply");
+    Document doc(torus_mesh(6, 6));
+    int calls = 0, changed = 0, wrong = 0;
+    OperatorContext ctx;
+    ctx.progress = [&](double) {
+      ++calls;
+      if (doc.mesh().num_faces() != 36) ++changed;  // the operator is half way
+      doc.write_recovery(path);
+      doc.save(saved);
+      if (write_dlfl_text(Document::read_recovery(path).first) != expected) ++wrong;
+      if (write_dlfl_text(read_mesh(saved).mesh) != expected) ++wrong;
+      return true;
+    };
+    const ParamValues v = args("catmull-clark", doc.mesh(), {{"levels", "3"}});
+    if (as_preview)
+      doc.preview(op("catmull-clark"), v, ctx);
+    else
+      doc.apply(op("catmull-clark"), v, ctx);
+    EXPECT_GT(changed, 0) << calls << " progress calls, none half way";
+    EXPECT_EQ(wrong, 0);
+    EXPECT_EQ(doc.mesh().num_faces(), 36u * 64u);  // the operator itself went on
+    Document::remove_recovery(path);
+    std::remove(saved.c_str());
+  }
+}
+
 TEST(Document, DirtyFollowsTheSavedRevisionThroughUndo) {
   Document doc(cube_mesh());
   EXPECT_FALSE(doc.dirty());
