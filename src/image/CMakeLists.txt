@@ -7,3 +7,11 @@ add_library(topmod_image STATIC image.cpp)
 target_link_libraries(topmod_image PUBLIC topmod_dlfl PRIVATE topmod_io)
 target_include_directories(topmod_image SYSTEM PRIVATE ${TOPMOD_STB_INCLUDE_DIR})
 topmod_warnings(topmod_image)
+
+# stb_image (Debian's libstb 0.0~git20220908) copies zero bytes from a null pointer when a
+# PNG has an empty IDAT chunk (stbi__getn: memcpy(NULL, p, 0), undefined but harmless);
+# UBSan's nonnull-attribute check would stop every sanitized run on such a file. Off for
+# this file only, where stb is compiled (docs/reliability.md).
+if(TOPMOD_SANITIZE MATCHES "undefined")
+  set_source_files_properties(image.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=nonnull-attribute")
+endif()
