@@ -41,11 +41,33 @@ void write_bytes(const std::string& path, const std::vector<uint8_t>& bytes) {
   write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
+// A PNG's chunks each declare their length; stb_image grows its buffer to a declared IDAT
+// length before it reads the chunk (a 100-byte file can make it ask for 2 GB). So every
+// chunk must fit in the bytes that are there before stb sees the file.
+void check_png_chunks(std::string_view bytes, const std::string& name) {
+  static constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (bytes.size() < 8 || std::memcmp(bytes.data(), kSignature, 8) != 0) return;  // not a PNG
+  const auto byte = [&](size_t i) { return uint32_t(static_cast<unsigned char>(bytes[i])); };
+  size_t at = 8;
+  for (size_t chunk = 0; bytes.size() - at >= 8; ++chunk) {
+    const uint64_t length = byte(at) << 24 | byte(at + 1) << 16 | byte(at + 2) << 8 | byte(at + 3);
+    const std::string type(bytes.substr(at + 4, 4));
+    const uint64_t room = bytes.size() - at - 8;  // after the length and type
+    if (length + 4 > room)                        // its data and CRC
+      throw IoError(name + ": PNG chunk " + std::to_string(chunk) + " (" + type + ") declares " +
+                    std::to_string(length) + " bytes of data, more than the " + std::to_string(room) +
+                    " left in the file");
+    if (type == "IEND") return;
+    at += 12 + size_t(length);
+  }
+}
+
 }  // namespace
 
 RgbaImage decode_image(std::string_view bytes, const std::string& name) {
   if (bytes.empty()) throw IoError(name + ": the image file is empty");
   if (bytes.size() > size_t(std::numeric_limits<int>::max())) throw IoError(name + ": the image file is too large");
+  check_png_chunks(bytes, name);
   int w = 0, h = 0, channels = 0;
   // The size the header declares, checked before anything is decoded or allocated.
   if (stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), int(bytes.size()), &w, &h, &channels) &&

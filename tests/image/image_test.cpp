@@ -158,5 +158,30 @@ TEST(Image, AHugeDeclaredSizeIsRefusedBeforeDecoding) {
   }
 }
 
+// A PNG chunk declaring more bytes than the file has: stb would first grow its buffer to the
+// declared IDAT length (2 GB for a 172-byte file the fuzzer found); refused before stb runs.
+TEST(Image, AChunkLongerThanTheFileIsRefusedBeforeDecoding) {
+  std::string bytes("\x89PNG\r\n\x1a\n", 8);
+  bytes += std::string("\0\0\0\x0dIHDR\0\0\0\x04\0\0\0\x04\x08\x06\0\0\0", 21) + std::string(4, '\0');
+  bytes += std::string("\x40\0\0\0IDAT", 8) + std::string(10, 'x');
+  try {
+    decode_image(bytes, "long.png");
+    ADD_FAILURE() << "decoded";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "long.png: PNG chunk 1 (IDAT) declares 1073741824 bytes of data, more than the 10 left in the file");
+  }
+  const std::string found =
+      read_file(std::string(TOPMOD_ASSETS_DIR) + "/../tests/fuzz/regressions/png/idat-length-past-the-file.png");
+  EXPECT_THROW(decode_image(found, "found.png"), IoError);
+  // A whole PNG still reads.
+  RgbaImage small(3, 2);
+  for (size_t i = 0; i < small.rgba.size(); ++i) small.rgba[i] = uint8_t(i * 11);
+  const std::vector<uint8_t> png = encode_png(small);
+  const RgbaImage round =
+      decode_image(std::string_view(reinterpret_cast<const char*>(png.data()), png.size()), "ok.png");
+  EXPECT_EQ(round.rgba, small.rgba);
+}
+
 }  // namespace
 }  // namespace topmod
