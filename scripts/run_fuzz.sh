@@ -1,21 +1,26 @@
 #!/usr/bin/env bash
 # Replays every fuzz target's corpus (tests/fuzz/corpus/<target>/) and regression inputs
 # (tests/fuzz/regressions/<target>/), then fuzzes each target with a fixed seed for a fixed
-# number of runs (FUZZ_RUNS, FUZZ_SECONDS cap each). Fails on any finding. Needs a build
+# number of runs, about 15 s each on the development machine (FUZZ_RUNS overrides them all;
+# FUZZ_SECONDS caps each, 60 by default, so a slow machine runs a prefix of the same inputs:
+# the outcome never depends on the machine's speed). Fails on any finding. Needs a build
 # tree configured with -DTOPMOD_FUZZ=ON (scripts/run_tests.sh makes one: build-asan).
 #   scripts/run_fuzz.sh [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build-asan}"
-runs="${FUZZ_RUNS:-500000}"
-seconds="${FUZZ_SECONDS:-15}"
+seconds="${FUZZ_SECONDS:-60}"
+# Runs per target: about 15 s each here (2-core AMD EPYC, ASan + UBSan).
+declare -A runs_of=([obj]=200000 [mtl]=200000 [off]=60000 [dlfl]=90000 [gltf]=60000 [glb]=120000 [stl]=120000
+  [ply]=120000 [png]=150000 [operator_chain]=8000)
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-targets=(obj off dlfl gltf glb stl ply png operator_chain)
+targets=(obj mtl off dlfl gltf glb stl ply png operator_chain)
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
 for t in "${targets[@]}"; do
   exe="$build/tests/fuzz/fuzz_$t"
+  runs="${FUZZ_RUNS:-${runs_of[$t]}}"
   inputs=()
   for d in "tests/fuzz/corpus/$t" "tests/fuzz/regressions/$t"; do
     [ -d "$d" ] && inputs+=("$d")

@@ -1,5 +1,6 @@
 #include "image/image.h"
 
+#include <algorithm>
 #include <cstring>
 #include <limits>
 
@@ -62,12 +63,55 @@ void check_png_chunks(std::string_view bytes, const std::string& name) {
   }
 }
 
+// stb_image's JPEG decoder (Debian's libstb 0.0~git20220908) trusts a Huffman table's 16
+// code counts: a sum over 256 writes past its 256 values. So every table of every DHT
+// segment is checked before stb sees the file. The walk follows the JPEG layout as stb reads
+// it: markers with a length skip their segment; entropy-coded data (after a scan header)
+// is stepped over a byte at a time, where 0xFF 0x00 is a stuffed byte and 0xFF 0xD0-0xD7
+// a restart marker.
+void check_jpeg_tables(std::string_view bytes, const std::string& name) {
+  const auto byte = [&](size_t i) { return i < bytes.size() ? uint32_t(static_cast<unsigned char>(bytes[i])) : 0u; };
+  // The start of image, after any number of 0xFF fill bytes (stb takes them too).
+  size_t at = 0, table = 0;
+  if (byte(0) != 0xFF) return;
+  while (byte(at) == 0xFF) ++at;  // 0 past the end
+  if (byte(at) != 0xD8) return;   // not a JPEG
+  ++at;
+  while (at + 1 < bytes.size()) {
+    if (byte(at) != 0xFF || byte(at + 1) == 0xFF) {  // scan data, or a fill byte before a marker
+      ++at;
+      continue;
+    }
+    const uint32_t marker = byte(at + 1);
+    if (marker == 0xD9) return;  // end of image
+    if (marker == 0x00 || marker == 0x01 || marker == 0xD8 || (marker >= 0xD0 && marker <= 0xD7)) {
+      at += 2;  // no length follows
+      continue;
+    }
+    const size_t length = byte(at + 2) << 8 | byte(at + 3), end = std::min(bytes.size(), at + 2 + length);
+    if (marker == 0xC4) {
+      // Tables: a class/slot byte, 16 counts, then as many values as the counts add up to
+      // (counts past the end of the file read as 0, as stb reads them).
+      for (size_t p = at + 4; p < end; ++table) {
+        uint32_t codes = 0;
+        for (size_t i = 1; i <= 16; ++i) codes += byte(p + i);
+        if (codes > 256)
+          throw IoError(name + ": JPEG Huffman table " + std::to_string(table) + " declares " + std::to_string(codes) +
+                        " codes, more than 256");
+        p += 17 + codes;
+      }
+    }
+    at += 2 + std::max<size_t>(length, 2);
+  }
+}
+
 }  // namespace
 
 RgbaImage decode_image(std::string_view bytes, const std::string& name) {
   if (bytes.empty()) throw IoError(name + ": the image file is empty");
   if (bytes.size() > size_t(std::numeric_limits<int>::max())) throw IoError(name + ": the image file is too large");
   check_png_chunks(bytes, name);
+  check_jpeg_tables(bytes, name);
   int w = 0, h = 0, channels = 0;
   // The size the header declares, checked before anything is decoded or allocated.
   if (stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), int(bytes.size()), &w, &h, &channels) &&

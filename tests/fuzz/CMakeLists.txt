@@ -22,3 +22,10 @@ target_link_libraries(fuzz_png PRIVATE topmod_image)
 target_compile_options(fuzz_png PRIVATE -fsanitize=fuzzer)
 target_link_options(fuzz_png PRIVATE -fsanitize=fuzzer)
 topmod_warnings(fuzz_png)
+
+# Material libraries (.mtl), as the textured display reads them.
+add_executable(fuzz_mtl fuzz_mtl.cpp)
+target_link_libraries(fuzz_mtl PRIVATE topmod_render)
+target_compile_options(fuzz_mtl PRIVATE -fsanitize=fuzzer)
+target_link_options(fuzz_mtl PRIVATE -fsanitize=fuzzer)
+topmod_warnings(fuzz_mtl)

@@ -183,5 +183,23 @@ TEST(Image, AChunkLongerThanTheFileIsRefusedBeforeDecoding) {
   EXPECT_EQ(round.rgba, small.rgba);
 }
 
+// A JPEG Huffman table whose 16 code counts add up to more than its 256 values (found by
+// the fuzzer: Debian's stb writes past the table). Refused before stb runs; the JPEG round
+// trip above shows that real tables pass.
+TEST(Image, AJpegHuffmanTableOfMoreThan256CodesIsRefusedBeforeDecoding) {
+  const std::string found = read_file(std::string(TOPMOD_ASSETS_DIR) +
+                                      "/../tests/fuzz/regressions/png/jpeg-huffman-table-over-256-codes.jpg");
+  try {
+    decode_image(found, "found.jpg");
+    ADD_FAILURE() << "decoded";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), "found.jpg: JPEG Huffman table 0 declares 337 codes, more than 256");
+  }
+  // The same after fill bytes before the start of image, which stb skips.
+  const std::string filled =
+      read_file(std::string(TOPMOD_ASSETS_DIR) + "/../tests/fuzz/regressions/png/jpeg-fill-bytes-before-the-start.jpg");
+  EXPECT_THROW(decode_image(filled, "filled.jpg"), IoError);
+}
+
 }  // namespace
 }  // namespace topmod
