@@ -12,7 +12,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  for (const std::vector<std::string>& materials : {std::vector<std::string>{}, std::vector<std::string>{"a", "skin"}}) {
+  for (const std::vector<std::string>& materials :
+       {std::vector<std::string>{}, std::vector<std::string>{"a", "skin"}}) {
     const std::string found = topmod::find_diffuse_map(text, materials, "/fuzz-folder");
     if (!found.empty() && found[0] != '/') {
       std::fprintf(stderr, "fuzz: a relative map was not resolved against the folder: %s\n", found.c_str());
