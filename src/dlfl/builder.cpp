@@ -1,6 +1,7 @@
 #include "dlfl/builder.h"
 
 #include <algorithm>
+#include <charconv>
 #include <numeric>
 #include <string>
 
@@ -78,11 +79,35 @@ constexpr uint32_t kNone = Mesh::kNone;
 
 // Names vertices in messages by their number in the input (and in the base a file
 // format counts from), even after unused vertices were dropped.
+// "(x, y, z)", each the shortest text that reads back as the coordinate: a vertex
+// number alone does not find the vertex once a reader has welded or renumbered.
+std::string point_text(const Vec3& p) {
+  std::string out = "(";
+  for (int k = 0; k < 3; ++k) {
+    char buf[32];
+    const double v = p[k] == 0 ? 0.0 : p[k];
+    out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+    out += k < 2 ? ", " : ")";
+  }
+  return out;
+}
+
 struct VertexNames {
   std::vector<uint32_t> input_of;  // internal vertex -> input index
   uint32_t base = 0;
-  std::string operator()(uint32_t v) const { return std::to_string((v < input_of.size() ? input_of[v] : v) + base); }
-  std::string edge(uint32_t u, uint32_t v) const { return (*this)(u) + "-" + (*this)(v); }
+  const std::vector<Vec3>* positions = nullptr;  // by input index
+  const std::function<Vec3(const Vec3&)>* shown = nullptr;
+  uint32_t input(uint32_t v) const { return v < input_of.size() ? input_of[v] : v; }
+  std::string number(uint32_t v) const { return std::to_string(input(v) + base); }
+  std::string at(uint32_t v) const {
+    if (!positions || input(v) >= positions->size()) return "?";
+    const Vec3& p = (*positions)[input(v)];
+    return point_text(shown && *shown ? (*shown)(p) : p);
+  }
+  std::string operator()(uint32_t v) const { return number(v) + " at " + at(v); }
+  std::string edge(uint32_t u, uint32_t v) const {
+    return number(u) + "-" + number(v) + " (from " + at(u) + " to " + at(v) + ")";
+  }
 };
 
 // Outgoing half-edges grouped by source vertex (compressed rows).
@@ -343,6 +368,7 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
     throw BuildError("normals do not match the face corners");
   if (in.face_vertices.size() >= Mesh::kIndexMask) throw BuildError("too many face corners");
 
+  auto shown = [&](const Vec3& p) { return point_text(options.shown_position ? options.shown_position(p) : p); };
   // Per face: at least two corners, indices in range, no vertex twice in a row.
   std::vector<uint8_t> used(NV, 0);
   for (uint32_t f = 0; f < F; ++f) {
@@ -360,7 +386,7 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
       const uint32_t w = in.face_vertices[c + 1 == e ? b : c + 1];
       if (v == w)
         throw BuildError("face " + std::to_string(f) + " repeats vertex " +
-                             std::to_string(v + options.vertex_number_base) +
+                             std::to_string(v + options.vertex_number_base) + " at " + shown(in.positions[v]) +
                              " consecutively (a self-loop): this is ambiguous in a polygon list; use the .dlfl format",
                          f);
       used[v] = 1;
@@ -380,7 +406,8 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
   if (rep.dropped_vertices && !options.drop_unused_vertices) {
     for (uint32_t v = 0; v < NV; ++v)
       if (!used[v])
-        throw BuildError("vertex " + std::to_string(v + options.vertex_number_base) + " is used by no face");
+        throw BuildError("vertex " + std::to_string(v + options.vertex_number_base) + " at " + shown(in.positions[v]) +
+                         " is used by no face");
   }
 
   if (rep.dropped_vertices == 0) {
@@ -401,6 +428,8 @@ Mesh build_polygon_mesh(const PolygonMeshInput& in, const BuildOptions& options,
   Corners k = make_corners(in.face_offsets, in.face_vertices, rep.vertex_map);
   VertexNames names;
   names.base = options.vertex_number_base;
+  names.positions = &in.positions;
+  names.shown = &options.shown_position;
   names.input_of.resize(nv);
   for (uint32_t v = 0; v < NV; ++v)
     if (rep.vertex_map[v] != kNone) names.input_of[rep.vertex_map[v]] = v;
@@ -639,7 +668,8 @@ Mesh build_corner_mesh(CornerMeshInput in, bool check) {
   std::vector<uint32_t> vertex_corner(NV, kNone);
   for (uint32_t c = uint32_t(NC); c-- > 0;) vertex_corner[corners[c].vertex] = c;
   for (uint32_t v = 0; v < NV; ++v)
-    if (vertex_corner[v] == kNone) throw BuildError("vertex " + std::to_string(v) + " is used by no corner");
+    if (vertex_corner[v] == kNone)
+      throw BuildError("vertex " + std::to_string(v) + " at " + point_text(in.positions[v]) + " is used by no corner");
   // One corner cycle per vertex.
   if (check) {
     std::vector<uint8_t> visited(NC, 0), vertex_done(NV, 0);
@@ -647,7 +677,8 @@ Mesh build_corner_mesh(CornerMeshInput in, bool check) {
       if (visited[c0]) continue;
       const uint32_t v = corners[c0].vertex;
       if (vertex_done[v])
-        throw BuildError("non-manifold vertex " + std::to_string(v) + ": its corners form more than one cycle",
+        throw BuildError("non-manifold vertex " + std::to_string(v) + " at " + point_text(in.positions[v]) +
+                             ": its corners form more than one cycle",
                          corners[c0].face);
       vertex_done[v] = 1;
       if (corners[c0].mate == kNone) {

@@ -15,6 +15,7 @@
 // adopt_mesh_arrays() takes the mesh's own records, written in final order by a dense
 // builder (dlfl/mesh_records.h), and checks them cheaply before it moves them in.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,9 @@ struct BuildOptions {
   bool drop_unused_vertices = true;  // otherwise a vertex no face uses is an error
   // Messages name vertices by their input index plus this (1 for OBJ, whose files count from 1).
   uint32_t vertex_number_base = 0;
+  // How messages give a vertex's position: in the file's axes when a reader turned them
+  // (io/mesh_io.h, UpAxis); unset, as the input holds it.
+  std::function<Vec3(const Vec3&)> shown_position;
 };
 
 struct BuildReport {

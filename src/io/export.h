@@ -32,7 +32,6 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "io/mesh_io.h"
@@ -79,25 +78,6 @@ inline Vec3 from_file_axes(const Vec3& p, UpAxis up) { return up == UpAxis::z ? 
 
 // What the exporters write: live faces of three or more corners that are not boundary faces.
 inline bool is_exported_face(const Mesh& m, FaceId f) { return m.degree(f) >= 3 && !m.is_boundary(f); }
-
-// For readers of triangle lists (glTF, STL): one vertex per distinct position (bit for
-// bit, with -0 equal to 0), in order of first appearance.
-class PositionWelder {
- public:
-  explicit PositionWelder(std::vector<Vec3>& positions) : positions_(positions) {}
-  uint32_t id(const Vec3& p);
-
- private:
-  struct Key {
-    uint64_t x, y, z;
-    bool operator==(const Key&) const = default;
-  };
-  struct Hash {
-    size_t operator()(const Key& k) const;
-  };
-  std::vector<Vec3>& positions_;
-  std::unordered_map<Key, uint32_t, Hash> ids_;
-};
 
 }  // namespace io_detail
 

@@ -441,7 +441,6 @@ ReadResult read_gltf_bytes(std::string_view bytes, const std::string& name, cons
   }
 
   PolygonSource src;
-  PositionWelder weld(src.input.positions);
   GltfReader reader(model, name);
   std::vector<std::string>& materials = src.input.material_names;
   materials = {"default"};
@@ -472,9 +471,11 @@ ReadResult read_gltf_bytes(std::string_view bytes, const std::string& name, cons
         }
         const std::vector<double> pos = reader.read(pos_it->second, TINYGLTF_TYPE_VEC3, "POSITION");
         const size_t nv = pos.size() / 3;
-        std::vector<uint32_t> ids(nv);
+        // Every primitive's vertices as they are; weld_vertices joins equal positions below.
+        const uint32_t first = uint32_t(src.input.positions.size());
+        if (nv > size_t(Mesh::kNone) - 1 - first) fail(name, 0, "more vertices than TopMod can number");
         for (size_t i = 0; i < nv; ++i)
-          ids[i] = weld.id(transform(m, Vec3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2])));
+          src.input.positions.push_back(transform(m, Vec3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2])));
         std::vector<double> tc;
         if (auto t = prim.attributes.find("TEXCOORD_0"); t != prim.attributes.end()) {
           tc = reader.read(t->second, TINYGLTF_TYPE_VEC2, "TEXCOORD_0");
@@ -515,7 +516,7 @@ ReadResult read_gltf_bytes(std::string_view bytes, const std::string& name, cons
             corner[k] = uint32_t(i);
           }
           if (mirrored) std::swap(corner[1], corner[2]);
-          const uint32_t a = ids[corner[0]], b = ids[corner[1]], c = ids[corner[2]];
+          const uint32_t a = first + corner[0], b = first + corner[1], c = first + corner[2];
           if (a == b || b == c || a == c) {
             ++degenerate;
             continue;
@@ -540,6 +541,9 @@ ReadResult read_gltf_bytes(std::string_view bytes, const std::string& name, cons
     for (int n : model.scenes[size_t(s)].nodes) visit(n, identity(), 0);
   }
   if (any_uv) src.input.texcoords = std::move(uvs);
+  size_t welded_away = 0;
+  weld_vertices(src, 0, &welded_away);
+  degenerate += welded_away;
   if (materials.size() == 1) {
     src.input.face_materials.clear();
     src.input.material_names.clear();

@@ -30,8 +30,9 @@ enum class UpAxis { y, z };
 
 struct ReadOptions {
   // > 0: merge every vertex into the first earlier one closer than this before building
-  // (OBJ, OFF); corners made equal to their neighbour go, and faces left with fewer
-  // than three corners are dropped.
+  // (OBJ, OFF, PLY; STL and glTF always merge equal positions); corners made equal to
+  // their neighbour go, and faces left with fewer than three corners are dropped. A
+  // merged vertex whose faces would touch only at it is split back, one per fan.
   double weld_epsilon = 0;
   bool reorient = true;          // turn inconsistently wound faces to agree with the first face
   bool close_boundaries = true;  // close each boundary loop with a face marked as a boundary face

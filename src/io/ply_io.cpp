@@ -462,6 +462,7 @@ ReadResult read_ply_bytes(std::string_view bytes, const std::string& name, const
     if (e.name == "vertex") num_vertices = e.count;
 
   PolygonSource src;
+  src.file_up = options.up;
   PolygonMeshInput& in = src.input;
   std::vector<Vec3> normals;  // per vertex, when the file has them
   std::vector<Vec2> uvs;      // per vertex, when the file has them

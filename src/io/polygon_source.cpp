@@ -1,9 +1,12 @@
 #include "io/polygon_source.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <numeric>
 #include <unordered_map>
 
+#include "io/export.h"
 #include "io/text_scan.h"
 
 namespace topmod::io_detail {
@@ -66,20 +69,16 @@ bool pairing_is_ambiguous(const PolygonMeshInput& in) {
   return false;
 }
 
-}  // namespace
-
-size_t weld_vertices(PolygonSource& src, double epsilon, size_t* dropped_faces) {
-  PolygonMeshInput& in = src.input;
-  const size_t n = in.positions.size();
-  std::vector<uint32_t> map(n);
-  std::vector<Vec3> kept;
-  kept.reserve(n);
+// Merges every position into the first earlier one closer than epsilon (see weld_vertices).
+void weld_near(const std::vector<Vec3>& positions, double epsilon, std::vector<uint32_t>& map,
+               std::vector<Vec3>& kept) {
+  const size_t n = positions.size();
   std::vector<uint32_t> next_in_cell;  // per kept vertex: the next kept vertex in its cell
   next_in_cell.reserve(n);
   std::unordered_map<CellKey, uint32_t, CellHash> head;
   head.reserve(n);
   for (size_t i = 0; i < n; ++i) {
-    const Vec3& p = in.positions[i];
+    const Vec3& p = positions[i];
     const CellKey c{cell_of(p.x, epsilon), cell_of(p.y, epsilon), cell_of(p.z, epsilon)};
     // A point closer than epsilon lies in this cell or one of its 26 neighbours.
     uint32_t found = kNone;
@@ -102,7 +101,120 @@ size_t weld_vertices(PolygonSource& src, double epsilon, size_t* dropped_faces) 
     it->second = r;
     map[i] = r;
   }
-  const size_t merged = n - kept.size();
+}
+
+struct ExactKey {
+  uint64_t x, y, z;
+  bool operator==(const ExactKey&) const = default;
+};
+struct ExactHash {
+  size_t operator()(const ExactKey& k) const {
+    const uint64_t h = k.x * 0x9E3779B97F4A7C15ull ^ (k.y + 0x632BE59BD9B4E019ull) * 0xC2B2AE3D27D4EB4Full ^
+                       (k.z + 0x85157AF5ull) * 0x165667B19E3779F9ull;
+    return size_t(h ^ (h >> 29));
+  }
+};
+
+// After a weld: every welded vertex (one that took two or more input vertices) whose
+// corners form several fans becomes one vertex per fan, so that a weld never pinches
+// two sheets of surface into one non-manifold vertex. Corners are joined across each
+// edge that exactly two sides use; an edge that more sides use and that touches a
+// welded vertex joins nothing, since the weld may have laid two edges onto one.
+// Returns the number of vertices added.
+size_t split_pinched(PolygonMeshInput& in, const std::vector<uint32_t>& members) {
+  const uint32_t nc = uint32_t(in.face_vertices.size());
+  const std::vector<uint32_t>& fv = in.face_vertices;
+  std::vector<uint32_t> next(nc);
+  for (size_t f = 0; f < in.num_faces(); ++f)
+    for (uint32_t c = in.face_offsets[f], e = in.face_offsets[f + 1]; c < e; ++c)
+      next[c] = c + 1 == e ? in.face_offsets[f] : c + 1;
+  std::vector<uint32_t> parent(nc);
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto find = [&](uint32_t c) {
+    while (parent[c] != c) c = parent[c] = parent[parent[c]];
+    return c;
+  };
+  auto unite = [&](uint32_t a, uint32_t b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  };
+  struct Side {
+    uint64_t key;
+    uint32_t corner;
+  };
+  std::vector<Side> sides(nc);
+  for (uint32_t c = 0; c < nc; ++c) {
+    uint64_t a = fv[c], b = fv[next[c]];
+    if (a > b) std::swap(a, b);
+    sides[c] = {(a << 32) | b, c};
+  }
+  std::sort(sides.begin(), sides.end(),
+            [](const Side& x, const Side& y) { return x.key != y.key ? x.key < y.key : x.corner < y.corner; });
+  for (uint32_t i = 0; i < nc;) {
+    uint32_t j = i;
+    while (j < nc && sides[j].key == sides[i].key) ++j;
+    if (j - i == 2) {
+      // Each side's corner at either end of the edge.
+      const uint32_t s = sides[i].corner, t = sides[i + 1].corner;
+      const uint32_t p = uint32_t(sides[i].key >> 32);
+      const uint32_t sp = fv[s] == p ? s : next[s], sq = fv[s] == p ? next[s] : s;
+      const uint32_t tp = fv[t] == p ? t : next[t], tq = fv[t] == p ? next[t] : t;
+      unite(sp, tp);
+      unite(sq, tq);
+    }
+    i = j;
+  }
+  // A welded vertex keeps the fan of its first corner; every other fan gets a new vertex.
+  const size_t nv = in.positions.size();
+  std::vector<uint32_t> first_fan(nv, kNone);
+  std::vector<uint32_t> vertex_of_fan(nc, kNone);  // by the fan's root corner
+  size_t added = 0;
+  for (uint32_t c = 0; c < nc; ++c) {
+    const uint32_t v = fv[c];
+    if (members[v] < 2) continue;
+    const uint32_t r = find(c);
+    if (first_fan[v] == kNone) first_fan[v] = r;
+    if (r == first_fan[v]) continue;
+    if (vertex_of_fan[r] == kNone) {
+      vertex_of_fan[r] = uint32_t(in.positions.size());
+      in.positions.push_back(in.positions[v]);
+      ++added;
+    }
+    in.face_vertices[c] = vertex_of_fan[r];
+  }
+  return added;
+}
+}  // namespace
+
+size_t weld_vertices(PolygonSource& src, double epsilon, size_t* dropped_faces) {
+  PolygonMeshInput& in = src.input;
+  const size_t n = in.positions.size();
+  std::vector<uint32_t> map(n);
+  std::vector<Vec3> kept;
+  kept.reserve(n);
+  std::vector<uint32_t> members;  // per kept vertex: how many input vertices it took
+  members.reserve(n);
+  if (epsilon == 0) {
+    // Equal positions, bit for bit (-0 equal to 0).
+    std::unordered_map<ExactKey, uint32_t, ExactHash> ids;
+    ids.reserve(n);
+    for (size_t i = 0; i < n; ++i) {
+      const Vec3& p = in.positions[i];
+      auto bits = [](double v) { return std::bit_cast<uint64_t>(v == 0 ? 0.0 : v); };
+      auto [it, fresh] = ids.emplace(ExactKey{bits(p.x), bits(p.y), bits(p.z)}, uint32_t(kept.size()));
+      if (fresh) {
+        kept.push_back(p);
+        members.push_back(0);
+      }
+      map[i] = it->second;
+      ++members[it->second];
+    }
+  } else {
+    weld_near(in.positions, epsilon, map, kept);
+    members.assign(kept.size(), 0);
+    for (uint32_t r : map) ++members[r];
+  }
   in.positions = std::move(kept);
 
   // Rewrite the faces; welding can make neighbouring corners equal.
@@ -146,7 +258,8 @@ size_t weld_vertices(PolygonSource& src, double epsilon, size_t* dropped_faces) 
   in.face_materials = std::move(materials);
   src.face_line = std::move(lines);
   if (dropped_faces) *dropped_faces = dropped;
-  return merged;
+  split_pinched(in, members);
+  return n - in.positions.size();
 }
 
 ReadResult build_from_polygons(PolygonSource&& src, const std::string& name, const ReadOptions& options) {
@@ -181,6 +294,7 @@ ReadResult build_from_polygons(PolygonSource&& src, const std::string& name, con
   bo.close_boundaries = options.close_boundaries;
   bo.drop_unused_vertices = true;
   bo.vertex_number_base = src.vertex_number_base;
+  if (src.file_up == UpAxis::z) bo.shown_position = [](const Vec3& p) { return to_file_axes(p, UpAxis::z); };
   BuildReport rep;
   try {
     r.mesh = build_polygon_mesh(src.input, bo, &rep);

@@ -17,12 +17,18 @@ struct PolygonSource {
   std::vector<std::string> warnings;
   std::string mtllib;
   uint32_t vertex_number_base = 0;  // how the format numbers vertices (OBJ counts from 1)
+  UpAxis file_up = UpAxis::y;       // the file's axes, for positions in messages (STL, PLY)
 };
 
-// Merges every vertex into the first earlier vertex closer than `epsilon` (a uniform
-// grid of cell size epsilon: expected O(V)). Faces are rewritten; a corner equal to the
-// one before it is removed, and a face left with fewer than three corners is dropped.
-// Returns the number of vertices merged away; *dropped_faces gets the faces dropped.
+// The one weld of the readers. Merges every vertex into the first earlier vertex closer
+// than `epsilon` (a uniform grid of cell size epsilon: expected O(V)), or, when epsilon
+// is 0, into the first earlier one at the same position bit for bit (-0 equal to 0: how
+// the STL and glTF readers join their triangles). Faces are rewritten; a corner equal to
+// the one before it is removed, and a face left with fewer than three corners is dropped.
+// The weld never pinches: a welded vertex whose faces form several fans afterwards (two
+// sheets touching at one position, such as coincident but distinct vertices) is split
+// back into one vertex per fan, new ones numbered after the rest. Returns the number of
+// vertices merged away (net of the splits); *dropped_faces gets the faces dropped.
 size_t weld_vertices(PolygonSource& src, double epsilon, size_t* dropped_faces);
 
 // Builds the mesh; every refusal is an IoError "NAME:LINE: ...".

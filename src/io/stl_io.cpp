@@ -2,7 +2,8 @@
 // fan from its first corner of operators.md 0.8 for a convex face, ear clipping for a
 // concave one), every facet with its face's outward normal; binary (80-byte header,
 // little-endian floats) or ASCII. Read back with equal positions merged, which makes
-// the triangles of a closed mesh a closed mesh again. Z-up unless told otherwise
+// the triangles of a closed mesh a closed mesh again (but never pinches distinct
+// vertices at one position: io/polygon_source.h). Z-up unless told otherwise
 // (UpAxis, io/mesh_io.h).
 #include <bit>
 #include <cmath>
@@ -19,24 +20,6 @@ namespace topmod {
 using namespace io_detail;
 
 static_assert(std::endian::native == std::endian::little, "the binary writers assume a little-endian machine");
-
-namespace io_detail {
-
-uint32_t PositionWelder::id(const Vec3& p) {
-  auto bits = [](double v) { return std::bit_cast<uint64_t>(v == 0 ? 0.0 : v); };
-  const Key k{bits(p.x), bits(p.y), bits(p.z)};
-  auto [it, fresh] = ids_.emplace(k, uint32_t(positions_.size()));
-  if (fresh) positions_.push_back(p);
-  return it->second;
-}
-
-size_t PositionWelder::Hash::operator()(const Key& k) const {
-  uint64_t h = k.x * 0x9E3779B97F4A7C15ull ^ (k.y + 0x632BE59BD9B4E019ull) * 0xC2B2AE3D27D4EB4Full ^
-               (k.z + 0x85157AF5ull) * 0x165667B19E3779F9ull;
-  return size_t(h ^ (h >> 29));
-}
-
-}  // namespace io_detail
 
 namespace {
 
@@ -246,19 +229,17 @@ ReadResult read_stl_bytes(std::string_view bytes, const std::string& name, const
   else
     tris = read_stl_triangles(bytes, name);
   PolygonSource src;
-  PositionWelder weld(src.input.positions);
-  size_t degenerate = 0;
+  src.file_up = options.up;
+  src.input.positions.reserve(3 * tris.size());
   for (size_t i = 0; i < tris.size(); ++i) {
-    const uint32_t a = weld.id(from_file_axes(tris[i].p[0], options.up)),
-                   b = weld.id(from_file_axes(tris[i].p[1], options.up)),
-                   c = weld.id(from_file_axes(tris[i].p[2], options.up));
-    if (a == b || b == c || c == a) {
-      ++degenerate;
-      continue;
-    }
-    src.input.add_face({a, b, c});
+    const uint32_t a = uint32_t(src.input.positions.size());
+    for (int k = 0; k < 3; ++k) src.input.positions.push_back(from_file_axes(tris[i].p[k], options.up));
+    src.input.add_face({a, a + 1, a + 2});
     src.face_line.push_back(lines.empty() ? 0 : lines[i]);
   }
+  // Equal positions become one vertex (but never a pinched one).
+  size_t degenerate = 0;
+  weld_vertices(src, 0, &degenerate);
   if (degenerate)
     src.warnings.push_back(
         located(name, 0, "dropped " + std::to_string(degenerate) + " triangles with two corners at one position"));

@@ -11,7 +11,7 @@ find_program(TOPMOD_ASSIMP_PROGRAM assimp)
 find_program(TOPMOD_BLENDER_PROGRAM blender)
 topmod_test(io_export_tests
   SOURCES io_test_util.cpp export_obj_mtl_test.cpp export_gltf_test.cpp export_stl_test.cpp export_ply_test.cpp
-          export_triangulation_test.cpp ply_read_test.cpp
+          export_triangulation_test.cpp ply_read_test.cpp weld_test.cpp
   LIBS topmod_io TinyGLTF::TinyGLTF)
 target_compile_definitions(io_export_tests PRIVATE
   TOPMOD_NODE="${TOPMOD_NODE_PROGRAM}"

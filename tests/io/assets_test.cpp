@@ -51,6 +51,8 @@ const Good kGood[] = {
     {"external/assimp/OBJ/box_without_lineending.obj", {8, 12, 6, 1, 0}},
     {"external/assimp/OBJ/testmixed.obj", {8, 12, 6, 1, 0}},
     {"external/assimp/OBJ/cube_usemtl.obj", {8, 18, 12, 1, 0}},
+    {"external/handmade/two_tetrahedra_touching.obj", {8, 12, 8, 2, 0}},
+    {"external/handmade/two_cubes_touching_edge.obj", {16, 36, 24, 2, 0}},
     // Repaired on reading: F below counts the boundary faces.
     {"external/cgal/open_cube.off", {8, 17, 11, 1, 0}, 1},
     {"external/obj/open_cube.obj", {8, 17, 11, 1, 0}, 1},
