@@ -60,6 +60,10 @@ const char* const kUsage =
     "  --texture IMAGE       the image the output's texture coordinates use (.obj: map_Kd of a .mtl\n"
     "                        written beside it; .gltf: referred to; .glb: embedded); after tile-texture\n"
     "                        without --texture, an atlas is made beside the output (OUTPUT_atlas.png)\n"
+    "  --normals none|flat|smooth|crease=DEG\n"
+    "                        the normals written to .obj, .gltf/.glb and .ply, computed from the\n"
+    "                        result (default crease=30: smooth across edges whose faces meet at\n"
+    "                        less than DEG degrees, split at sharper ones)\n"
     "  --ascii               write .stl and .ply as text rather than binary\n"
     "  --up y|z              the up axis of .stl and .ply files read and written (default z:\n"
     "                        written (x, y, z) -> (x, -z, y), read back the other way; y: as they are)\n"
@@ -87,6 +91,7 @@ struct Options {
   std::string texture, synthesize;
   bool ascii = false;
   UpAxis up = UpAxis::z;  // --up: STL and PLY, read and written
+  WriteOptions normals;   // --normals: only its normals and crease_angle are used
   // --render and its options (the off-screen renderer of src/render).
   std::string render, render_view, render_size, render_mode;
   bool render_ids = false;
@@ -146,6 +151,12 @@ const std::vector<Flag>& flags() {
        [](Options& o, const std::string& v) {
          if (v != "y" && v != "z") throw UsageError("--up " + v + " is invalid: expected y or z");
          o.up = v == "y" ? UpAxis::y : UpAxis::z;
+       }},
+      {{"--normals"},
+       "none|flat|smooth|crease=DEG",
+       [](Options& o, const std::string& v) {
+         if (!parse_normals_option(v, o.normals))
+           throw UsageError("--normals " + v + " is invalid: expected none, flat, smooth or crease=DEG (0 to 180)");
        }},
       {{"--synthesize-tiles"},
        "IN.png[:n=2,seed=1,tile=T]",
@@ -439,6 +450,8 @@ int run(int argc, char** argv) {
       WriteOptions wo;
       wo.ascii = opt.ascii;
       wo.up = opt.up;
+      wo.normals = opt.normals.normals;
+      wo.crease_angle = opt.normals.crease_angle;
       wo.texture_image = texturing.image_for(opt.output, opt.texture, mesh);  // may write an atlas
       output_image = wo.texture_image;
       warn(write_mesh(opt.output, mesh, wo));

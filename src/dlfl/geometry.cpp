@@ -173,6 +173,82 @@ Vec3 vertex_normal(const Mesh& m, VertexId v) {
   return unit(s);
 }
 
+ShadingNormals shading_normals(const Mesh& m, double crease_degrees) {
+  ShadingNormals out;
+  out.corner.assign(m.corner_capacity(), Vec3{});
+  out.face_smooth.assign(m.face_capacity(), 0);
+  std::vector<Vec3> fn(m.face_capacity());
+  std::vector<uint8_t> shaded(m.face_capacity(), 0);
+  std::vector<double> angle(m.corner_capacity(), 0.0);
+  for (FaceId f : m.faces()) {
+    if (m.degree(f) < 3 || m.is_boundary(f)) continue;
+    shaded[f.idx] = 1;
+    fn[f.idx] = face_normal(m, f);
+    for (CornerId c : m.face_corners(f)) {
+      const Vec3 p = m.position(m.vertex(c));
+      const Vec3 a = unit(m.position(m.vertex(m.next(c))) - p), b = unit(m.position(m.vertex(m.prev(c))) - p);
+      angle[c.idx] = std::acos(std::clamp(dot(a, b), -1.0, 1.0));
+    }
+  }
+  // Below this cosine of the angle between two face normals, their edge is a crease.
+  const bool all_flat = !(crease_degrees > 0), all_smooth = crease_degrees >= 180;
+  const double min_cos = std::cos(crease_degrees * std::numbers::pi / 180);
+  auto smooth_between = [&](CornerId a, CornerId b) {  // b = next_around_vertex(a)
+    const uint32_t fa = m.face(a).idx, fb = m.face(b).idx;
+    if (!shaded[fa] || !shaded[fb] || all_flat) return false;
+    if (length(fn[fa]) < 0.5 || length(fn[fb]) < 0.5) return false;
+    return all_smooth || dot(fn[fa], fn[fb]) > min_cos;
+  };
+  std::vector<CornerId> ring;
+  std::vector<uint8_t> joined;  // joined[i]: ring[i] and ring[i + 1] are smoothed together
+  for (VertexId v : m.vertices()) {
+    if (m.is_point_sphere(v)) continue;
+    ring.clear();
+    for (CornerId c : m.vertex_corners(v)) ring.push_back(c);
+    const size_t n = ring.size();
+    joined.assign(n, 0);
+    size_t start = n;  // a corner that starts a group: the one after a crease
+    for (size_t i = 0; i < n; ++i) {
+      joined[i] = smooth_between(ring[i], ring[(i + 1) % n]) ? 1 : 0;
+      if (!joined[i] && start == n) start = (i + 1) % n;
+    }
+    Vec3 fallback_v;  // the vertex normal, made on first need
+    auto assign = [&](size_t from, size_t count) {
+      Vec3 s;
+      for (size_t k = 0; k < count; ++k) {
+        const CornerId c = ring[(from + k) % n];
+        if (shaded[m.face(c).idx]) s += angle[c.idx] * fn[m.face(c).idx];
+      }
+      for (size_t k = 0; k < count; ++k) {
+        const CornerId c = ring[(from + k) % n];
+        Vec3 u = unit(s);
+        if (!(length(u) > 0.5)) u = fn[m.face(c).idx];
+        if (!(length(u) > 0.5)) {
+          if (!(length(fallback_v) > 0.5)) fallback_v = vertex_normal(m, v);
+          u = length(fallback_v) > 0.5 ? fallback_v : Vec3(0, 0, 1);
+        }
+        out.corner[c.idx] = u;
+        if (count > 1) out.face_smooth[m.face(c).idx] = 1;
+      }
+    };
+    if (start == n) {  // no crease around the vertex: one group
+      assign(0, n);
+      continue;
+    }
+    size_t from = start, count = 0;
+    for (size_t k = 0; k < n; ++k) {
+      const size_t i = (start + k) % n;
+      ++count;
+      if (!joined[i]) {
+        assign(from, count);
+        from = (i + 1) % n;
+        count = 0;
+      }
+    }
+  }
+  return out;
+}
+
 double face_area(const Mesh& m, FaceId f) { return 0.5 * length(newell_normal(face_positions(m, f))); }
 
 double signed_volume(const Mesh& m) {

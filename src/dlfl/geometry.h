@@ -24,6 +24,21 @@ Vec3 face_normal(const Mesh& m, FaceId f);
 // Mean of the corner normals of all corners at v, normalised (zero for a point-sphere).
 Vec3 vertex_normal(const Mesh& m, VertexId v);
 
+// Shading normals for writers (OBJ, glTF, PLY), computed from the mesh as it is now, so
+// that they can never be stale: stored per-corner normals (Mesh::normal) are carried
+// through edits, not maintained, and writers do not use them. A face takes part when it
+// has three or more corners and is not a boundary face. Around each vertex, two
+// neighbouring faces are smoothed together across their shared edge when the angle
+// between their face normals is below `crease_degrees` (0: every face flat; 180 or more:
+// smooth everywhere); each corner gets the unit sum of its group's face normals
+// weighted by the faces' angles at the vertex (Thurmer & Wuthrich 1998). Never zero: a
+// degenerate group falls back to the face normal, then the vertex normal, then +z.
+struct ShadingNormals {
+  std::vector<Vec3> corner;          // per corner slot (zero for dead slots)
+  std::vector<uint8_t> face_smooth;  // per face slot: 1 when a corner's group holds another face
+};
+ShadingNormals shading_normals(const Mesh& m, double crease_degrees);
+
 // The same rules on a polygon given by its points, for code that works on copies of
 // positions (whole-mesh schemes): the corner normal of every corner, and which corners
 // are concave / winged (faces of >= 4 corners only). The arrays are resized to the

@@ -151,6 +151,12 @@ class Mesh {
   bool is_point_sphere(VertexId v) const { return corners_[vertex_corner_[v.idx]].mate == kNone; }
 
   // ---- per-corner attributes (arrays exist only once enabled) -------------------
+  // Normals are carried, not maintained: the operators copy them to new corners and
+  // set_position leaves them, so after an edit they may be stale (or zero). Rather than
+  // have every operator and setter drop or recompute them (more core writes, more for the
+  // change log and undo to follow, and a cost on every edit for a value only output
+  // needs), the writers never use them and compute normals from the geometry they write
+  // (shading_normals, dlfl/geometry.h). What is stored is kept for .dlfl files.
   bool has_texcoords() const { return has_texcoords_; }
   bool has_normals() const { return has_normals_; }
   void enable_texcoords();

@@ -9,16 +9,15 @@
 // concave face, whose fan would reach outside it (a deviation from 0.8).
 //
 // - OBJ + MTL (io/obj_io.cpp, with WriteOptions::texture_image): the .mtl gives each
-//   mesh material `map_Kd` the image; per-corner `vt` (and `vn` when the mesh has normals).
+//   mesh material `map_Kd` the image; per-corner `vt` (and `vn` unless NormalsMode::none).
 // - glTF 2.0, .gltf (JSON, the buffer inline as a data URI, the image by its uri) and
 //   .glb (one binary file, the image inside): one mesh, one primitive per material,
 //   triangles; a glTF vertex per distinct (position, normal, texture coordinate), so
-//   vertices are split exactly where per-corner data differ; unit normals (the mesh's
-//   own per-corner normals when it has them, else the vertex normals of operators.md
-//   0.3); accessor min/max; V flipped (glTF's texture origin is the top left). Written
-//   through tinygltf, which checks nothing: the writer does. Read back: triangles of
-//   every primitive of the default scene (node transforms applied), vertices merged
-//   where their positions are equal, built like an OBJ.
+//   vertices are split exactly where per-corner data differ; unit normals as
+//   WriteOptions::normals says (shading_normals, dlfl/geometry.h: split at creases, so a
+//   cube stays faceted), none for NormalsMode::none; accessor min/max; V flipped (glTF's texture origin is the top
+//   left). Written through tinygltf, which checks nothing: the writer does. Read back: triangles of every primitive of
+//   the default scene (node transforms applied), vertices merged where their positions are equal, built like an OBJ.
 // - STL, binary (default) or ASCII: the face triangles with their face's normal
 //   (outward, as the mesh's faces are). Read back with vertices merged where their
 //   positions are equal.
@@ -60,9 +59,12 @@ struct StlTriangle {
 std::vector<StlTriangle> read_stl_triangles(std::string_view bytes, const std::string& name);
 ReadResult read_stl_bytes(std::string_view bytes, const std::string& name, const ReadOptions& options = {});
 
-// PLY: vertex x y z (float), face vertex_indices (uchar count, int indices).
+// PLY: vertex x y z (float), with `normals` also nx ny nz (float), face vertex_indices
+// (uchar count, int indices). PLY has one normal per vertex and its readers rebuild the
+// surface from shared vertex indices, so vertices are not split at creases: each gets the
+// smooth normal of all its faces (shading_normals with no crease), whatever the mode.
 std::string write_ply_bytes(const Mesh& mesh, bool ascii, std::vector<std::string>* warnings = nullptr,
-                            UpAxis up = UpAxis::z);
+                            UpAxis up = UpAxis::z, bool normals = false);
 // Any PLY (see above). Throws IoError "NAME:LINE: ..." (header, ASCII data) or
 // "NAME: ELEMENT N: ..." (binary data).
 ReadResult read_ply_bytes(std::string_view bytes, const std::string& name, const ReadOptions& options = {});

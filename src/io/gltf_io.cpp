@@ -119,11 +119,9 @@ std::string write_gltf_bytes(const Mesh& mesh, const WriteOptions& options, bool
   const char* format = binary ? "glTF (.glb)" : "glTF";
   if (warnings) add_exactness_warnings(mesh, format, *warnings);
   const bool tex = options.texcoords && mesh.has_texcoords();
-  const bool own_normals = options.normals && mesh.has_normals();
-
-  std::vector<Vec3> vnormal(mesh.vertex_capacity());
-  if (!own_normals)
-    for (VertexId v : mesh.vertices()) vnormal[v.idx] = vertex_normal(mesh, v);
+  const bool nrm = options.normals != NormalsMode::none;
+  ShadingNormals shading;
+  if (nrm) shading = shading_normals(mesh, normals_crease(options));
 
   std::vector<float> positions, normals, uvs;
   std::unordered_map<VertexKey, uint32_t, VertexKeyHash> ids;
@@ -132,20 +130,10 @@ std::string write_gltf_bytes(const Mesh& mesh, const WriteOptions& options, bool
   FaceTriangulator tri;
   for (FaceId f : mesh.faces()) {
     if (!is_exported_face(mesh, f)) continue;
-    Vec3 fallback;  // for a corner whose normal is zero: the face's, else +z
-    bool have_fallback = false;
     face_ids.clear();
     for (CornerId c : mesh.face_corners(f)) {
       const VertexId v = mesh.vertex(c);
-      Vec3 n = own_normals ? unit(mesh.normal(c)) : vnormal[v.idx];
-      if (!(length(n) > 0.5)) {
-        if (!have_fallback) {
-          fallback = face_normal(mesh, f);
-          if (!(length(fallback) > 0.5)) fallback = Vec3(0, 0, 1);
-          have_fallback = true;
-        }
-        n = fallback;
-      }
+      const Vec3 n = nrm ? shading.corner[c.idx] : Vec3();
       const float nf[3] = {float(n.x), float(n.y), float(n.z)};
       const Vec2 t = tex ? mesh.texcoord(c) : Vec2();
       // glTF's texture origin is the top left: v is flipped.
@@ -154,11 +142,12 @@ std::string write_gltf_bytes(const Mesh& mesh, const WriteOptions& options, bool
                     {std::bit_cast<uint32_t>(nf[0]), std::bit_cast<uint32_t>(nf[1]), std::bit_cast<uint32_t>(nf[2]),
                      std::bit_cast<uint32_t>(tf[0]), std::bit_cast<uint32_t>(tf[1])}};
       if (!tex) key.bits[3] = key.bits[4] = 0;
+      if (!nrm) key.bits[0] = key.bits[1] = key.bits[2] = 0;
       auto [it, fresh] = ids.emplace(key, uint32_t(positions.size() / 3));
       if (fresh) {
         const Vec3& p = mesh.position(v);
         positions.insert(positions.end(), {float(p.x), float(p.y), float(p.z)});
-        normals.insert(normals.end(), nf, nf + 3);
+        if (nrm) normals.insert(normals.end(), nf, nf + 3);
         if (tex) uvs.insert(uvs.end(), tf, tf + 2);
       }
       face_ids.push_back(it->second);
@@ -181,7 +170,7 @@ std::string write_gltf_bytes(const Mesh& mesh, const WriteOptions& options, bool
   tinygltf::Primitive prim;
   prim.mode = TINYGLTF_MODE_TRIANGLES;
   prim.attributes["POSITION"] = add_float_accessor(model, positions, 3, TINYGLTF_TYPE_VEC3);
-  prim.attributes["NORMAL"] = add_float_accessor(model, normals, 3, TINYGLTF_TYPE_VEC3);
+  if (nrm) prim.attributes["NORMAL"] = add_float_accessor(model, normals, 3, TINYGLTF_TYPE_VEC3);
   if (tex) prim.attributes["TEXCOORD_0"] = add_float_accessor(model, uvs, 2, TINYGLTF_TYPE_VEC2);
 
   // The texture, when there is an image and something to map it with.

@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 
 #include "io/export.h"
@@ -68,6 +69,22 @@ class MappedFile {
 };
 
 }  // namespace
+
+bool parse_normals_option(std::string_view text, WriteOptions& options) {
+  if (text == "none" || text == "flat" || text == "smooth") {
+    options.normals = text == "none" ? NormalsMode::none : text == "flat" ? NormalsMode::flat : NormalsMode::smooth;
+    return true;
+  }
+  constexpr std::string_view prefix = "crease=";
+  if (!text.starts_with(prefix)) return false;
+  const std::string_view num = text.substr(prefix.size());
+  double deg = 0;
+  const auto [end, ec] = std::from_chars(num.data(), num.data() + num.size(), deg);
+  if (num.empty() || ec != std::errc() || end != num.data() + num.size() || !(deg >= 0 && deg <= 180)) return false;
+  options.normals = NormalsMode::crease;
+  options.crease_angle = deg;
+  return true;
+}
 
 std::string lower_extension(const std::string& path) {
   const size_t slash = path.find_last_of('/');
@@ -239,7 +256,7 @@ std::vector<std::string> write_mesh(const std::string& path, const Mesh& mesh, c
   else if (ext == ".stl")
     text = write_stl_bytes(mesh, options.ascii, &warnings, options.up);
   else if (ext == ".ply")
-    text = write_ply_bytes(mesh, options.ascii, &warnings, options.up);
+    text = write_ply_bytes(mesh, options.ascii, &warnings, options.up, options.normals != NormalsMode::none);
   else if (ext == ".off")
     text = write_off_text(mesh, &warnings);
   else if (ext == ".dlfl")

@@ -50,10 +50,21 @@ struct ReadResult {
   std::string mtllib;           // the material library the file names (OBJ `mtllib`, .dlfl `mtllib`), if any
 };
 
+// What normals a writer gives OBJ, glTF and PLY. They are always computed from the mesh
+// as written (dlfl/geometry.h, shading_normals), never taken from its stored per-corner
+// normals, which edits do not keep up to date.
+enum class NormalsMode {
+  none,    // no normals (glTF requires none; its readers then make their own, flat)
+  flat,    // every corner its face's normal
+  smooth,  // every corner the angle-weighted normal of all faces at its vertex
+  crease,  // smooth across edges whose dihedral angle is below crease_angle, split above
+};
+
 struct WriteOptions {
-  bool normals = true;    // write per-corner normals when the mesh has them (OBJ)
-  bool texcoords = true;  // write per-corner texture coordinates when the mesh has them (OBJ)
-  std::string mtllib;     // written as the `mtllib` line (OBJ, .dlfl) when not empty; no .mtl file is written
+  NormalsMode normals = NormalsMode::crease;
+  double crease_angle = 30;  // degrees, for NormalsMode::crease
+  bool texcoords = true;     // write per-corner texture coordinates when the mesh has them (OBJ)
+  std::string mtllib;        // written as the `mtllib` line (OBJ, .dlfl) when not empty; no .mtl file is written
   // The image the texture coordinates refer to, as a path relative to the output's
   // folder (or absolute). When set: OBJ also writes a .mtl beside the .obj (named by
   // `mtllib`, else after the .obj) with a material per mesh material, each with
@@ -63,6 +74,10 @@ struct WriteOptions {
   bool ascii = false;     // STL and PLY: ASCII instead of binary
   UpAxis up = UpAxis::z;  // STL and PLY: the file's up axis (see UpAxis)
 };
+
+// Reads "none", "flat", "smooth" or "crease=DEG" (0 <= DEG <= 180) into `options`; false
+// (options untouched) for anything else.
+bool parse_normals_option(std::string_view text, WriteOptions& options);
 
 // The extension of the file name in `path` ("x/a.OBJ" -> ".obj"; "" when it has none),
 // lower-cased, as the readers and writers below choose by it.

@@ -319,7 +319,9 @@ void io_detail::write_obj(ChunkWriter& out, const Mesh& mesh, const WriteOptions
                           std::vector<std::string>* warnings, const std::string& mtllib) {
   const VertexNumbers vnum(mesh);
   const bool tex = options.texcoords && mesh.has_texcoords();
-  const bool nrm = options.normals && mesh.has_normals();
+  const bool nrm = options.normals != NormalsMode::none;
+  ShadingNormals shading;
+  if (nrm) shading = shading_normals(mesh, normals_crease(options));
   const RecordArray<Mesh::FaceRecord>& faces = mesh.face_records();
   const Mesh::CornerRecord* corners = mesh.corner_records().data();
 
@@ -340,7 +342,7 @@ void io_detail::write_obj(ChunkWriter& out, const Mesh& mesh, const WriteOptions
           corner_vt[c.idx] = vt_table.id({t.u, t.v});
         }
         if (nrm) {
-          const Vec3 n = mesh.normal(c);
+          const Vec3& n = shading.corner[c.idx];
           corner_vn[c.idx] = vn_table.id({n.x, n.y, n.z});
         }
       }
@@ -398,6 +400,7 @@ void io_detail::write_obj(ChunkWriter& out, const Mesh& mesh, const WriteOptions
   if (warnings) scan.emplace(mesh);
   // A textured OBJ names every face group's material, the default one too.
   uint32_t material = options.texture_image.empty() ? 0 : kNone;
+  int smoothing = -1;  // the last `s` written: 1, 0 (off) or none yet
   for (uint32_t fi = 0; fi < faces.size(); ++fi) {
     const Mesh::FaceRecord& fr = faces[fi];
     if (fr.first == kNone) continue;
@@ -412,6 +415,11 @@ void io_detail::write_obj(ChunkWriter& out, const Mesh& mesh, const WriteOptions
       out.append("usemtl ");
       out.append(mesh.material_names()[material]);
       out.put_char('\n');
+    }
+    // The smoothing group is a hint for readers that drop `vn`; the normals say the same.
+    if (nrm && int(shading.face_smooth[fi]) != smoothing) {
+      smoothing = shading.face_smooth[fi];
+      out.append(smoothing ? "s 1\n" : "s off\n");
     }
     out.put_char('f');
     uint32_t k = fr.first;
@@ -451,7 +459,7 @@ std::string write_obj_text(const Mesh& mesh, const WriteOptions& options, std::v
   // Room for the usual text (shortest numbers of up to 17 digits): reserving only
   // claims address space; a mesh that needs more grows the string.
   std::string text;
-  const bool attrs = (options.texcoords && mesh.has_texcoords()) || (options.normals && mesh.has_normals());
+  const bool attrs = (options.texcoords && mesh.has_texcoords()) || options.normals != NormalsMode::none;
   text.reserve(mesh.num_vertices() * 64 + mesh.num_corners() * (attrs ? 24 : 9) + mesh.num_faces() * 4 + 4096);
   advise_huge_pages(text.data(), text.capacity());
   ChunkWriter out([&text](std::string_view chunk) { text.append(chunk); });

@@ -1,6 +1,7 @@
 // PLY (Turk 1994): vertices (float x y z) and polygon faces, binary little-endian or
-// ASCII. Texture coordinates and normals are not written (PLY has no standard
-// per-corner layout for them; OBJ and glTF carry them). The reader takes any PLY of
+// ASCII, optionally with one normal per vertex (io/export.h says which). Texture
+// coordinates are not written (PLY has no standard per-corner layout for them; OBJ and
+// glTF carry them). The reader takes any PLY of
 // vertices and faces (io/export.h); every count in the file is checked against the
 // bytes left before anything is allocated for it.
 #include <algorithm>
@@ -17,7 +18,7 @@ namespace topmod {
 
 using namespace io_detail;
 
-std::string write_ply_bytes(const Mesh& mesh, bool ascii, std::vector<std::string>* warnings, UpAxis up) {
+std::string write_ply_bytes(const Mesh& mesh, bool ascii, std::vector<std::string>* warnings, UpAxis up, bool normals) {
   if (warnings) add_exactness_warnings(mesh, "PLY", *warnings);
   const VertexNumbers vnum(mesh);
   size_t faces = 0;
@@ -36,7 +37,9 @@ std::string write_ply_bytes(const Mesh& mesh, bool ascii, std::vector<std::strin
   out.append("comment written by TopMod\n");
   out.append("element vertex ");
   out.put_uint(mesh.num_vertices());
-  out.append("\nproperty float x\nproperty float y\nproperty float z\nelement face ");
+  out.append("\nproperty float x\nproperty float y\nproperty float z\n");
+  if (normals) out.append("property float nx\nproperty float ny\nproperty float nz\n");
+  out.append("element face ");
   out.put_uint(faces);
   out.append(wide ? "\nproperty list uint int vertex_indices\nend_header\n"
                   : "\nproperty list uchar int vertex_indices\nend_header\n");
@@ -45,10 +48,21 @@ std::string write_ply_bytes(const Mesh& mesh, bool ascii, std::vector<std::strin
     std::memcpy(c, p, n);
     out.commit(c + n);
   };
+  // A vertex's normal: the smooth one, which every corner at the vertex has with no crease.
+  ShadingNormals shading;
+  if (normals) shading = shading_normals(mesh, 180);
   for (VertexId v : mesh.vertices()) {
     const Vec3 p = to_file_axes(mesh.position(v), up);
-    for (int k = 0; k < 3; ++k) {
-      const float f = float(p[k]);
+    Vec3 n(0, 0, 1);  // for a vertex of no written face
+    if (normals && !mesh.is_point_sphere(v))
+      for (CornerId c : mesh.vertex_corners(v))
+        if (is_exported_face(mesh, mesh.face(c))) {
+          n = shading.corner[c.idx];
+          break;
+        }
+    n = to_file_axes(n, up);
+    for (int k = 0; k < (normals ? 6 : 3); ++k) {
+      const float f = float(k < 3 ? p[k] : n[k - 3]);
       if (ascii) {
         if (k) out.put_char(' ');
         out.put_double(double(f));  // the float's exact value, shortest

@@ -5,6 +5,17 @@
 
 namespace topmod::io_detail {
 
+double normals_crease(const WriteOptions& options) {
+  switch (options.normals) {
+    case NormalsMode::flat:
+      return 0;
+    case NormalsMode::crease:
+      return options.crease_angle;
+    default:
+      return 180;
+  }
+}
+
 VertexNumbers::VertexNumbers(const Mesh& m) {
   if (m.num_vertices() == m.vertex_capacity()) return;
   table_.assign(m.vertex_capacity(), Mesh::kNone);

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "dlfl/geometry.h"
 #include "dlfl/mesh.h"
 #include "io/mesh_io.h"
 
@@ -114,6 +115,10 @@ class ChunkWriter {
   char* cur_;
   char* end_;
 };
+
+// The crease angle shading_normals (dlfl/geometry.h) is given for options.normals
+// (which must not be NormalsMode::none).
+double normals_crease(const WriteOptions& options);
 
 // The OBJ text of write_obj_text, produced into `out` (finish with out.flush()).
 void write_obj(ChunkWriter& out, const Mesh& mesh, const WriteOptions& options, std::vector<std::string>* warnings,

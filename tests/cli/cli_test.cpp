@@ -205,10 +205,17 @@ TEST_F(Cli, ReadWarningsAndOperatorMessages) {
 TEST_F(Cli, PlyAndTheUpAxis) {
   ASSERT_EQ(run(cube() + " --ascii -o '" + path("z.ply") + "'").code, 0);
   ASSERT_EQ(run(cube() + " --ascii --up y -o '" + path("y.ply") + "'").code, 0);
-  // The cube's first vertex, (1, 1, 1), and its second, (1, 1, -1): Z-up (x, -z, y).
+  // The cube's first vertex, (1, 1, 1), and its second, (1, 1, -1): Z-up (x, -z, y),
+  // the normals (a vertex's smooth normal, along the diagonal here) turned with them.
   const std::string z = read_text(path("z.ply")), y = read_text(path("y.ply"));
-  EXPECT_NE(z.find("end_header\n1 -1 1\n1 1 1\n"), std::string::npos) << z;
-  EXPECT_NE(y.find("end_header\n1 1 1\n1 1 -1\n"), std::string::npos) << y;
+  const std::string d = "0.5773502588272095";  // 1/sqrt(3) as a float
+  EXPECT_NE(z.find("end_header\n1 -1 1 " + d + " -" + d + " " + d + "\n1 1 1 "), std::string::npos) << z;
+  EXPECT_NE(y.find("end_header\n1 1 1 " + d + " " + d + " " + d + "\n1 1 -1 "), std::string::npos) << y;
+  // --normals none leaves them out.
+  ASSERT_EQ(run(cube() + " --ascii --normals none -o '" + path("n.ply") + "'").code, 0);
+  const std::string n = read_text(path("n.ply"));
+  EXPECT_EQ(n.find("property float nx"), std::string::npos) << n;
+  EXPECT_NE(n.find("end_header\n1 -1 1\n1 1 1\n"), std::string::npos) << n;
   // Read back with the same axis: the same cube.
   for (const char* f : {"z.ply", "y.ply"}) {
     Result r =

@@ -13,6 +13,11 @@ topmod_test(io_export_tests
   SOURCES io_test_util.cpp export_obj_mtl_test.cpp export_gltf_test.cpp export_stl_test.cpp export_ply_test.cpp
           export_triangulation_test.cpp ply_read_test.cpp
   LIBS topmod_io TinyGLTF::TinyGLTF)
+# The writers' computed normals, on meshes the operators made.
+topmod_test(io_normals_tests
+  SOURCES io_test_util.cpp export_normals_test.cpp
+  LIBS topmod_io topmod_ops TinyGLTF::TinyGLTF)
+
 target_compile_definitions(io_export_tests PRIVATE
   TOPMOD_NODE="${TOPMOD_NODE_PROGRAM}"
   TOPMOD_ASSIMP="${TOPMOD_ASSIMP_PROGRAM}"

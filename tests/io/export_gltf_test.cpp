@@ -90,20 +90,24 @@ Summary check_structure(const tinygltf::Model& g) {
 TEST(ExportGltf, VerticesAreSplitExactlyWherePerCornerDataDiffer) {
   for (bool binary : {false, true}) {
     SCOPED_TRACE(binary ? "glb" : "gltf");
-    // No per-corner data: one glTF vertex per mesh vertex (vertex normals are shared).
+    // Smooth normals and no other per-corner data: one glTF vertex per mesh vertex.
+    WriteOptions smooth;
+    smooth.normals = NormalsMode::smooth;
     const Mesh cube = cube_mesh();
-    Summary s = check_structure(parse(write_gltf_bytes(cube, {}, binary, ""), binary));
+    Summary s = check_structure(parse(write_gltf_bytes(cube, smooth, binary, ""), binary));
     EXPECT_EQ(s.vertices, 8u);
     EXPECT_EQ(s.indices, 36u);
-    // Per-face normals on the corners: each vertex splits into its three faces' copies.
-    Mesh flat = cube_mesh();
-    flat.enable_normals();
-    for (FaceId f : flat.faces())
-      for (CornerId c : flat.face_corners(f)) flat.set_normal(c, face_normal(flat, f) * 3.0);  // not unit on purpose
-    s = check_structure(parse(write_gltf_bytes(flat, {}, binary, ""), binary));
+    // The default crease of 30 degrees splits each vertex into its three faces' copies.
+    s = check_structure(parse(write_gltf_bytes(cube, {}, binary, ""), binary));
     EXPECT_EQ(s.vertices, 24u);
-    // Texture coordinates differing per face: 24 again.
-    s = check_structure(parse(write_gltf_bytes(textured_cube(), {}, binary, ""), binary));
+    // Stored normals are not what is written: shared ones on a cube still give 24.
+    Mesh stored = cube_mesh();
+    stored.enable_normals();
+    for (CornerId c : stored.corners()) stored.set_normal(c, Vec3(0, 1, 0));
+    s = check_structure(parse(write_gltf_bytes(stored, {}, binary, ""), binary));
+    EXPECT_EQ(s.vertices, 24u);
+    // Texture coordinates differing per face: 24 again, smooth or not.
+    s = check_structure(parse(write_gltf_bytes(textured_cube(), smooth, binary, ""), binary));
     EXPECT_EQ(s.vertices, 24u);
     // Texture coordinates shared around each vertex: 8.
     Mesh shared = cube_mesh();
@@ -112,10 +116,10 @@ TEST(ExportGltf, VerticesAreSplitExactlyWherePerCornerDataDiffer) {
       const Vec3 p = shared.position(shared.vertex(c));
       shared.set_texcoord(c, {(p.x + 1) / 4, (p.y + p.z + 2) / 8});
     }
-    s = check_structure(parse(write_gltf_bytes(shared, {}, binary, ""), binary));
+    s = check_structure(parse(write_gltf_bytes(shared, smooth, binary, ""), binary));
     EXPECT_EQ(s.vertices, 8u);
     // The genus-3 slab: V + the fan's triangles.
-    s = check_structure(parse(write_gltf_bytes(genus3_mesh(), {}, binary, ""), binary));
+    s = check_structure(parse(write_gltf_bytes(genus3_mesh(), smooth, binary, ""), binary));
     EXPECT_EQ(s.vertices, 64u);
     EXPECT_EQ(long(s.indices), 3 * fan_triangles(genus3_mesh()));
   }

@@ -224,8 +224,9 @@ TEST(ExportTriangulation, ConvexFacesKeepTheFanAndTheirBytes) {
   // then kept the mesh's Y-up axes).
   EXPECT_EQ(fnv1a(write_stl_bytes(m, false, nullptr, UpAxis::y)), 0xd6f19bfb909314e1ull);
   EXPECT_EQ(fnv1a(write_stl_bytes(m, true, nullptr, UpAxis::y)), 0x6c5264ca3990b2b2ull);
-  EXPECT_EQ(fnv1a(write_gltf_bytes(m, {}, false, "")), 0x8d660350c9077a5cull);
-  EXPECT_EQ(fnv1a(write_gltf_bytes(m, {}, true, "")), 0xfac1c2f5f0f3e308ull);
+  // (glTF's normals are those of the crease rule since, split at the cube's edges.)
+  EXPECT_EQ(fnv1a(write_gltf_bytes(m, {}, false, "")), 0xecb817b6c890c7c3ull);
+  EXPECT_EQ(fnv1a(write_gltf_bytes(m, {}, true, "")), 0xd591d407824edce5ull);
 }
 
 }  // namespace

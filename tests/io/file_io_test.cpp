@@ -25,7 +25,9 @@ TEST(Files, WriteAndReadEachFormatByExtension) {
   for (const char* ext : {".obj", ".off", ".dlfl", ".OBJ", ".Off", ".DLFL"}) {
     SCOPED_TRACE(ext);
     const std::string path = dir + "/cube" + ext;
-    EXPECT_TRUE(write_mesh(path, cube).empty());
+    WriteOptions no_normals;  // .obj would get computed normals, which the cube read did not have
+    no_normals.normals = NormalsMode::none;
+    EXPECT_TRUE(write_mesh(path, cube, no_normals).empty());
     ReadResult r = read_mesh(path);
     EXPECT_TRUE(r.mesh == cube);
   }

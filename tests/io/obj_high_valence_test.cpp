@@ -138,7 +138,9 @@ TEST_P(ObjHighValence, ConeRoundTripsExactly) {
   ASSERT_EQ(c.mesh.valence(VertexId(c.apex)), kSides);
 
   std::vector<std::string> warnings;
-  const std::string once = write_obj_text(c.mesh, {}, &warnings);
+  WriteOptions no_normals;  // the cone has none; written ones would come back
+  no_normals.normals = NormalsMode::none;
+  const std::string once = write_obj_text(c.mesh, no_normals, &warnings);
   EXPECT_TRUE(warnings.empty());
   EXPECT_EQ(lines_of(once, "v"), kSides + 1);
   EXPECT_EQ(lines_of(once, "f"), kSides + 1);
@@ -150,7 +152,7 @@ TEST_P(ObjHighValence, ConeRoundTripsExactly) {
   EXPECT_EQ(back.mesh.valence(VertexId(c.apex)), kSides);
   EXPECT_TRUE(back.mesh == c.mesh);
   warnings.clear();
-  EXPECT_EQ(write_obj_text(back.mesh, {}, &warnings), once);
+  EXPECT_EQ(write_obj_text(back.mesh, no_normals, &warnings), once);
   EXPECT_TRUE(warnings.empty());
 }
 

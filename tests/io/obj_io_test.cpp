@@ -387,20 +387,30 @@ TEST(ObjRefuse, LongLinesAreReadHoweverLong) {
 
 // ---- writing -------------------------------------------------------------------------
 
+// Positions and faces only: what the exact round trips of connectivity compare.
+WriteOptions no_normals() {
+  WriteOptions o;
+  o.normals = NormalsMode::none;
+  return o;
+}
+
 TEST(ObjWrite, OurOwnOutputRoundTripsTextExactly) {
   // Written in the writer's own form, the text comes back unchanged.
-  EXPECT_EQ(write_obj_text(obj(kCubeObj).mesh), kCubeObj);
+  EXPECT_EQ(write_obj_text(obj(kCubeObj).mesh, no_normals()), kCubeObj);
+  // The normals written are computed (a tetrahedron's edges are all creases at 30
+  // degrees: each corner has its face's normal), so this file gives them so.
   const std::string tex =
       "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
       "vt 0.5 0.25\nvt 0.75 1\nvt 0.125 0\n"
-      "vn 0 0 -1\nvn 0 -1 0\nvn -1 0 0\n"
+      "vn 0 0 -1\nvn 0 -1 0\nvn -1 0 0\nvn 0.5773502691896257 0.5773502691896257 0.5773502691896257\n"
       "usemtl red\n"
+      "s off\n"
       "f 1/1/1 3/2/1 2/3/1\n"
       "f 1/1/2 2/3/2 4/2/2\n"
       "usemtl blue\n"
       "f 1/1/3 4/2/3 3/3/3\n"
       "usemtl red\n"
-      "f 2/3/1 3/2/2 4/1/3\n";
+      "f 2/3/4 3/2/4 4/1/4\n";
   EXPECT_EQ(write_obj_text(obj(tex).mesh), tex);
 }
 
@@ -410,7 +420,9 @@ TEST(ObjWrite, MeshFileMeshKeepsTheMeshExactly) {
       "vt 0.3333333333333333 1e-300\nvt -0 2\n"
       "vn 0 0 -1\n"
       "f 1/1/1 3/2/1 2/1/1\nf 1/2/1 2/2/1 4/1/1\nf 1/1/1 4/2/1 3/1/1\nf 2/2/1 3/1/1 4/1/1\n";
-  const Mesh m = obj(tex).mesh;
+  // The file's normals are not the computed ones the writer writes, so the mesh that
+  // is kept exactly is the one read from the writer's own file.
+  const Mesh m = obj(write_obj_text(obj(tex).mesh)).mesh;
   const std::string once = write_obj_text(m);
   const Mesh back = obj(once).mesh;
   EXPECT_TRUE(back == m);
@@ -437,7 +449,7 @@ TEST(ObjWrite, OpenMeshRoundTripsUnchanged) {
   text = text.substr(0, text.find("f 5 6 7 8\n")) + text.substr(text.find("f 1 2 6 5\n"));
   ReadResult r = obj(text);
   ASSERT_EQ(r.boundary_faces, 1u);
-  EXPECT_EQ(write_obj_text(r.mesh), text);  // the boundary face is left out again
+  EXPECT_EQ(write_obj_text(r.mesh, no_normals()), text);  // the boundary face is left out again
   const std::string off = write_off_text(r.mesh);
   EXPECT_EQ(off.substr(0, off.find('\n', 4) + 1), "OFF\n8 5 12\n");  // five faces: not the boundary one
 }
@@ -457,11 +469,12 @@ TEST(ObjWrite, MaterialsAndOptions) {
   // Normals and texture coordinates can be left out.
   ReadResult tex = obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 1 1\nvn 0 0 1\nf 1/1/1 2/1/1 3/1/1\n");
   WriteOptions none;
-  none.normals = none.texcoords = false;
+  none.normals = NormalsMode::none;
+  none.texcoords = false;
   EXPECT_EQ(write_obj_text(tex.mesh, none), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   WriteOptions only_n;
   only_n.texcoords = false;
-  EXPECT_EQ(write_obj_text(tex.mesh, only_n), "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n");
+  EXPECT_EQ(write_obj_text(tex.mesh, only_n), "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\ns off\nf 1//1 2//1 3//1\n");
 }
 
 // The face lines of an OBJ text, each as its vertex numbers rotated to start at the smallest.
@@ -518,7 +531,7 @@ TEST(ObjWrite, VerticesAreNumberedByRank) {
   m.create_vertex({6, 6, 6});
   m.delete_vertex(a.vertex);
   ASSERT_VALID(m);
-  const std::string text = write_obj_text(m);
+  const std::string text = write_obj_text(m, no_normals());
   const std::string v_lines = text.substr(0, text.find("f "));
   EXPECT_EQ(v_lines, std::string(kCubeObj).substr(0, std::string(kCubeObj).find("f ")) + "v 6 6 6\n");
   EXPECT_EQ(text.substr(text.find("f ")), std::string(kCubeObj).substr(std::string(kCubeObj).find("f ")));
