@@ -76,8 +76,8 @@ std::vector<GltfTriangle> gltf_triangles(const std::string& bytes, size_t* verti
   auto floats = [&](int accessor) {
     const auto& a = g.accessors[size_t(accessor)];
     const auto& v = g.bufferViews[size_t(a.bufferView)];
-    const float* f = reinterpret_cast<const float*>(g.buffers[size_t(v.buffer)].data.data() + v.byteOffset +
-                                                    a.byteOffset);
+    const float* f =
+        reinterpret_cast<const float*>(g.buffers[size_t(v.buffer)].data.data() + v.byteOffset + a.byteOffset);
     return std::vector<float>(f, f + a.count * 3);
   };
   std::vector<GltfTriangle> out;
@@ -197,11 +197,12 @@ TEST(ExportNormals, SphereIsSmooth) {
   gltf_triangles(write_gltf_bytes(m, {}, false, ""), &vertices);
   EXPECT_EQ(vertices, m.num_vertices());  // no vertex split
   // A crease below the faces' angle splits them again.
-  const Mesh creased = read_obj_text(write_obj_text(m, [] {
-                                       WriteOptions o;
-                                       o.crease_angle = 0.5;  // below the pole triangles' 1.1 degrees
-                                       return o;
-                                     }()),
+  const Mesh creased = read_obj_text(write_obj_text(m,
+                                                    [] {
+                                                      WriteOptions o;
+                                                      o.crease_angle = 0.5;  // below the pole triangles' 1.1 degrees
+                                                      return o;
+                                                    }()),
                                      "c.obj")
                            .mesh;
   expect_face_normals_on_corners(creased);

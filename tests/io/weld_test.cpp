@@ -117,9 +117,9 @@ TEST(Weld, TwoCubesTouchingAlongAnEdgeStaySeparateInEveryFormat) {
 
 TEST(Weld, TheHandMadeAssetsAgreeInEveryFormat) {
   // The same two meshes as files in assets/ (their README lists them).
-  for (const auto& [file, want] : std::vector<std::pair<std::string, Counts>>{
-           {"two_tetrahedra_touching.obj", Counts{8, 12, 8, 2, 0}},
-           {"two_cubes_touching_edge.obj", Counts{16, 36, 24, 2, 0}}}) {
+  for (const auto& [file, want] :
+       std::vector<std::pair<std::string, Counts>>{{"two_tetrahedra_touching.obj", Counts{8, 12, 8, 2, 0}},
+                                                   {"two_cubes_touching_edge.obj", Counts{16, 36, 24, 2, 0}}}) {
     SCOPED_TRACE(file);
     std::ifstream in(std::string(TOPMOD_ASSETS_DIR) + "/external/handmade/" + file, std::ios::binary);
     ASSERT_TRUE(in.good());
