@@ -9,6 +9,7 @@ packages=(
   libfltk1.3-dev libgl-dev libosmesa6-dev libglm-dev libtinygltf-dev libstb-dev
   xvfb xdotool imagemagick x11-utils
   assimp-utils
+  blender python3-numpy
   clang-format
   clang libclang-rt-14-dev
 )

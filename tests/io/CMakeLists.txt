@@ -4,7 +4,8 @@ topmod_test(io_tests
   LIBS topmod_io)
 
 # Export formats (io/export.h), checked against outside readers: assimp, the Khronos
-# glTF validator (node + tests/tools, from scripts/setup.sh) and Blender when present.
+# glTF validator (node + tests/tools) and Blender, all installed by scripts/setup.sh; a test
+# whose client is missing fails.
 find_package(TinyGLTF REQUIRED)
 find_program(TOPMOD_NODE_PROGRAM node)
 find_program(TOPMOD_ASSIMP_PROGRAM assimp)

@@ -88,10 +88,8 @@ TEST(ExportObjMtl, AssimpLoadsTheTexturedObjWithItsTexture) {
   }
 }
 
-// Blender's own OBJ importer, when Blender is installed (it is optional: about 600 MB).
+// Blender's own OBJ importer (Blender is a required test client).
 TEST(ExportObjMtl, BlenderImportsTheObjWithItsUvs) {
-  const std::string blender = TOPMOD_BLENDER;
-  if (blender.empty() || blender.find("NOTFOUND") != std::string::npos) GTEST_SKIP() << "blender is not installed";
   const std::string dir = scratch_dir("export_obj_blender");
   write_tiny_png(dir + "/atlas.png");
   WriteOptions o;
@@ -107,8 +105,7 @@ TEST(ExportObjMtl, BlenderImportsTheObjWithItsUvs) {
                         "except AttributeError:\n    bpy.ops.import_scene.obj(filepath=path)\n"
                         "me = [o for o in bpy.context.scene.objects if o.type == 'MESH'][0].data\n"
                         "print('COUNTS', len(me.vertices), len(me.edges), len(me.polygons), len(me.uv_layers))\n");
-  const CommandResult r = run_command(shell_quote(blender) + " -b --python " + shell_quote(script) + " -- " +
-                                      shell_quote(dir + "/tex.obj"));
+  const CommandResult r = run_blender(TOPMOD_BLENDER, script, shell_quote(dir + "/tex.obj"), dir);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("COUNTS 8 12 6 1"), std::string::npos) << r.output;
 }

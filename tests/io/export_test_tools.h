@@ -34,6 +34,18 @@ inline std::string shell_quote(const std::string& s) {
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
 }
+// Blender, a required test client (scripts/setup.sh installs Debian's), run headless on
+// `script` with `args` after "--". Debian's Blender runs the system Python 3.11: it gets a
+// clean environment with PATH=/usr/bin:/bin (no pyenv Python, no PYENV_* variables) and a
+// HOME of its own, or it loads the wrong standard library. Status -1 when `blender` (the
+// path CMake found) is missing.
+inline CommandResult run_blender(const std::string& blender, const std::string& script, const std::string& args,
+                                 const std::string& home) {
+  if (blender.empty() || blender.find("NOTFOUND") != std::string::npos)
+    return {-1, "blender is not installed (scripts/setup.sh installs it)"};
+  return run_command("env -i PATH=/usr/bin:/bin HOME=" + shell_quote(home) + " " + shell_quote(blender) +
+                     " -b --factory-startup --python " + shell_quote(script) + " -- " + args);
+}
 
 // The number after "KEY:" in assimp info's summary (-1 when absent).
 inline long assimp_count(const std::string& output, const std::string& key) {

@@ -395,8 +395,6 @@ TEST(PlyRead, TruncatedFilesAndBadHeadersAreRefused) {
 // Blender's STL and PLY importers take files as Z-up, so the mesh's up (Y, here its
 // tall side) must come out as Blender's Z.
 TEST(PlyRead, BlenderStandsStlAndPlyUpright) {
-  const std::string blender = TOPMOD_BLENDER;
-  if (blender.empty() || blender.find("NOTFOUND") != std::string::npos) GTEST_SKIP() << "blender is not installed";
   Mesh tall = cube_mesh();
   for (VertexId v : tall.vertices()) {
     const Vec3 p = tall.position(v);
@@ -420,8 +418,8 @@ TEST(PlyRead, BlenderStandsStlAndPlyUpright) {
                         "    vs = [ob.matrix_world @ v.co for v in ob.data.vertices]\n"
                         "    ext = [max(v[k] for v in vs) - min(v[k] for v in vs) for k in range(3)]\n"
                         "    print('EXTENT', path[-3:], ' '.join('%g' % e for e in ext))\n");
-  const CommandResult r = run_command(shell_quote(blender) + " -b --python " + shell_quote(script) + " -- " +
-                                      shell_quote(dir + "/tall.stl") + " " + shell_quote(dir + "/tall.ply"));
+  const CommandResult r =
+      run_blender(TOPMOD_BLENDER, script, shell_quote(dir + "/tall.stl") + " " + shell_quote(dir + "/tall.ply"), dir);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("EXTENT stl 2 2 8"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("EXTENT ply 2 2 8"), std::string::npos) << r.output;
