@@ -51,3 +51,6 @@ endif()
 if(TOPMOD_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# cmake --install and cpack -G DEB (packaging/README.md).
+include(packaging/Packaging.cmake)

@@ -8,6 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libfltk1.3-dev libgl-dev libosmesa6-dev libglm-dev libtinygltf-dev libstb-dev
   xvfb xdotool imagemagick x11-utils
+  desktop-file-utils
   assimp-utils
   blender python3-numpy
   clang-format

@@ -28,3 +28,9 @@ foreach(layer dlfl io image ops remesh highgenus texture render doc cli gui spec
   endif()
   add_subdirectory(${layer})
 endforeach()
+
+# The Debian package (cpack -G DEB) unpacked and run; needs Xvfb for the modeler.
+if(TOPMOD_BUILD_GUI)
+  add_test(NAME package_deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/package.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(package_deb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
+endif()
