@@ -34,3 +34,9 @@ if(TOPMOD_BUILD_GUI)
   add_test(NAME package_deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/package.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(package_deb PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
 endif()
+
+# Every topmod-cli line of docs/tutorial.md, with the counts its text states (Debian's
+# Python: the test uses only its standard library).
+add_test(NAME docs_tutorial COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/tutorial_test.py
+                                    $<TARGET_FILE:topmod-cli> ${PROJECT_SOURCE_DIR}/docs)
+set_tests_properties(docs_tutorial PROPERTIES TIMEOUT 300)
