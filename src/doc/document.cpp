@@ -51,10 +51,14 @@ void Document::set_selection(Selection s) {
   selection_ = std::move(s);
 }
 
-void Document::set_selection_mode(SelectionMode m) {
+void Document::set_selection_mode(SelectionMode m, bool convert) {
   if (selection_.mode == m) return;
-  selection_ = Selection{};
-  selection_.mode = m;
+  if (convert) {
+    selection_ = convert_selection(shadow_, selection_, m);
+  } else {
+    selection_ = Selection{};
+    selection_.mode = m;
+  }
 }
 
 size_t Document::step_bytes(const Step& s) {

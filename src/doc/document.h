@@ -49,7 +49,9 @@ class Document {
   const Selection& selection() const { return selection_; }
   // Selection changes are not undo steps (as in the original); operations record them.
   void set_selection(Selection s);
-  void set_selection_mode(SelectionMode m);
+  // Switches the mode: the selection is converted to the new kind (convert_selection), or
+  // with `convert` false dropped (a tool that picks afresh).
+  void set_selection_mode(SelectionMode m, bool convert = true);
 
   // ---- editing: each call is one undo step ------------------------------------------
   // Runs a registry operator on the mesh (a primitive replaces it). On refusal (an

@@ -419,4 +419,82 @@ Selection select_checkerboard(const Mesh& m, const Selection& s) {
   return r;
 }
 
+namespace {
+// Adds elements of one kind to a selection, each once (a mark per slot: a conversion of a
+// million faces must not search the list for every edge it adds).
+template <class Id>
+class OnceEach {
+ public:
+  OnceEach(std::vector<Id>& out, size_t capacity) : out_(out), seen_(capacity, 0) {}
+  void add(Id x) {
+    if (x.valid() && !seen_[x.idx]) seen_[x.idx] = 1, out_.push_back(x);
+  }
+
+ private:
+  std::vector<Id>& out_;
+  std::vector<uint8_t> seen_;
+};
+
+// The corners of every selected element, in selection order (a face's in face order, a
+// vertex's in rotation order, an edge's its two sides): what every conversion starts from.
+template <class F>
+void for_each_selected_corner(const Mesh& m, const Selection& s, F&& f) {
+  switch (s.mode) {
+    case SelectionMode::Faces:
+      for (FaceId x : s.faces)
+        if (m.is_alive(x))
+          for (CornerId c : m.face_corners(x)) f(c);
+      break;
+    case SelectionMode::Edges:
+      for (EdgeId e : s.edges)
+        if (m.is_alive(e)) f(m.side(e, 0)), f(m.side(e, 1));
+      break;
+    case SelectionMode::Vertices:
+      for (VertexId v : s.vertices)
+        if (m.is_alive(v))
+          for (CornerId c : m.vertex_corners(v)) f(c);
+      break;
+    case SelectionMode::Corners:
+      for (CornerId c : s.corners)
+        if (m.is_alive(c)) f(c);
+      break;
+  }
+}
+}  // namespace
+
+Selection convert_selection(const Mesh& m, const Selection& s, SelectionMode to) {
+  if (s.mode == to) return s;
+  Selection out;
+  out.mode = to;
+  switch (to) {
+    case SelectionMode::Faces: {
+      OnceEach<FaceId> faces(out.faces, m.face_capacity());
+      for_each_selected_corner(m, s, [&](CornerId c) {
+        faces.add(m.face(c));
+        // An edge's faces are those of both its sides; a vertex's, of all its corners.
+        if (s.mode == SelectionMode::Edges && m.mate(c).valid()) faces.add(m.face(m.mate(c)));
+      });
+      break;
+    }
+    case SelectionMode::Edges: {
+      OnceEach<EdgeId> edges(out.edges, m.edge_capacity());
+      // A corner starts the side leaving its vertex, and every edge at a vertex has a side
+      // leaving it: a vertex's corners name all its edges.
+      for_each_selected_corner(m, s, [&](CornerId c) { edges.add(m.edge(c)); });
+      break;
+    }
+    case SelectionMode::Vertices: {
+      OnceEach<VertexId> vertices(out.vertices, m.vertex_capacity());
+      for_each_selected_corner(m, s, [&](CornerId c) { vertices.add(m.vertex(c)); });
+      break;
+    }
+    case SelectionMode::Corners: {
+      OnceEach<CornerId> corners(out.corners, m.corner_capacity());
+      for_each_selected_corner(m, s, [&](CornerId c) { corners.add(c); });
+      break;
+    }
+  }
+  return out;
+}
+
 }  // namespace topmod

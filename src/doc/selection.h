@@ -74,6 +74,15 @@ Selection select_similar(const Mesh& m, const Selection& s);
 // face): a checkerboard on a quad grid.
 Selection select_checkerboard(const Mesh& m, const Selection& s);
 
+// The selection converted to another kind, in the order of the elements it came from
+// (the mode switch of the modeler, and the Selection menu's conversions):
+//   faces    -> their edges, vertices or corners;
+//   edges    -> their two vertices, the faces on either side, the corners starting a side;
+//   vertices -> the edges and faces around them, their corners;
+//   corners  -> their vertices, the edges they start, their faces.
+// Each element comes once. O(size of the selection and of what it touches).
+Selection convert_selection(const Mesh& m, const Selection& s, SelectionMode to);
+
 // The edge loop and ring of one edge (used above, and by tests).
 std::vector<EdgeId> edge_loop(const Mesh& m, EdgeId e);
 std::vector<EdgeId> edge_ring(const Mesh& m, EdgeId e);

@@ -183,7 +183,7 @@ ToolSession::ToolSession(Document& doc, const OperatorSpec& spec) : doc_(doc), s
       doc_.set_selection(std::move(sel));
     } else {
       const auto first = std::find_if(slots_.begin(), slots_.end(), [](const PickSlot& t) { return t.clicked; });
-      doc_.set_selection_mode(selection_mode_of(first->kind));
+      doc_.set_selection_mode(selection_mode_of(first->kind), /*convert=*/false);
     }
   }
   suggest();

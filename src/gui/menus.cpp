@@ -172,6 +172,12 @@ void MainWindow::build_menus() {
   add(
       "Selection/Mode/Corners", FL_CTRL + '4', [](MainWindow* m) { m->action_select_mode(SelectionMode::Corners); },
       radio);
+  // The same conversions as switching the mode, named by what they give.
+  add("Selection/Convert To/Faces", 0, [](MainWindow* m) { m->action_select_mode(SelectionMode::Faces); });
+  add("Selection/Convert To/Edges", 0, [](MainWindow* m) { m->action_select_mode(SelectionMode::Edges); });
+  add("Selection/Convert To/Vertices", 0, [](MainWindow* m) { m->action_select_mode(SelectionMode::Vertices); });
+  add("Selection/Convert To/Corners", 0, [](MainWindow* m) { m->action_select_mode(SelectionMode::Corners); },
+      FL_MENU_DIVIDER);
   for (const SelectCommand& c : select_commands())
     menu_->add(
         c.menu, c.shortcut,

@@ -368,6 +368,24 @@ TEST(Document, UndoRestoresTheSelectionOfItsTime) {
   EXPECT_EQ(doc.redo_label(), "insert-edge");
 }
 
+// Switching the selection mode converts what is selected (the modeler's Ctrl+1..4); a tool
+// that picks afresh asks for it dropped.
+TEST(Document, SwitchingTheSelectionModeConvertsTheSelection) {
+  Document doc(cube_mesh());
+  Selection top;
+  top.faces = {FaceId(0)};
+  doc.set_selection(top);
+  doc.set_selection_mode(SelectionMode::Vertices);
+  EXPECT_EQ(doc.selection().mode, SelectionMode::Vertices);
+  EXPECT_EQ(doc.selection().vertices, (std::vector<VertexId>{VertexId(0), VertexId(1), VertexId(2), VertexId(3)}));
+  // The top's four vertices touch every side face and the top: all but the bottom.
+  doc.set_selection_mode(SelectionMode::Faces);
+  EXPECT_EQ(doc.selection().faces.size(), 5u);
+  doc.set_selection_mode(SelectionMode::Edges, /*convert=*/false);
+  EXPECT_EQ(doc.selection().mode, SelectionMode::Edges);
+  EXPECT_TRUE(doc.selection().empty());
+}
+
 TEST(Document, HistoryKeepsAtMostMaxStepsOldestFirst) {
   Document doc(cube_mesh());
   doc.set_history_limits({64, size_t(1) << 40});

@@ -136,5 +136,101 @@ TEST(Selection, ToggleAndPrune) {
   EXPECT_EQ(s.faces, (std::vector<FaceId>{FaceId(4)}));
 }
 
+
+// ---- conversions between kinds ------------------------------------------------------------
+// The cube's faces by their vertices (support/mesh_fixtures.cpp): f0 (0 1 2 3) on top,
+// f1 (4 5 1 0), f2 (5 6 2 1), f3 (6 7 3 2), f4 (7 4 0 3), f5 (7 6 5 4).
+
+// An edge (or corner's side) by its two end vertices, smaller first.
+std::pair<uint32_t, uint32_t> ends(const Mesh& m, EdgeId e) {
+  const uint32_t a = m.edge_vertex(e, 0).idx, b = m.edge_vertex(e, 1).idx;
+  return {std::min(a, b), std::max(a, b)};
+}
+std::vector<std::pair<uint32_t, uint32_t>> edge_ends(const Mesh& m, const std::vector<EdgeId>& es) {
+  std::vector<std::pair<uint32_t, uint32_t>> v;
+  for (EdgeId e : es) v.push_back(ends(m, e));
+  return v;
+}
+EdgeId edge_of(const Mesh& m, uint32_t a, uint32_t b) {
+  for (EdgeId e : m.edges())
+    if (ends(m, e) == std::pair{std::min(a, b), std::max(a, b)}) return e;
+  return EdgeId();
+}
+template <class Id>
+std::vector<uint32_t> raw(const std::vector<Id>& xs) {
+  std::vector<uint32_t> v;
+  for (Id x : xs) v.push_back(x.idx);
+  return v;
+}
+
+TEST(SelectionConvert, FacesToTheirEdgesVerticesAndCornersInOrderEachOnce) {
+  const Mesh m = cube_mesh();
+  const Selection top_and_side = faces({0, 1});
+  // Vertices in the order the faces are walked: f0's four, then f1's two new ones.
+  EXPECT_EQ(raw(convert_selection(m, top_and_side, SelectionMode::Vertices).vertices),
+            (std::vector<uint32_t>{0, 1, 2, 3, 4, 5}));
+  // Edges: f0's four sides, then f1's three not shared with f0 (0-1 comes once).
+  using E = std::vector<std::pair<uint32_t, uint32_t>>;
+  EXPECT_EQ(edge_ends(m, convert_selection(m, top_and_side, SelectionMode::Edges).edges),
+            (E{{0, 1}, {1, 2}, {2, 3}, {0, 3}, {4, 5}, {1, 5}, {0, 4}}));
+  // Corners: all eight, each of its own face.
+  const Selection corners = convert_selection(m, top_and_side, SelectionMode::Corners);
+  ASSERT_EQ(corners.corners.size(), 8u);
+  for (size_t i = 0; i < 8; ++i) EXPECT_EQ(m.face(corners.corners[i]).idx, i < 4 ? 0u : 1u);
+  EXPECT_EQ(corners.mode, SelectionMode::Corners);
+}
+
+TEST(SelectionConvert, EdgesVerticesAndCornersToTheOtherKinds) {
+  const Mesh m = cube_mesh();
+  Selection edge;
+  edge.mode = SelectionMode::Edges;
+  edge.edges = {edge_of(m, 0, 1)};
+  ASSERT_TRUE(edge.edges[0].valid());
+  // The edge 0-1 lies between the top face and face 1.
+  EXPECT_EQ(ids(convert_selection(m, edge, SelectionMode::Faces).faces), (std::vector<uint32_t>{0, 1}));
+  std::vector<uint32_t> ends01 = raw(convert_selection(m, edge, SelectionMode::Vertices).vertices);
+  std::sort(ends01.begin(), ends01.end());
+  EXPECT_EQ(ends01, (std::vector<uint32_t>{0, 1}));
+  const Selection sides = convert_selection(m, edge, SelectionMode::Corners);
+  ASSERT_EQ(sides.corners.size(), 2u);
+  EXPECT_NE(m.vertex(sides.corners[0]), m.vertex(sides.corners[1]));  // one side each way
+  EXPECT_EQ(m.edge(sides.corners[0]), edge.edges[0]);
+  EXPECT_EQ(m.edge(sides.corners[1]), edge.edges[0]);
+
+  // Vertex 0 is a corner of f0, f1 and f4; its edges run to 1, 3 and 4.
+  Selection vertex;
+  vertex.mode = SelectionMode::Vertices;
+  vertex.vertices = {VertexId(0)};
+  EXPECT_EQ(ids(convert_selection(m, vertex, SelectionMode::Faces).faces), (std::vector<uint32_t>{0, 1, 4}));
+  auto around = edge_ends(m, convert_selection(m, vertex, SelectionMode::Edges).edges);
+  std::sort(around.begin(), around.end());
+  EXPECT_EQ(around, (std::vector<std::pair<uint32_t, uint32_t>>{{0, 1}, {0, 3}, {0, 4}}));
+  EXPECT_EQ(convert_selection(m, vertex, SelectionMode::Corners).corners.size(), 3u);
+
+  // A corner: its vertex, the edge its side belongs to, its face.
+  Selection corner;
+  corner.mode = SelectionMode::Corners;
+  corner.corners = {m.first_corner(FaceId(0))};
+  const CornerId c = corner.corners[0];
+  EXPECT_EQ(convert_selection(m, corner, SelectionMode::Vertices).vertices, std::vector<VertexId>{m.vertex(c)});
+  EXPECT_EQ(convert_selection(m, corner, SelectionMode::Edges).edges, std::vector<EdgeId>{m.edge(c)});
+  EXPECT_EQ(convert_selection(m, corner, SelectionMode::Faces).faces, std::vector<FaceId>{FaceId(0)});
+}
+
+TEST(SelectionConvert, AllFacesGiveEveryElementOnceAndBackAgain) {
+  const Mesh m = torus_mesh(6, 5);
+  const Selection all = select_all(m, Selection{});
+  EXPECT_EQ(convert_selection(m, all, SelectionMode::Edges).edges.size(), m.num_edges());
+  EXPECT_EQ(convert_selection(m, all, SelectionMode::Vertices).vertices.size(), m.num_vertices());
+  EXPECT_EQ(convert_selection(m, all, SelectionMode::Corners).corners.size(), m.num_corners());
+  // Every vertex touches a face: back to faces gives them all.
+  const Selection verts = convert_selection(m, all, SelectionMode::Vertices);
+  EXPECT_EQ(convert_selection(m, verts, SelectionMode::Faces).faces.size(), m.num_faces());
+  // The same mode is the same selection; dead handles are skipped.
+  EXPECT_EQ(convert_selection(m, all, SelectionMode::Faces), all);
+  Selection dead = faces({0, 9999});
+  EXPECT_EQ(convert_selection(m, dead, SelectionMode::Vertices).vertices.size(), m.degree(FaceId(0)));
+}
+
 }  // namespace
 }  // namespace topmod::testing
