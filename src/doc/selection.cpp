@@ -5,6 +5,7 @@
 #include <deque>
 #include <set>
 
+#include "dlfl/geometry.h"
 #include "dlfl/stats.h"
 
 namespace topmod {
@@ -24,6 +25,25 @@ const char* selection_mode_name(SelectionMode m) {
 }
 
 namespace {
+// Adds elements of one kind to a selection, each once (a mark per slot: a conversion of a
+// million faces must not search the list for every edge it adds).
+template <class Id>
+class OnceEach {
+ public:
+  // `out` may hold elements already: they count as added.
+  OnceEach(std::vector<Id>& out, size_t capacity) : out_(out), seen_(capacity, 0) {
+    for (Id x : out_)
+      if (x.idx < seen_.size()) seen_[x.idx] = 1;
+  }
+  void add(Id x) {
+    if (x.valid() && !seen_[x.idx]) seen_[x.idx] = 1, out_.push_back(x);
+  }
+
+ private:
+  std::vector<Id>& out_;
+  std::vector<uint8_t> seen_;
+};
+
 template <class Id>
 bool contains_in(const std::vector<Id>& v, Id x) {
   return std::find(v.begin(), v.end(), x) != v.end();
@@ -333,12 +353,71 @@ Selection select_face_loop(const Mesh& m, const Selection& s) {
   Selection r = select_none(s);
   r.mode = SelectionMode::Faces;
   r.faces = s.faces;
-  for (EdgeId e : s.edges)
+  OnceEach<FaceId> add(r.faces, m.face_capacity());
+  auto loop_across = [&](EdgeId e) {
     for (EdgeId x : edge_ring(m, e))
       for (int i = 0; i < 2; ++i) {
         const FaceId f = m.face(m.side(x, i));
-        if (m.degree(f) == 4) r.add(f);
+        if (m.degree(f) == 4) add.add(f);
       }
+  };
+  for (EdgeId e : s.edges)
+    if (m.is_alive(e)) loop_across(e);
+  // From faces: the loop runs through two consecutive selected faces across the edge they
+  // share; a face paired with neither the one before nor the one after runs across its
+  // first edge.
+  //
+  //   +---+---+---+---+        f1, f2 selected and sharing e: the loop is the quads
+  //   |   |f1 e f2|   |  ...   the edge ring of e crosses, both ways along the row.
+  //   +---+---+---+---+
+  auto shared_edge = [&](FaceId f, FaceId g) {
+    if (m.is_alive(f) && m.is_alive(g))
+      for (CornerId c : m.face_corners(f))
+        if (m.mate(c).valid() && m.face(m.mate(c)) == g) return m.edge(c);
+    return EdgeId();
+  };
+  bool paired_with_previous = false;
+  for (size_t i = 0; i < s.faces.size(); ++i) {
+    const FaceId f = s.faces[i];
+    const EdgeId with_next = i + 1 < s.faces.size() ? shared_edge(f, s.faces[i + 1]) : EdgeId();
+    if (with_next.valid()) {
+      loop_across(with_next);
+    } else if (!paired_with_previous && m.is_alive(f) && m.degree(f) == 4) {
+      loop_across(m.edge(m.first_corner(f)));
+    }
+    paired_with_previous = with_next.valid();
+  }
+  return r;
+}
+
+Selection select_similar_area(const Mesh& m, const Selection& s) {
+  Selection r = select_none(s);
+  r.mode = SelectionMode::Faces;
+  r.faces = s.faces;
+  std::vector<double> areas;
+  for (FaceId f : s.faces)
+    if (m.is_alive(f)) areas.push_back(face_area(m, f));
+  // |a - x| <= 1% of x means x in [a / 1.01, a / 0.99]: one search in the sorted areas.
+  std::sort(areas.begin(), areas.end());
+  OnceEach<FaceId> add(r.faces, m.face_capacity());
+  for (FaceId f : m.faces()) {
+    const double a = face_area(m, f);
+    const auto it = std::lower_bound(areas.begin(), areas.end(), a / 1.01);
+    if (it != areas.end() && *it <= a / 0.99) add.add(f);
+  }
+  return r;
+}
+
+Selection select_same_material(const Mesh& m, const Selection& s) {
+  Selection r = select_none(s);
+  r.mode = SelectionMode::Faces;
+  r.faces = s.faces;
+  std::vector<uint8_t> wanted(m.material_names().size(), 0);
+  for (FaceId f : s.faces)
+    if (m.is_alive(f) && m.material(f) < wanted.size()) wanted[m.material(f)] = 1;
+  OnceEach<FaceId> add(r.faces, m.face_capacity());
+  for (FaceId f : m.faces())
+    if (m.material(f) < wanted.size() && wanted[m.material(f)]) add.add(f);
   return r;
 }
 
@@ -349,8 +428,9 @@ Selection select_similar(const Mesh& m, const Selection& s) {
       std::set<uint32_t> degrees;
       for (FaceId f : s.faces)
         if (m.is_alive(f)) degrees.insert(m.degree(f));
+      OnceEach<FaceId> add(r.faces, m.face_capacity());
       for (FaceId f : m.faces())
-        if (degrees.count(m.degree(f))) r.add(f);
+        if (degrees.count(m.degree(f))) add.add(f);
       break;
     }
     case SelectionMode::Vertices:
@@ -361,11 +441,13 @@ Selection select_similar(const Mesh& m, const Selection& s) {
       for (CornerId c : s.corners)
         if (m.is_alive(c)) valences.insert(m.valence(m.vertex(c)));
       if (s.mode == SelectionMode::Vertices) {
+        OnceEach<VertexId> add(r.vertices, m.vertex_capacity());
         for (VertexId v : m.vertices())
-          if (valences.count(m.valence(v))) r.add(v);
+          if (valences.count(m.valence(v))) add.add(v);
       } else {
+        OnceEach<CornerId> add(r.corners, m.corner_capacity());
         for (CornerId c : m.corners())
-          if (valences.count(m.valence(m.vertex(c)))) r.add(c);
+          if (valences.count(m.valence(m.vertex(c)))) add.add(c);
       }
       break;
     }
@@ -374,10 +456,11 @@ Selection select_similar(const Mesh& m, const Selection& s) {
       std::vector<double> lengths;
       for (EdgeId e : s.edges)
         if (m.is_alive(e)) lengths.push_back(len(e));
+      OnceEach<EdgeId> add(r.edges, m.edge_capacity());
       for (EdgeId e : m.edges())
         for (double l : lengths)
           if (std::abs(len(e) - l) <= 0.01 * std::max(l, 1e-12)) {
-            r.add(e);
+            add.add(e);
             break;
           }
       break;
@@ -420,21 +503,6 @@ Selection select_checkerboard(const Mesh& m, const Selection& s) {
 }
 
 namespace {
-// Adds elements of one kind to a selection, each once (a mark per slot: a conversion of a
-// million faces must not search the list for every edge it adds).
-template <class Id>
-class OnceEach {
- public:
-  OnceEach(std::vector<Id>& out, size_t capacity) : out_(out), seen_(capacity, 0) {}
-  void add(Id x) {
-    if (x.valid() && !seen_[x.idx]) seen_[x.idx] = 1, out_.push_back(x);
-  }
-
- private:
-  std::vector<Id>& out_;
-  std::vector<uint8_t> seen_;
-};
-
 // The corners of every selected element, in selection order (a face's in face order, a
 // vertex's in rotation order, an edge's its two sides): what every conversion starts from.
 template <class F>

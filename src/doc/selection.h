@@ -65,8 +65,15 @@ Selection select_connected(const Mesh& m, const Selection& s);
 Selection select_edge_loop(const Mesh& m, const Selection& s);
 // The edge ring through each selected edge: across every quad, on to its opposite edge.
 Selection select_edge_ring(const Mesh& m, const Selection& s);
-// The quads the edge ring of each selected edge crosses (faces mode).
+// The quads the edge ring of each selected edge crosses (faces mode); from selected faces,
+// the loop through each face and the next selected one across the edge they share (a face
+// that shares an edge with neither the selected face before it nor the one after it: the
+// loop across its first edge).
 Selection select_face_loop(const Mesh& m, const Selection& s);
+// Faces whose area is within 1% of a selected face's.
+Selection select_similar_area(const Mesh& m, const Selection& s);
+// Faces of a material (its colour, when painted) that a selected face has.
+Selection select_same_material(const Mesh& m, const Selection& s);
 // Faces of a degree, vertices of a valence, edges of a length (within 1%) that a
 // selected element has.
 Selection select_similar(const Mesh& m, const Selection& s);

@@ -68,6 +68,8 @@ const std::vector<SelectCommand>& select_commands() {
       {"Selection/Edge Ring", FL_ALT + 'r', "edge ring", select_edge_ring},
       {"Selection/Face Loop", FL_ALT + 'f', "face loop", select_face_loop, true},
       {"Selection/Similar", FL_SHIFT + 'g', "similar", select_similar},
+      {"Selection/Faces of Similar Area", 0, "similar area", select_similar_area},
+      {"Selection/Faces of the Same Colour", 0, "same colour", select_same_material},
       {"Selection/Checkerboard", 0, "checkerboard", select_checkerboard},
   };
   return commands;
@@ -176,7 +178,8 @@ void MainWindow::build_menus() {
   add("Selection/Convert To/Faces", 0, [](MainWindow* m) { m->action_select_mode(SelectionMode::Faces); });
   add("Selection/Convert To/Edges", 0, [](MainWindow* m) { m->action_select_mode(SelectionMode::Edges); });
   add("Selection/Convert To/Vertices", 0, [](MainWindow* m) { m->action_select_mode(SelectionMode::Vertices); });
-  add("Selection/Convert To/Corners", 0, [](MainWindow* m) { m->action_select_mode(SelectionMode::Corners); },
+  add(
+      "Selection/Convert To/Corners", 0, [](MainWindow* m) { m->action_select_mode(SelectionMode::Corners); },
       FL_MENU_DIVIDER);
   for (const SelectCommand& c : select_commands())
     menu_->add(

@@ -136,7 +136,6 @@ TEST(Selection, ToggleAndPrune) {
   EXPECT_EQ(s.faces, (std::vector<FaceId>{FaceId(4)}));
 }
 
-
 // ---- conversions between kinds ------------------------------------------------------------
 // The cube's faces by their vertices (support/mesh_fixtures.cpp): f0 (0 1 2 3) on top,
 // f1 (4 5 1 0), f2 (5 6 2 1), f3 (6 7 3 2), f4 (7 4 0 3), f5 (7 6 5 4).
@@ -230,6 +229,48 @@ TEST(SelectionConvert, AllFacesGiveEveryElementOnceAndBackAgain) {
   EXPECT_EQ(convert_selection(m, all, SelectionMode::Faces), all);
   Selection dead = faces({0, 9999});
   EXPECT_EQ(convert_selection(m, dead, SelectionMode::Vertices).vertices.size(), m.degree(FaceId(0)));
+}
+
+// A face loop from faces: through a face and the next selected one across their shared
+// edge. On a 6 x 5 torus of quads the loops run 6 faces one way and 5 the other, so the
+// four neighbours of a face give loops of alternating lengths, each holding both faces.
+TEST(SelectionFaceLoop, FromTwoNeighbouringFacesAndFromOne) {
+  const Mesh m = torus_mesh(6, 5);
+  const FaceId f(0);
+  std::vector<size_t> lengths;
+  for (CornerId c : m.face_corners(f)) {
+    const FaceId g = m.face(m.mate(c));
+    const Selection loop = select_face_loop(m, faces({f.idx, g.idx}));
+    EXPECT_TRUE(loop.contains(f) && loop.contains(g));
+    lengths.push_back(loop.faces.size());
+  }
+  ASSERT_EQ(lengths.size(), 4u);
+  EXPECT_EQ(lengths[0], lengths[2]);
+  EXPECT_EQ(lengths[1], lengths[3]);
+  EXPECT_EQ(std::min(lengths[0], lengths[1]), 5u);
+  EXPECT_EQ(std::max(lengths[0], lengths[1]), 6u);
+  // One face alone: across its first edge, the same loop as with that neighbour.
+  const FaceId first_neighbour = m.face(m.mate(m.first_corner(f)));
+  EXPECT_EQ(ids(select_face_loop(m, faces({f.idx})).faces),
+            ids(select_face_loop(m, faces({f.idx, first_neighbour.idx})).faces));
+}
+
+TEST(SelectionSimilar, FacesOfSimilarAreaAndOfTheSameColour) {
+  // A pentagonal prism of radius 1 and height 1: its two pentagons (area 2.38) and five
+  // side quads (2 sin 36 = 1.18 wide, area 1.18).
+  const Mesh prism = prism_mesh(5);
+  FaceId pentagon, quad;
+  for (FaceId f : prism.faces()) (prism.degree(f) == 5 ? pentagon : quad) = f;
+  EXPECT_EQ(select_similar_area(prism, faces({pentagon.idx})).faces.size(), 2u);
+  EXPECT_EQ(select_similar_area(prism, faces({quad.idx})).faces.size(), 5u);
+  EXPECT_EQ(select_similar_area(prism, faces({quad.idx, pentagon.idx})).faces.size(), 7u);
+
+  Mesh cube = cube_mesh();
+  const uint32_t red = cube.add_material("red");
+  cube.set_material(FaceId(0), red);
+  cube.set_material(FaceId(5), red);
+  EXPECT_EQ(ids(select_same_material(cube, faces({5})).faces), (std::vector<uint32_t>{0, 5}));
+  EXPECT_EQ(ids(select_same_material(cube, faces({2})).faces), (std::vector<uint32_t>{1, 2, 3, 4}));
 }
 
 }  // namespace
