@@ -7,6 +7,7 @@
 #include <FL/Fl_Progress.H>
 #include <FL/fl_ask.H>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -255,6 +256,14 @@ void MainWindow::action_geometry_tool() {
   action_tool(operator_registry().find("transform"), false);
 }
 
+void MainWindow::action_repeat_last_tool() {
+  if (!last_tool_) {
+    set_message("no tool has been applied yet", true);
+    return;
+  }
+  action_tool(last_tool_, /*quick=*/true, last_values_);
+}
+
 void MainWindow::action_tool_by_name() {
   std::string text = ask_tool_command(operator_registry());
   if (text.empty()) return;
@@ -365,6 +374,14 @@ void MainWindow::apply_tool() {
   }
   // The geometry tool moves what was selected: it stays selected.
   if (name == "transform") doc_.set_selection(picks);
+  // For Repeat Last: the values typed (or suggested) for the parameters no click fills.
+  last_tool_ = &session_->spec();
+  last_values_.clear();
+  for (const ParamSpec& p : last_tool_->params) {
+    const bool picked = std::any_of(session_->slots().begin(), session_->slots().end(),
+                                    [&](const PickSlot& slot) { return slot.param == &p; });
+    if (!picked && session_->is_set(p.name)) last_values_[p.name] = session_->value(p.name);
+  }
   const MeshStats st = compute_stats(doc_.mesh());
   set_message(name + " applied: V " + std::to_string(st.vertices) + ", E " + std::to_string(st.edges) + ", F " +
               std::to_string(st.faces));

@@ -7,6 +7,7 @@
 // drag and drop.
 #include <FL/Fl_Double_Window.H>
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -70,6 +71,9 @@ class MainWindow : public Fl_Double_Window {
   void action_geometry_tool();
   // Opens a tool typed by name, with parameters as on the command line (F3).
   void action_tool_by_name();
+  // Opens the last applied tool again with its last values (applied at once when it needs
+  // no clicks, as a shortcut would).
+  void action_repeat_last_tool();
   void action_shortcuts();
   void action_about();
 
@@ -122,7 +126,11 @@ class MainWindow : public Fl_Double_Window {
   uint64_t shown_revision_ = ~uint64_t(0);  // the document revision the view shows
 
   std::unique_ptr<ToolSession> session_;  // the open tool
-  std::unique_ptr<VertexDrag> drag_;      // a vertex drag under way
+  // The last tool applied and the values typed for its parameters (picks excluded: the
+  // repeat takes the selection of its time), for Tools > Repeat Last.
+  const OperatorSpec* last_tool_ = nullptr;
+  std::map<std::string, std::string> last_values_;
+  std::unique_ptr<VertexDrag> drag_;  // a vertex drag under way
 
   PickHit hover_;
   bool cancel_requested_ = false;

@@ -204,6 +204,7 @@ void MainWindow::build_menus() {
   }
   add("Tools/Geometry (move, rotate, scale)", 't', [](MainWindow* m) { m->action_geometry_tool(); });
   add("Tools/Tool by Name...", FL_F + 3, [](MainWindow* m) { m->action_tool_by_name(); });
+  add("Tools/Repeat Last", FL_SHIFT + 'r', [](MainWindow* m) { m->action_repeat_last_tool(); });
   add("Help/Shortcuts", FL_F + 1, [](MainWindow* m) { m->action_shortcuts(); });
   add("Help/About TopMod", 0, [](MainWindow* m) { m->action_about(); });
   rebuild_recent_menu();
