@@ -49,6 +49,7 @@ class MeshBuilderAccess {
       a.face_materials.resize(NF, 0);
       set_materials(m, std::move(a.face_materials), std::move(a.material_names));
     }
+    if (a.parent_mesh) inherit(m, *a.parent_mesh, a.face_parent);
   }
   static void set_texcoords(Mesh& m, std::vector<Vec2> t) {
     m.has_texcoords_ = true;
@@ -70,6 +71,22 @@ class MeshBuilderAccess {
     bool any = std::any_of(b.begin(), b.end(), [](uint8_t x) { return x != 0; });
     if (any) m.face_boundary_ = std::move(b);
     m.log_.mark_all(MeshArray::kFaceBoundary);
+  }
+  // Every per-face attribute, each one line: a face takes its parent's value.
+  static void inherit(Mesh& m, const Mesh& from, const std::vector<uint32_t>& parent) {
+    const size_t n = m.faces_.size();
+    if (from.has_materials()) set_materials(m, gathered(from.face_material_, parent, n), from.material_names_);
+    if (from.has_boundary_marks()) set_boundary(m, gathered(from.face_boundary_, parent, n));
+  }
+
+ private:
+  template <class T>
+  static std::vector<T> gathered(const std::vector<T>& of_parent, const std::vector<uint32_t>& parent, size_t n) {
+    std::vector<T> out(n, T{});
+    const size_t given = std::min(n, parent.size());
+    for (size_t f = 0; f < given; ++f)
+      if (parent[f] != Mesh::kNone) out[f] = of_parent[parent[f]];
+    return out;
   }
 };
 
@@ -711,7 +728,12 @@ Mesh build_corner_mesh(CornerMeshInput in, bool check) {
     in.face_boundary.resize(F, 0);
     MeshBuilderAccess::set_boundary(mesh, std::move(in.face_boundary));
   }
+  if (in.parent_mesh) MeshBuilderAccess::inherit(mesh, *in.parent_mesh, in.face_parent);
   return mesh;
+}
+
+void inherit_face_attributes(Mesh& out, const Mesh& from, const std::vector<uint32_t>& face_parent) {
+  MeshBuilderAccess::inherit(out, from, face_parent);
 }
 
 MeshArrays::MeshArrays(size_t vertices, size_t faces, size_t corners) : nv_(vertices), nf_(faces), nc_(corners) {

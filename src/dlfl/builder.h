@@ -86,6 +86,11 @@ struct CornerMeshInput {
   std::vector<uint32_t> face_materials;  // empty, or one per face
   std::vector<uint8_t> face_boundary;    // empty, or one per face
   std::vector<std::string> material_names;
+  // Inheritance, in place of face_materials / face_boundary / material_names: when
+  // parent_mesh is set, face f takes every per-face attribute of the face in slot
+  // face_parent[f] of parent_mesh (see inherit_face_attributes).
+  const Mesh* parent_mesh = nullptr;
+  std::vector<uint32_t> face_parent;
 };
 
 // Checks the input (indices in range, mates symmetric and facing each other, every
@@ -105,5 +110,13 @@ Mesh build_corner_mesh(CornerMeshInput in, bool check = true);
 // the records in release builds would cost a remeshing step a third to nine tenths of its
 // time (docs/core.md), so a step trusts its layout there, as its tests have checked it.
 Mesh adopt_mesh_arrays(MeshArrays&& arrays, bool check = true);
+
+// The one path by which a mesh made from another takes its per-face attributes: face f
+// of `out` (by slot) takes every per-face attribute of `from`'s face in slot
+// face_parent[f] -- its material (and the material names), its boundary mark -- and
+// the defaults when face_parent[f] is Mesh::kNone or f is past the end of face_parent.
+// A further per-face attribute is one more line in its definition. A scheme fills
+// face_parent only when from.has_face_attributes(), so a plain mesh costs nothing.
+void inherit_face_attributes(Mesh& out, const Mesh& from, const std::vector<uint32_t>& face_parent);
 
 }  // namespace topmod

@@ -103,6 +103,11 @@ void Mesh::copy_corner_attributes(uint32_t from, uint32_t to) {
   if (has_normals_) wnormal(to) = normals_[from];
 }
 
+void Mesh::copy_face_attributes(uint32_t from, uint32_t to) {
+  if (!face_material_.empty()) wmaterial(to) = face_material_[from];
+  if (!face_boundary_.empty()) wboundary(to) = face_boundary_[from];
+}
+
 // ---- slots -----------------------------------------------------------------------------
 
 uint32_t Mesh::alloc_vertex(const Vec3& p) {
@@ -242,7 +247,7 @@ InsertEdgeResult Mesh::insert_edge(CornerId c1h, CornerId c2h) {
     wface(nf) = {c1, n_new};
     wface(f1).size = old_size + 2 - n_new;
     if (first_moved) wface(f1).first = c2;
-    if (!face_material_.empty()) wmaterial(nf) = face_material_[f1];
+    copy_face_attributes(f1, nf);
     ++num_edges_;
     r.edge = EdgeId(c1s);
     r.c1_copy = CornerId(c1s);
@@ -355,7 +360,7 @@ DeleteEdgeResult Mesh::delete_edge(EdgeId e, bool cleanup) {
     keep_a = y_empty;
     const uint32_t old_first = faces_[fa].first;
     const uint32_t nf = alloc_face();
-    if (!face_material_.empty()) wmaterial(nf) = face_material_[fa];
+    copy_face_attributes(fa, nf);
     bool first_in_x = false;
     if (x_empty) {
       CornerRecord& cb = wcorner(b);

@@ -181,6 +181,9 @@ class Mesh {
   bool is_boundary(FaceId f) const { return !face_boundary_.empty() && face_boundary_[f.idx] != 0; }
   void set_boundary(FaceId f, bool b);
   bool has_boundary_marks() const { return !face_boundary_.empty(); }
+  // Whether any face carries a per-face attribute that a mesh made from this one inherits
+  // (remeshing schemes, inherit_face_attributes in dlfl/builder.h).
+  bool has_face_attributes() const { return has_materials() || has_boundary_marks(); }
 
   // ---- the four operators ---------------------------------------------------------
   // A new point-sphere at p. V+1, F+1.
@@ -205,8 +208,11 @@ class Mesh {
   // one corner in place of both the original and the copy. Within one component
   // this adds a handle (genus + 1); across two it joins them.
   //
-  // c1* and c2* are new corners copying c1's and c2's attributes. c1 == c2 is a no-op.
-  // O(size of the faces touched).
+  // c1* and c2* are new corners copying c1's and c2's attributes. A split's new face
+  // copies f's per-face attributes (material, boundary mark): both parts of a split
+  // boundary face stay boundary faces. A merge keeps f1's attributes for the merged face
+  // (a boundary f1 merged with a real f2 gives a boundary face, and the other way round a
+  // real one), as for its material. c1 == c2 is a no-op. O(size of the faces touched).
   InsertEdgeResult insert_edge(CornerId c1, CornerId c2);
 
   // Deletes an edge: the exact inverse of insert_edge (same corners in the same
@@ -441,6 +447,7 @@ class Mesh {
     wcorner(other).mate = primary;
   }
   void copy_corner_attributes(uint32_t from, uint32_t to);
+  void copy_face_attributes(uint32_t from, uint32_t to);  // every per-face attribute
   // Sets face f on every corner from `from` up to and including `to` (walking next);
   // returns how many corners were visited and whether `watch` was among them.
   uint32_t assign_face(uint32_t from, uint32_t to, uint32_t f, uint32_t watch, bool* saw_watch);

@@ -105,6 +105,11 @@ class MeshArrays {
   std::vector<Vec2> texcoords;              // empty, or one per corner
   std::vector<uint32_t> face_materials;     // empty, or one per face
   std::vector<std::string> material_names;  // empty means {"default"}
+  // Inheritance (dlfl/builder.h, inherit_face_attributes), in place of face_materials and
+  // material_names: when parent_mesh is set, face f takes every per-face attribute of the
+  // face in slot face_parent[f] of parent_mesh.
+  const Mesh* parent_mesh = nullptr;
+  std::vector<uint32_t> face_parent;
 
  private:
   friend class MeshBuilderAccess;

@@ -27,6 +27,18 @@ inline void check_face(const char* tool, const Mesh& m, FaceId f, const char* wh
                        ") is an isolated vertex, not a polygon");
 }
 
+// The whole-mesh builders (wireframe, columns, rinds, sponge, Sierpinski) make beams,
+// shells or tunnels around every face and keep no hole yet: they refuse an open mesh
+// (one whose boundary loops the readers closed with boundary faces) naming its holes.
+inline void refuse_open_input(const char* tool, const Mesh& m) {
+  if (!m.has_boundary_marks()) return;
+  size_t holes = 0;
+  for (FaceId f : m.faces()) holes += m.is_boundary(f) ? 1 : 0;
+  if (holes == 0) return;
+  throw InvalidInput(std::string(tool) + ": the mesh is open (" + std::to_string(holes) +
+                     (holes == 1 ? " hole" : " holes") +
+                     "); it builds around every face and has no rule for a hole; close the holes first");
+}
 inline void check_corner(const char* tool, const Mesh& m, CornerId c, const char* what) {
   if (!m.is_alive(c)) throw InvalidInput(std::string(tool) + ": " + what + " does not exist");
   if (m.is_point_sphere(m.face(c)))

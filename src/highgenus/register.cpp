@@ -4,6 +4,7 @@
 #include <string>
 
 #include "dlfl/stats.h"
+#include "highgenus/detail.h"
 #include "highgenus/handles.h"
 #include "highgenus/menger.h"
 #include "highgenus/multi_face_handle.h"
@@ -15,6 +16,8 @@
 namespace topmod {
 
 namespace {
+
+using highgenus_detail::refuse_open_input;
 
 // An entry of the "High genus" category.
 OperatorSpec spec(std::string name, std::string desc, std::vector<ParamSpec> params, OperatorRun run) {
@@ -69,8 +72,9 @@ OperatorResult genus_message(const Mesh& m, const std::string& what) {
 template <class P, class R>
 OperatorSpec genus_tool(std::string name, std::string desc, const ParamSet<P>& options, R (*tool)(Mesh&, const P&),
                         std::string what, ResultEstimate estimate) {
-  OperatorSpec s = spec(std::move(name), std::move(desc), options.specs(),
-                        [&options, tool, what](Mesh& m, const ParamValues& v, const OperatorContext&) {
+  OperatorSpec s = spec(name, std::move(desc), options.specs(),
+                        [&options, tool, what, name](Mesh& m, const ParamValues& v, const OperatorContext&) {
+                          refuse_open_input(name.c_str(), m);
                           tool(m, options.read(v));
                           return genus_message(m, what);
                         });
@@ -198,8 +202,9 @@ void register_highgenus_operators(Registry& reg) {
     const std::vector<ParamSpec> punch = {
         faces("faces", "faces to punch through the rind").optional(),
         face("same-degree-as", "also punch every face of this face's degree").optional()};
-    OperatorSpec s = spec(std::move(name), std::move(desc), inserted_before(options.specs(), "cleanup", punch),
-                          [&options, rind](Mesh& m, const ParamValues& v, const OperatorContext&) {
+    OperatorSpec s = spec(name, std::move(desc), inserted_before(options.specs(), "cleanup", punch),
+                          [&options, rind, name](Mesh& m, const ParamValues& v, const OperatorContext&) {
+                            refuse_open_input(name.c_str(), m);
                             const std::vector<FaceId> faces = punch_list(m, v);
                             const RindResult r = rind(m, faces, options.read(v));
                             return rind_result(m, r, faces.size());
@@ -235,6 +240,7 @@ void register_highgenus_operators(Registry& reg) {
   OperatorSpec sierp =
       spec("sierpinski", "Sierpinski construction: every vertex a corner pyramid touching its neighbours",
            sierpinski_params().specs(), [](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
+             refuse_open_input("sierpinski", m);
              // One level at a time, so that progress can be told between them.
              const int levels = sierpinski_params().read(v).levels;
              for (int i = 0; i < levels; ++i) {

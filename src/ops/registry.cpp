@@ -199,10 +199,20 @@ struct Parser {
       case ParamType::Faces: {
         auto faces = live<FaceId>(mesh.faces());
         std::vector<FaceId> out;
-        if (p.type == ParamType::Faces && trim(text) == "all") return faces;
+        // A boundary face is a hole of an open mesh, not surface to work on: "all" means
+        // the surface's faces, and a hole named is refused.
+        if (p.type == ParamType::Faces && trim(text) == "all") {
+          std::erase_if(faces, [&](FaceId f) { return mesh.is_boundary(f); });
+          return faces;
+        }
         auto parts = split(text, ';');
         if (p.type == ParamType::Face && parts.size() != 1) fail(p, text, "expected one face number");
-        for (const auto& s : parts) out.push_back(faces[element_rank(p, s, faces.size(), "face")]);
+        for (const auto& s : parts) {
+          out.push_back(faces[element_rank(p, s, faces.size(), "face")]);
+          if (mesh.is_boundary(out.back()))
+            fail(p, text,
+                 "face " + trim(s) + " is a boundary face (a hole of the open mesh); pick a face of the surface");
+        }
         for (size_t i = 0; i < out.size(); ++i)
           for (size_t j = i + 1; j < out.size(); ++j)
             if (out[i] == out[j]) fail(p, text, "face " + trim(parts[j]) + " is listed twice");

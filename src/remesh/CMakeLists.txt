@@ -2,6 +2,7 @@
 # One source file per family; add new files to this list (one per line).
 add_library(topmod_remesh STATIC
   remesh_common.cpp
+  holes.cpp
   dual.cpp
   dense_mesh.cpp
   conversion_kit.cpp

@@ -5,6 +5,7 @@
 
 #include "remesh/conversion_kit.h"
 #include "remesh/dual.h"
+#include "remesh/holes.h"
 
 namespace topmod {
 
@@ -44,7 +45,7 @@ Mesh double_stellate(const Mesh& m, const DoubleStellateParams& p) {
       out.pair(b + 2, cc);                                 // p_nx -> d /  d -> p_nx
       out.pair(cc + 1, 9 * n + 1);                         // p_nx -> c_f / c_f -> p_nx (A of the next corner)
       if (d.primary[x]) out.pair(b + 1, 9 * d.mt[x] + 4);  // the old edge, B of the mate
-      for (uint32_t k = 0; k < 3; ++k) out.face_material(3 * x + k, d.mat(f));
+      for (uint32_t k = 0; k < 3; ++k) out.face_parent(3 * x + k, f);
     }
   }
   return std::move(out).finish(d);
@@ -91,7 +92,7 @@ Mesh dual_twelve_six_four(const Mesh& m, const TwelveSixFourParams& p) {
       const Vec2 sa = tc + (ta - tc) * s, sb = tc + (tb - tc) * s;
       out.corner(2 * x, 2 * x, sa);
       out.corner(2 * x + 1, 2 * x + 1, sb);
-      out.face_material(f, d.mat(f));
+      out.face_parent(f, f);
       // Edge quad (b_c, a_c, b_c', a_c') of the edge whose primary side is c.
       const uint32_t e = d.ed[x];
       const uint32_t qpos = d.primary[x] ? 0 : 2;  // where b_x -> a_x sits in the quad
@@ -100,11 +101,11 @@ Mesh dual_twelve_six_four(const Mesh& m, const TwelveSixFourParams& p) {
       out.pair(2 * x, q0 + 4 * e + qpos);                        // a_x -> b_x / b_x -> a_x
       out.pair(2 * x + 1, vpos[n]);                              // b_x -> a_nx / a_nx -> b_x
       out.pair(q0 + 4 * e + qpos + 1, vpos[d.nx[d.mt[x]]] + 1);  // a_x -> b_x' / b_x' -> a_x
-      if (d.primary[x]) out.face_material(F + e, d.mat(f));
+      if (d.primary[x]) out.face_parent(F + e, f);
       // Vertex face corners of the vertex vt x: a_x, then b_pv(x).
       out.corner(vpos[x], 2 * x, sa);
       out.corner(vpos[n] + 1, 2 * x + 1, sb);
-      out.face_material(F + E + d.vt[x], d.mat(f));
+      out.face_parent(F + E + d.vt[x], f);
     }
   }
   return std::move(out).finish(d);
@@ -116,6 +117,9 @@ Mesh twelve_six_four(const Mesh& m, const TwelveSixFourParams& p) {
 }
 
 Mesh stellate_edge_removal(const Mesh& m) {
+  // Every old edge becomes a quad across it, half in each face: along a hole that quad
+  // would be half hole, half surface.
+  refuse_open_mesh(m, "stellate-edge-removal", "the quad made across each edge of a hole would lie half in it");
   const DenseMesh d = dense_view(m);
   const uint32_t V = d.nv, E = d.ne, F = d.nf;
   // Vertices: old [0,V), centroid c_f at V+f. Faces: one quad per edge,
@@ -135,7 +139,7 @@ Mesh stellate_edge_removal(const Mesh& m) {
       const uint32_t pe = d.ed[d.pv[x]];
       const uint32_t in_at = 4 * pe + (d.primary[d.pv[x]] ? 3 : 1);
       out.pair(at, in_at);
-      if (d.primary[x]) out.face_material(e, d.mat(f));
+      if (d.primary[x]) out.face_parent(e, f);
     }
   }
   return std::move(out).finish(d);
@@ -172,7 +176,7 @@ Mesh pentagonalization(const Mesh& m, const PentagonalizationParams& p) {
       out.pair(b, 5 * d.pv[x] + 4);                   // c_f -> T_x / T_x -> c_f
       if (d.primary[x]) out.pair(b + 1, 5 * mx + 1);  // the middle third of edge x
       out.pair(b + 3, 5 * d.mt[n] + 2);               // vt nx -> T_nx / T_nx -> vt nx
-      out.face_material(x, d.mat(f));
+      out.face_parent(x, f);
     }
   }
   return std::move(out).finish(d);

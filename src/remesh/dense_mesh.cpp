@@ -29,8 +29,8 @@ DenseMesh dense_view(const Mesh& m) {
   const auto& vc = m.vertex_corner_records();
   const auto& positions = m.positions();
   d.has_tex = m.has_texcoords();
-  d.has_mat = m.has_materials();
-  if (d.has_mat) d.material_names = m.material_names();
+  d.has_face_attrs = m.has_face_attributes();
+  d.source = &m;
 
   // Vertices in slot order, point-spheres set aside (they are met again as faces). The
   // numbering is the identity when there are neither dead vertex slots nor point-spheres
@@ -72,7 +72,6 @@ DenseMesh dense_view(const Mesh& m) {
   d.face_begin.reserve(m.num_faces() + 1);
   d.face_begin.push_back(0);
   d.orig_face.reserve(m.num_faces());
-  if (d.has_mat) d.material.reserve(m.num_faces());
   d.vt.resize(nc);
   d.fc.resize(nc);
   d.nx.resize(nc);
@@ -86,12 +85,11 @@ DenseMesh dense_view(const Mesh& m) {
     if (n == 1 && !record_has_mate(cr[first])) {
       d.ps_pos.push_back(positions[cr[first].vertex]);
       d.ps_tex.push_back(m.texcoord(CornerId(first)));
-      d.ps_material.push_back(m.material(FaceId(f)));
+      d.ps_face.push_back(FaceId(f));
       continue;
     }
     const uint32_t df = d.nf++;
     d.orig_face.push_back(FaceId(f));
-    if (d.has_mat) d.material.push_back(m.material(FaceId(f)));
     const uint32_t b = x;
     uint32_t c = first;
     for (uint32_t k = 0; k < n; ++k, ++x) {
@@ -182,10 +180,9 @@ CornerMeshInput begin_output(const DenseMesh& d, size_t vertices, size_t faces, 
     out.texcoords.reserve(corners + nps);
     out.texcoords.resize(corners);
   }
-  if (d.has_mat) {
-    out.face_materials.reserve(faces + nps);
-    out.face_materials.resize(faces);
-    out.material_names = d.material_names;
+  if (d.has_face_attrs) {
+    out.face_parent.reserve(faces + nps);
+    out.face_parent.resize(faces, kNone);
   }
   return out;
 }
@@ -198,7 +195,13 @@ Mesh finish_output(CornerMeshInput&& out, const DenseMesh& d) {
     out.corner_mate.push_back(kNone);
     out.face_offsets.push_back(uint32_t(out.corner_vertex.size()));
     if (d.has_tex) out.texcoords.push_back(d.ps_tex[i]);
-    if (d.has_mat) out.face_materials.push_back(d.ps_material[i]);
+    if (d.has_face_attrs) out.face_parent.push_back(d.ps_face[i].idx);
+  }
+  if (d.has_face_attrs) {
+    const size_t own = out.face_parent.size() - d.ps_face.size();
+    for (size_t f = 0; f < own; ++f)
+      if (out.face_parent[f] != kNone) out.face_parent[f] = d.orig_face[out.face_parent[f]].idx;
+    out.parent_mesh = d.source;
   }
   return build_corner_mesh(std::move(out), /*check=*/false);
 }
@@ -272,8 +275,8 @@ Mesh split_all_edges(const Mesh& mesh, uint32_t pieces) {
       for (uint32_t i = 0; i < p; ++i) out.texcoords[size_t(p) * k + i] = ta + (tb - ta) * (double(i) / p);
     }
   }
-  if (d.has_mat)
-    for (uint32_t f = 0; f < d.nf; ++f) out.face_materials[f] = d.material[f];
+  if (d.has_face_attrs)
+    for (uint32_t f = 0; f < d.nf; ++f) out.face_parent[f] = f;
   return finish_output(std::move(out), d);
 }
 

@@ -39,15 +39,17 @@ struct DenseMesh {
   std::vector<Vec3> pos;                    // per vertex
   std::vector<CornerId> orig_corner;        // per corner: its handle in the input
   std::vector<FaceId> orig_face;            // per face: its handle in the input
-  bool has_tex = false, has_mat = false;    // the input has texture coordinates / materials
+  bool has_tex = false;                     // the input has texture coordinates
   std::vector<Vec2> tex;                    // per corner when has_tex
-  std::vector<uint32_t> material;           // per face when has_mat
-  std::vector<std::string> material_names;
+  // The input has per-face attributes (materials, boundary marks): an output names each
+  // face's parent (a dense input face) and finish_output() has them inherited.
+  bool has_face_attrs = false;
+  const Mesh* source = nullptr;  // the input the view was made from
 
   // Point-spheres of the input, passed through unchanged.
   std::vector<Vec3> ps_pos;
   std::vector<Vec2> ps_tex;
-  std::vector<uint32_t> ps_material;
+  std::vector<FaceId> ps_face;
 
   uint32_t degree(uint32_t f) const { return face_begin[f + 1] - face_begin[f]; }
   // Rotation about vt[x]: the same turning sense as Mesh::next_around_vertex.
@@ -55,7 +57,6 @@ struct DenseMesh {
   uint32_t prev_around(uint32_t x) const { return nx[mt[x]]; }
   const Vec3& p(uint32_t x) const { return pos[vt[x]]; }  // position at corner x
   Vec2 t(uint32_t x) const { return has_tex ? tex[x] : Vec2{}; }
-  uint32_t mat(uint32_t f) const { return has_mat ? material[f] : 0; }
   // Centroid C(f) (vertex average) of face f, and the mean of its texture coordinates.
   Vec3 centroid(uint32_t f) const;
   Vec2 tex_centroid(uint32_t f) const;
@@ -80,21 +81,23 @@ struct VertexBlocks {
 VertexBlocks vertex_blocks(const DenseMesh& d, bool forward);
 
 // Starts an output of `vertices` vertices, `faces` faces and `corners` corners: the
-// arrays sized (texture coordinates and materials when the input has them, material
-// names copied) with room reserved for the point-spheres finish_output() appends.
+// arrays sized (texture coordinates, and face parents when the input has per-face
+// attributes) with room reserved for the point-spheres finish_output() appends.
+// face_parent holds dense input faces until finish_output() turns them into slots.
 CornerMeshInput begin_output(const DenseMesh& d, size_t vertices, size_t faces, size_t corners);
 
 // Appends the input's point-spheres and builds the mesh without the whole-mesh checks
-// (the layout is correct by construction; debug builds check anyway).
+// (the layout is correct by construction; debug builds check anyway); every face takes
+// the per-face attributes of its parent.
 Mesh finish_output(CornerMeshInput&& out, const DenseMesh& d);
 
 // An output under construction with small writers for the corner-layout formulas.
 struct Output {
   CornerMeshInput in;
-  bool tex = false, mat = false;
+  bool tex = false, attrs = false;
 
   Output(const DenseMesh& d, size_t nv, size_t nf, size_t nc)
-      : in(begin_output(d, nv, nf, nc)), tex(d.has_tex), mat(d.has_mat) {}
+      : in(begin_output(d, nv, nf, nc)), tex(d.has_tex), attrs(d.has_face_attrs) {}
   // Faces [f0, f0 + count) of `degree` corners each, their corners from c0 on.
   void uniform_faces(uint32_t f0, uint32_t count, uint32_t degree, uint32_t c0) {
     for (uint32_t i = 0; i <= count; ++i) in.face_offsets[f0 + i] = c0 + i * degree;
@@ -113,8 +116,9 @@ struct Output {
     in.corner_vertex[c] = v;
     if (tex) in.texcoords[c] = t;
   }
-  void face_material(uint32_t f, uint32_t m) {
-    if (mat) in.face_materials[f] = m;
+  // Output face f comes from dense input face `parent`: it takes its per-face attributes.
+  void face_parent(uint32_t f, uint32_t parent) {
+    if (attrs) in.face_parent[f] = parent;
   }
   Mesh finish(const DenseMesh& d) && { return finish_output(std::move(in), d); }
 };

@@ -1,5 +1,6 @@
 #include "remesh/dual.h"
 
+#include "remesh/holes.h"
 #include "remesh/remesh_common.h"
 #include "remesh/step_progress.h"
 #include "remesh/subdivision.h"
@@ -30,8 +31,8 @@ Mesh dual_direct(const Mesh& mesh) {
     const std::vector<Vec2> tc = face_texcoord_centroids(t);
     for (uint32_t k = 0; k < t.nc; ++k) out.texcoords[dual_corner(k)] = tc[t.fc[k]];
   }
-  if (t.has_mat)
-    for (uint32_t v = 0; v < t.nv; ++v) out.face_materials[v] = t.material[t.fc[t.vertex_corner[v]]];
+  if (t.has_face_attrs)
+    for (uint32_t v = 0; v < t.nv; ++v) out.face_parent[v] = t.fc[t.vertex_corner[v]];
   return finish_output(std::move(out), t);
 }
 
@@ -88,9 +89,9 @@ Mesh faces_in_owner_order(const Mesh& m, const std::vector<uint32_t>& owner) {
       if (m.has_texcoords()) out.texcoords.push_back(m.texcoord(c));
     }
     out.face_offsets.push_back(uint32_t(out.corner_vertex.size()));
-    if (m.has_materials()) out.face_materials.push_back(m.material(f));
+    if (m.has_face_attributes()) out.face_parent.push_back(f.idx);
   }
-  if (m.has_materials()) out.material_names = m.material_names();
+  if (m.has_face_attributes()) out.parent_mesh = &m;
   out.corner_mate.reserve(m.num_corners());
   for (FaceId f : order)
     for (CornerId c : m.face_corners(f)) out.corner_mate.push_back(index[m.mate(c).idx]);
@@ -148,6 +149,8 @@ Mesh dual_accurate(const Mesh& mesh) {
 }  // namespace
 
 Mesh dual(const Mesh& mesh, const DualParams& params) {
+  // A hole's dual would be a vertex: the dual of an open mesh is closed.
+  refuse_open_mesh(mesh, "dual", "the dual of a hole would be a vertex, closing it; fill or close the holes first");
   if (params.fast) return dual_direct(mesh);
   // A point-sphere is its own dual (V = F = 1, E = 0): set aside and put back unchanged.
   return around_point_spheres(mesh, dual_accurate);

@@ -56,10 +56,10 @@ Mesh build_face_copy(const DenseMesh& t, std::vector<Vec3> q, const std::vector<
     for (uint32_t k = 0; k < t.nc; ++k) out.texcoords[k] = tq[k];
     for (size_t c = N; c < 4 * N; ++c) out.texcoords[c] = tq[cv[c]];
   }
-  if (t.has_mat) {
-    for (uint32_t f = 0; f < t.nf; ++f) out.face_materials[f] = t.material[f];
-    for (uint32_t e = 0; e < t.ne; ++e) out.face_materials[t.nf + e] = t.material[t.fc[t.edge_corner[e]]];
-    for (uint32_t v = 0; v < t.nv; ++v) out.face_materials[t.nf + t.ne + v] = t.material[t.fc[t.vertex_corner[v]]];
+  if (t.has_face_attrs) {
+    for (uint32_t f = 0; f < t.nf; ++f) out.face_parent[f] = f;
+    for (uint32_t e = 0; e < t.ne; ++e) out.face_parent[t.nf + e] = t.fc[t.edge_corner[e]];
+    for (uint32_t v = 0; v < t.nv; ++v) out.face_parent[t.nf + t.ne + v] = t.fc[t.vertex_corner[v]];
   }
   return finish_output(std::move(out), t);
 }
@@ -147,13 +147,14 @@ MeshArrays face_copy_records(const RecordView& in, const std::vector<uint32_t>& 
     reserve_output(out.texcoords, 4 * size_t(N));
     for (uint32_t c = 0; c < 4 * N; ++c) out.texcoords.push_back(tq[out.corner_vertex(c)]);
   }
-  if (in.mat) {
-    out.face_materials.reserve(size_t(F) + E + V);
-    for (uint32_t f = 0; f < F; ++f) out.face_materials.push_back(in.mat[f]);
+  if (in.face_attrs) {
+    std::vector<uint32_t> parent;
+    parent.reserve(size_t(F) + E + V);
+    for (uint32_t f = 0; f < F; ++f) parent.push_back(f);
     for (uint32_t k = 0; k < N; ++k)
-      if (in.primary(k)) out.face_materials.push_back(in.mat[cr[k].face]);
-    for (uint32_t v = 0; v < V; ++v) out.face_materials.push_back(in.mat[cr[in.vc[v]].face]);
-    copy_material_names(in, out);
+      if (in.primary(k)) parent.push_back(cr[k].face);
+    for (uint32_t v = 0; v < V; ++v) parent.push_back(cr[in.vc[v]].face);
+    inherit_from_parents(in, out, std::move(parent));
   }
   return out;
 }
@@ -182,7 +183,7 @@ MeshArrays glue_digons(MeshArrays&& in) {
     if (!removed[f]) new_face[f] = nf++;
   MeshArrays out(NV, nf, nc);
   out.positions = std::move(in.positions);
-  out.material_names = std::move(in.material_names);
+  out.parent_mesh = in.parent_mesh;
   out.begin_corners();
   std::vector<uint32_t> lowest(NV, Mesh::kNone);
   for (uint32_t c = NC; c-- > 0;) {
@@ -204,10 +205,10 @@ MeshArrays glue_digons(MeshArrays&& in) {
     for (uint32_t c = 0; c < NC; ++c)
       if (new_corner[c] != Mesh::kNone) out.texcoords.push_back(in.texcoords[c]);
   }
-  if (!in.face_materials.empty()) {
-    out.face_materials.reserve(nf);
+  if (!in.face_parent.empty()) {
+    out.face_parent.reserve(nf);
     for (uint32_t f = 0; f < NF; ++f)
-      if (!removed[f]) out.face_materials.push_back(in.face_materials[f]);
+      if (!removed[f]) out.face_parent.push_back(in.face_parent[f]);
   }
   return out;
 }
@@ -379,9 +380,9 @@ Mesh honeycomb(const Mesh& mesh) {
   for (uint32_t v = 1; v <= t.nv; ++v) out.face_offsets[t.nf + v] = uint32_t(N + 2 * b.offset[v]);
   if (!tq.empty())
     for (size_t c = 0; c < 3 * N; ++c) out.texcoords[c] = tq[out.corner_vertex[c]];
-  if (t.has_mat) {
-    for (uint32_t f = 0; f < t.nf; ++f) out.face_materials[f] = t.material[f];
-    for (uint32_t v = 0; v < t.nv; ++v) out.face_materials[t.nf + v] = t.material[t.fc[t.vertex_corner[v]]];
+  if (t.has_face_attrs) {
+    for (uint32_t f = 0; f < t.nf; ++f) out.face_parent[f] = f;
+    for (uint32_t v = 0; v < t.nv; ++v) out.face_parent[t.nf + v] = t.fc[t.vertex_corner[v]];
   }
   return finish_output(std::move(out), t);
 }
@@ -466,9 +467,9 @@ Mesh doo_sabin_bc_new(const Mesh& mesh, const DooSabinBcNewParams& params) {
   }
   for (uint32_t f = 0; f <= t.nf; ++f) out.face_offsets[f] = 2 * t.face_begin[f];
   for (uint32_t k = 1; k <= t.nc; ++k) out.face_offsets[t.nf + k] = P + 5 * k;
-  if (t.has_mat) {
-    for (uint32_t f = 0; f < t.nf; ++f) out.face_materials[f] = t.material[f];
-    for (uint32_t k = 0; k < t.nc; ++k) out.face_materials[t.nf + k] = t.material[t.fc[k]];
+  if (t.has_face_attrs) {
+    for (uint32_t f = 0; f < t.nf; ++f) out.face_parent[f] = f;
+    for (uint32_t k = 0; k < t.nc; ++k) out.face_parent[t.nf + k] = t.fc[k];
   }
   return finish_output(std::move(out), t);
 }
@@ -589,11 +590,11 @@ Mesh dome(const Mesh& mesh, const DomeParams& params) {
     // Faces of this block: the quads, then the cap.
     for (uint32_t i = 0; i < kSteps * M; ++i) {
       out.face_offsets[face_out + 1] = uint32_t(cbase + 4 * size_t(i) + 4);
-      if (t.has_mat) out.face_materials[face_out] = t.material[f];
+      if (t.has_face_attrs) out.face_parent[face_out] = f;
       ++face_out;
     }
     out.face_offsets[face_out + 1] = uint32_t(cap + M);
-    if (t.has_mat) out.face_materials[face_out] = t.material[f];
+    if (t.has_face_attrs) out.face_parent[face_out] = f;
     ++face_out;
   }
   return finish_output(std::move(out), t);

@@ -52,8 +52,8 @@ Mesh double_stellate_misc(const Mesh& m, const DoubleStellateMiscParams& p) {
     out.pair(b, 4 * d.nx[x] + 1);       // d_x -> c_f / c_f -> d_x
     out.pair(b + 2, qb(d.mt[pv]) + 1);  // d_pv -> p_x / p_x -> d_pv
     out.pair(b + 3, q);                 // p_x -> d_x / d_x -> p_x
-    out.face_material(x, d.mat(f));
-    if (d.primary[x]) out.face_material(C + d.ed[x], d.mat(f));
+    out.face_parent(x, f);
+    if (d.primary[x]) out.face_parent(C + d.ed[x], f);
   }
   return std::move(out).finish(d);
 }
@@ -96,8 +96,8 @@ Mesh fractal(const Mesh& m, const FractalParams& p) {
       out.pair(t, 3 * d.nx[d.mt[x]] + 2);   // half of edge x at vt x, both sides
       out.pair(t + 1, 3 * C + 3 * pv + 1);  // M_x -> M_pv / M_pv -> M_x
       out.pair(a, 3 * C + 3 * pv + 2);      // a_f -> M_x / M_x -> a_f
-      out.face_material(x, d.mat(f));
-      out.face_material(C + x, d.mat(f));
+      out.face_parent(x, f);
+      out.face_parent(C + x, f);
     }
   }
   return std::move(out).finish(d);

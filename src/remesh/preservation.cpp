@@ -46,8 +46,8 @@ Mesh loop_style(const Mesh& m, const LoopStyleParams& p) {
       out.corner(b + 2, V + d.ed[pv], tpm);
       out.pair(x, C + 3 * n + 1);              // central M_x -> M_nx / T_nx: M_nx -> M_x
       out.pair(b, C + 3 * d.nx[d.mt[x]] + 2);  // half of edge x at vt x, both sides
-      out.face_material(f, d.mat(f));
-      out.face_material(F + x, d.mat(f));
+      out.face_parent(f, f);
+      out.face_parent(F + x, f);
     }
   }
   return std::move(out).finish(d);
@@ -82,7 +82,7 @@ Mesh dual_loop_style(const Mesh& m, const DualLoopStyleParams& p) {
       for (uint32_t k = 0; k < n; ++k) corner_qtex[b + k] = qtex[k];
     }
     for (uint32_t k = 0; k < n; ++k) out.in.positions[V + b + k] = qpos[k];
-    out.face_material(f, d.mat(f));
+    out.face_parent(f, f);
   }
   auto tq = [&](uint32_t x) { return d.has_tex ? corner_qtex[x] : Vec2{}; };
   std::vector<Vec3> acc(V);
@@ -97,7 +97,7 @@ Mesh dual_loop_style(const Mesh& m, const DualLoopStyleParams& p) {
     out.corner(h + 2, V + x, tq(x));
     out.pair(x, h + 1);             // Q_x -> Q_nx in the copy / Q_nx -> Q_x in the hexagon
     out.pair(h + 2, hex(d.pv[x]));  // Q_x -> vt x / vt x -> Q_x (the spoke of x)
-    if (d.primary[x]) out.face_material(F + d.ed[x], d.mat(d.fc[x]));
+    if (d.primary[x]) out.face_parent(F + d.ed[x], d.fc[x]);
   }
   for (uint32_t v = 0; v < V; ++v) out.in.positions[v] = acc[v] * (a / double(cnt[v])) + d.pos[v] * (1.0 - a);
   return std::move(out).finish(d);
@@ -145,7 +145,7 @@ Mesh checkerboard(const Mesh& m, const CheckerboardParams& p) {
       out.in.positions[V + C + x] = pp + (pa - pp) * t;
       if (d.has_tex) itex[x] = tt;
     }
-    out.face_material(f, d.mat(f));
+    out.face_parent(f, f);
   }
   auto ti = [&](uint32_t x) { return d.has_tex ? itex[x] : Vec2{}; };
   for (uint32_t x = 0; x < C; ++x) {
@@ -165,8 +165,8 @@ Mesh checkerboard(const Mesh& m, const CheckerboardParams& p) {
     out.pair(e + 1, 5 * C + 4 * n + 2);         // S_mx -> I_nx / I_nx -> S_mx
     out.pair(e + 3, k + 1);                     // I_x -> S_x / S_x -> I_x
     out.pair(k, 5 * C + 4 * d.nx[mx] + 3);      // end piece of the old edge at vt x
-    out.face_material(F + x, d.mat(d.fc[x]));
-    out.face_material(F + C + x, d.mat(d.fc[x]));
+    out.face_parent(F + x, d.fc[x]);
+    out.face_parent(F + C + x, d.fc[x]);
   }
   return std::move(out).finish(d);
 }
@@ -208,8 +208,8 @@ Mesh pentagon_preserving(const Mesh& m, const PentagonPreservingParams& p) {
       out.pair(b + 1, C + 5 * d.nx[d.mt[x]]);  // half of edge x at vt x, both sides
       out.pair(b + 2, C + 5 * n + 4);          // M_x -> Q_x / Q_x -> M_x
       out.pair(b + 3, pv);                     // Q_x -> Q_pv / inner Q_pv -> Q_x
-      out.face_material(f, d.mat(f));
-      out.face_material(F + x, d.mat(f));
+      out.face_parent(f, f);
+      out.face_parent(F + x, f);
     }
   }
   return std::move(out).finish(d);

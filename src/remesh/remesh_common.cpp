@@ -20,8 +20,8 @@ RecordView record_view(const Mesh& mesh, Mesh& storage, const std::string& schem
   in.vc = m->vertex_corner_records().data();
   in.pos = m->positions().data();
   in.tex = m->has_texcoords() ? m->texcoord_records().data() : nullptr;
-  in.mat = m->has_materials() ? m->face_material_records().data() : nullptr;
-  in.material_names = &m->material_names();
+  in.mesh = m;
+  in.face_attrs = m->has_face_attributes();
   in.V = uint32_t(m->num_vertices());
   in.F = uint32_t(m->num_faces());
   in.N = uint32_t(m->num_corners());
@@ -62,8 +62,10 @@ void require_output_size(const std::string& scheme, size_t corners) {
                        " corners, more than a mesh can index (2^31 - 1)");
 }
 
-void copy_material_names(const RecordView& in, MeshArrays& out) {
-  if (in.mat) out.material_names = *in.material_names;
+void inherit_from_parents(const RecordView& in, MeshArrays& out, std::vector<uint32_t>&& face_parent) {
+  if (!in.face_attrs) return;
+  out.parent_mesh = in.mesh;
+  out.face_parent = std::move(face_parent);
 }
 
 double doo_sabin_weight(uint32_t n, uint32_t k) {

@@ -36,15 +36,14 @@ struct RecordView {
   const Mesh::FaceRecord* fr = nullptr;
   const uint32_t* vc = nullptr;  // a corner per vertex
   const Vec3* pos = nullptr;
-  const Vec2* tex = nullptr;      // null when the mesh has no texture coordinates
-  const uint32_t* mat = nullptr;  // null when the mesh has no materials
-  const std::vector<std::string>* material_names = nullptr;
+  const Vec2* tex = nullptr;   // null when the mesh has no texture coordinates
+  const Mesh* mesh = nullptr;  // the mesh read (the input, or its compacted copy)
+  bool face_attrs = false;     // it has per-face attributes: the output names face parents
   uint32_t V = 0, E = 0, F = 0, N = 0;
   bool all_triangles = false;  // every face has three corners
 
   uint32_t mate(uint32_t k) const { return record_mate(cr[k]); }
   bool primary(uint32_t k) const { return record_is_primary(cr[k]); }
-  uint32_t material(uint32_t f) const { return mat ? mat[f] : 0; }
 };
 
 // Prefetches the mate of corner k + 16, for a pass over the corners that reads each one's
@@ -76,8 +75,9 @@ void reserve_output(std::vector<T, A>& v, size_t n) {
   if constexpr (!std::is_same_v<A, DefaultInitAllocator<T>>) advise_huge_pages(v.data(), n * sizeof(T));
 }
 
-// Copies the material names of the input into an output, when it has materials.
-void copy_material_names(const RecordView& in, MeshArrays& out);
+// Has the output's faces inherit the per-face attributes of the input faces it names,
+// face_parent[f] for output face f (in slots of in.mesh); a no-op for a plain input.
+void inherit_from_parents(const RecordView& in, MeshArrays& out, std::vector<uint32_t>&& face_parent);
 
 // polygon_normal() (the face normal of operators.md 0.3 for a polygon given by its
 // points) comes from dlfl/geometry.h.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "remesh/holes.h"
 #include "remesh/step_progress.h"
 
 namespace topmod {
@@ -18,6 +19,37 @@ ResultEstimate estimate_by_levels(LevelCounts level) {
   };
 }
 
+namespace {
+// `levels` levels of the scheme on a copy, with progress; the mesh replaced at the end.
+OperatorResult run_levels(const RemeshScheme& scheme, Mesh& m, const ParamValues& v, const OperatorContext& ctx,
+                          long levels) {
+  // Work on a copy so that a refusal or a cancel at any level leaves the mesh as it was.
+  // Point-spheres are the scheme function's to pass through (scheme_registry.h).
+  Mesh cur = m;
+  for (long i = 0; i < levels; ++i) {
+    ctx.report(double(i) / double(levels));
+    // Inside the step too (remesh/step_progress.h), never going back: a scheme made of
+    // others may start a part's count again.
+    double done = 0;
+    const std::function<void(double)> within = [&](double f) {
+      done = std::max(done, f);
+      ctx.report((double(i) + done) / double(levels));
+    };
+    StepProgressScope scope(within);
+    cur = scheme(cur, v);
+    // Holes stay holes: the faces a boundary face was cut into become one again, and
+    // a point the scheme put inside a hole goes (remesh/holes.h).
+    rejoin_holes(cur);
+  }
+  m = std::move(cur);
+  ctx.report(1.0);
+  OperatorResult r;
+  r.message = std::to_string(m.num_vertices()) + " vertices, " + std::to_string(m.num_edges()) + " edges, " +
+              std::to_string(m.num_faces()) + " faces";
+  return r;
+}
+}  // namespace
+
 void add_remesh_scheme(Registry& reg, const std::string& name, const std::string& group, const std::string& description,
                        std::vector<ParamSpec> params, RemeshScheme scheme, ResultEstimate estimate,
                        std::vector<std::string> aliases) {
@@ -26,29 +58,15 @@ void add_remesh_scheme(Registry& reg, const std::string& name, const std::string
   s.group = group;
   s.aliases = std::move(aliases);
   s.estimate_faces = std::move(estimate);
-  s.run = [scheme](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
+  s.run = [scheme, name](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
     const long levels = v.get_int("levels");
-    // Work on a copy so that a refusal or a cancel at any level leaves the mesh as it was.
-    // Point-spheres are the scheme function's to pass through (scheme_registry.h).
-    Mesh cur = m;
-    for (long i = 0; i < levels; ++i) {
-      ctx.report(double(i) / double(levels));
-      // Inside the step too (remesh/step_progress.h), never going back: a scheme made of
-      // others may start a part's count again.
-      double done = 0;
-      const std::function<void(double)> within = [&](double f) {
-        done = std::max(done, f);
-        ctx.report((double(i) + done) / double(levels));
-      };
-      StepProgressScope scope(within);
-      cur = scheme(cur, v);
+    try {
+      return run_levels(scheme, m, v, ctx, levels);
+    } catch (const OpenMeshRefusal& e) {
+      // Made of a scheme that refuses open meshes (the dual, say): refuse as this one,
+      // counting the input's holes.
+      throw OpenMeshRefusal(name, count_holes(m), e.why);
     }
-    m = std::move(cur);
-    ctx.report(1.0);
-    OperatorResult r;
-    r.message = std::to_string(m.num_vertices()) + " vertices, " + std::to_string(m.num_edges()) + " edges, " +
-                std::to_string(m.num_faces()) + " faces";
-    return r;
   };
   reg.add(std::move(s));
 }

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "remesh/dense_mesh.h"
+#include "remesh/holes.h"
 #include "remesh/remesh_common.h"
 #include "remesh/step_progress.h"
 
@@ -56,6 +57,42 @@ std::vector<Vec2> texcoord_centroids(const RecordView& in) {
     c.push_back(s / double(in.fr[f].size));
   }
   return c;
+}
+
+// The cubic B-spline boundary rules of Catmull-Clark and Loop on an open mesh (as OpenMesh,
+// CGAL and Blender's Subdivision Surface with boundary smooth "All"): along a hole, whose
+// rim is the boundary face's corners, an edge point is the edge's midpoint and a vertex
+// moves to (a + 6 v + b)/8 with a, b its neighbours on the rim:
+//
+//        a ----- m1 ----- v ----- m2 ----- b        (the rim; the hole above it)
+//     m1 = (a + v)/2,  m2 = (v + b)/2,  v' = (a + 6 v + b)/8
+//
+// A vertex on the rims of two holes (or twice on one) has no one pair of neighbours: it
+// stays where it is. Interior points keep their rules (they touch no boundary face).
+// p: output positions, the old vertices first, edge point of edge e at edge_base + e.
+template <class EdgeNumbers>
+void apply_boundary_rules(const RecordView& in, const EdgeNumbers& eid, Vec3* p, uint32_t edge_base) {
+  const Mesh& m = *in.mesh;
+  if (!m.has_boundary_marks()) return;
+  const Mesh::CornerRecord* cr = in.cr;
+  std::vector<uint8_t> rim_corners(in.V, 0);
+  for (uint32_t k = 0; k < in.N; ++k)
+    if (m.is_boundary(FaceId(cr[k].face)) && rim_corners[cr[k].vertex] < 2) ++rim_corners[cr[k].vertex];
+  for (uint32_t k = 0; k < in.N; ++k) {
+    if (!m.is_boundary(FaceId(cr[k].face))) continue;
+    const Vec3& v = in.pos[cr[k].vertex];
+    p[edge_base + eid[k]] = (v + in.pos[cr[cr[k].next].vertex]) * 0.5;
+    p[cr[k].vertex] = rim_corners[cr[k].vertex] == 1
+                          ? (in.pos[cr[cr[k].prev].vertex] + v * 6.0 + in.pos[cr[cr[k].next].vertex]) * 0.125
+                          : v;
+  }
+}
+
+// One output face per input corner: each comes from the corner's face.
+std::vector<uint32_t> corner_face_parents(const RecordView& in) {
+  std::vector<uint32_t> parent(in.N);
+  for (uint32_t k = 0; k < in.N; ++k) parent[k] = in.cr[k].face;
+  return parent;
 }
 
 // ---- quad split (linear vertex insertion, Catmull-Clark) -------------------------------
@@ -132,6 +169,7 @@ Mesh quad_split(const Mesh& mesh, bool smooth, const char* name) {
       p[v] = p[v] / (dv * dv) + in.pos[v] * ((dv - 2) / dv);
     }
   }
+  if (smooth) apply_boundary_rules(in, eid, p, eb);
   out.begin_corners();
   for (uint32_t k = 0; k < N; ++k) {
     step_progress(k, N, 0.5, 1);
@@ -157,11 +195,7 @@ Mesh quad_split(const Mesh& mesh, bool smooth, const char* name) {
       out.texcoords.push_back((a + in.tex[cr[k].prev]) * 0.5);
     }
   }
-  if (in.mat) {
-    out.face_materials.reserve(N);
-    for (uint32_t k = 0; k < N; ++k) out.face_materials.push_back(in.mat[cr[k].face]);
-    copy_material_names(in, out);
-  }
+  if (in.face_attrs) inherit_from_parents(in, out, corner_face_parents(in));
   return adopt_mesh_arrays(std::move(out), false);
 }
 
@@ -249,6 +283,7 @@ Mesh loop_impl(const RecordView& in) {
     const VertexWeights w = weights(d[v]);
     pos[v] = in.pos[v] * w.self + sum[v] * w.neighbours;  // sum[v] is pos[v]
   }
+  apply_boundary_rules(in, eid, pos.data(), V);
   out.begin_faces();
   for (uint32_t f = 0; f < F; ++f) out.set_face(f, in.fr[f].first, in.fr[f].size);
   for (uint32_t k = 0; k < N; ++k) out.set_face(F + k, N + 3 * k, 3);
@@ -262,11 +297,12 @@ Mesh loop_impl(const RecordView& in) {
       out.texcoords.push_back((a + in.tex[cr[k].prev]) * 0.5);
     }
   }
-  if (in.mat) {
-    out.face_materials.reserve(size_t(F) + N);
-    for (uint32_t f = 0; f < F; ++f) out.face_materials.push_back(in.mat[f]);
-    for (uint32_t k = 0; k < N; ++k) out.face_materials.push_back(in.mat[cr[k].face]);
-    copy_material_names(in, out);
+  if (in.face_attrs) {
+    std::vector<uint32_t> parent(F);
+    for (uint32_t f = 0; f < F; ++f) parent[f] = f;
+    const std::vector<uint32_t> corner_parents = corner_face_parents(in);
+    parent.insert(parent.end(), corner_parents.begin(), corner_parents.end());
+    inherit_from_parents(in, out, std::move(parent));
   }
   return adopt_mesh_arrays(std::move(out), false);
 }
@@ -280,6 +316,9 @@ Mesh loop_impl(const RecordView& in) {
 // (nx(mate(k)) is the corner at v in g, whose triangle's side 2 runs c_g -> v; mate(pv k)
 // is the corner at v across the edge entering k, whose side 0 runs v -> c_f.)
 Mesh sqrt3_impl(const Mesh& mesh, bool smooth, const char* name) {
+  // Each old edge becomes the diagonal c_f -> c_g of two triangles: along a hole those
+  // reach its centre from the faces beside it, so the hole would touch itself there.
+  refuse_open_mesh(mesh, name, "each edge of a hole would become a triangle reaching into it");
   Mesh storage;
   const RecordView in = record_view(mesh, storage, name);
   require_output_size(name, 3 * size_t(in.N));
@@ -336,11 +375,7 @@ Mesh sqrt3_impl(const Mesh& mesh, bool smooth, const char* name) {
       out.texcoords.push_back(fc[cr[k].face]);
     }
   }
-  if (in.mat) {
-    out.face_materials.reserve(N);
-    for (uint32_t k = 0; k < N; ++k) out.face_materials.push_back(in.mat[cr[k].face]);
-    copy_material_names(in, out);
-  }
+  if (in.face_attrs) inherit_from_parents(in, out, corner_face_parents(in));
   return adopt_mesh_arrays(std::move(out), false);
 }
 
@@ -355,13 +390,24 @@ Mesh loop_step(const Mesh& mesh) {
 
 // Point-spheres pass through (scheme_registry.h): the record-writing steps above see only
 // the surface, and around_point_spheres puts the isolated vertices back after it.
+// On an open mesh the quads and triangles cut from a boundary face are rejoined into one
+// boundary face (remesh/holes.h) whose corners are the rim's new vertices and edge points:
+// twice the boundary face's corners.
+Mesh with_holes_rejoined(Mesh m) {
+  rejoin_holes(m);
+  return m;
+}
 Mesh linear_vertex_insertion(const Mesh& mesh) {
-  return around_point_spheres(mesh, [](const Mesh& m) { return quad_split(m, false, "linear-vertex-insertion"); });
+  return around_point_spheres(
+      mesh, [](const Mesh& m) { return with_holes_rejoined(quad_split(m, false, "linear-vertex-insertion")); });
 }
 Mesh catmull_clark(const Mesh& mesh) {
-  return around_point_spheres(mesh, [](const Mesh& m) { return quad_split(m, true, "catmull-clark"); });
+  return around_point_spheres(mesh,
+                              [](const Mesh& m) { return with_holes_rejoined(quad_split(m, true, "catmull-clark")); });
 }
-Mesh loop(const Mesh& mesh) { return around_point_spheres(mesh, loop_step); }
+Mesh loop(const Mesh& mesh) {
+  return around_point_spheres(mesh, [](const Mesh& m) { return with_holes_rejoined(loop_step(m)); });
+}
 Mesh dual_vertex_truncation(const Mesh& mesh) {
   return around_point_spheres(mesh, [](const Mesh& m) { return sqrt3_impl(m, false, "dual-vertex-truncation"); });
 }

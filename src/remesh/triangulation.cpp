@@ -46,7 +46,7 @@ Mesh fan_faces(const DenseMesh& t, const std::vector<uint8_t>& fan) {
         out.corner_mate[o] = side(t.mt[k]);
         if (t.has_tex) out.texcoords[o] = t.tex[k];
       }
-      if (t.has_mat) out.face_materials[fo] = t.material[f];
+      if (t.has_face_attrs) out.face_parent[fo] = f;
       out.face_offsets[++fo] = out_off[f] + n;
       continue;
     }
@@ -65,7 +65,7 @@ Mesh fan_faces(const DenseMesh& t, const std::vector<uint8_t>& fan) {
         out.texcoords[o + 1] = t.tex[nx];
         out.texcoords[o + 2] = tc[f];
       }
-      if (t.has_mat) out.face_materials[fo] = t.material[f];
+      if (t.has_face_attrs) out.face_parent[fo] = f;
       out.face_offsets[++fo] = o + 3;
     }
   }

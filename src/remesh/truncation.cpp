@@ -37,9 +37,9 @@ Mesh vertex_truncation(const Mesh& mesh, const VertexTruncationParams& params) {
   }
   for (uint32_t f = 0; f <= t.nf; ++f) out.face_offsets[f] = 2 * t.face_begin[f];
   for (uint32_t v = 1; v <= t.nv; ++v) out.face_offsets[t.nf + v] = uint32_t(2 * N + b.offset[v]);
-  if (t.has_mat) {
-    for (uint32_t f = 0; f < t.nf; ++f) out.face_materials[f] = t.material[f];
-    for (uint32_t v = 0; v < t.nv; ++v) out.face_materials[t.nf + v] = t.material[t.fc[t.vertex_corner[v]]];
+  if (t.has_face_attrs) {
+    for (uint32_t f = 0; f < t.nf; ++f) out.face_parent[f] = f;
+    for (uint32_t v = 0; v < t.nv; ++v) out.face_parent[t.nf + v] = t.fc[t.vertex_corner[v]];
   }
   return finish_output(std::move(out), t);
 }
@@ -70,9 +70,9 @@ Mesh simplest(const Mesh& mesh) {
   }
   for (uint32_t f = 0; f <= t.nf; ++f) out.face_offsets[f] = t.face_begin[f];
   for (uint32_t v = 1; v <= t.nv; ++v) out.face_offsets[t.nf + v] = uint32_t(N + b.offset[v]);
-  if (t.has_mat) {
-    for (uint32_t f = 0; f < t.nf; ++f) out.face_materials[f] = t.material[f];
-    for (uint32_t v = 0; v < t.nv; ++v) out.face_materials[t.nf + v] = t.material[t.fc[t.vertex_corner[v]]];
+  if (t.has_face_attrs) {
+    for (uint32_t f = 0; f < t.nf; ++f) out.face_parent[f] = f;
+    for (uint32_t v = 0; v < t.nv; ++v) out.face_parent[t.nf + v] = t.fc[t.vertex_corner[v]];
   }
   return finish_output(std::move(out), t);
 }

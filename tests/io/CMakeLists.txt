@@ -30,3 +30,10 @@ if(TARGET topmod-cli)
   add_test(NAME io_crash_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/crash_safety.sh $<TARGET_FILE:topmod-cli> 200)
   set_tests_properties(io_crash_safety PROPERTIES TIMEOUT 900 LABELS slow RUN_SERIAL TRUE)
 endif()
+
+# Open meshes through every registered operator, and Catmull-Clark on open meshes against
+# Blender's Subdivision Surface.
+topmod_test(io_open_mesh_tests
+  SOURCES open_mesh_test.cpp
+  LIBS topmod_app)
+target_compile_definitions(io_open_mesh_tests PRIVATE TOPMOD_BLENDER="${TOPMOD_BLENDER_PROGRAM}")
