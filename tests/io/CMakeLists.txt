@@ -34,6 +34,10 @@ endif()
 # Open meshes through every registered operator, and Catmull-Clark on open meshes against
 # Blender's Subdivision Surface.
 topmod_test(io_open_mesh_tests
-  SOURCES open_mesh_test.cpp
+  SOURCES io_test_util.cpp open_mesh_test.cpp
   LIBS topmod_app)
-target_compile_definitions(io_open_mesh_tests PRIVATE TOPMOD_BLENDER="${TOPMOD_BLENDER_PROGRAM}")
+target_compile_definitions(io_open_mesh_tests PRIVATE
+  TOPMOD_NODE="${TOPMOD_NODE_PROGRAM}"
+  TOPMOD_ASSIMP="${TOPMOD_ASSIMP_PROGRAM}"
+  TOPMOD_BLENDER="${TOPMOD_BLENDER_PROGRAM}"
+  TOPMOD_GLTF_VALIDATE_JS="${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.js")

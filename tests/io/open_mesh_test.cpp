@@ -4,13 +4,17 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
+#include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "app/operator_table.h"
 #include "dlfl/validate.h"
+#include "export_test_tools.h"
 #include "io/mesh_io.h"
 
 namespace topmod {
@@ -199,6 +203,170 @@ TEST(OpenMesh, EveryOperatorKeepsTheHoleOrRefuses) {
       EXPECT_FALSE(closed_result_reads_back(op, picks)) << "only the open result does not read back: " << unreadable;
       EXPECT_EQ(count_boundary_faces(mesh), 1u);
     }
+  }
+}
+
+// ---- exact counts -------------------------------------------------------------------------
+
+struct Counts {
+  size_t v, e, f, hole_corners;
+};
+Counts counts_after(const std::string& scheme, const Mesh& in) {
+  Mesh m = in;
+  const OperatorSpec& op = *operator_registry().find(scheme);
+  run_operator(op, m, parse_params(op, m, {}));
+  EXPECT_TRUE(validate(m).ok()) << validate(m).text();
+  EXPECT_EQ(count_boundary_faces(m), 1u);
+  size_t hole = 0;
+  for (FaceId f : m.faces())
+    if (m.is_boundary(f)) hole = m.degree(f);
+  return {m.num_vertices(), m.num_edges(), m.num_faces(), hole};
+}
+void expect_counts(const Counts& got, const Counts& want) {
+  EXPECT_EQ(got.v, want.v);
+  EXPECT_EQ(got.e, want.e);
+  EXPECT_EQ(got.f, want.f);
+  EXPECT_EQ(got.hole_corners, want.hole_corners);
+}
+
+// A 3 x 2 grid of unit quads in z = 0 (12 vertices, 17 edges, 6 quads): one hole, its rim
+// the 10 outer edges and vertices.
+Mesh open_grid() {
+  std::string obj;
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 4; ++x) obj += "v " + std::to_string(x) + " " + std::to_string(y) + " 0\n";
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 3; ++x) {
+      const int a = 1 + 4 * y + x;
+      obj += "f " + std::to_string(a) + " " + std::to_string(a + 1) + " " + std::to_string(a + 5) + " " +
+             std::to_string(a + 4) + "\n";
+    }
+  return read_obj_text(obj, "grid.obj").mesh;
+}
+
+// The input, boundary face included (the closed counts): open box V 8, E 12, F 6, N = 2E =
+// 24 corners, its hole a quad; open grid V 12, E 17, F 7, N 34, its hole a 10-gon.
+//
+// Catmull-Clark: V + E + F points, 2E + N edges and N quads as on a closed mesh, then the
+// hole's n quads rejoined: its face point and n spokes go, n quads become one face of 2n
+// corners (its rim vertices and edge points).
+//   box:  V 8+12+6-1 = 25, E 24+24-4 = 44, F 24-4+1 = 21 (20 quads and the hole of 8)
+//   grid: V 12+17+7-1 = 35, E 34+34-10 = 58, F 34-10+1 = 25 (24 quads and the hole of 20)
+// Loop (on any polygons: a central polygon and a corner triangle per corner): V + E points,
+// 2E + N edges, F + N faces; the hole's central n-gon and n corner triangles rejoined: its
+// n inner edges go.
+//   box:  V 8+12 = 20, E 24+24-4 = 44, F 6+24-4 = 26 (5 quads, 20 triangles, the hole of 8)
+//   grid: V 12+17 = 29, E 34+34-10 = 58, F 7+34-10 = 31 (6 quads, 24 triangles, the hole
+//         of 20)
+// Doo-Sabin: a point per corner, a face per face, edge and vertex, E' = (N + 4E + N)/2; the
+// hole's copy is the hole (n corners), the faces of its edges and rim vertices are surface.
+//   box:  V 24, E (24+48+24)/2 = 48, F 6+12+8 = 26, the hole of 4
+//   grid: V 34, E (34+68+34)/2 = 68, F 7+17+12 = 36, the hole of 10; but the grid's 4
+//         corners have valence 2, so their vertex faces are 2-gons, which Doo-Sabin glues
+//         away (one face and one edge fewer each): E 64, F 32
+// Each satisfies V - E + F = 2 (a sphere with the hole as a face).
+TEST(OpenMesh, ExactCountsOfCatmullClarkLoopAndDooSabin) {
+  expect_counts(counts_after("catmull-clark", open_box()), {25, 44, 21, 8});
+  expect_counts(counts_after("catmull-clark", open_grid()), {35, 58, 25, 20});
+  expect_counts(counts_after("loop", open_box()), {20, 44, 26, 8});
+  expect_counts(counts_after("loop", open_grid()), {29, 58, 31, 20});
+  expect_counts(counts_after("doo-sabin", open_box()), {24, 48, 26, 4});
+  expect_counts(counts_after("doo-sabin", open_grid()), {34, 64, 32, 10});
+}
+
+// The B-spline boundary rule on the grid's rim, by hand: the corner (0,0) moves to
+// ((0,1) + 6 (0,0) + (1,0))/8 = (1/8, 1/8); the rim vertex (1,0) between (0,0) and (2,0) stays
+// at (1,0); the edge point of the rim edge (0,0)-(1,0) is its midpoint (1/2, 0).
+TEST(OpenMesh, CatmullClarkMovesTheRimByTheBSplineRule) {
+  Mesh m = open_grid();
+  const OperatorSpec& op = *operator_registry().find("catmull-clark");
+  run_operator(op, m, parse_params(op, m, {}));
+  auto has_point = [&](const Vec3& p) {
+    for (VertexId v : m.vertices())
+      if (distance(m.position(v), p) < 1e-12) return true;
+    return false;
+  };
+  EXPECT_TRUE(has_point({0.125, 0.125, 0}));
+  EXPECT_TRUE(has_point({1, 0, 0}));
+  EXPECT_TRUE(has_point({0.5, 0, 0}));
+  EXPECT_FALSE(has_point({0, 0, 0}));
+}
+
+// ---- Blender's Subdivision Surface ------------------------------------------------------
+
+std::vector<Vec3> read_points(const std::string& path) {
+  std::vector<Vec3> pts;
+  std::ifstream in(path);
+  double x, y, z;
+  while (in >> x >> y >> z) pts.push_back({x, y, z});
+  return pts;
+}
+
+// How many points of `a` have no point of `b` within tol (a brute-force match as sets).
+size_t unmatched(const std::vector<Vec3>& a, const std::vector<Vec3>& b, double tol) {
+  size_t n = 0;
+  for (const Vec3& p : a) {
+    bool found = false;
+    for (const Vec3& q : b) found = found || distance(p, q) <= tol;
+    n += found ? 0 : 1;
+  }
+  return n;
+}
+
+// Blender makes an open grid and Suzanne, writes each as OBJ (its own vertex order, no
+// triangulation, axes as in Blender), then subdivides it with a Subdivision Surface modifier
+// (one level, limit surface off, boundary smooth "All": Catmull-Clark with the cubic
+// B-spline boundary rule) and writes the positions, once per UV smoothing mode.
+const char* const kBlenderScript = R"(import bpy, sys
+out = sys.argv[sys.argv.index('--') + 1]
+bpy.ops.wm.read_factory_settings(use_empty=True)
+def run(name, add):
+    add()
+    ob = bpy.context.active_object
+    bpy.ops.wm.obj_export(filepath=f"{out}/{name}.obj", export_selected_objects=True, apply_modifiers=False,
+                          export_triangulated_mesh=False, export_normals=False, export_uv=False,
+                          export_materials=False, forward_axis='Y', up_axis='Z')
+    mod = ob.modifiers.new("subd", 'SUBSURF')
+    mod.levels = 1
+    mod.render_levels = 1
+    mod.use_limit_surface = False
+    mod.boundary_smooth = 'ALL'
+    for uv in ('PRESERVE_BOUNDARIES', 'NONE'):
+        mod.uv_smooth = uv
+        dg = bpy.context.evaluated_depsgraph_get()
+        me = ob.evaluated_get(dg).to_mesh()
+        with open(f"{out}/{name}.{uv}.txt", "w") as f:
+            for v in me.vertices:
+                f.write("%.17g %.17g %.17g\n" % tuple(v.co))
+        ob.evaluated_get(dg).to_mesh_clear()
+    bpy.data.objects.remove(ob)
+run("grid", lambda: bpy.ops.mesh.primitive_grid_add(x_subdivisions=4, y_subdivisions=3, size=2))
+run("suzanne", lambda: bpy.ops.mesh.primitive_monkey_add())
+print("BLENDER-DONE")
+)";
+
+TEST(OpenMesh, CatmullClarkMatchesBlendersSubdivisionSurface) {
+  const std::string dir = testing::scratch_dir("open_mesh_blender");
+  const std::string script = dir + "/subdivide.py";
+  write_file_atomically(script, kBlenderScript);
+  const testing::CommandResult r = testing::run_blender(TOPMOD_BLENDER, script, testing::shell_quote(dir), dir);
+  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_NE(r.output.find("BLENDER-DONE"), std::string::npos) << r.output;
+  for (const std::string name : {"grid", "suzanne"}) {
+    SCOPED_TRACE(name);
+    const ReadResult in = read_mesh(dir + "/" + name + ".obj");
+    EXPECT_GE(in.boundary_faces, 1u);  // open: the grid's rim, Suzanne's eyes and more
+    Mesh m = in.mesh;
+    const OperatorSpec& op = *operator_registry().find("catmull-clark");
+    run_operator(op, m, parse_params(op, m, {}));
+    std::vector<Vec3> ours;
+    for (VertexId v : m.vertices()) ours.push_back(m.position(v));
+    const std::vector<Vec3> blender = read_points(dir + "/" + name + ".PRESERVE_BOUNDARIES.txt");
+    // UV smoothing moves texture coordinates only.
+    EXPECT_EQ(read_file(dir + "/" + name + ".PRESERVE_BOUNDARIES.txt"), read_file(dir + "/" + name + ".NONE.txt"));
+    EXPECT_EQ(ours.size(), blender.size());
+    EXPECT_EQ(unmatched(ours, blender, 1e-5), 0u) << "of ours, not within 1e-5 of a Blender point";
+    EXPECT_EQ(unmatched(blender, ours, 1e-5), 0u) << "of Blender's, not within 1e-5 of ours";
   }
 }
 
