@@ -52,6 +52,23 @@ struct DenseMesh {
   std::vector<FaceId> ps_face;
 
   uint32_t degree(uint32_t f) const { return face_begin[f + 1] - face_begin[f]; }
+  bool is_hole(uint32_t f) const { return source->is_boundary(orig_face[f]); }
+  // The parents of a face made from an edge or a vertex (not from one face): the face of
+  // the edge's primary side / of the vertex's first corner, or the next that is not a
+  // hole. Faces made between a hole and the surface are surface, so the hole stays the
+  // face made from it.
+  uint32_t edge_parent(uint32_t e) const {
+    const uint32_t x = edge_corner[e];
+    return is_hole(fc[x]) ? fc[mt[x]] : fc[x];
+  }
+  uint32_t vertex_parent(uint32_t v) const {
+    const uint32_t x0 = vertex_corner[v];
+    for (uint32_t x = x0; source->has_boundary_marks();) {
+      if (!is_hole(fc[x])) return fc[x];
+      if ((x = next_around(x)) == x0) break;
+    }
+    return fc[x0];
+  }
   // Rotation about vt[x]: the same turning sense as Mesh::next_around_vertex.
   uint32_t next_around(uint32_t x) const { return mt[pv[x]]; }
   uint32_t prev_around(uint32_t x) const { return nx[mt[x]]; }

@@ -58,8 +58,8 @@ Mesh build_face_copy(const DenseMesh& t, std::vector<Vec3> q, const std::vector<
   }
   if (t.has_face_attrs) {
     for (uint32_t f = 0; f < t.nf; ++f) out.face_parent[f] = f;
-    for (uint32_t e = 0; e < t.ne; ++e) out.face_parent[t.nf + e] = t.fc[t.edge_corner[e]];
-    for (uint32_t v = 0; v < t.nv; ++v) out.face_parent[t.nf + t.ne + v] = t.fc[t.vertex_corner[v]];
+    for (uint32_t e = 0; e < t.ne; ++e) out.face_parent[t.nf + e] = t.edge_parent(e);
+    for (uint32_t v = 0; v < t.nv; ++v) out.face_parent[t.nf + t.ne + v] = t.vertex_parent(v);
   }
   return finish_output(std::move(out), t);
 }
@@ -151,9 +151,19 @@ MeshArrays face_copy_records(const RecordView& in, const std::vector<uint32_t>& 
     std::vector<uint32_t> parent;
     parent.reserve(size_t(F) + E + V);
     for (uint32_t f = 0; f < F; ++f) parent.push_back(f);
+    // Faces made between a hole and the surface are surface: the hole stays its own copy.
+    const Mesh& m = *in.mesh;
+    auto surface_face = [&](uint32_t k) {
+      return m.is_boundary(FaceId(cr[k].face)) ? cr[in.mate(k)].face : cr[k].face;
+    };
     for (uint32_t k = 0; k < N; ++k)
-      if (in.primary(k)) parent.push_back(cr[k].face);
-    for (uint32_t v = 0; v < V; ++v) parent.push_back(cr[in.vc[v]].face);
+      if (in.primary(k)) parent.push_back(surface_face(k));
+    for (uint32_t v = 0; v < V; ++v) {
+      // The first corner at v that is not in a hole (a vertex on one hole has one corner there).
+      uint32_t k = in.vc[v];
+      if (m.is_boundary(FaceId(cr[k].face))) k = in.mate(cr[k].prev);
+      parent.push_back(cr[k].face);
+    }
     inherit_from_parents(in, out, std::move(parent));
   }
   return out;
@@ -382,7 +392,7 @@ Mesh honeycomb(const Mesh& mesh) {
     for (size_t c = 0; c < 3 * N; ++c) out.texcoords[c] = tq[out.corner_vertex[c]];
   if (t.has_face_attrs) {
     for (uint32_t f = 0; f < t.nf; ++f) out.face_parent[f] = f;
-    for (uint32_t v = 0; v < t.nv; ++v) out.face_parent[t.nf + v] = t.fc[t.vertex_corner[v]];
+    for (uint32_t v = 0; v < t.nv; ++v) out.face_parent[t.nf + v] = t.vertex_parent(v);
   }
   return finish_output(std::move(out), t);
 }

@@ -39,7 +39,7 @@ Mesh vertex_truncation(const Mesh& mesh, const VertexTruncationParams& params) {
   for (uint32_t v = 1; v <= t.nv; ++v) out.face_offsets[t.nf + v] = uint32_t(2 * N + b.offset[v]);
   if (t.has_face_attrs) {
     for (uint32_t f = 0; f < t.nf; ++f) out.face_parent[f] = f;
-    for (uint32_t v = 0; v < t.nv; ++v) out.face_parent[t.nf + v] = t.fc[t.vertex_corner[v]];
+    for (uint32_t v = 0; v < t.nv; ++v) out.face_parent[t.nf + v] = t.vertex_parent(v);
   }
   return finish_output(std::move(out), t);
 }
@@ -72,7 +72,7 @@ Mesh simplest(const Mesh& mesh) {
   for (uint32_t v = 1; v <= t.nv; ++v) out.face_offsets[t.nf + v] = uint32_t(N + b.offset[v]);
   if (t.has_face_attrs) {
     for (uint32_t f = 0; f < t.nf; ++f) out.face_parent[f] = f;
-    for (uint32_t v = 0; v < t.nv; ++v) out.face_parent[t.nf + v] = t.fc[t.vertex_corner[v]];
+    for (uint32_t v = 0; v < t.nv; ++v) out.face_parent[t.nf + v] = t.vertex_parent(v);
   }
   return finish_output(std::move(out), t);
 }

@@ -206,6 +206,87 @@ TEST(OpenMesh, EveryOperatorKeepsTheHoleOrRefuses) {
   }
 }
 
+// ---- the core and the inheritance path --------------------------------------------------
+
+// insert-edge across the hole (corners 0 and 2 of the boundary face) splits it: both parts
+// are boundary faces, as both keep its material; deleting the edge again merges them into
+// one boundary face.
+TEST(OpenMesh, InsertEdgeSplittingAHoleMarksBothParts) {
+  Mesh m = open_box();
+  const FaceId hole(5);
+  m.set_material(hole, m.add_material("rim"));
+  const InsertEdgeResult r = m.insert_edge(m.corner_at(hole, 0), m.corner_at(hole, 2));
+  ASSERT_TRUE(r.split);
+  ASSERT_TRUE(validate(m).ok()) << validate(m).text();
+  EXPECT_TRUE(m.is_boundary(r.face));
+  EXPECT_TRUE(m.is_boundary(r.other_face));
+  EXPECT_EQ(m.material(r.other_face), m.material(hole));
+  EXPECT_EQ(count_boundary_faces(m), 2u);
+  m.delete_edge(r.edge);
+  ASSERT_TRUE(validate(m).ok()) << validate(m).text();
+  EXPECT_EQ(count_boundary_faces(m), 1u);
+  EXPECT_TRUE(m.is_boundary(hole));
+}
+
+// A merge keeps the first face's marks: the hole merged into the bottom (an edge from a
+// corner of the bottom to one of the hole: a handle) is a real face, the other way round a hole.
+TEST(OpenMesh, InsertEdgeMergeKeepsTheFirstFacesMark) {
+  for (const bool hole_first : {false, true}) {
+    Mesh m = open_box();
+    const CornerId bottom = m.corner_at(FaceId(0), 0), rim = m.corner_at(FaceId(5), 0);
+    const InsertEdgeResult r = hole_first ? m.insert_edge(rim, bottom) : m.insert_edge(bottom, rim);
+    ASSERT_FALSE(r.split);
+    ASSERT_TRUE(validate(m).ok()) << validate(m).text();
+    EXPECT_EQ(m.is_boundary(r.face), hole_first);
+    EXPECT_EQ(count_boundary_faces(m), hole_first ? 1u : 0u);
+  }
+}
+
+// Materials and boundary marks come through the same parent: Catmull-Clark gives each of
+// the bottom's 4 quads the bottom's material and leaves the hole a boundary face with
+// none; the 16 quads of the walls keep the default.
+TEST(OpenMesh, CatmullClarkCarriesMaterialsAndTheHoleTogether) {
+  Mesh m = open_box();
+  const uint32_t red = m.add_material("red");
+  m.set_material(FaceId(0), red);
+  const OperatorSpec& op = *operator_registry().find("catmull-clark");
+  run_operator(op, m, parse_params(op, m, {}));
+  size_t red_faces = 0, plain_faces = 0, holes = 0;
+  for (FaceId f : m.faces()) {
+    if (m.is_boundary(f)) {
+      ++holes;
+      EXPECT_EQ(m.material(f), 0u);
+    } else if (m.material(f) == red) {
+      ++red_faces;
+    } else {
+      ++plain_faces;
+    }
+  }
+  EXPECT_EQ(red_faces, 4u);
+  EXPECT_EQ(plain_faces, 16u);
+  EXPECT_EQ(holes, 1u);
+  EXPECT_EQ(m.material_names(), (std::vector<std::string>{"default", "red"}));
+}
+
+// A local tool given the hole refuses it by number, leaving the mesh as it was.
+TEST(OpenMesh, ALocalToolRefusesTheHole) {
+  Mesh m = open_box();
+  const Mesh before = m;
+  const OperatorSpec& op = *operator_registry().find("extrude-cubical");
+  try {
+    run_operator(op, m, parse_params(op, m, {{"faces", "5"}}));
+    ADD_FAILURE() << "extruded the hole";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("face 5 is a boundary face"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(m == before);
+  // faces=all extrudes the five faces of the surface, not the hole.
+  run_operator(op, m, parse_params(op, m, {{"faces", "all"}}));
+  EXPECT_TRUE(validate(m).ok());
+  EXPECT_EQ(count_boundary_faces(m), 1u);
+  EXPECT_EQ(read_obj_text(write_obj_text(m), "x.obj").boundary_faces, 1u);
+}
+
 // ---- exact counts -------------------------------------------------------------------------
 
 struct Counts {
