@@ -440,6 +440,9 @@ TEST(OpenMesh, CatmullClarkMatchesBlendersSubdivisionSurface) {
     Mesh m = in.mesh;
     const OperatorSpec& op = *operator_registry().find("catmull-clark");
     run_operator(op, m, parse_params(op, m, {}));
+    // Open it stays, with as many boundary loops, in the mesh and in its written OBJ.
+    EXPECT_EQ(count_boundary_faces(m), in.boundary_faces);
+    EXPECT_EQ(read_obj_text(write_obj_text(m), "back.obj").boundary_faces, in.boundary_faces);
     std::vector<Vec3> ours;
     for (VertexId v : m.vertices()) ours.push_back(m.position(v));
     const std::vector<Vec3> blender = read_points(dir + "/" + name + ".PRESERVE_BOUNDARIES.txt");
