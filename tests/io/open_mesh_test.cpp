@@ -3,13 +3,10 @@
 // back, or the operator refuses it with a clear message and leaves it as it was.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
 #include <exception>
 #include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
 
 #include "app/operator_table.h"
@@ -22,7 +19,7 @@ namespace {
 
 // A cube of side 2 without its top face (z = 2): five quads, one square hole.
 //
-//        7-------6        the hole 4-5-6-7 (z = 1) is closed by the reader with
+//        7-------6        the hole 4-5-6-7 (z = 2) is closed by the reader with
 //       /|      /|        a boundary face; the writers leave it out again
 //      4-------5 |
 //      | 3-----|-2
@@ -34,11 +31,11 @@ const char* const kOpenBox =
 
 Mesh open_box() { return read_obj_text(kOpenBox, "open-box.obj").mesh; }
 
-// Operators that may refuse an open mesh, each with the reason (docs/operators.md, "Open
-// meshes"): the dual, every scheme made with it, and the schemes that make a face across
-// each old edge (half of it would lie in the hole).
+// Operators that refuse an open mesh, with their reasons (docs/operators.md 0.1a); each
+// must refuse it, every other operator must keep the hole.
 const std::set<std::string> kMayRefuse = {
-    "dual",  // a hole's dual would be a vertex
+    // A hole's dual would be a vertex: the dual and every scheme made with it.
+    "dual",
     "root3",
     "1264",
     "cubic-pentagonalization",
@@ -46,17 +43,19 @@ const std::set<std::string> kMayRefuse = {
     "dual-loop",
     "dual-hexagon-preserving",
     "dual-checkerboard",
-    "dual-pentagon-preserving",  // made with the dual
+    "dual-pentagon-preserving",
+    // A face across each old edge would lie half in the hole.
     "sqrt3",
-    "dual-vertex-truncation",  // a triangle across each old edge
-    "stellate-edge-removal",   // a quad across each old edge
+    "dual-vertex-truncation",
+    "stellate-edge-removal",
+    // They build around every face and have no rule for a hole.
     "rind-scaling",
     "rind-thickness",
     "wireframe",
     "wireframe2",
     "columns",
     "sierpinski",
-    "menger-sponge",  // they build around every face and have no rule for a hole
+    "menger-sponge",
 };
 
 // Operators whose result is a new surface, not the input remeshed: the convex hull of the
@@ -181,6 +180,7 @@ TEST(OpenMesh, EveryOperatorKeepsTheHoleOrRefuses) {
       EXPECT_EQ(refusal.rfind(op.name + ": the mesh is open (1 hole); ", 0), 0u) << refusal;
       continue;
     }
+    EXPECT_FALSE(kMayRefuse.count(op.name)) << "listed as refusing an open mesh, but it did not";
     const auto report = validate(mesh);
     ASSERT_TRUE(report.ok()) << report.text();
     EXPECT_FALSE(has_vertex_only_in_holes(mesh));
