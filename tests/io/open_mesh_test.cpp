@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include "app/operator_table.h"
 #include "dlfl/validate.h"
@@ -353,6 +354,29 @@ TEST(OpenMesh, ExactCountsOfCatmullClarkLoopAndDooSabin) {
   expect_counts(counts_after("loop", open_grid()), {29, 58, 31, 20});
   expect_counts(counts_after("doo-sabin", open_box()), {24, 48, 26, 4});
   expect_counts(counts_after("doo-sabin", open_grid()), {34, 64, 32, 10});
+}
+
+// The face-copy and truncation schemes on the open box: the hole stays the one face made
+// from it, the faces made from its edges and rim vertices are surface, so nothing is
+// rejoined. Vertex truncation: a 2n-gon per face and a triangle per vertex (F + V = 14
+// faces), the hole an 8-gon; corner cutting adds a quad per edge (F + E + V = 26), the
+// hole a quad.
+TEST(OpenMesh, FacesBesideTheHoleAreSurface) {
+  for (const auto& [scheme, faces, hole] :
+       {std::tuple{"vertex-truncation", 14u, 8u}, {"corner-cutting", 26u, 4u}, {"modified-corner-cutting", 26u, 4u}}) {
+    SCOPED_TRACE(scheme);
+    Mesh m = open_box();
+    const OperatorSpec& op = *operator_registry().find(scheme);
+    run_operator(op, m, parse_params(op, m, {}));
+    ASSERT_TRUE(validate(m).ok()) << validate(m).text();
+    EXPECT_EQ(m.num_faces(), faces);
+    EXPECT_EQ(count_boundary_faces(m), 1u);
+    for (FaceId f : m.faces()) {
+      if (m.is_boundary(f)) {
+        EXPECT_EQ(m.degree(f), hole);
+      }
+    }
+  }
 }
 
 // The B-spline boundary rule on the grid's rim, by hand: the corner (0,0) moves to
