@@ -25,6 +25,17 @@ target_compile_definitions(io_export_tests PRIVATE
   TOPMOD_BLENDER="${TOPMOD_BLENDER_PROGRAM}"
   TOPMOD_GLTF_VALIDATE_JS="${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.js")
 
+# A model Blender makes, through every format, the remeshers (topmod-cli) and back into Blender.
+topmod_test(io_blender_formats_tests
+  SOURCES io_test_util.cpp blender_formats_test.cpp
+  LIBS topmod_io)
+target_compile_definitions(io_blender_formats_tests PRIVATE TOPMOD_BLENDER="${TOPMOD_BLENDER_PROGRAM}"
+  TOPMOD_ASSIMP="${TOPMOD_ASSIMP_PROGRAM}" TOPMOD_NODE="${TOPMOD_NODE_PROGRAM}"
+  TOPMOD_GLTF_VALIDATE_JS="${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.js")
+if(TARGET topmod-cli)
+  add_dependencies(io_blender_formats_tests topmod-cli)
+endif()
+
 # Saves killed mid-write or cut by a file-size limit leave the old file or the new one whole.
 if(TARGET topmod-cli)
   add_test(NAME io_crash_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/crash_safety.sh $<TARGET_FILE:topmod-cli> 200)
