@@ -25,6 +25,7 @@
 #include "dlfl/memory.h"
 #include "dlfl/stats.h"
 #include "dlfl/validate.h"
+#include "io/export.h"
 #include "io/mesh_io.h"
 #include "ops/size_guard.h"
 #include "render/offscreen.h"      // --render
@@ -454,7 +455,7 @@ int run(int argc, char** argv) {
       wo.crease_angle = opt.normals.crease_angle;
       wo.texture_image = texturing.image_for(opt.output, opt.texture, mesh);  // may write an atlas
       output_image = wo.texture_image;
-      warn(write_mesh(opt.output, mesh, wo));
+      warn(export_mesh(opt.output, mesh, wo));  // with an OBJ's materials: its .mtl and images
     } catch (const Error& e) {
       throw UsageError(e.what());
     }

@@ -22,6 +22,7 @@ enum class MeshArray : int {
   kNormals,
   kFaceMaterials,
   kFaceBoundary,
+  kFaceGroups,
   kFreeVertices,
   kFreeFaces,
   kFreeCorners,

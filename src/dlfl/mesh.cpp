@@ -90,6 +90,37 @@ uint32_t Mesh::add_material(const std::string& name) {
   return uint32_t(material_names_.size() - 1);
 }
 
+const Mesh::MaterialLook& Mesh::material_look(uint32_t m) const {
+  static const MaterialLook kDefaultLook;
+  return m < material_looks_.size() ? material_looks_[m] : kDefaultLook;
+}
+
+void Mesh::set_material_look(uint32_t m, const MaterialLook& look) {
+  if (m >= material_names_.size())
+    throw PreconditionError("material " + std::to_string(m) + " is not in the table of " +
+                            std::to_string(material_names_.size()) + " materials");
+  if (material_looks_.size() <= m) material_looks_.resize(m + 1);
+  material_looks_[m] = look;
+}
+
+void Mesh::set_face_group(FaceId f, uint32_t g) {
+  if (g >= face_group_names_.size())
+    throw PreconditionError("face group " + std::to_string(g) + " is not in the table of " +
+                            std::to_string(face_group_names_.size()) + " names");
+  if (face_group_.empty()) {
+    if (g == 0) return;
+    replaced<MeshArray::kFaceGroups>().assign(faces_.size(), 0);
+  }
+  wgroup(f.idx) = g;
+}
+
+uint32_t Mesh::add_face_group(const FaceGroupName& name) {
+  for (uint32_t i = 0; i < face_group_names_.size(); ++i)
+    if (face_group_names_[i] == name) return i;
+  face_group_names_.push_back(name);
+  return uint32_t(face_group_names_.size() - 1);
+}
+
 void Mesh::set_boundary(FaceId f, bool b) {
   if (face_boundary_.empty()) {
     if (!b) return;
@@ -129,9 +160,11 @@ uint32_t Mesh::alloc_face() {
     push<MeshArray::kFaces>({kNone, 0});
     if (!face_material_.empty()) push<MeshArray::kFaceMaterials>(0);
     if (!face_boundary_.empty()) push<MeshArray::kFaceBoundary>(0);
+    if (!face_group_.empty()) push<MeshArray::kFaceGroups>(0);
   }
   if (!face_material_.empty()) wmaterial(f) = 0;
   if (!face_boundary_.empty()) wboundary(f) = 0;
+  if (!face_group_.empty()) wgroup(f) = 0;
   return f;
 }
 
@@ -243,6 +276,7 @@ InsertEdgeResult Mesh::insert_edge(CornerId c1h, CornerId c2h) {
     wface(f1).size = old_size + 2 - n_new;
     if (first_moved) wface(f1).first = c2;
     if (!face_material_.empty()) wmaterial(nf) = face_material_[f1];
+    if (!face_group_.empty()) wgroup(nf) = face_group_[f1];
     ++num_edges_;
     r.edge = EdgeId(c1s);
     r.c1_copy = CornerId(c1s);
@@ -356,6 +390,7 @@ DeleteEdgeResult Mesh::delete_edge(EdgeId e, bool cleanup) {
     const uint32_t old_first = faces_[fa].first;
     const uint32_t nf = alloc_face();
     if (!face_material_.empty()) wmaterial(nf) = face_material_[fa];
+    if (!face_group_.empty()) wgroup(nf) = face_group_[fa];
     bool first_in_x = false;
     if (x_empty) {
       CornerRecord& cb = wcorner(b);
@@ -428,8 +463,9 @@ size_t Mesh::memory_bytes() const {
 
 bool Mesh::operator==(const Mesh& o) const {
   bool same = has_texcoords_ == o.has_texcoords_ && has_normals_ == o.has_normals_ &&
-              material_names_ == o.material_names_ && num_vertices_ == o.num_vertices_ && num_edges_ == o.num_edges_ &&
-              num_faces_ == o.num_faces_ && num_corners_ == o.num_corners_;
+              material_names_ == o.material_names_ && material_looks_ == o.material_looks_ &&
+              face_group_names_ == o.face_group_names_ && num_vertices_ == o.num_vertices_ &&
+              num_edges_ == o.num_edges_ && num_faces_ == o.num_faces_ && num_corners_ == o.num_corners_;
   for_each_array([&](auto at) { same = same && at.of(*this) == at.of(o); });
   return same;
 }

@@ -176,6 +176,31 @@ class Mesh {
   uint32_t add_material(const std::string& name);  // returns the existing index for a known name
   const std::vector<std::string>& material_names() const { return material_names_; }
   bool has_materials() const { return !face_material_.empty(); }
+  // How a material looks, as an MTL file says it: its diffuse colour (Kd) and, optionally,
+  // the image that colours it (map_Kd; a path as the reader resolved it, relative to the
+  // working folder or absolute). A material with no look set has the default one.
+  struct MaterialLook {
+    Vec3 kd{0.8, 0.8, 0.8};
+    std::string map_kd;
+    bool operator==(const MaterialLook&) const = default;
+  };
+  const MaterialLook& material_look(uint32_t m) const;
+  void set_material_look(uint32_t m, const MaterialLook& look);                        // m < material_names().size()
+  const std::vector<MaterialLook>& material_looks() const { return material_looks_; }  // may be shorter than the table
+
+  // Object and group names (OBJ `o` and `g`): each face has a small index into a table of
+  // (object, group) pairs; entry 0 is the unnamed pair, which every face has until set.
+  // insert_edge and delete_edge give a face they make its parent's entry, as they do the
+  // material. (The remeshers carry only the material so far: their new faces get entry 0.)
+  struct FaceGroupName {
+    std::string object, group;
+    bool operator==(const FaceGroupName&) const = default;
+  };
+  uint32_t face_group(FaceId f) const { return face_group_.empty() ? 0 : face_group_[f.idx]; }
+  void set_face_group(FaceId f, uint32_t g);           // g < face_group_names().size()
+  uint32_t add_face_group(const FaceGroupName& name);  // returns the existing index for a known pair
+  const std::vector<FaceGroupName>& face_group_names() const { return face_group_names_; }
+  bool has_face_groups() const { return !face_group_.empty(); }
 
   // A boundary face closes a hole of an open mesh; writers of OBJ/OFF leave it out.
   bool is_boundary(FaceId f) const { return !face_boundary_.empty() && face_boundary_[f.idx] != 0; }
@@ -345,6 +370,7 @@ class Mesh {
   const std::vector<Vec3>& normal_records() const { return normals_; }
   const std::vector<uint32_t>& face_material_records() const { return face_material_; }
   const std::vector<uint8_t>& face_boundary_records() const { return face_boundary_; }
+  const std::vector<uint32_t>& face_group_records() const { return face_group_; }
   const std::vector<uint32_t>& free_vertices() const { return free_vertices_; }
   const std::vector<uint32_t>& free_faces() const { return free_faces_; }
   const std::vector<uint32_t>& free_corners() const { return free_corners_; }
@@ -428,6 +454,7 @@ class Mesh {
   Vec3& wnormal(uint32_t c);
   uint32_t& wmaterial(uint32_t f);
   uint8_t& wboundary(uint32_t f);
+  uint32_t& wgroup(uint32_t f);
   template <MeshArray A>
   void push(const typename ArrayAt<A>::Element& x);
   template <MeshArray A>
@@ -458,6 +485,9 @@ class Mesh {
   std::vector<uint32_t> face_material_;  // per face slot, when any face has a material other than 0
   std::vector<uint8_t> face_boundary_;   // per face slot, when any face was marked
   std::vector<std::string> material_names_{"default"};
+  std::vector<MaterialLook> material_looks_;  // by material index; missing entries: the default look
+  std::vector<uint32_t> face_group_;          // per face slot, when any face has a group other than 0
+  std::vector<FaceGroupName> face_group_names_{FaceGroupName{}};
 
   std::vector<uint32_t> free_vertices_, free_faces_, free_corners_;
   size_t num_vertices_ = 0, num_edges_ = 0, num_faces_ = 0, num_corners_ = 0;
@@ -475,6 +505,7 @@ constexpr auto Mesh::array_table() {
       entry(MeshArray::kNormals, "normal", Slots::kCorner, &Mesh::normals_),
       entry(MeshArray::kFaceMaterials, "face-material", Slots::kFace, &Mesh::face_material_),
       entry(MeshArray::kFaceBoundary, "face-boundary", Slots::kFace, &Mesh::face_boundary_),
+      entry(MeshArray::kFaceGroups, "face-group", Slots::kFace, &Mesh::face_group_),
       entry(MeshArray::kFreeVertices, "free-vertex", Slots::kFreeList, &Mesh::free_vertices_),
       entry(MeshArray::kFreeFaces, "free-face", Slots::kFreeList, &Mesh::free_faces_),
       entry(MeshArray::kFreeCorners, "free-corner", Slots::kFreeList, &Mesh::free_corners_),
@@ -515,6 +546,7 @@ inline Vec2& Mesh::wtexcoord(uint32_t c) { return written<MeshArray::kTexcoords>
 inline Vec3& Mesh::wnormal(uint32_t c) { return written<MeshArray::kNormals>(c); }
 inline uint32_t& Mesh::wmaterial(uint32_t f) { return written<MeshArray::kFaceMaterials>(f); }
 inline uint8_t& Mesh::wboundary(uint32_t f) { return written<MeshArray::kFaceBoundary>(f); }
+inline uint32_t& Mesh::wgroup(uint32_t f) { return written<MeshArray::kFaceGroups>(f); }
 // push_back, marking the new element (room for its stamp first: the mark cannot fail).
 template <MeshArray A>
 void Mesh::push(const typename ArrayAt<A>::Element& x) {

@@ -21,8 +21,8 @@ void MeshDelta::views(const Mesh& m, View (&out)[kMeshArrays]) {
 }
 
 MeshDelta::Scalars MeshDelta::scalars_of(const Mesh& m) {
-  return {m.has_texcoords_, m.has_normals_, m.num_vertices_,  m.num_edges_,
-          m.num_faces_,     m.num_corners_, m.material_names_};
+  return {m.has_texcoords_, m.has_normals_,    m.num_vertices_,   m.num_edges_,       m.num_faces_,
+          m.num_corners_,   m.material_names_, m.material_looks_, m.face_group_names_};
 }
 
 void MeshDelta::swap_scalars(Mesh& m, Scalars& s) {
@@ -33,6 +33,8 @@ void MeshDelta::swap_scalars(Mesh& m, Scalars& s) {
   std::swap(m.num_faces_, s.num_faces);
   std::swap(m.num_corners_, s.num_corners);
   m.material_names_.swap(s.material_names);
+  m.material_looks_.swap(s.material_looks);
+  m.face_group_names_.swap(s.face_group_names);
 }
 
 MeshDelta::ArrayDelta MeshDelta::diff(View from, View to, const std::vector<ByteRange>* ranges, size_t* compared) {

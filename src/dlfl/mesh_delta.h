@@ -128,6 +128,8 @@ class MeshDelta {
     bool has_texcoords = false, has_normals = false;
     size_t num_vertices = 0, num_edges = 0, num_faces = 0, num_corners = 0;
     std::vector<std::string> material_names;
+    std::vector<Mesh::MaterialLook> material_looks;
+    std::vector<Mesh::FaceGroupName> face_group_names;
     bool operator==(const Scalars&) const = default;
   };
 

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/export.h"
 #include "io/mesh_io.h"
 
 namespace topmod {
@@ -325,7 +326,7 @@ std::vector<std::string> Document::save(const std::string& path) {
   const std::string target = path.empty() ? file_name_ : path;
   if (target.empty()) throw IoError("the document has no file name yet: choose one (Save As)");
   // The shadow is the document without a pending preview (and equal to mesh_ otherwise).
-  auto warnings = write_mesh(target, work_mesh());  // atomic: temporary file, then rename
+  auto warnings = export_mesh(target, work_mesh());  // atomic: temporary file, then rename
   file_name_ = target;
   saved_revision_ = preview_pending_ ? preview_base_revision_ : revision_;
   return warnings;

@@ -2,13 +2,21 @@
 
 #include <FL/Fl.H>
 #include <FL/Fl_Button.H>
+#include <FL/Fl_Check_Button.H>
 #include <FL/Fl_File_Chooser.H>
+#include <FL/Fl_Float_Input.H>
+#include <FL/Fl_Group.H>
 #include <FL/Fl_Hold_Browser.H>
 #include <FL/Fl_Input.H>
 #include <FL/Fl_Return_Button.H>
+#include <FL/Fl_Round_Button.H>
 #include <FL/Fl_Window.H>
 #include <FL/filename.H>
+#include <FL/fl_ask.H>
 
+#include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "ops/registry.h"
@@ -154,6 +162,96 @@ std::string ask_tool_command(const Registry& reg) {
   const std::string name = typed_name(text.c_str());
   if (!reg.find(name) && list.value() > 0) text = std::string(list.text(list.value())) + text.substr(name.size());
   return text;
+}
+
+namespace {
+
+struct ExportDialog {
+  Fl_Round_Button* normals[4] = {};  // in NormalsMode order
+  Fl_Float_Input* angle = nullptr;
+  bool accepted = false;
+};
+
+// The crease angle is asked for only while crease is picked.
+void sync_angle(Fl_Widget*, void* d) {
+  auto* st = static_cast<ExportDialog*>(d);
+  if (st->normals[int(NormalsMode::crease)]->value())
+    st->angle->activate();
+  else
+    st->angle->deactivate();
+}
+
+}  // namespace
+
+bool ask_export_options(const std::string& path, WriteOptions& options) {
+  const std::string ext = lower_extension(path);
+  const bool has_axes = ext == ".stl" || ext == ".ply";
+  Fl_Window dlg(380, 230, "Export options");
+  ExportDialog st;
+
+  Fl_Group normals_box(10, 25, 360, 70, "Normals");
+  normals_box.box(FL_ENGRAVED_BOX);
+  normals_box.align(FL_ALIGN_TOP_LEFT);
+  static const char* const kNormalsLabels[4] = {"&None", "&Flat", "&Smooth", "C&rease"};
+  for (int i = 0; i < 4; ++i) {
+    st.normals[i] = new Fl_Round_Button(20 + 85 * i, 32, 80, 24, kNormalsLabels[i]);
+    st.normals[i]->type(FL_RADIO_BUTTON);
+    st.normals[i]->callback(sync_angle, &st);
+  }
+  st.normals[int(options.normals)]->setonly();
+  char angle_text[32];
+  std::snprintf(angle_text, sizeof angle_text, "%g", options.crease_angle);
+  Fl_Float_Input angle(200, 62, 80, 24, "crease angle (degrees):");
+  angle.value(angle_text);
+  st.angle = &angle;
+  normals_box.end();
+  sync_angle(nullptr, &st);
+
+  Fl_Group axes_box(10, 120, 360, 60, "STL and PLY");
+  axes_box.box(FL_ENGRAVED_BOX);
+  axes_box.align(FL_ALIGN_TOP_LEFT);
+  Fl_Round_Button up_y(20, 127, 80, 24, "&Y up");
+  Fl_Round_Button up_z(105, 127, 80, 24, "&Z up");
+  up_y.type(FL_RADIO_BUTTON);
+  up_z.type(FL_RADIO_BUTTON);
+  (options.up == UpAxis::y ? up_y : up_z).setonly();
+  Fl_Check_Button ascii(20, 152, 120, 24, "&ASCII");
+  ascii.value(options.ascii ? 1 : 0);
+  axes_box.end();
+  if (!has_axes) axes_box.deactivate();
+
+  Fl_Return_Button ok(160, 192, 100, 28, "Export");
+  ok.callback(
+      [](Fl_Widget* w, void* d) {
+        static_cast<ExportDialog*>(d)->accepted = true;
+        w->window()->hide();
+      },
+      &st);
+  Fl_Button cancel(270, 192, 100, 28, "Cancel");
+  cancel.callback([](Fl_Widget* w, void*) { w->window()->hide(); });
+  ok.take_focus();  // letters reach the buttons' shortcuts, not the angle field
+  run_modal(dlg);
+  if (!st.accepted) return false;
+
+  // The picked buttons (owned by normals_box, which frees them).
+  WriteOptions answer = options;
+  for (int i = 0; i < 4; ++i)
+    if (st.normals[i]->value()) answer.normals = NormalsMode(i);
+  if (answer.normals == NormalsMode::crease) {
+    char* end = nullptr;
+    const double deg = std::strtod(angle.value(), &end);
+    if (end == angle.value() || *end != 0 || !(deg >= 0 && deg <= 180)) {
+      fl_alert("The crease angle must be a number of degrees from 0 to 180, not '%s'.", angle.value());
+      return false;
+    }
+    answer.crease_angle = deg;
+  }
+  if (has_axes) {
+    answer.up = up_z.value() ? UpAxis::z : UpAxis::y;
+    answer.ascii = ascii.value() != 0;
+  }
+  options = answer;
+  return true;
 }
 
 }  // namespace topmod

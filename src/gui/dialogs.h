@@ -2,6 +2,8 @@
 // Small modal dialogs of the modeler.
 #include <string>
 
+#include "io/mesh_io.h"
+
 namespace topmod {
 
 class Registry;
@@ -18,5 +20,11 @@ std::string ask_path(const char* title, const std::string& initial, const char* 
 // ("catmull-clark levels=3" or "catmull-clark:levels=3"); a list shows the operators
 // whose names contain what is typed. Empty when cancelled.
 std::string ask_tool_command(const Registry& reg);
+
+// Asks how to export `path`: normals (none, flat, smooth, crease with its angle) and, for
+// STL and PLY, the up axis and ASCII. Starts from `options` and writes the answer back
+// into it; false (options untouched) when cancelled. Keys: Alt+N/F/S/R pick the normals,
+// Alt+Y/Z the up axis, Alt+A toggles ASCII, Enter exports, Esc cancels.
+bool ask_export_options(const std::string& path, WriteOptions& options);
 
 }  // namespace topmod

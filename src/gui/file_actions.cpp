@@ -10,6 +10,7 @@
 
 #include "gui/dialogs.h"
 #include "gui/main_window.h"
+#include "io/export.h"
 #include "io/mesh_io.h"
 #include "ops/primitives.h"
 #include "render/texture_image.h"
@@ -156,11 +157,17 @@ bool MainWindow::action_save_as() {
 void MainWindow::action_export() {
   const std::string f = ask_path("Export (the extension chooses the format)", "export.obj", "*", true);
   if (f.empty()) return;
+  if (!ask_export_options(f, export_options_)) return;
   try {
     // The document as committed: a pending preview is not part of it.
-    auto w = write_mesh(f, doc_.base_mesh());
+    auto w = export_mesh(f, doc_.base_mesh(), export_options_);
     set_message(std::string("exported ") + f + (w.empty() ? "" : " (" + w.front() + ")"));
-    if (trace()) std::fprintf(stderr, "exported %s\n", f.c_str());
+    if (trace()) {
+      static const char* const kNormals[] = {"none", "flat", "smooth", "crease"};
+      std::fprintf(stderr, "exported %s normals=%s crease=%g up=%s ascii=%d warnings=%zu\n", f.c_str(),
+                   kNormals[int(export_options_.normals)], export_options_.crease_angle,
+                   export_options_.up == UpAxis::y ? "y" : "z", export_options_.ascii ? 1 : 0, w.size());
+    }
   } catch (const Error& e) {
     set_message(e.what(), true);
   }

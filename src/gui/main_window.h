@@ -15,6 +15,7 @@
 #include "doc/tool_session.h"
 #include "gui/menu_tables.h"
 #include "gui/viewport.h"
+#include "io/mesh_io.h"
 
 class Fl_Menu_Bar;
 class Fl_Box;
@@ -132,6 +133,7 @@ class MainWindow : public Fl_Double_Window {
 
   RenderStyle style_;
   std::string texture_path_;
+  WriteOptions export_options_;  // what the export options dialog answered last (this session)
   std::vector<std::string> recent_;
   int autosave_minutes_ = 3;
   int camera_preset_ = 0;  // 0 TopMod/Maya, 1 Blender

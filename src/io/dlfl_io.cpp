@@ -25,6 +25,18 @@
 //        order of first use in the usemtl lines would not give the same table.
 //   boundary F F ...
 //        the faces (numbered from 0 in file order) that close holes of an open mesh.
+//   look M R G B [IMAGE]
+//        material M (its index in the table) has the diffuse colour R G B and, when
+//        given, the image IMAGE (the rest of the line); written for each material whose
+//        look is not the default one (Mesh::MaterialLook).
+//   facegroup K o NAME | facegroup K g NAME
+//        entry K (from 1) of the table of object and group names: its object name, its
+//        group name (the rest of the line; a missing one is empty).
+//   facegroups G G ...
+//        per face in file order, its entry in that table; written when a face has one.
+//
+// A reader that does not know a statement after the last '#' skips it with a warning,
+// so older TopMod versions still read newer files (without what they do not know).
 //
 // Everything is kept exactly: point-spheres, 2-gons, self-loops, multi-edges, faces
 // using both sides of an edge, per-corner normals and texture coordinates,
@@ -129,6 +141,10 @@ ReadResult read_dlfl_text(std::string_view text0, const std::string& name) {
   uint32_t material = 0;
   int attributes = -1;  // bit 0 normals, bit 1 texcoords; -1: no 'attributes' line
   std::vector<uint32_t> boundary;
+  std::vector<std::pair<uint32_t, Mesh::MaterialLook>> looks;
+  std::vector<Mesh::FaceGroupName> group_names{Mesh::FaceGroupName{}};
+  std::vector<uint32_t> face_groups;
+  uint64_t face_groups_line = 0;
   size_t unknown_extension = 0;
 
   auto material_of = [&](std::string_view n) {
@@ -237,6 +253,30 @@ ReadResult read_dlfl_text(std::string_view text0, const std::string& name) {
                    "boundary face " + std::to_string(f) + " is out of range: there are " +
                        std::to_string(face_line.size()) + " faces (numbered from 0)");
             boundary.push_back(uint32_t(f));
+            s.skip_blanks();
+          }
+        } else if (kw == "look") {
+          const uint32_t m = read_index(s, kNone, "material", "materials", name, ln);
+          double rgb[3];
+          read_numbers(s, rgb, 3, "look", name, ln);
+          Mesh::MaterialLook look;
+          look.kd = {rgb[0], rgb[1], rgb[2]};
+          look.map_kd = std::string(s.rest_trimmed());
+          looks.emplace_back(m, std::move(look));
+        } else if (kw == "facegroup") {
+          const uint32_t k = read_index(s, group_names.size() + 1, "face group", "face groups", name, ln);
+          if (k == 0) fail(name, ln, "face group 0 is the unnamed one: the named ones count from 1");
+          s.skip_blanks();
+          const std::string_view which = s.word();
+          if (which != "o" && which != "g")
+            fail(name, ln, "facegroup: expected 'o NAME' or 'g NAME', found " + quote(which));
+          if (k == group_names.size()) group_names.emplace_back();
+          (which == "o" ? group_names[k].object : group_names[k].group) = std::string(s.rest_trimmed());
+        } else if (kw == "facegroups") {
+          face_groups_line = ln;
+          s.skip_blanks();
+          while (!s.at_end()) {
+            face_groups.push_back(read_index(s, kNone, "face group", "face groups", name, ln));
             s.skip_blanks();
           }
         } else {
@@ -353,6 +393,27 @@ ReadResult read_dlfl_text(std::string_view text0, const std::string& name) {
     fail(name, e.face >= 0 && size_t(e.face) < nf ? face_line[size_t(e.face)] : 0, e.what());
   }
   r.boundary_faces = size_t(std::count(in_boundary.begin(), in_boundary.end(), 1));
+  // Looks and names go on the built mesh, whose faces are in file order.
+  for (auto& [m, look] : looks) {
+    if (m >= r.mesh.material_names().size())
+      fail(name, 0,
+           "look for material " + std::to_string(m) + ", but the table has " +
+               std::to_string(r.mesh.material_names().size()) + " materials (numbered from 0)");
+    r.mesh.set_material_look(m, look);
+  }
+  if (!face_groups.empty()) {
+    if (face_groups.size() != nf)
+      fail(name, face_groups_line,
+           "facegroups lists " + std::to_string(face_groups.size()) + " faces, but the file has " + std::to_string(nf));
+    for (size_t k = 1; k < group_names.size(); ++k) r.mesh.add_face_group(group_names[k]);
+    for (uint32_t f = 0; f < nf; ++f) {
+      if (face_groups[f] >= group_names.size())
+        fail(name, face_groups_line,
+             "face group " + std::to_string(face_groups[f]) + " is out of range: there are " +
+                 std::to_string(group_names.size()) + " (numbered from 0)");
+      r.mesh.set_face_group(FaceId(f), face_groups[f]);
+    }
+  }
   return r;
 }
 
@@ -482,6 +543,43 @@ std::string write_dlfl_text(const Mesh& mesh, const std::string& mtllib) {
     ++rank;
   }
   if (any_boundary) out.put_char('\n');
+  for (uint32_t m = 0; m < mesh.material_looks().size(); ++m) {
+    const Mesh::MaterialLook& look = mesh.material_looks()[m];
+    if (look == Mesh::MaterialLook{}) continue;
+    out.append("look ");
+    out.put_uint(m);
+    for (double x : {look.kd.x, look.kd.y, look.kd.z}) {
+      char* c = out.room(40);
+      *c++ = ' ';
+      out.commit(format_double(c, x));
+    }
+    if (!look.map_kd.empty()) {
+      out.put_char(' ');
+      out.append(look.map_kd);
+    }
+    out.put_char('\n');
+  }
+  if (mesh.has_face_groups()) {
+    const std::vector<Mesh::FaceGroupName>& names = mesh.face_group_names();
+    for (uint32_t k = 1; k < names.size(); ++k)
+      for (const auto& [which, text] : {std::pair{"o", &names[k].object}, std::pair{"g", &names[k].group}}) {
+        out.append("facegroup ");
+        out.put_uint(k);
+        out.put_char(' ');
+        out.append(which);
+        if (!text->empty()) {
+          out.put_char(' ');
+          out.append(*text);
+        }
+        out.put_char('\n');
+      }
+    out.append("facegroups");
+    for (FaceId f : mesh.faces()) {
+      out.put_char(' ');
+      out.put_uint(mesh.face_group(f));
+    }
+    out.put_char('\n');
+  }
   return out.take();
 }
 

@@ -68,8 +68,29 @@ std::string write_ply_bytes(const Mesh& mesh, bool ascii, std::vector<std::strin
 // "NAME: ELEMENT N: ..." (binary data).
 ReadResult read_ply_bytes(std::string_view bytes, const std::string& name, const ReadOptions& options = {});
 
-// The .mtl text for a mesh's materials, each with map_Kd `texture_image`.
+// The .mtl text for a mesh's materials: each with its Kd and its own image (by bare file
+// name), or, for one without an image, `texture_image` when that is set (io/mtl_io.cpp).
 std::string write_mtl_text(const Mesh& mesh, const std::string& texture_image);
+
+// One material of an MTL file: its name, Kd (0.8 grey when the file gives none) and
+// map_Kd image as the file names it.
+struct MtlMaterial {
+  std::string name;
+  Vec3 kd;
+  bool has_kd = false;
+  std::string map_kd;
+};
+// Reads `newmtl`, `Kd` and `map_Kd`; other statements are tolerated. Throws IoError
+// "NAME:LINE: ..." for a Kd that is not a colour or a statement before any `newmtl`.
+std::vector<MtlMaterial> read_mtl_text(std::string_view text, const std::string& name);
+
+// The one export of the modeler and the CLI: write_mesh, and for OBJ its materials too.
+// An OBJ of a mesh with materials (more than the default one, or any with a colour or
+// image) gets `mtllib NAME.mtl` (NAME the .obj's stem), the
+// .mtl beside it with every material's Kd and map_Kd, and each material's image copied
+// beside the .obj under its bare file name. Every file is written atomically; an image
+// that cannot be found or read is a warning, not a failure. Returns the warnings.
+std::vector<std::string> export_mesh(const std::string& path, const Mesh& mesh, const WriteOptions& options = {});
 
 namespace io_detail {
 

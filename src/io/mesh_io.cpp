@@ -5,12 +5,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
 
 #include "io/export.h"
+#include "io/text_scan.h"
 #include "io/write_common.h"
 
 namespace topmod {
@@ -208,6 +210,45 @@ void io_detail::write_file_atomically(const std::string& path,
   file.commit();
 }
 
+namespace {
+
+bool is_regular_file(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+std::string beside(const std::string& file, const std::string& name) {
+  if (!name.empty() && name[0] == '/') return name;
+  const std::string folder = folder_of(file);
+  return folder.empty() ? name : folder == "/" ? "/" + name : folder + "/" + name;
+}
+
+std::string bare_name(const std::string& path) {
+  const size_t slash = path.find_last_of("/\\");
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// The .mtl an OBJ names, when it is beside the OBJ: its materials' colours and images
+// go on the mesh (materials no face uses join the table, so that they are written back).
+// A missing library is a warning; the material names stay.
+void read_material_library(const std::string& obj_path, ReadResult& r) {
+  const std::string mtl_path = beside(obj_path, r.mtllib);
+  if (!is_regular_file(mtl_path)) {
+    r.warnings.push_back(obj_path + ": material library " + io_detail::quote(r.mtllib) +
+                         " not found beside the file: the material names are kept, without colours or images");
+    return;
+  }
+  for (const MtlMaterial& m : read_mtl_text(read_file(mtl_path), mtl_path)) {
+    Mesh::MaterialLook look;
+    look.kd = m.kd;
+    // The image as found from here: the path in the .mtl is relative to the .mtl's folder.
+    if (!m.map_kd.empty()) look.map_kd = beside(mtl_path, m.map_kd);
+    r.mesh.set_material_look(r.mesh.add_material(m.name), look);
+  }
+}
+
+}  // namespace
+
 ReadResult read_mesh(const std::string& path, const ReadOptions& options) {
   const std::string ext = lower_extension(path);
   if (ext != ".obj" && ext != ".off" && ext != ".dlfl" && ext != ".gltf" && ext != ".glb" && ext != ".stl" &&
@@ -228,7 +269,11 @@ ReadResult read_mesh(const std::string& path, const ReadOptions& options) {
   if (ext == ".gltf" || ext == ".glb") return read_gltf_bytes(text, path, folder_of(path), options);
   if (ext == ".stl") return read_stl_bytes(text, path, options);
   if (ext == ".ply") return read_ply_bytes(text, path, options);
-  if (ext == ".obj") return read_obj_text(text, path, options);
+  if (ext == ".obj") {
+    ReadResult r = read_obj_text(text, path, options);
+    if (!r.mtllib.empty()) read_material_library(path, r);
+    return r;
+  }
   if (ext == ".off") return read_off_text(text, path, options);
   return read_dlfl_text(text, path);
 }
@@ -265,6 +310,58 @@ std::vector<std::string> write_mesh(const std::string& path, const Mesh& mesh, c
     unknown_type(path);
   write_file_atomically(path, text);
   for (std::string& w : warnings) w = path + ": " + w;
+  return warnings;
+}
+
+}  // namespace topmod
+
+namespace topmod {
+
+namespace {
+
+bool has_material_table(const Mesh& mesh) {
+  if (mesh.material_names().size() > 1 || mesh.has_materials()) return true;
+  for (const Mesh::MaterialLook& look : mesh.material_looks())
+    if (look != Mesh::MaterialLook{}) return true;
+  return false;
+}
+
+// Copies each material's image beside `obj_path` under its bare name (atomically; a
+// file that is already there, the same one, is left alone).
+void copy_material_images(const std::string& obj_path, const Mesh& mesh, std::vector<std::string>& warnings) {
+  std::vector<std::string> done;
+  for (const Mesh::MaterialLook& look : mesh.material_looks()) {
+    if (look.map_kd.empty() || std::find(done.begin(), done.end(), look.map_kd) != done.end()) continue;
+    done.push_back(look.map_kd);
+    const std::string target = beside(obj_path, bare_name(look.map_kd));
+    struct stat from {
+    }, to{};
+    if (::stat(look.map_kd.c_str(), &from) != 0 || !S_ISREG(from.st_mode)) {
+      warnings.push_back(obj_path + ": image " + io_detail::quote(look.map_kd) +
+                         " not found: the .mtl names it, but it is not copied beside the file");
+      continue;
+    }
+    if (::stat(target.c_str(), &to) == 0 && to.st_dev == from.st_dev && to.st_ino == from.st_ino) continue;
+    try {
+      write_file_atomically(target, read_file(look.map_kd));
+    } catch (const IoError& e) {
+      warnings.push_back(std::string(e.what()) + " (the image is not copied)");
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> export_mesh(const std::string& path, const Mesh& mesh, const WriteOptions& options) {
+  if (lower_extension(path) != ".obj" || !options.texture_image.empty() || !has_material_table(mesh))
+    return write_mesh(path, mesh, options);
+  // Named after the output, never the input's library (which may sit in the same folder).
+  WriteOptions with_library = options;
+  with_library.mtllib = file_stem(path) + ".mtl";
+  std::vector<std::string> warnings;
+  copy_material_images(path, mesh, warnings);
+  write_file_atomically(beside(path, with_library.mtllib), write_mtl_text(mesh, ""));
+  for (std::string& w : write_mesh(path, mesh, with_library)) warnings.push_back(std::move(w));
   return warnings;
 }
 

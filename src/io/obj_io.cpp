@@ -1,6 +1,7 @@
 // Wavefront OBJ: reading (v, vt, vn, f in all four corner forms, relative indices,
-// materials; o/g/s/l/p and the rest tolerated) and writing (per-corner vt/vn, usemtl,
-// shortest round-trip numbers).
+// materials, object and group names; s/l/p and the rest tolerated) and writing
+// (per-corner vt/vn, usemtl, o/g, shortest round-trip numbers).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -92,6 +93,20 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
   uint32_t material = 0;
   std::unordered_map<std::string, uint32_t> material_index{{"default", 0}};
   in.material_names = {"default"};
+  // `o` and `g`: the current (object, group) pair, as an index into src.group_names.
+  Mesh::FaceGroupName current_names;
+  uint32_t group = 0;
+  bool any_group = false;
+  auto name_faces = [&](const Mesh::FaceGroupName& names) {
+    current_names = names;
+    auto it = std::find(src.group_names.begin(), src.group_names.end(), names);
+    group = uint32_t(it - src.group_names.begin());
+    if (it == src.group_names.end()) src.group_names.push_back(names);
+    if (group != 0 && !any_group) {
+      src.face_groups.assign(in.num_faces(), 0);
+      any_group = true;
+    }
+  };
   size_t ignored_elements = 0, ignored_unknown = 0, freeform = 0;
   uint64_t first_unknown_line = 0;
   std::string first_unknown;
@@ -145,6 +160,7 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
           in.face_offsets.push_back(uint32_t(in.face_vertices.size()));
           src.face_line.push_back(ln);
           if (any_material) in.face_materials.push_back(material);
+          if (any_group) src.face_groups.push_back(group);
           p = q < end ? q + 1 : end;
           continue;
         }
@@ -218,6 +234,7 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
       in.face_offsets.push_back(uint32_t(in.face_vertices.size()));
       src.face_line.push_back(ln);
       if (any_material) in.face_materials.push_back(material);
+      if (any_group) src.face_groups.push_back(group);
     } else if (kw == "vt") {
       double t[2];
       read_coords(s, t, 1, 1, "texture coordinate", name, ln);
@@ -238,8 +255,12 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
       }
     } else if (kw == "mtllib") {
       if (src.mtllib.empty()) src.mtllib = std::string(s.rest_trimmed());
-    } else if (kw == "o" || kw == "g" || kw == "s" || kw == "mg" || kw == "lod" || kw == "usemap" || kw == "maplib" ||
-               kw == "shadow_obj" || kw == "trace_obj" || kw == "bevel" || kw == "c_interp" || kw == "d_interp") {
+    } else if (kw == "o") {
+      name_faces({std::string(s.rest_trimmed()), ""});  // a new object starts outside any group
+    } else if (kw == "g") {
+      name_faces({current_names.object, std::string(s.rest_trimmed())});
+    } else if (kw == "s" || kw == "mg" || kw == "lod" || kw == "usemap" || kw == "maplib" || kw == "shadow_obj" ||
+               kw == "trace_obj" || kw == "bevel" || kw == "c_interp" || kw == "d_interp") {
       // Grouping and display statements: nothing in them changes the mesh.
     } else if (kw == "l" || kw == "p") {
       ++ignored_elements;
@@ -399,7 +420,12 @@ void io_detail::write_obj(ChunkWriter& out, const Mesh& mesh, const WriteOptions
   std::optional<ExactnessScan> scan;
   if (warnings) scan.emplace(mesh);
   // A textured OBJ names every face group's material, the default one too.
-  uint32_t material = options.texture_image.empty() ? 0 : kNone;
+  // So does one with a material library.
+  const bool names_every_material = !options.texture_image.empty() || !mtllib.empty();
+  uint32_t material = names_every_material ? kNone : 0;
+  // `o` when the object changes, `g` when the group does (Mesh::face_group_names).
+  const std::vector<Mesh::FaceGroupName>& group_names = mesh.face_group_names();
+  uint32_t group = 0;
   int smoothing = -1;  // the last `s` written: 1, 0 (off) or none yet
   for (uint32_t fi = 0; fi < faces.size(); ++fi) {
     const Mesh::FaceRecord& fr = faces[fi];
@@ -410,6 +436,22 @@ void io_detail::write_obj(ChunkWriter& out, const Mesh& mesh, const WriteOptions
       continue;
     }
     if (scan) scan->begin_face(fi);  // (a written face is no point-sphere)
+    if (mesh.face_group(f) != group) {
+      const Mesh::FaceGroupName &was = group_names[group], &now = group_names[mesh.face_group(f)];
+      group = mesh.face_group(f);
+      if (now.object != was.object) {
+        out.append(now.object.empty() ? "o" : "o ");
+        out.append(now.object);
+        out.put_char('\n');
+      }
+      if (now.group != was.group || (now.object != was.object && !now.group.empty())) {
+        out.append(now.group.empty() ? "g" : "g ");
+        out.append(now.group);
+        out.put_char('\n');
+      }
+      if (names_every_material)
+        material = kNone;  // each object names its material (readers such as Blender split by object)
+    }
     if (mesh.material(f) != material) {
       material = mesh.material(f);
       out.append("usemtl ");

@@ -222,7 +222,7 @@ size_t weld_vertices(PolygonSource& src, double epsilon, size_t* dropped_faces) 
   std::vector<uint32_t> offsets{0}, verts;
   std::vector<Vec2> texcoords;
   std::vector<Vec3> normals;
-  std::vector<uint32_t> materials;
+  std::vector<uint32_t> materials, groups;
   std::vector<uint64_t> lines;
   verts.reserve(in.face_vertices.size());
   size_t dropped = 0;
@@ -249,6 +249,7 @@ size_t weld_vertices(PolygonSource& src, double epsilon, size_t* dropped_faces) 
     }
     offsets.push_back(uint32_t(verts.size()));
     if (mat) materials.push_back(in.face_materials[f]);
+    if (!src.face_groups.empty()) groups.push_back(src.face_groups[f]);
     lines.push_back(src.face_line[f]);
   }
   in.face_offsets = std::move(offsets);
@@ -257,6 +258,7 @@ size_t weld_vertices(PolygonSource& src, double epsilon, size_t* dropped_faces) 
   in.normals = std::move(normals);
   in.face_materials = std::move(materials);
   src.face_line = std::move(lines);
+  if (!src.face_groups.empty()) src.face_groups = std::move(groups);
   if (dropped_faces) *dropped_faces = dropped;
   split_pinched(in, members);
   return n - in.positions.size();
@@ -306,6 +308,11 @@ ReadResult build_from_polygons(PolygonSource&& src, const std::string& name, con
           "; if the file means a multi-edge (two edges between the same vertices) or a face running along one "
           "edge twice, a polygon list cannot say which sides pair: only the .dlfl format keeps such meshes";
     fail(name, line, what);
+  }
+  // The builder keeps the faces in input order (boundary faces come after them).
+  if (!src.face_groups.empty()) {
+    for (size_t g = 1; g < src.group_names.size(); ++g) r.mesh.add_face_group(src.group_names[g]);
+    for (uint32_t f = 0; f < src.face_groups.size(); ++f) r.mesh.set_face_group(FaceId(f), src.face_groups[f]);
   }
   r.dropped_vertices = rep.dropped_vertices;
   r.reoriented_faces = rep.reoriented_faces;

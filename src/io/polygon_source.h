@@ -16,6 +16,10 @@ struct PolygonSource {
   std::vector<uint64_t> face_line;  // per face: its line in the file
   std::vector<std::string> warnings;
   std::string mtllib;
+  // OBJ `o`/`g`: per face an index into group_names (empty: every face unnamed), set
+  // on the mesh after it is built (Mesh::set_face_group).
+  std::vector<uint32_t> face_groups;
+  std::vector<Mesh::FaceGroupName> group_names{Mesh::FaceGroupName{}};
   uint32_t vertex_number_base = 0;  // how the format numbers vertices (OBJ counts from 1)
   UpAxis file_up = UpAxis::y;       // the file's axes, for positions in messages (STL, PLY)
 };
