@@ -234,7 +234,7 @@ std::string bare_name(const std::string& path) {
 void read_material_library(const std::string& obj_path, ReadResult& r) {
   const std::string mtl_path = beside(obj_path, r.mtllib);
   if (!is_regular_file(mtl_path)) {
-    r.warnings.push_back(obj_path + ": material library " + io_detail::quote(r.mtllib) +
+    r.warnings.push_back(obj_path + ": material library '" + r.mtllib + "'" +
                          " not found beside the file: the material names are kept, without colours or images");
     return;
   }
@@ -337,7 +337,7 @@ void copy_material_images(const std::string& obj_path, const Mesh& mesh, std::ve
     struct stat from {
     }, to{};
     if (::stat(look.map_kd.c_str(), &from) != 0 || !S_ISREG(from.st_mode)) {
-      warnings.push_back(obj_path + ": image " + io_detail::quote(look.map_kd) +
+      warnings.push_back(obj_path + ": image '" + look.map_kd + "'" +
                          " not found: the .mtl names it, but it is not copied beside the file");
       continue;
     }

@@ -93,19 +93,24 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
   uint32_t material = 0;
   std::unordered_map<std::string, uint32_t> material_index{{"default", 0}};
   in.material_names = {"default"};
-  // `o` and `g`: the current (object, group) pair, as an index into src.group_names.
+  // `o` and `g`: the current (object, group) pair, as an index into src.group_names,
+  // looked up when a face first uses it (names no face uses stay out of the table).
   Mesh::FaceGroupName current_names;
   uint32_t group = 0;
-  bool any_group = false;
-  auto name_faces = [&](const Mesh::FaceGroupName& names) {
-    current_names = names;
-    auto it = std::find(src.group_names.begin(), src.group_names.end(), names);
+  bool any_group = false, names_pending = false;
+  auto resolve_names = [&]() {
+    names_pending = false;
+    auto it = std::find(src.group_names.begin(), src.group_names.end(), current_names);
     group = uint32_t(it - src.group_names.begin());
-    if (it == src.group_names.end()) src.group_names.push_back(names);
+    if (it == src.group_names.end()) src.group_names.push_back(current_names);
     if (group != 0 && !any_group) {
       src.face_groups.assign(in.num_faces(), 0);
       any_group = true;
     }
+  };
+  auto name_faces = [&](const Mesh::FaceGroupName& names) {
+    current_names = names;
+    names_pending = true;
   };
   size_t ignored_elements = 0, ignored_unknown = 0, freeform = 0;
   uint64_t first_unknown_line = 0;
@@ -157,6 +162,7 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
           in.face_vertices.push_back(uint32_t(v - 1));
         }
         if (plain && in.face_vertices.size() > start) {
+          if (names_pending) resolve_names();
           in.face_offsets.push_back(uint32_t(in.face_vertices.size()));
           src.face_line.push_back(ln);
           if (any_material) in.face_materials.push_back(material);
@@ -231,6 +237,7 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
         s.skip_blanks();
       }
       if (in.face_vertices.size() == start) fail(name, ln, "empty face: 'f' with no vertex indices");
+      if (names_pending) resolve_names();
       in.face_offsets.push_back(uint32_t(in.face_vertices.size()));
       src.face_line.push_back(ln);
       if (any_material) in.face_materials.push_back(material);

@@ -1,6 +1,7 @@
 topmod_test(io_tests
   SOURCES io_test_util.cpp obj_io_test.cpp off_io_test.cpp dlfl_io_test.cpp assets_test.cpp file_io_test.cpp
           number_text_test.cpp robustness_test.cpp obj_high_valence_test.cpp gltf_read_test.cpp
+          materials_test.cpp
   LIBS topmod_io)
 
 # Export formats (io/export.h), checked against outside readers: assimp, the Khronos

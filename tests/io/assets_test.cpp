@@ -81,8 +81,10 @@ TEST(Assets, GoodAndRepairedMeshesLoadWithTheirCounts) {
     // Saved in its own format and read again, it is the same mesh.
     const std::string file = g.file;
     if (file.size() > 4 && file.substr(file.size() - 4) == ".obj") {
-      // Without normals: the writer computes its own rather than keep the file's.
-      Mesh plain = r.mesh;
+      // Without normals: the writer computes its own rather than keep the file's. The
+      // OBJ text alone (no .mtl beside it: the library travels through export_mesh,
+      // materials_test.cpp).
+      Mesh plain = read_obj_text(read_file(asset(g.file)), g.file).mesh;
       plain.disable_normals();
       WriteOptions no_normals;
       no_normals.normals = NormalsMode::none;
