@@ -433,7 +433,11 @@ int run(int argc, char** argv) {
   for (size_t i = 0; i < calls.size(); ++i) {
     t0 = Clock::now();
     try {
+      // Operators that build a new mesh keep the material names, not their looks.
+      const std::vector<std::string> material_names = mesh.material_names();
+      const std::vector<Mesh::MaterialLook> material_looks = mesh.material_looks();
       OperatorResult r = apply(calls[i], mesh);
+      mesh.adopt_material_looks(material_names, material_looks);
       texturing.note(*calls[i].spec, calls[i].raw, mesh);
       if (!r.message.empty()) std::cerr << "topmod-cli: " << calls[i].spec->name << ": " << one_line(r.message) << "\n";
     } catch (const Refusal& r) {

@@ -103,6 +103,14 @@ void Mesh::set_material_look(uint32_t m, const MaterialLook& look) {
   material_looks_[m] = look;
 }
 
+void Mesh::adopt_material_looks(const std::vector<std::string>& names, const std::vector<MaterialLook>& looks) {
+  for (uint32_t i = 0; i < names.size() && i < looks.size(); ++i) {
+    if (looks[i] == MaterialLook{}) continue;
+    const auto it = std::find(material_names_.begin(), material_names_.end(), names[i]);
+    if (it != material_names_.end()) set_material_look(uint32_t(it - material_names_.begin()), looks[i]);
+  }
+}
+
 void Mesh::set_face_group(FaceId f, uint32_t g) {
   if (g >= face_group_names_.size())
     throw PreconditionError("face group " + std::to_string(g) + " is not in the table of " +

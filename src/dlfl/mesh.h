@@ -187,6 +187,10 @@ class Mesh {
   const MaterialLook& material_look(uint32_t m) const;
   void set_material_look(uint32_t m, const MaterialLook& look);                        // m < material_names().size()
   const std::vector<MaterialLook>& material_looks() const { return material_looks_; }  // may be shorter than the table
+  // Gives each material of this mesh the look that `names`/`looks` (another mesh's table)
+  // give a material of the same name: what a caller does after an operator that built a
+  // new mesh carrying only the material names.
+  void adopt_material_looks(const std::vector<std::string>& names, const std::vector<MaterialLook>& looks);
 
   // Object and group names (OBJ `o` and `g`): each face has a small index into a table of
   // (object, group) pairs; entry 0 is the unnamed pair, which every face has until set.

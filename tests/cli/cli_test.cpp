@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "app/operator_table.h"
@@ -122,7 +123,11 @@ class Cli : public ::testing::Test {
     return parse_dlfl(read_text(file));
   }
 
-  std::string cube() const { return "'" + cube_obj() + "'"; }
+  std::string cube() const {
+    std::string quoted = cube_obj();  // (appended, not "'" + ...: GCC 12 warns wrongly about that)
+    quoted.insert(quoted.begin(), '\'');
+    return quoted += '\'';
+  }
 
   std::string dir_;
 };
@@ -698,6 +703,69 @@ TEST_F(Cli, RenderIdsDrawsElementNumbers) {
   Result r = run(cube() + " --ids");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--ids"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace topmod::testing
+
+namespace topmod::testing {
+namespace {
+
+// Two objects (a cube "Box" and a tetrahedron "Tip"), each in its own material, one with an
+// image: `topmod-cli in.obj -o out.obj` keeps the names, the library and the image.
+TEST_F(Cli, ObjToObjKeepsObjectNamesMaterialsAndTheImage) {
+  fs::create_directories(path("in/maps"));
+  fs::create_directories(path("out"));
+  std::ofstream(path("in/two.obj")) << "mtllib two.mtl\n"
+                                       "o Box\n"
+                                       "v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\n"
+                                       "v -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n"
+                                       "usemtl boxpaint\n"
+                                       "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n"
+                                       "o Tip\n"
+                                       "v 5 0 0\nv 6 0 0\nv 5 1 0\nv 5 0 1\n"
+                                       "usemtl tippaint\n"
+                                       "f 9 11 10\nf 9 10 12\nf 9 12 11\nf 10 11 12\n";
+  std::ofstream(path("in/two.mtl")) << "newmtl boxpaint\nKd 0.5 0.25 1\nmap_Kd maps/grid.png\n"
+                                       "newmtl tippaint\nKd 0 0.75 0\n";
+  std::ofstream(path("in/maps/grid.png")) << "grid image bytes";
+  // Straight through: both objects keep their names and faces.
+  const Result plain = run("'" + path("in/two.obj") + "' -o '" + path("out/copy.obj") + "'");
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  const std::string copy = read_text(path("out/copy.obj"));
+  EXPECT_NE(copy.find("o Box\nusemtl boxpaint\n"), std::string::npos) << copy;
+  EXPECT_NE(copy.find("o Tip\nusemtl tippaint\n"), std::string::npos) << copy;
+  // Catmull-Clark: every n-gon becomes n quads: 6*4 + 4*3 = 36 faces, each in its
+  // parent's material. (Object names do not pass through the remeshers yet: see
+  // docs/cli.md.)
+  const Result r = run("'" + path("in/two.obj") + "' --op catmull-clark -o '" + path("out/smooth.obj") + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  // V = 8+12+6 (cube) + 4+6+4 (tetrahedron), E = 2*24 + 2*12 (each edge split, one per corner).
+  EXPECT_EQ(r.err, "topmod-cli: catmull-clark: 40 vertices, 72 edges, 36 faces\n");
+  const std::string obj = read_text(path("out/smooth.obj"));
+  EXPECT_EQ(obj.rfind("mtllib smooth.mtl\n", 0), 0u) << obj.substr(0, 200);
+  EXPECT_EQ(read_text(path("out/grid.png")), "grid image bytes");
+  const std::string mtl = read_text(path("out/smooth.mtl"));
+  EXPECT_NE(mtl.find("newmtl boxpaint\nKa 0 0 0\nKd 0.5 0.25 1\n"), std::string::npos) << mtl;
+  EXPECT_NE(mtl.find("map_Kd grid.png\n"), std::string::npos) << mtl;
+  EXPECT_NE(mtl.find("newmtl tippaint\nKa 0 0 0\nKd 0 0.75 0\n"), std::string::npos) << mtl;
+  // Faces per object and material, counted from the written files.
+  auto faces_by_name = [](const std::string& text) {
+    std::istringstream in(text);
+    std::map<std::string, int> faces;  // "object material" -> faces
+    std::string object, material;
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream words(line);
+      std::string keyword, name;
+      words >> keyword >> name;
+      if (keyword == "o") object = name;
+      if (keyword == "usemtl") material = name;
+      if (keyword == "f") ++faces[object + "|" + material];
+    }
+    return faces;
+  };
+  EXPECT_EQ(faces_by_name(copy), (std::map<std::string, int>{{"Box|boxpaint", 6}, {"Tip|tippaint", 4}}));
+  EXPECT_EQ(faces_by_name(obj), (std::map<std::string, int>{{"|boxpaint", 24}, {"|tippaint", 12}}));
 }
 
 }  // namespace

@@ -10,9 +10,7 @@
 namespace topmod::testing {
 namespace {
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream(path, std::ios::binary) << text;
-}
+void write_text(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 // The material name of each face, and its object/group names, by rank.
 std::vector<std::string> face_objects(const Mesh& m) {
@@ -56,12 +54,12 @@ TEST(MtlRead, ColoursImagesAndUnknownStatements) {
 
 TEST(MtlRead, ErrorsNameTheLine) {
   EXPECT_MESSAGE_HAS(io_error([] { read_mtl_text("# x\nKd 1 1 1\n", "a.mtl"); }), "a.mtl:2:", "before any 'newmtl'");
-  EXPECT_MESSAGE_HAS(io_error([] { read_mtl_text("newmtl m\n\nKd 1 red 1\n", "a.mtl"); }), "a.mtl:3:",
-                     "'red' is not a number");
+  EXPECT_MESSAGE_HAS(io_error([] { read_mtl_text("newmtl m\n\nKd 1 red 1\n", "a.mtl"); }),
+                     "a.mtl:3:", "'red' is not a number");
   EXPECT_MESSAGE_HAS(io_error([] { read_mtl_text("newmtl m\nKd 1 1\n", "a.mtl"); }), "a.mtl:2:", "found 2");
   EXPECT_MESSAGE_HAS(io_error([] { read_mtl_text("newmtl\n", "a.mtl"); }), "a.mtl:1:", "without a material name");
-  EXPECT_MESSAGE_HAS(io_error([] { read_mtl_text("newmtl m\nmap_Kd\n", "a.mtl"); }), "a.mtl:2:",
-                     "without an image file name");
+  EXPECT_MESSAGE_HAS(io_error([] { read_mtl_text("newmtl m\nmap_Kd\n", "a.mtl"); }),
+                     "a.mtl:2:", "without an image file name");
 }
 
 // ---- OBJ with its library, through export_mesh -------------------------------------------------
@@ -190,8 +188,8 @@ constexpr const char* kTwoObjectsObj =
 
 TEST(ObjNames, ObjectsAndGroupsAreReadAndWrittenBack) {
   const ReadResult r = read_obj_text(kTwoObjectsObj, "two.obj");
-  const std::vector<std::string> expected{"Left/",       "Left/",       "Left/",       "Left/",
-                                          "Right/base",  "Right/sides", "Right/sides", "Right/sides"};
+  const std::vector<std::string> expected{"Left/",      "Left/",       "Left/",       "Left/",
+                                          "Right/base", "Right/sides", "Right/sides", "Right/sides"};
   EXPECT_EQ(face_objects(r.mesh), expected);
   WriteOptions no_normals;
   no_normals.normals = NormalsMode::none;
@@ -257,10 +255,10 @@ TEST(DlflMaterials, OlderFilesStillReadAndBadStatementsAreRefused) {
   const ReadResult r = read_dlfl_text(plain, "old.dlfl");
   EXPECT_FALSE(r.mesh.has_face_groups());
   EXPECT_TRUE(r.mesh.material_looks().empty());
-  EXPECT_MESSAGE_HAS(io_error([&] { read_dlfl_text(plain + "facegroups 0 1\n", "x.dlfl"); }), "x.dlfl:",
-                     "lists 2 faces, but the file has 6");
-  EXPECT_MESSAGE_HAS(io_error([&] { read_dlfl_text(plain + "look 3 1 1 1\n", "x.dlfl"); }), "x.dlfl:",
-                     "look for material 3");
+  EXPECT_MESSAGE_HAS(io_error([&] { read_dlfl_text(plain + "facegroups 0 1\n", "x.dlfl"); }),
+                     "x.dlfl:", "lists 2 faces, but the file has 6");
+  EXPECT_MESSAGE_HAS(io_error([&] { read_dlfl_text(plain + "look 3 1 1 1\n", "x.dlfl"); }),
+                     "x.dlfl:", "look for material 3");
   EXPECT_MESSAGE_HAS(io_error([&] { read_dlfl_text(plain + "facegroup 1 x A\n", "x.dlfl"); }),
                      "expected 'o NAME' or 'g NAME'");
 }
