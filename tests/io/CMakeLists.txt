@@ -31,3 +31,11 @@ if(TARGET topmod-cli)
   add_test(NAME io_crash_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/crash_safety.sh $<TARGET_FILE:topmod-cli> 200)
   set_tests_properties(io_crash_safety PROPERTIES TIMEOUT 900 LABELS slow RUN_SERIAL TRUE)
 endif()
+
+# Blender's two-object scene with an image material through topmod-cli (as is,
+# catmull-clark, doo-sabin) and imported by Blender again: names, materials, the image.
+if(TARGET topmod-cli)
+  add_test(NAME io_blender_materials
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender_materials.sh $<TARGET_FILE:topmod-cli> ${TOPMOD_BLENDER_PROGRAM})
+  set_tests_properties(io_blender_materials PROPERTIES TIMEOUT 300)
+endif()

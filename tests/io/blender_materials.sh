@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Materials and names between Blender and TopMod, both ways. Blender makes a two-object
+# scene ("Cube": a cube subdivided once, 24 quads, UVs, material "Checker" coloured by an
+# image; "Block": a cube, 6 quads, material "Plain" Kd 0.2 0.4 0.6) and exports OBJ;
+# topmod-cli reads it and writes it back as it is, after catmull-clark and after
+# doo-sabin; Blender imports each result. Blender 3.4's OBJ importer makes one object per
+# `o` (it reads `g` only when asked to split by group), so the names are checked as objects.
+# Blender writes no Kd for a material coloured by an image: TopMod keeps the MTL default,
+# 0.8 grey, and writes it.
+# usage: blender_materials.sh TOPMOD_CLI BLENDER
+set -euo pipefail
+cli=$1
+blender=$2
+here=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+run_blender() { env -i PATH=/usr/bin:/bin HOME="$work" "$blender" -b --factory-startup --python "$here/blender_materials.py" -- "$@" 2>&1; }
+report() { run_blender report "$1" | grep -E '^(OBJECT|MATERIAL) ' || true; }
+expect_line() {  # expect_line REPORT LINE WHAT
+  grep -qxF "$2" <<<"$1" || fail "$3: expected the line '$2' in:"$'\n'"$1"
+}
+
+mkdir -p "$work/blender" "$work/out"
+run_blender make "$work/blender" >"$work/make.log" || { cat "$work/make.log"; fail "Blender could not make the scene"; }
+[ -s "$work/blender/scene.obj" ] || fail "Blender wrote no scene.obj"
+
+# Straight through: both objects, their faces, UVs, materials and the image.
+"$cli" "$work/blender/scene.obj" -o "$work/out/copy.obj" 2>"$work/cli.err" || { cat "$work/cli.err"; fail "topmod-cli refused the scene"; }
+[ -f "$work/out/copy.mtl" ] || fail "no copy.mtl beside copy.obj"
+cmp -s "$work/blender/checker.png" "$work/out/checker.png" || fail "checker.png was not copied beside copy.obj"
+r=$(report "$work/out/copy.obj")
+expect_line "$r" "OBJECT Block faces 6 uv 1 Plain=6" "copy.obj"
+expect_line "$r" "OBJECT Cube faces 24 uv 1 Checker=24" "copy.obj"
+expect_line "$r" "MATERIAL Checker image checker.png loaded 1 kd 0.80 0.80 0.80" "copy.obj"
+expect_line "$r" "MATERIAL Plain image - loaded 0 kd 0.20 0.40 0.60" "copy.obj"
+
+# Catmull-Clark: each n-gon makes n quads (24*4 + 6*4 = 120), each in its parent's
+# material. The object names do not pass through the remeshers yet: one object, named by
+# Blender after the file.
+"$cli" "$work/blender/scene.obj" --op catmull-clark -o "$work/out/cc.obj" 2>"$work/cli.err" || { cat "$work/cli.err"; fail "catmull-clark"; }
+r=$(report "$work/out/cc.obj")
+expect_line "$r" "OBJECT cc faces 120 uv 1 Checker=96 Plain=24" "cc.obj"
+expect_line "$r" "MATERIAL Checker image checker.png loaded 1 kd 0.80 0.80 0.80" "cc.obj"
+expect_line "$r" "MATERIAL Plain image - loaded 0 kd 0.20 0.40 0.60" "cc.obj"
+
+# Doo-Sabin: a face per face, per edge and per vertex: Cube 24 + 48 + 26, Block 6 + 12 + 8,
+# 124 in all.
+"$cli" "$work/blender/scene.obj" --op doo-sabin -o "$work/out/ds.obj" 2>"$work/cli.err" || { cat "$work/cli.err"; fail "doo-sabin"; }
+r=$(report "$work/out/ds.obj")
+grep -qE "^OBJECT ds faces 124 uv 1 " <<<"$r" || fail "ds.obj: expected 124 faces in one object in:"$'\n'"$r"
+expect_line "$r" "MATERIAL Checker image checker.png loaded 1 kd 0.80 0.80 0.80" "ds.obj"
+echo "PASS: Blender's two objects, materials and image through TopMod (as is, catmull-clark, doo-sabin) and back"
