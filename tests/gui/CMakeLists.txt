@@ -3,7 +3,8 @@ topmod_test(gui_text_tests SOURCES drop_test.cpp LIBS topmod_gui_text)
 
 # The modeler itself under Xvfb, driven by xdotool: one script per scenario, each with its
 # own X server and HOME. Skipped (exit 77) only when Xvfb, xdotool or ImageMagick is missing.
-foreach(scenario scenario save_as autosave autosave_segv cancel preferences vertex_drag student rind_typed)
+foreach(scenario scenario save_as autosave autosave_segv cancel preferences vertex_drag student rind_typed
+                export_options)
   if(scenario STREQUAL "scenario")
     set(test_name gui_scenario)
   else()
