@@ -4,7 +4,8 @@
 # make: a scene of two objects, "Cube" (a cube subdivided once: 24 quads, with UVs and the
 # material "Checker" whose colour is an image written here, checker.png) and "Block" (a
 # plain cube: 6 quads, material "Plain", Kd 0.2 0.4 0.6), exported as DIR/scene.obj.
-# report: imports FILE.obj and prints one line per object and per material.
+# report: imports FILE (.obj, .gltf, .glb, .stl, .ply) and prints one line per object and
+# per material.
 import os
 import sys
 
@@ -48,7 +49,21 @@ if args[0] == "make":
     bpy.ops.wm.obj_export(filepath=os.path.join(folder, "scene.obj"), export_materials=True, path_mode="RELATIVE",
                           export_uv=True, export_normals=True)
 else:
-    bpy.ops.wm.obj_import(filepath=args[1])
+    path = args[1]
+    ext = os.path.splitext(path)[1].lower()
+    if ext == ".obj":
+        bpy.ops.wm.obj_import(filepath=path)
+    elif ext in (".gltf", ".glb"):
+        # Blender 3.4's glTF add-on still says numpy.bool, which Debian's NumPy (1.24) no
+        # longer has: give it the name back for this run.
+        import numpy
+        if not hasattr(numpy, "bool"):
+            numpy.bool = bool
+        bpy.ops.import_scene.gltf(filepath=path)
+    elif ext == ".stl":
+        bpy.ops.import_mesh.stl(filepath=path)
+    elif ext == ".ply":
+        bpy.ops.import_mesh.ply(filepath=path)
     for o in sorted(bpy.context.scene.objects, key=lambda o: o.name):
         if o.type != "MESH":
             continue
@@ -62,6 +77,7 @@ else:
     for m in sorted(bpy.data.materials, key=lambda m: m.name):
         images = [n.image for n in (m.node_tree.nodes if m.node_tree else []) if n.type == "TEX_IMAGE" and n.image]
         colour = m.node_tree.nodes["Principled BSDF"].inputs["Base Color"].default_value if m.node_tree else (0, 0, 0)
-        print("MATERIAL", m.name, "image", os.path.basename(images[0].filepath) if images else "-",
+        image_name = (os.path.basename(images[0].filepath) or images[0].name) if images else "-"
+        print("MATERIAL", m.name, "image", image_name,
               "loaded", int(bool(images) and images[0].has_data or (bool(images) and images[0].size[0] > 0)),
               "kd %.2f %.2f %.2f" % tuple(colour[:3]))

@@ -50,4 +50,23 @@ expect_line "$r" "MATERIAL Plain image - loaded 0 kd 0.20 0.40 0.60" "cc.obj"
 r=$(report "$work/out/ds.obj")
 grep -qE "^OBJECT ds faces 124 uv 1 " <<<"$r" || fail "ds.obj: expected 124 faces in one object in:"$'\n'"$r"
 expect_line "$r" "MATERIAL Checker image checker.png loaded 1 kd 0.80 0.80 0.80" "ds.obj"
-echo "PASS: Blender's two objects, materials and image through TopMod (as is, catmull-clark, doo-sabin) and back"
+# Every other export format, imported by Blender: triangles where the format holds only
+# triangles (24 quads + 6 quads = 60), polygons in PLY (30). glTF is written with one
+# image, the first material's (Plain gets it too: a known limit of the glTF writer).
+mkdir -p "$work/formats"  # a folder of their own: the .gltf's image must be copied there
+for ext in glb gltf stl ply; do
+  "$cli" "$work/blender/scene.obj" -o "$work/formats/scene.$ext" 2>"$work/cli.err" || { cat "$work/cli.err"; fail "scene.$ext"; }
+done
+image_of_glb=checker  # a .glb embeds the image: Blender names it, it has no file
+for ext in glb gltf; do
+  r=$(report "$work/formats/scene.$ext")
+  expect_line "$r" "OBJECT topmod faces 60 uv 1 Checker=48 Plain=12" "scene.$ext"
+  image=$([ $ext = glb ] && echo $image_of_glb || echo checker.png)
+  expect_line "$r" "MATERIAL Checker image $image loaded 1 kd 0.80 0.80 0.80" "scene.$ext"
+done
+[ -f "$work/formats/checker.png" ] || fail "scene.gltf: the image was not copied beside it"
+r=$(report "$work/formats/scene.stl")
+expect_line "$r" "OBJECT scene faces 60 uv 0 -=60" "scene.stl"
+r=$(report "$work/formats/scene.ply")
+expect_line "$r" "OBJECT scene faces 30 uv 0 -=30" "scene.ply"
+echo "PASS: Blender's two objects, materials and image through TopMod (as is, catmull-clark, doo-sabin; glb, gltf, stl, ply) and back"
