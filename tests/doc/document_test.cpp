@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <random>
 
@@ -758,6 +759,59 @@ TEST(Document, SelectionArgumentsUseRanksInPickOrder) {
   EXPECT_EQ(args["c1"], "1");
   EXPECT_EQ(args["f2"], "0");
   EXPECT_EQ(args["c2"], "3");
+}
+
+}  // namespace
+}  // namespace topmod::testing
+
+namespace topmod::testing {
+namespace {
+
+// A cube whose lid is "Box/lid" in material "wood" (Kd and an image): the names and looks
+// that undo, the recovery file and a Save keep.
+Mesh named_painted_cube() {
+  Mesh m = cube_mesh();
+  const uint32_t wood = m.add_material("wood");
+  m.set_material(face_by_rank(m, 0), wood);
+  m.set_material_look(wood, {{0.5, 0.25, 0.125}, "grain.png"});
+  m.set_face_group(face_by_rank(m, 0), m.add_face_group({"Box", "lid"}));
+  return m;
+}
+
+TEST(DocumentMaterials, UndoRestoresLooksAndNamesAfterARemesher) {
+  const Mesh start = named_painted_cube();
+  Document doc(start);
+  doc.set_check_deltas(true);
+  // Catmull-Clark builds a new mesh: the material names stay, their looks and the
+  // object names do not (yet); undo brings back all of it exactly.
+  doc.apply(*operator_registry().find("catmull-clark"), std::map<std::string, std::string>{});
+  EXPECT_EQ(doc.mesh().num_faces(), 24u);
+  ASSERT_TRUE(doc.undo());
+  EXPECT_TRUE(doc.mesh() == start);
+  EXPECT_EQ(doc.mesh().material_look(1).map_kd, "grain.png");
+  EXPECT_EQ(doc.mesh().face_group_names()[doc.mesh().face_group(face_by_rank(doc.mesh(), 0))].group, "lid");
+  ASSERT_TRUE(doc.redo());
+  ASSERT_TRUE(doc.undo());
+  EXPECT_TRUE(doc.mesh() == start);
+}
+
+TEST(DocumentMaterials, RecoveryAndSaveKeepLooksAndNames) {
+  const std::string dir = ::testing::TempDir() + "/doc_materials";
+  std::filesystem::create_directories(dir);
+  Document doc(named_painted_cube());
+  doc.write_recovery(dir + "/recovery.dlfl");
+  Document restored(cube_mesh());
+  restored.restore_recovery(dir + "/recovery.dlfl");
+  EXPECT_TRUE(restored.mesh() == named_painted_cube());
+  // Save as OBJ: the library beside it, with the look (the image itself is not there: a warning).
+  const std::vector<std::string> w = doc.save(dir + "/saved.obj");
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("grain.png"), std::string::npos) << w[0];
+  const ReadResult back = read_mesh(dir + "/saved.obj");
+  EXPECT_EQ(back.mesh.material_look(1).kd, Vec3(0.5, 0.25, 0.125));
+  EXPECT_EQ(back.mesh.material_look(1).map_kd, dir + "/grain.png");
+  EXPECT_EQ(back.mesh.face_group_names()[back.mesh.face_group(face_by_rank(back.mesh, 0))],
+            (Mesh::FaceGroupName{"Box", "lid"}));
 }
 
 }  // namespace
