@@ -72,8 +72,12 @@ key Return
 wait_log "^applied catmull-clark V=.* F=1920$" 1
 
 key ctrl+e
-dlg=$(wait_window "^Export")
+dlg=$(wait_window "^Export \(")
 type_in "$dlg" "$work/student.obj"
+key_in "$dlg" Return
+wait_gone "$dlg"
+# The export options dialog: Enter takes what it shows (creased normals).
+dlg=$(wait_window "^Export options")
 key_in "$dlg" Return
 wait_log "^exported $work/student.obj" 1
 [ "$(genus_of "$work/student.obj")" = 3 ] || fail "the exported mesh has genus $(genus_of "$work/student.obj"), not 3"
