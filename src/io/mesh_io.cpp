@@ -354,6 +354,35 @@ void copy_material_images(const std::string& obj_path, const Mesh& mesh, std::ve
 
 }  // namespace
 
+namespace {
+
+// True when `mtl_path` is an MTL file that already defines every material of the mesh
+// as written now (Kd, and map_Kd by bare name): saving an OBJ over itself then leaves
+// its library as the user wrote it, with what TopMod does not read (other maps, Ns, ...).
+bool library_says_the_same(const std::string& mtl_path, const Mesh& mesh) {
+  if (!is_regular_file(mtl_path)) return false;
+  std::vector<MtlMaterial> existing;
+  try {
+    existing = read_mtl_text(read_file(mtl_path), mtl_path);
+  } catch (const IoError&) {
+    return false;
+  }
+  const std::vector<std::string>& names = mesh.material_names();
+  for (uint32_t i = 0; i < names.size(); ++i) {
+    const Mesh::MaterialLook& look = mesh.material_look(i);
+    const auto it =
+        std::find_if(existing.begin(), existing.end(), [&](const MtlMaterial& m) { return m.name == names[i]; });
+    if (it == existing.end()) {
+      if (look == Mesh::MaterialLook{}) continue;  // undefined reads back as the default look
+      return false;
+    }
+    if (!(it->kd == look.kd) || it->map_kd != bare_name(look.map_kd)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 // glTF takes one image for the whole mesh (io/export.h): the first material's image, when
 // no --texture names one. A .gltf refers to it beside itself (copied there); a .glb embeds it.
 std::vector<std::string> export_gltf_with_image(const std::string& path, const Mesh& mesh, WriteOptions options) {
@@ -399,7 +428,8 @@ std::vector<std::string> export_mesh(const std::string& path, const Mesh& mesh, 
   with_library.mtllib = file_stem(path) + ".mtl";
   std::vector<std::string> warnings;
   copy_material_images(path, mesh, warnings);
-  write_file_atomically(beside(path, with_library.mtllib), write_mtl_text(mesh, ""));
+  const std::string mtl_path = beside(path, with_library.mtllib);
+  if (!library_says_the_same(mtl_path, mesh)) write_file_atomically(mtl_path, write_mtl_text(mesh, ""));
   for (std::string& w : write_mesh(path, mesh, with_library)) warnings.push_back(std::move(w));
   return warnings;
 }

@@ -138,6 +138,33 @@ TEST(ObjMaterials, ObjToObjWritesTheLibraryAndCopiesTheImage) {
   EXPECT_TRUE(back.mesh.has_texcoords());
 }
 
+TEST(ObjMaterials, SavingOverItselfKeepsALibraryThatSaysTheSame) {
+  const std::string dir = scratch_dir("ObjMaterialsOverItself");
+  // The user's library, with statements TopMod does not read (images beside the OBJ).
+  const std::string mtl =
+      "newmtl painted\nKd 1 1 1\nNs 96\nmap_Kd checker.png\nmap_Bump bumps.png\n"
+      "newmtl plain\nKd 0.25 0.5 0.75\nillum 2\n"
+      "newmtl unused\nKd 0 1 0\n";
+  std::string obj = kPaintedCubeObj;
+  obj.replace(0, std::string("mtllib painted.mtl").size(), "mtllib cube.mtl");
+  write_text(dir + "/cube.obj", obj);
+  write_text(dir + "/cube.mtl", mtl);
+  write_text(dir + "/checker.png", "png");
+  Mesh m = read_mesh(dir + "/cube.obj").mesh;
+  const std::vector<std::string> w = export_mesh(dir + "/cube.obj", m);
+  EXPECT_TRUE(w.empty()) << w.front();
+  EXPECT_EQ(read_file(dir + "/cube.mtl"), mtl);  // untouched: it says what the mesh has
+  // A changed colour is written: the library then says something else.
+  Mesh::MaterialLook look = m.material_look(2);
+  look.kd = Vec3(1, 0, 0);
+  m.set_material_look(2, look);
+  export_mesh(dir + "/cube.obj", m);
+  const std::vector<MtlMaterial> now = read_mtl_text(read_file(dir + "/cube.mtl"), "cube.mtl");
+  ASSERT_EQ(now.size(), 4u);
+  EXPECT_EQ(now[2].kd, Vec3(1, 0, 0));
+  EXPECT_EQ(now[1].map_kd, "checker.png");
+}
+
 TEST(ObjMaterials, MissingLibraryOrImageWarnsAndKeepsTheNames) {
   const std::string dir = scratch_dir("ObjMaterialsMissing");
   write_text(dir + "/painted.obj", kPaintedCubeObj);
