@@ -8,8 +8,9 @@
 // of each convex face from its first corner (operators.md 0.8), ear clipping for a
 // concave face, whose fan would reach outside it (a deviation from 0.8).
 //
-// - OBJ + MTL (io/obj_io.cpp, with WriteOptions::texture_image): the .mtl gives each
-//   mesh material `map_Kd` the image; per-corner `vt` (and `vn` unless NormalsMode::none).
+// - OBJ + MTL (io/obj_io.cpp, io/mtl_io.cpp; export_mesh below): the .mtl gives each mesh
+//   material its Kd and its image, or WriteOptions::texture_image; per-corner `vt` (and `vn`
+//   unless NormalsMode::none), `o`/`g` for the faces' object and group names.
 // - glTF 2.0, .gltf (JSON, the buffer inline as a data URI, the image by its uri) and
 //   .glb (one binary file, the image inside): one mesh, one primitive per material,
 //   triangles; a glTF vertex per distinct (position, normal, texture coordinate), so
