@@ -73,10 +73,21 @@ class MeshBuilderAccess {
     m.log_.mark_all(MeshArray::kFaceBoundary);
   }
   // Every per-face attribute, each one line: a face takes its parent's value.
+  // The tables the indices point into (material names and looks, object/group names)
+  // come along whole.
   static void inherit(Mesh& m, const Mesh& from, const std::vector<uint32_t>& parent) {
     const size_t n = m.faces_.size();
-    if (from.has_materials()) set_materials(m, gathered(from.face_material_, parent, n), from.material_names_);
+    if (from.has_materials() || !from.material_looks_.empty()) {
+      set_materials(m, from.has_materials() ? gathered(from.face_material_, parent, n) : std::vector<uint32_t>{},
+                    from.material_names_);
+      m.material_looks_ = from.material_looks_;
+    }
     if (from.has_boundary_marks()) set_boundary(m, gathered(from.face_boundary_, parent, n));
+    if (from.has_face_groups()) {
+      m.face_group_names_ = from.face_group_names_;
+      m.face_group_ = gathered(from.face_group_, parent, n);
+      m.log_.mark_all(MeshArray::kFaceGroups);
+    }
   }
 
  private:

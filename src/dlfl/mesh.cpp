@@ -90,6 +90,37 @@ uint32_t Mesh::add_material(const std::string& name) {
   return uint32_t(material_names_.size() - 1);
 }
 
+const Mesh::MaterialLook& Mesh::material_look(uint32_t m) const {
+  static const MaterialLook kDefaultLook;
+  return m < material_looks_.size() ? material_looks_[m] : kDefaultLook;
+}
+
+void Mesh::set_material_look(uint32_t m, const MaterialLook& look) {
+  if (m >= material_names_.size())
+    throw PreconditionError("material " + std::to_string(m) + " is not in the table of " +
+                            std::to_string(material_names_.size()) + " materials");
+  if (material_looks_.size() <= m) material_looks_.resize(m + 1);
+  material_looks_[m] = look;
+}
+
+void Mesh::set_face_group(FaceId f, uint32_t g) {
+  if (g >= face_group_names_.size())
+    throw PreconditionError("face group " + std::to_string(g) + " is not in the table of " +
+                            std::to_string(face_group_names_.size()) + " names");
+  if (face_group_.empty()) {
+    if (g == 0) return;
+    replaced<MeshArray::kFaceGroups>().assign(faces_.size(), 0);
+  }
+  wgroup(f.idx) = g;
+}
+
+uint32_t Mesh::add_face_group(const FaceGroupName& name) {
+  for (uint32_t i = 0; i < face_group_names_.size(); ++i)
+    if (face_group_names_[i] == name) return i;
+  face_group_names_.push_back(name);
+  return uint32_t(face_group_names_.size() - 1);
+}
+
 void Mesh::set_boundary(FaceId f, bool b) {
   if (face_boundary_.empty()) {
     if (!b) return;
@@ -106,6 +137,7 @@ void Mesh::copy_corner_attributes(uint32_t from, uint32_t to) {
 void Mesh::copy_face_attributes(uint32_t from, uint32_t to) {
   if (!face_material_.empty()) wmaterial(to) = face_material_[from];
   if (!face_boundary_.empty()) wboundary(to) = face_boundary_[from];
+  if (!face_group_.empty()) wgroup(to) = face_group_[from];
 }
 
 // ---- slots -----------------------------------------------------------------------------
@@ -134,9 +166,11 @@ uint32_t Mesh::alloc_face() {
     push<MeshArray::kFaces>({kNone, 0});
     if (!face_material_.empty()) push<MeshArray::kFaceMaterials>(0);
     if (!face_boundary_.empty()) push<MeshArray::kFaceBoundary>(0);
+    if (!face_group_.empty()) push<MeshArray::kFaceGroups>(0);
   }
   if (!face_material_.empty()) wmaterial(f) = 0;
   if (!face_boundary_.empty()) wboundary(f) = 0;
+  if (!face_group_.empty()) wgroup(f) = 0;
   return f;
 }
 
@@ -433,8 +467,9 @@ size_t Mesh::memory_bytes() const {
 
 bool Mesh::operator==(const Mesh& o) const {
   bool same = has_texcoords_ == o.has_texcoords_ && has_normals_ == o.has_normals_ &&
-              material_names_ == o.material_names_ && num_vertices_ == o.num_vertices_ && num_edges_ == o.num_edges_ &&
-              num_faces_ == o.num_faces_ && num_corners_ == o.num_corners_;
+              material_names_ == o.material_names_ && material_looks_ == o.material_looks_ &&
+              face_group_names_ == o.face_group_names_ && num_vertices_ == o.num_vertices_ &&
+              num_edges_ == o.num_edges_ && num_faces_ == o.num_faces_ && num_corners_ == o.num_corners_;
   for_each_array([&](auto at) { same = same && at.of(*this) == at.of(o); });
   return same;
 }

@@ -5,12 +5,16 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <charconv>
+#include <climits>
+#include <cstdlib>
 #include <cstring>
 
 #include "io/export.h"
+#include "io/text_scan.h"
 #include "io/write_common.h"
 
 namespace topmod {
@@ -208,6 +212,45 @@ void io_detail::write_file_atomically(const std::string& path,
   file.commit();
 }
 
+namespace {
+
+bool is_regular_file(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+std::string beside(const std::string& file, const std::string& name) {
+  if (!name.empty() && name[0] == '/') return name;
+  const std::string folder = folder_of(file);
+  return folder.empty() ? name : folder == "/" ? "/" + name : folder + "/" + name;
+}
+
+std::string bare_name(const std::string& path) {
+  const size_t slash = path.find_last_of("/\\");
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// The .mtl an OBJ names, when it is beside the OBJ: its materials' colours and images
+// go on the mesh (materials no face uses join the table, so that they are written back).
+// A missing library is a warning; the material names stay.
+void read_material_library(const std::string& obj_path, ReadResult& r) {
+  const std::string mtl_path = beside(obj_path, r.mtllib);
+  if (!is_regular_file(mtl_path)) {
+    r.warnings.push_back(obj_path + ": material library '" + r.mtllib + "'" +
+                         " not found beside the file: the material names are kept, without colours or images");
+    return;
+  }
+  for (const MtlMaterial& m : read_mtl_text(read_file(mtl_path), mtl_path)) {
+    Mesh::MaterialLook look;
+    look.kd = m.kd;
+    // The image as found from here: the path in the .mtl is relative to the .mtl's folder.
+    if (!m.map_kd.empty()) look.map_kd = beside(mtl_path, m.map_kd);
+    r.mesh.set_material_look(r.mesh.add_material(m.name), look);
+  }
+}
+
+}  // namespace
+
 ReadResult read_mesh(const std::string& path, const ReadOptions& options) {
   const std::string ext = lower_extension(path);
   if (ext != ".obj" && ext != ".off" && ext != ".dlfl" && ext != ".gltf" && ext != ".glb" && ext != ".stl" &&
@@ -228,7 +271,11 @@ ReadResult read_mesh(const std::string& path, const ReadOptions& options) {
   if (ext == ".gltf" || ext == ".glb") return read_gltf_bytes(text, path, folder_of(path), options);
   if (ext == ".stl") return read_stl_bytes(text, path, options);
   if (ext == ".ply") return read_ply_bytes(text, path, options);
-  if (ext == ".obj") return read_obj_text(text, path, options);
+  if (ext == ".obj") {
+    ReadResult r = read_obj_text(text, path, options);
+    if (!r.mtllib.empty()) read_material_library(path, r);
+    return r;
+  }
   if (ext == ".off") return read_off_text(text, path, options);
   return read_dlfl_text(text, path);
 }
@@ -265,6 +312,125 @@ std::vector<std::string> write_mesh(const std::string& path, const Mesh& mesh, c
     unknown_type(path);
   write_file_atomically(path, text);
   for (std::string& w : warnings) w = path + ": " + w;
+  return warnings;
+}
+
+}  // namespace topmod
+
+namespace topmod {
+
+namespace {
+
+bool has_material_table(const Mesh& mesh) {
+  if (mesh.material_names().size() > 1 || mesh.has_materials()) return true;
+  for (const Mesh::MaterialLook& look : mesh.material_looks())
+    if (look != Mesh::MaterialLook{}) return true;
+  return false;
+}
+
+// Copies each material's image beside `obj_path` under its bare name (atomically; a
+// file that is already there, the same one, is left alone).
+void copy_material_images(const std::string& obj_path, const Mesh& mesh, std::vector<std::string>& warnings) {
+  std::vector<std::string> done;
+  for (const Mesh::MaterialLook& look : mesh.material_looks()) {
+    if (look.map_kd.empty() || std::find(done.begin(), done.end(), look.map_kd) != done.end()) continue;
+    done.push_back(look.map_kd);
+    const std::string target = beside(obj_path, bare_name(look.map_kd));
+    struct stat from {
+    }, to{};
+    if (::stat(look.map_kd.c_str(), &from) != 0 || !S_ISREG(from.st_mode)) {
+      warnings.push_back(obj_path + ": image '" + look.map_kd + "'" +
+                         " not found: the .mtl names it, but it is not copied beside the file");
+      continue;
+    }
+    if (::stat(target.c_str(), &to) == 0 && to.st_dev == from.st_dev && to.st_ino == from.st_ino) continue;
+    try {
+      write_file_atomically(target, read_file(look.map_kd));
+    } catch (const IoError& e) {
+      warnings.push_back(std::string(e.what()) + " (the image is not copied)");
+    }
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// True when `mtl_path` is an MTL file that already defines every material of the mesh
+// as written now (Kd, and map_Kd by bare name): saving an OBJ over itself then leaves
+// its library as the user wrote it, with what TopMod does not read (other maps, Ns, ...).
+bool library_says_the_same(const std::string& mtl_path, const Mesh& mesh) {
+  if (!is_regular_file(mtl_path)) return false;
+  std::vector<MtlMaterial> existing;
+  try {
+    existing = read_mtl_text(read_file(mtl_path), mtl_path);
+  } catch (const IoError&) {
+    return false;
+  }
+  const std::vector<std::string>& names = mesh.material_names();
+  for (uint32_t i = 0; i < names.size(); ++i) {
+    const Mesh::MaterialLook& look = mesh.material_look(i);
+    const auto it =
+        std::find_if(existing.begin(), existing.end(), [&](const MtlMaterial& m) { return m.name == names[i]; });
+    if (it == existing.end()) {
+      if (look == Mesh::MaterialLook{}) continue;  // undefined reads back as the default look
+      return false;
+    }
+    if (!(it->kd == look.kd) || it->map_kd != bare_name(look.map_kd)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+// glTF takes one image for the whole mesh (io/export.h): the first material's image, when
+// no --texture names one. A .gltf refers to it beside itself (copied there); a .glb embeds it.
+std::vector<std::string> export_gltf_with_image(const std::string& path, const Mesh& mesh, WriteOptions options) {
+  std::vector<std::string> warnings;
+  std::string image;
+  size_t images = 0;
+  for (const Mesh::MaterialLook& look : mesh.material_looks())
+    if (!look.map_kd.empty() && look.map_kd != image) {
+      if (image.empty()) image = look.map_kd;
+      ++images;
+    }
+  if (images > 1)
+    warnings.push_back(path + ": glTF is written with one image: '" + image + "' (the mesh's materials name " +
+                       std::to_string(images) + ")");
+  if (!is_regular_file(image)) {
+    warnings.push_back(path + ": image '" + image + "' not found: written without it");
+  } else if (lower_extension(path) == ".glb") {
+    char absolute[PATH_MAX];
+    options.texture_image = ::realpath(image.c_str(), absolute) ? std::string(absolute) : image;
+  } else {
+    const std::string target = beside(path, bare_name(image));
+    struct stat from {
+    }, to{};
+    ::stat(image.c_str(), &from);
+    if (!(::stat(target.c_str(), &to) == 0 && to.st_dev == from.st_dev && to.st_ino == from.st_ino))
+      write_file_atomically(target, read_file(image));
+    options.texture_image = bare_name(image);
+  }
+  for (std::string& w : write_mesh(path, mesh, options)) warnings.push_back(std::move(w));
+  return warnings;
+}
+
+std::vector<std::string> export_mesh(const std::string& path, const Mesh& mesh, const WriteOptions& options) {
+  const std::string ext = lower_extension(path);
+  const bool own_image = std::any_of(mesh.material_looks().begin(), mesh.material_looks().end(),
+                                     [](const Mesh::MaterialLook& l) { return !l.map_kd.empty(); });
+  if ((ext == ".gltf" || ext == ".glb") && options.texture_image.empty() && own_image && mesh.has_texcoords())
+    return export_gltf_with_image(path, mesh, options);
+  if (ext != ".obj" || !options.texture_image.empty() || !has_material_table(mesh))
+    return write_mesh(path, mesh, options);
+  // Named after the output, never the input's library (which may sit in the same folder).
+  WriteOptions with_library = options;
+  with_library.mtllib = file_stem(path) + ".mtl";
+  std::vector<std::string> warnings;
+  copy_material_images(path, mesh, warnings);
+  const std::string mtl_path = beside(path, with_library.mtllib);
+  if (!library_says_the_same(mtl_path, mesh)) write_file_atomically(mtl_path, write_mtl_text(mesh, ""));
+  for (std::string& w : write_mesh(path, mesh, with_library)) warnings.push_back(std::move(w));
   return warnings;
 }
 

@@ -1,6 +1,7 @@
 // Wavefront OBJ: reading (v, vt, vn, f in all four corner forms, relative indices,
-// materials; o/g/s/l/p and the rest tolerated) and writing (per-corner vt/vn, usemtl,
-// shortest round-trip numbers).
+// materials, object and group names; s/l/p and the rest tolerated) and writing
+// (per-corner vt/vn, usemtl, o/g, shortest round-trip numbers).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -92,6 +93,25 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
   uint32_t material = 0;
   std::unordered_map<std::string, uint32_t> material_index{{"default", 0}};
   in.material_names = {"default"};
+  // `o` and `g`: the current (object, group) pair, as an index into src.group_names,
+  // looked up when a face first uses it (names no face uses stay out of the table).
+  Mesh::FaceGroupName current_names;
+  uint32_t group = 0;
+  bool any_group = false, names_pending = false;
+  auto resolve_names = [&]() {
+    names_pending = false;
+    auto it = std::find(src.group_names.begin(), src.group_names.end(), current_names);
+    group = uint32_t(it - src.group_names.begin());
+    if (it == src.group_names.end()) src.group_names.push_back(current_names);
+    if (group != 0 && !any_group) {
+      src.face_groups.assign(in.num_faces(), 0);
+      any_group = true;
+    }
+  };
+  auto name_faces = [&](const Mesh::FaceGroupName& names) {
+    current_names = names;
+    names_pending = true;
+  };
   size_t ignored_elements = 0, ignored_unknown = 0, freeform = 0;
   uint64_t first_unknown_line = 0;
   std::string first_unknown;
@@ -142,9 +162,11 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
           in.face_vertices.push_back(uint32_t(v - 1));
         }
         if (plain && in.face_vertices.size() > start) {
+          if (names_pending) resolve_names();
           in.face_offsets.push_back(uint32_t(in.face_vertices.size()));
           src.face_line.push_back(ln);
           if (any_material) in.face_materials.push_back(material);
+          if (any_group) src.face_groups.push_back(group);
           p = q < end ? q + 1 : end;
           continue;
         }
@@ -215,9 +237,11 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
         s.skip_blanks();
       }
       if (in.face_vertices.size() == start) fail(name, ln, "empty face: 'f' with no vertex indices");
+      if (names_pending) resolve_names();
       in.face_offsets.push_back(uint32_t(in.face_vertices.size()));
       src.face_line.push_back(ln);
       if (any_material) in.face_materials.push_back(material);
+      if (any_group) src.face_groups.push_back(group);
     } else if (kw == "vt") {
       double t[2];
       read_coords(s, t, 1, 1, "texture coordinate", name, ln);
@@ -238,8 +262,12 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
       }
     } else if (kw == "mtllib") {
       if (src.mtllib.empty()) src.mtllib = std::string(s.rest_trimmed());
-    } else if (kw == "o" || kw == "g" || kw == "s" || kw == "mg" || kw == "lod" || kw == "usemap" || kw == "maplib" ||
-               kw == "shadow_obj" || kw == "trace_obj" || kw == "bevel" || kw == "c_interp" || kw == "d_interp") {
+    } else if (kw == "o") {
+      name_faces({std::string(s.rest_trimmed()), ""});  // a new object starts outside any group
+    } else if (kw == "g") {
+      name_faces({current_names.object, std::string(s.rest_trimmed())});
+    } else if (kw == "s" || kw == "mg" || kw == "lod" || kw == "usemap" || kw == "maplib" || kw == "shadow_obj" ||
+               kw == "trace_obj" || kw == "bevel" || kw == "c_interp" || kw == "d_interp") {
       // Grouping and display statements: nothing in them changes the mesh.
     } else if (kw == "l" || kw == "p") {
       ++ignored_elements;
@@ -282,6 +310,43 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
 }
 
 namespace {
+
+// The face slots in the order an OBJ lists them when the mesh names objects and groups:
+// each object's faces together (readers such as Blender and Maya make one object per
+// `o` or `g` run, so an object split into runs would come back as several), its groups
+// together within it, objects and groups in the order of their first face, and faces in
+// storage order within a group. Empty (storage order) for a mesh without names.
+std::vector<uint32_t> faces_by_object(const Mesh& mesh) {
+  if (!mesh.has_face_groups()) return {};
+  const auto& names = mesh.face_group_names();
+  const auto& slots = mesh.face_records();
+  constexpr uint32_t kUnseen = Mesh::kNone;
+  std::vector<uint32_t> entry_rank(names.size(), kUnseen), object_rank(names.size(), kUnseen);
+  std::vector<std::vector<uint32_t>> by_entry(names.size());
+  uint32_t entries = 0, objects = 0;
+  for (uint32_t f = 0; f < slots.size(); ++f) {
+    const uint32_t e = slots[f].first == Mesh::kNone ? 0 : mesh.face_group(FaceId(f));
+    if (entry_rank[e] == kUnseen) {
+      entry_rank[e] = entries++;
+      // The object's rank: that of an earlier entry of the same object, else a new one.
+      for (uint32_t other = 0; other < names.size() && object_rank[e] == kUnseen; ++other)
+        if (other != e && object_rank[other] != kUnseen && names[other].object == names[e].object)
+          object_rank[e] = object_rank[other];
+      if (object_rank[e] == kUnseen) object_rank[e] = objects++;
+    }
+    by_entry[e].push_back(f);
+  }
+  std::vector<uint32_t> used;
+  for (uint32_t e = 0; e < names.size(); ++e)
+    if (entry_rank[e] != kUnseen) used.push_back(e);
+  std::sort(used.begin(), used.end(), [&](uint32_t a, uint32_t b) {
+    return std::pair(object_rank[a], entry_rank[a]) < std::pair(object_rank[b], entry_rank[b]);
+  });
+  std::vector<uint32_t> order;
+  order.reserve(slots.size());
+  for (uint32_t e : used) order.insert(order.end(), by_entry[e].begin(), by_entry[e].end());
+  return order;
+}
 
 // Per-corner values (texture coordinates or normals) shared by equal value, numbered
 // in order of first use so the output is deterministic.
@@ -399,9 +464,17 @@ void io_detail::write_obj(ChunkWriter& out, const Mesh& mesh, const WriteOptions
   std::optional<ExactnessScan> scan;
   if (warnings) scan.emplace(mesh);
   // A textured OBJ names every face group's material, the default one too.
-  uint32_t material = options.texture_image.empty() ? 0 : kNone;
+  // So does one with a material library.
+  const bool names_every_material = !options.texture_image.empty() || !mtllib.empty();
+  uint32_t material = names_every_material ? kNone : 0;
+  // `o` when the object changes, `g` when the group does (Mesh::face_group_names).
+  const std::vector<Mesh::FaceGroupName>& group_names = mesh.face_group_names();
+  uint32_t group = 0;
   int smoothing = -1;  // the last `s` written: 1, 0 (off) or none yet
-  for (uint32_t fi = 0; fi < faces.size(); ++fi) {
+  const std::vector<uint32_t> order = faces_by_object(mesh);
+  const size_t face_slots = order.empty() ? faces.size() : order.size();
+  for (size_t i = 0; i < face_slots; ++i) {
+    const uint32_t fi = order.empty() ? uint32_t(i) : order[i];
     const Mesh::FaceRecord& fr = faces[fi];
     if (fr.first == kNone) continue;
     const FaceId f(fi);
@@ -410,6 +483,22 @@ void io_detail::write_obj(ChunkWriter& out, const Mesh& mesh, const WriteOptions
       continue;
     }
     if (scan) scan->begin_face(fi);  // (a written face is no point-sphere)
+    if (mesh.face_group(f) != group) {
+      const Mesh::FaceGroupName &was = group_names[group], &now = group_names[mesh.face_group(f)];
+      group = mesh.face_group(f);
+      if (now.object != was.object) {
+        out.append(now.object.empty() ? "o" : "o ");
+        out.append(now.object);
+        out.put_char('\n');
+      }
+      if (now.group != was.group || (now.object != was.object && !now.group.empty())) {
+        out.append(now.group.empty() ? "g" : "g ");
+        out.append(now.group);
+        out.put_char('\n');
+      }
+      if (names_every_material)
+        material = kNone;  // each object names its material (readers such as Blender split by object)
+    }
     if (mesh.material(f) != material) {
       material = mesh.material(f);
       out.append("usemtl ");

@@ -1,6 +1,7 @@
 topmod_test(io_tests
   SOURCES io_test_util.cpp obj_io_test.cpp off_io_test.cpp dlfl_io_test.cpp assets_test.cpp file_io_test.cpp
           number_text_test.cpp robustness_test.cpp obj_high_valence_test.cpp gltf_read_test.cpp
+          materials_test.cpp
   LIBS topmod_io)
 
 # Export formats (io/export.h), checked against outside readers: assimp, the Khronos
@@ -52,3 +53,11 @@ target_compile_definitions(io_open_mesh_tests PRIVATE
   TOPMOD_ASSIMP="${TOPMOD_ASSIMP_PROGRAM}"
   TOPMOD_BLENDER="${TOPMOD_BLENDER_PROGRAM}"
   TOPMOD_GLTF_VALIDATE_JS="${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.js")
+
+# Blender's two-object scene with an image material through topmod-cli (as is,
+# catmull-clark, doo-sabin) and imported by Blender again: names, materials, the image.
+if(TARGET topmod-cli)
+  add_test(NAME io_blender_materials
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blender_materials.sh $<TARGET_FILE:topmod-cli> ${TOPMOD_BLENDER_PROGRAM})
+  set_tests_properties(io_blender_materials PROPERTIES TIMEOUT 300)
+endif()
