@@ -325,9 +325,10 @@ ReadResult build_from_polygons(PolygonSource&& src, const std::string& name, con
                                  "turned " + std::to_string(rep.reoriented_faces) +
                                      " faces round to agree with the first face (they were wound inconsistently)"));
   if (rep.boundary_faces)
-    r.warnings.push_back(located(name, 0,
-                                 "the mesh is open: closed " + std::to_string(rep.boundary_faces) +
-                                     " boundary loops with boundary faces (left out again when saved as OBJ or OFF)"));
+    r.warnings.push_back(
+        located(name, 0,
+                "the mesh is open: closed " + std::to_string(rep.boundary_faces) +
+                    " boundary loops with boundary faces (holes: kept by every operator, left out by every writer)"));
   return r;
 }
 
