@@ -83,6 +83,10 @@ class MeshBuilderAccess {
       m.material_looks_ = from.material_looks_;
     }
     if (from.has_boundary_marks()) set_boundary(m, gathered(from.face_boundary_, parent, n));
+    if (from.has_smoothing_groups()) {
+      m.face_smoothing_ = gathered(from.face_smoothing_, parent, n);
+      m.log_.mark_all(MeshArray::kFaceSmoothing);
+    }
     if (from.has_face_groups()) {
       m.face_group_names_ = from.face_group_names_;
       m.face_group_ = gathered(from.face_group_, parent, n);

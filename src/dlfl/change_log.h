@@ -23,6 +23,7 @@ enum class MeshArray : int {
   kFaceMaterials,
   kFaceBoundary,
   kFaceGroups,
+  kFaceSmoothing,
   kFreeVertices,
   kFreeFaces,
   kFreeCorners,

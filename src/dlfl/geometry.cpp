@@ -196,6 +196,11 @@ ShadingNormals shading_normals(const Mesh& m, double crease_degrees) {
   auto smooth_between = [&](CornerId a, CornerId b) {  // b = next_around_vertex(a)
     const uint32_t fa = m.face(a).idx, fb = m.face(b).idx;
     if (!shaded[fa] || !shaded[fb] || all_flat) return false;
+    // Smoothing groups (OBJ `s`) split where they differ and around a face that is off.
+    if (m.has_smoothing_groups()) {
+      const uint32_t ga = m.smoothing_group(FaceId(fa)), gb = m.smoothing_group(FaceId(fb));
+      if (ga == 0 || ga != gb) return false;
+    }
     if (length(fn[fa]) < 0.5 || length(fn[fb]) < 0.5) return false;
     return all_smooth || dot(fn[fa], fn[fb]) > min_cos;
   };

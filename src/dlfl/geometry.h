@@ -31,7 +31,9 @@ Vec3 vertex_normal(const Mesh& m, VertexId v);
 // neighbouring faces are smoothed together across their shared edge when the angle
 // between their face normals is below `crease_degrees` (0: every face flat; 180 or more:
 // smooth everywhere); each corner gets the unit sum of its group's face normals
-// weighted by the faces' angles at the vertex (Thurmer & Wuthrich 1998). Never zero: a
+// weighted by the faces' angles at the vertex (Thurmer & Wuthrich 1998). A mesh with
+// smoothing groups (Mesh::smoothing_group) is also split between faces of different
+// groups and around faces whose group is 0 (off). Never zero: a
 // degenerate group falls back to the face normal, then the vertex normal, then +z.
 struct ShadingNormals {
   std::vector<Vec3> corner;          // per corner slot (zero for dead slots)

@@ -114,6 +114,11 @@ void Mesh::set_face_group(FaceId f, uint32_t g) {
   wgroup(f.idx) = g;
 }
 
+void Mesh::set_smoothing_group(FaceId f, uint32_t group) {
+  if (face_smoothing_.empty()) replaced<MeshArray::kFaceSmoothing>().assign(faces_.size(), 0);
+  wsmoothing(f.idx) = group;
+}
+
 uint32_t Mesh::add_face_group(const FaceGroupName& name) {
   for (uint32_t i = 0; i < face_group_names_.size(); ++i)
     if (face_group_names_[i] == name) return i;
@@ -138,6 +143,7 @@ void Mesh::copy_face_attributes(uint32_t from, uint32_t to) {
   if (!face_material_.empty()) wmaterial(to) = face_material_[from];
   if (!face_boundary_.empty()) wboundary(to) = face_boundary_[from];
   if (!face_group_.empty()) wgroup(to) = face_group_[from];
+  if (!face_smoothing_.empty()) wsmoothing(to) = face_smoothing_[from];
 }
 
 // ---- slots -----------------------------------------------------------------------------
@@ -167,10 +173,12 @@ uint32_t Mesh::alloc_face() {
     if (!face_material_.empty()) push<MeshArray::kFaceMaterials>(0);
     if (!face_boundary_.empty()) push<MeshArray::kFaceBoundary>(0);
     if (!face_group_.empty()) push<MeshArray::kFaceGroups>(0);
+    if (!face_smoothing_.empty()) push<MeshArray::kFaceSmoothing>(0);
   }
   if (!face_material_.empty()) wmaterial(f) = 0;
   if (!face_boundary_.empty()) wboundary(f) = 0;
   if (!face_group_.empty()) wgroup(f) = 0;
+  if (!face_smoothing_.empty()) wsmoothing(f) = 0;
   return f;
 }
 
@@ -199,6 +207,8 @@ void Mesh::free_face(uint32_t f) {
   wface(f) = {kNone, 0};
   if (!face_material_.empty()) wmaterial(f) = 0;
   if (!face_boundary_.empty()) wboundary(f) = 0;
+  if (!face_group_.empty()) wgroup(f) = 0;
+  if (!face_smoothing_.empty()) wsmoothing(f) = 0;
   push<MeshArray::kFreeFaces>(f);
 }
 

@@ -203,13 +203,25 @@ class Mesh {
   const std::vector<FaceGroupName>& face_group_names() const { return face_group_names_; }
   bool has_face_groups() const { return !face_group_.empty(); }
 
+  // Smoothing groups (OBJ `s`): per face a number, 0 meaning "off" (shaded flat). A mesh
+  // read from a file with `s` statements has them (every face then has one, 0 for those
+  // before the first `s`); faces made from a face take its group. The writers' normals
+  // (shading_normals, dlfl/geometry.h) are split where two faces' groups differ and
+  // around a face that is off, as well as at the crease angle.
+  uint32_t smoothing_group(FaceId f) const { return face_smoothing_.empty() ? 0 : face_smoothing_[f.idx]; }
+  void set_smoothing_group(FaceId f, uint32_t group);  // makes the mesh have smoothing groups
+  bool has_smoothing_groups() const { return !face_smoothing_.empty(); }
+
   // A boundary face closes a hole of an open mesh; writers of OBJ/OFF leave it out.
   bool is_boundary(FaceId f) const { return !face_boundary_.empty() && face_boundary_[f.idx] != 0; }
   void set_boundary(FaceId f, bool b);
   bool has_boundary_marks() const { return !face_boundary_.empty(); }
   // Whether any face carries a per-face attribute that a mesh made from this one inherits
   // (remeshing schemes, inherit_face_attributes in dlfl/builder.h).
-  bool has_face_attributes() const { return has_materials() || has_boundary_marks(); }
+  bool has_face_attributes() const {
+    return has_materials() || has_boundary_marks() || has_face_groups() || has_smoothing_groups() ||
+           !material_looks_.empty();
+  }
 
   // ---- the four operators ---------------------------------------------------------
   // A new point-sphere at p. V+1, F+1.
@@ -378,6 +390,7 @@ class Mesh {
   const std::vector<uint32_t>& face_material_records() const { return face_material_; }
   const std::vector<uint8_t>& face_boundary_records() const { return face_boundary_; }
   const std::vector<uint32_t>& face_group_records() const { return face_group_; }
+  const std::vector<uint32_t>& face_smoothing_records() const { return face_smoothing_; }
   const std::vector<uint32_t>& free_vertices() const { return free_vertices_; }
   const std::vector<uint32_t>& free_faces() const { return free_faces_; }
   const std::vector<uint32_t>& free_corners() const { return free_corners_; }
@@ -462,6 +475,7 @@ class Mesh {
   uint32_t& wmaterial(uint32_t f);
   uint8_t& wboundary(uint32_t f);
   uint32_t& wgroup(uint32_t f);
+  uint32_t& wsmoothing(uint32_t f);
   template <MeshArray A>
   void push(const typename ArrayAt<A>::Element& x);
   template <MeshArray A>
@@ -496,6 +510,7 @@ class Mesh {
   std::vector<MaterialLook> material_looks_;  // by material index; missing entries: the default look
   std::vector<uint32_t> face_group_;          // per face slot, when any face has a group other than 0
   std::vector<FaceGroupName> face_group_names_{FaceGroupName{}};
+  std::vector<uint32_t> face_smoothing_;  // per face slot, when the mesh has smoothing groups
 
   std::vector<uint32_t> free_vertices_, free_faces_, free_corners_;
   size_t num_vertices_ = 0, num_edges_ = 0, num_faces_ = 0, num_corners_ = 0;
@@ -514,6 +529,7 @@ constexpr auto Mesh::array_table() {
       entry(MeshArray::kFaceMaterials, "face-material", Slots::kFace, &Mesh::face_material_),
       entry(MeshArray::kFaceBoundary, "face-boundary", Slots::kFace, &Mesh::face_boundary_),
       entry(MeshArray::kFaceGroups, "face-group", Slots::kFace, &Mesh::face_group_),
+      entry(MeshArray::kFaceSmoothing, "face-smoothing", Slots::kFace, &Mesh::face_smoothing_),
       entry(MeshArray::kFreeVertices, "free-vertex", Slots::kFreeList, &Mesh::free_vertices_),
       entry(MeshArray::kFreeFaces, "free-face", Slots::kFreeList, &Mesh::free_faces_),
       entry(MeshArray::kFreeCorners, "free-corner", Slots::kFreeList, &Mesh::free_corners_),
@@ -555,6 +571,7 @@ inline Vec3& Mesh::wnormal(uint32_t c) { return written<MeshArray::kNormals>(c);
 inline uint32_t& Mesh::wmaterial(uint32_t f) { return written<MeshArray::kFaceMaterials>(f); }
 inline uint8_t& Mesh::wboundary(uint32_t f) { return written<MeshArray::kFaceBoundary>(f); }
 inline uint32_t& Mesh::wgroup(uint32_t f) { return written<MeshArray::kFaceGroups>(f); }
+inline uint32_t& Mesh::wsmoothing(uint32_t f) { return written<MeshArray::kFaceSmoothing>(f); }
 // push_back, marking the new element (room for its stamp first: the mark cannot fail).
 template <MeshArray A>
 void Mesh::push(const typename ArrayAt<A>::Element& x) {

@@ -44,6 +44,8 @@ ValidationReport validate(const Mesh& m) {
     k.fail("boundary marks do not match the face capacity");
   if (!m.face_group_records().empty() && m.face_group_records().size() != NF)
     k.fail("face groups do not match the face capacity");
+  if (!m.face_smoothing_records().empty() && m.face_smoothing_records().size() != NF)
+    k.fail("smoothing groups do not match the face capacity");
 
   // Corners: links in range and consistent.
   size_t live_corners = 0, primaries = 0;

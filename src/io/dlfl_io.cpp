@@ -34,6 +34,9 @@
 //        group name (the rest of the line; a missing one is empty).
 //   facegroups G G ...
 //        per face in file order, its entry in that table; written when a face has one.
+//   smoothing S S ...
+//        per face in file order, its smoothing group (OBJ `s`, 0: off); written when the
+//        mesh has smoothing groups.
 //
 // A reader that does not know a statement after the last '#' skips it with a warning,
 // so older TopMod versions still read newer files (without what they do not know).
@@ -143,8 +146,8 @@ ReadResult read_dlfl_text(std::string_view text0, const std::string& name) {
   std::vector<uint32_t> boundary;
   std::vector<std::pair<uint32_t, Mesh::MaterialLook>> looks;
   std::vector<Mesh::FaceGroupName> group_names{Mesh::FaceGroupName{}};
-  std::vector<uint32_t> face_groups;
-  uint64_t face_groups_line = 0;
+  std::vector<uint32_t> face_groups, face_smoothing;
+  uint64_t face_groups_line = 0, face_smoothing_line = 0;
   size_t unknown_extension = 0;
 
   auto material_of = [&](std::string_view n) {
@@ -272,6 +275,13 @@ ReadResult read_dlfl_text(std::string_view text0, const std::string& name) {
             fail(name, ln, "facegroup: expected 'o NAME' or 'g NAME', found " + quote(which));
           if (k == group_names.size()) group_names.emplace_back();
           (which == "o" ? group_names[k].object : group_names[k].group) = std::string(s.rest_trimmed());
+        } else if (kw == "smoothing") {
+          face_smoothing_line = ln;
+          s.skip_blanks();
+          while (!s.at_end()) {
+            face_smoothing.push_back(read_index(s, kNone, "smoothing group", "smoothing groups", name, ln));
+            s.skip_blanks();
+          }
         } else if (kw == "facegroups") {
           face_groups_line = ln;
           s.skip_blanks();
@@ -413,6 +423,13 @@ ReadResult read_dlfl_text(std::string_view text0, const std::string& name) {
                  std::to_string(group_names.size()) + " (numbered from 0)");
       r.mesh.set_face_group(FaceId(f), face_groups[f]);
     }
+  }
+  if (face_smoothing_line) {
+    if (face_smoothing.size() != nf)
+      fail(name, face_smoothing_line,
+           "smoothing lists " + std::to_string(face_smoothing.size()) + " faces, but the file has " +
+               std::to_string(nf));
+    for (uint32_t f = 0; f < nf; ++f) r.mesh.set_smoothing_group(FaceId(f), face_smoothing[f]);
   }
   return r;
 }
@@ -577,6 +594,14 @@ std::string write_dlfl_text(const Mesh& mesh, const std::string& mtllib) {
     for (FaceId f : mesh.faces()) {
       out.put_char(' ');
       out.put_uint(mesh.face_group(f));
+    }
+    out.put_char('\n');
+  }
+  if (mesh.has_smoothing_groups()) {
+    out.append("smoothing");
+    for (FaceId f : mesh.faces()) {
+      out.put_char(' ');
+      out.put_uint(mesh.smoothing_group(f));
     }
     out.put_char('\n');
   }

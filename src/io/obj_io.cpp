@@ -3,6 +3,7 @@
 // (per-corner vt/vn, usemtl, o/g, shortest round-trip numbers).
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -95,6 +96,9 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
   in.material_names = {"default"};
   // `o` and `g`: the current (object, group) pair, as an index into src.group_names,
   // looked up when a face first uses it (names no face uses stay out of the table).
+  // `s N` / `s off`: the current smoothing group (0: off), recorded once the file has one.
+  uint32_t smoothing = 0;
+  bool any_smoothing = false;
   Mesh::FaceGroupName current_names;
   uint32_t group = 0;
   bool any_group = false, names_pending = false;
@@ -167,6 +171,7 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
           src.face_line.push_back(ln);
           if (any_material) in.face_materials.push_back(material);
           if (any_group) src.face_groups.push_back(group);
+          if (any_smoothing) src.face_smoothing.push_back(smoothing);
           p = q < end ? q + 1 : end;
           continue;
         }
@@ -242,6 +247,7 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
       src.face_line.push_back(ln);
       if (any_material) in.face_materials.push_back(material);
       if (any_group) src.face_groups.push_back(group);
+      if (any_smoothing) src.face_smoothing.push_back(smoothing);
     } else if (kw == "vt") {
       double t[2];
       read_coords(s, t, 1, 1, "texture coordinate", name, ln);
@@ -266,7 +272,20 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
       name_faces({std::string(s.rest_trimmed()), ""});  // a new object starts outside any group
     } else if (kw == "g") {
       name_faces({current_names.object, std::string(s.rest_trimmed())});
-    } else if (kw == "s" || kw == "mg" || kw == "lod" || kw == "usemap" || kw == "maplib" || kw == "shadow_obj" ||
+    } else if (kw == "s") {
+      const std::string_view value = s.rest_trimmed();
+      uint32_t number = 0;
+      if (value != "off") {
+        const auto [end_of_number, error] = std::from_chars(value.data(), value.data() + value.size(), number);
+        if (error != std::errc() || end_of_number != value.data() + value.size())
+          fail(name, ln, "smoothing group: expected a number or 'off', found '" + std::string(value) + "'");
+      }
+      smoothing = number;
+      if (!any_smoothing) {
+        src.face_smoothing.assign(in.num_faces(), 0);
+        any_smoothing = true;
+      }
+    } else if (kw == "mg" || kw == "lod" || kw == "usemap" || kw == "maplib" || kw == "shadow_obj" ||
                kw == "trace_obj" || kw == "bevel" || kw == "c_interp" || kw == "d_interp") {
       // Grouping and display statements: nothing in them changes the mesh.
     } else if (kw == "l" || kw == "p") {
@@ -470,7 +489,7 @@ void io_detail::write_obj(ChunkWriter& out, const Mesh& mesh, const WriteOptions
   // `o` when the object changes, `g` when the group does (Mesh::face_group_names).
   const std::vector<Mesh::FaceGroupName>& group_names = mesh.face_group_names();
   uint32_t group = 0;
-  int smoothing = -1;  // the last `s` written: 1, 0 (off) or none yet
+  int64_t smoothing = -1;  // the group of the last `s` written (0: off), or none yet
   const std::vector<uint32_t> order = faces_by_object(mesh);
   const size_t face_slots = order.empty() ? faces.size() : order.size();
   for (size_t i = 0; i < face_slots; ++i) {
@@ -505,8 +524,20 @@ void io_detail::write_obj(ChunkWriter& out, const Mesh& mesh, const WriteOptions
       out.append(mesh.material_names()[material]);
       out.put_char('\n');
     }
-    // The smoothing group is a hint for readers that drop `vn`; the normals say the same.
-    if (nrm && int(shading.face_smooth[fi]) != smoothing) {
+    // The mesh's own smoothing groups, when it has them; otherwise a hint for readers that
+    // drop `vn` (1 where a corner is smoothed with another face). The normals say the same.
+    if (mesh.has_smoothing_groups()) {
+      if (int64_t(mesh.smoothing_group(f)) != smoothing) {
+        smoothing = mesh.smoothing_group(f);
+        if (smoothing == 0) {
+          out.append("s off\n");
+        } else {
+          out.append("s ");
+          out.commit(format_uint(out.room(24), uint64_t(smoothing)));
+          out.put_char('\n');
+        }
+      }
+    } else if (nrm && int64_t(shading.face_smooth[fi]) != smoothing) {
       smoothing = shading.face_smooth[fi];
       out.append(smoothing ? "s 1\n" : "s off\n");
     }

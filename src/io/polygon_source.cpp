@@ -222,7 +222,7 @@ size_t weld_vertices(PolygonSource& src, double epsilon, size_t* dropped_faces) 
   std::vector<uint32_t> offsets{0}, verts;
   std::vector<Vec2> texcoords;
   std::vector<Vec3> normals;
-  std::vector<uint32_t> materials, groups;
+  std::vector<uint32_t> materials, groups, smoothing;
   std::vector<uint64_t> lines;
   verts.reserve(in.face_vertices.size());
   size_t dropped = 0;
@@ -250,6 +250,7 @@ size_t weld_vertices(PolygonSource& src, double epsilon, size_t* dropped_faces) 
     offsets.push_back(uint32_t(verts.size()));
     if (mat) materials.push_back(in.face_materials[f]);
     if (!src.face_groups.empty()) groups.push_back(src.face_groups[f]);
+    if (!src.face_smoothing.empty()) smoothing.push_back(src.face_smoothing[f]);
     lines.push_back(src.face_line[f]);
   }
   in.face_offsets = std::move(offsets);
@@ -259,6 +260,7 @@ size_t weld_vertices(PolygonSource& src, double epsilon, size_t* dropped_faces) 
   in.face_materials = std::move(materials);
   src.face_line = std::move(lines);
   if (!src.face_groups.empty()) src.face_groups = std::move(groups);
+  if (!src.face_smoothing.empty()) src.face_smoothing = std::move(smoothing);
   if (dropped_faces) *dropped_faces = dropped;
   split_pinched(in, members);
   return n - in.positions.size();
@@ -314,6 +316,7 @@ ReadResult build_from_polygons(PolygonSource&& src, const std::string& name, con
     for (size_t g = 1; g < src.group_names.size(); ++g) r.mesh.add_face_group(src.group_names[g]);
     for (uint32_t f = 0; f < src.face_groups.size(); ++f) r.mesh.set_face_group(FaceId(f), src.face_groups[f]);
   }
+  for (uint32_t f = 0; f < src.face_smoothing.size(); ++f) r.mesh.set_smoothing_group(FaceId(f), src.face_smoothing[f]);
   r.dropped_vertices = rep.dropped_vertices;
   r.reoriented_faces = rep.reoriented_faces;
   r.boundary_faces = rep.boundary_faces;

@@ -20,6 +20,8 @@ struct PolygonSource {
   // on the mesh after it is built (Mesh::set_face_group).
   std::vector<uint32_t> face_groups;
   std::vector<Mesh::FaceGroupName> group_names{Mesh::FaceGroupName{}};
+  // OBJ `s`: per face its smoothing group (0: off); empty when the file has no `s`.
+  std::vector<uint32_t> face_smoothing;
   uint32_t vertex_number_base = 0;  // how the format numbers vertices (OBJ counts from 1)
   UpAxis file_up = UpAxis::y;       // the file's axes, for positions in messages (STL, PLY)
 };

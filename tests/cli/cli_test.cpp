@@ -767,5 +767,25 @@ TEST_F(Cli, ObjToObjKeepsObjectNamesMaterialsAndTheImage) {
   EXPECT_EQ(faces_by_name(obj), (std::map<std::string, int>{{"Box|boxpaint", 24}, {"Tip|tippaint", 12}}));
 }
 
+// Smoothing groups travel through an operator to the written OBJ: a cube whose top is in
+// group 2 and whose other faces are in group 1, through catmull-clark (a quad per corner:
+// the top's 4 children in group 2, the sides' and bottom's 20 in group 1).
+TEST_F(Cli, SmoothingGroupsPassThroughAnOperator) {
+  std::ofstream(path("s.obj")) << "v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\n"
+                                  "v -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n"
+                                  "s 1\nf 1 4 3 2\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n"
+                                  "s 2\nf 5 6 7 8\n";
+  const Result r = run("'" + path("s.obj") + "' --op catmull-clark -o '" + path("s_cc.obj") + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::istringstream in(read_text(path("s_cc.obj")));
+  std::map<std::string, int> faces;  // smoothing group -> faces
+  std::string group = "none";
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("s ", 0) == 0) group = line.substr(2);
+    if (line.rfind("f ", 0) == 0) ++faces[group];
+  }
+  EXPECT_EQ(faces, (std::map<std::string, int>{{"1", 20}, {"2", 4}}));
+}
+
 }  // namespace
 }  // namespace topmod::testing

@@ -320,6 +320,7 @@ Mesh mesh_with_every_array() {
   m.set_material(FaceId(2), m.add_material("red"));
   m.set_boundary(FaceId(5), true);
   m.set_face_group(FaceId(3), m.add_face_group({"body", "top"}));
+  m.set_smoothing_group(FaceId(2), 1);
   const CreateVertexResult p = m.create_vertex({1, 2, 3});
   m.delete_vertex(p.vertex);
   m.delete_edge(edge_by_rank(m, 0));
@@ -339,18 +340,14 @@ std::set<MeshArray> differing_arrays(const Mesh& a, const Mesh& b) {
 TEST(MeshArrays, EachTagNamesItsArray) {
   const Mesh m = mesh_with_every_array();
   auto bytes = [](const auto& v) { return std::pair<const void*, size_t>(v.data(), v.size() * sizeof(v[0])); };
-  const std::pair<const void*, size_t> expected[] = {bytes(m.corner_records()),
-                                                     bytes(m.face_records()),
-                                                     bytes(m.vertex_corner_records()),
-                                                     bytes(m.positions()),
-                                                     bytes(m.texcoord_records()),
-                                                     bytes(m.normal_records()),
-                                                     bytes(m.face_material_records()),
-                                                     bytes(m.face_boundary_records()),
-                                                     bytes(m.face_group_records()),
-                                                     bytes(m.free_vertices()),
-                                                     bytes(m.free_faces()),
-                                                     bytes(m.free_corners())};
+  const std::pair<const void*, size_t> expected[] = {
+      bytes(m.corner_records()),        bytes(m.face_records()),
+      bytes(m.vertex_corner_records()), bytes(m.positions()),
+      bytes(m.texcoord_records()),      bytes(m.normal_records()),
+      bytes(m.face_material_records()), bytes(m.face_boundary_records()),
+      bytes(m.face_group_records()),    bytes(m.face_smoothing_records()),
+      bytes(m.free_vertices()),         bytes(m.free_faces()),
+      bytes(m.free_corners())};
   static_assert(std::size(expected) == kMeshArrays);
   std::set<std::string> names;
   for (int k = 0; k < kMeshArrays; ++k) {

@@ -269,3 +269,87 @@ TEST(ExportNormals, TheOptionIsParsed) {
 
 }  // namespace
 }  // namespace topmod::testing
+
+namespace topmod::testing {
+namespace {
+
+// Two quads sharing the edge x = 0, the second bent down by 10 degrees (below the default
+// crease angle of 30), each in the smoothing group given ("off" or a number; empty: no
+// `s` statement at all).
+//
+//   (-1,0,1)---(0,0,1)---(cos10, -sin10, 1)
+//      |   A     |     B      |
+//   (-1,0,0)---(0,0,0)---(cos10, -sin10, 0)
+std::string bent_quads(const std::string& a, const std::string& b) {
+  const double c = std::cos(10 * std::numbers::pi / 180), s = std::sin(10 * std::numbers::pi / 180);
+  std::string text = "v -1 0 0\nv 0 0 0\nv 0 0 1\nv -1 0 1\nv " + std::to_string(c) + " " + std::to_string(-s) +
+                     " 0\nv " + std::to_string(c) + " " + std::to_string(-s) + " 1\n";
+  text += (a.empty() ? "" : "s " + a + "\n") + std::string("f 1 2 3 4\n");
+  text += (b.empty() ? "" : "s " + b + "\n") + std::string("f 2 5 6 3\n");
+  return text;
+}
+
+// The normals of A's and B's corners at the shared vertex 2 (0, 0, 0).
+std::pair<Vec3, Vec3> normals_at_the_shared_edge(const Mesh& m) {
+  const ShadingNormals n = shading_normals(m, 30);
+  Vec3 at[2];
+  for (FaceId f : m.faces()) {
+    if (m.is_boundary(f)) continue;
+    for (CornerId c : m.face_corners(f))
+      if (m.position(m.vertex(c)) == Vec3(0, 0, 0)) at[rank_of(m, f)] = n.corner[c.idx];
+  }
+  return {at[0], at[1]};
+}
+
+TEST(SmoothingGroups, DifferentGroupsSplitTheNormalsWhereTheAngleAloneWouldNot) {
+  // No `s`, or both in group 1: one smooth normal across the 10-degree bend.
+  for (const auto& [a, b] : {std::pair<std::string, std::string>{"", ""}, {"1", "1"}}) {
+    const Mesh m = read_obj_text(bent_quads(a, b), "bent.obj").mesh;
+    EXPECT_EQ(m.has_smoothing_groups(), !a.empty());
+    const auto [na, nb] = normals_at_the_shared_edge(m);
+    EXPECT_TRUE(near(na, nb)) << a << "/" << b;
+    EXPECT_FALSE(near(na, face_normal(m, face_by_rank(m, 0)), 1e-3));  // averaged, not A's own
+  }
+  // Groups 1 and 2, or B off: split at the shared edge, each side its own face's normal.
+  for (const auto& [a, b] : {std::pair<std::string, std::string>{"1", "2"}, {"1", "off"}, {"off", "0"}}) {
+    const Mesh m = read_obj_text(bent_quads(a, b), "bent.obj").mesh;
+    ASSERT_TRUE(m.has_smoothing_groups());
+    const auto [na, nb] = normals_at_the_shared_edge(m);
+    EXPECT_FALSE(near(na, nb, 1e-3)) << a << "/" << b;
+    EXPECT_TRUE(near(na, face_normal(m, face_by_rank(m, 0)))) << a << "/" << b;
+    EXPECT_TRUE(near(nb, face_normal(m, face_by_rank(m, 1)))) << a << "/" << b;
+  }
+}
+
+TEST(SmoothingGroups, WrittenBackReadBackAndCarriedByTheCoreOperators) {
+  Mesh m = read_obj_text(bent_quads("1", "off"), "bent.obj").mesh;
+  ASSERT_EQ(m.smoothing_group(face_by_rank(m, 0)), 1u);
+  ASSERT_EQ(m.smoothing_group(face_by_rank(m, 1)), 0u);
+  // OBJ: the groups as they were, whatever the normals mode.
+  for (NormalsMode n : {NormalsMode::none, NormalsMode::crease}) {
+    const std::string text = write_obj_text(m, mode(n));
+    EXPECT_NE(text.find("s 1\nf "), std::string::npos) << text;
+    EXPECT_NE(text.find("s off\nf "), std::string::npos) << text;
+    const Mesh back = read_obj_text(text, "back.obj").mesh;
+    EXPECT_EQ(back.smoothing_group(face_by_rank(back, 0)), 1u);
+    EXPECT_EQ(back.smoothing_group(face_by_rank(back, 1)), 0u);
+  }
+  // .dlfl: kept exactly.
+  const Mesh from_dlfl = read_dlfl_text(write_dlfl_text(m), "bent.dlfl").mesh;
+  EXPECT_EQ(from_dlfl.face_smoothing_records(), m.face_smoothing_records());
+  // A chord across A splits it: both halves stay in group 1.
+  const FaceId a = face_by_rank(m, 0);
+  const CornerId c0 = m.first_corner(a);
+  const InsertEdgeResult cut = m.insert_edge(c0, m.next(m.next(c0)));
+  ASSERT_TRUE(cut.split);
+  EXPECT_EQ(m.smoothing_group(m.face(cut.c1_copy)), 1u);
+  EXPECT_EQ(m.smoothing_group(m.face(cut.c2_copy)), 1u);
+}
+
+TEST(SmoothingGroups, ABadGroupIsAnErrorNamingTheLine) {
+  EXPECT_EQ(io_error([] { read_obj_text(bent_quads("1", "smooth"), "bad.obj"); }),
+            "bad.obj:9: smoothing group: expected a number or 'off', found 'smooth'");
+}
+
+}  // namespace
+}  // namespace topmod::testing
