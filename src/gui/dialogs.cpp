@@ -92,34 +92,62 @@ struct ToolDialog {
   const Registry* reg = nullptr;
   Fl_Input* input = nullptr;
   Fl_Hold_Browser* list = nullptr;
-  std::vector<std::string> names;
+  std::vector<const OperatorSpec*> tools;
   bool accepted = false;
 };
 
-// The operator name typed so far: up to the first space or ':'.
-std::string typed_name(const char* text) {
-  std::string s = text;
-  const size_t end = s.find_first_of(" :");
-  return end == std::string::npos ? s : s.substr(0, end);
+std::string lowercase(std::string s) {
+  for (char& c : s)
+    if (c >= 'A' && c <= 'Z') c = char(c - 'A' + 'a');
+  return s;
 }
 
+// The tool whose label or CLI name begins the typed text (any case), followed by the end,
+// a space or ':'; the longest such wins ("Wireframe Modeling 2" over "Wireframe
+// Modeling"). `rest` is what follows it: the parameters.
+const OperatorSpec* typed_tool(const ToolDialog& st, const std::string& text, std::string* rest = nullptr) {
+  const std::string typed = lowercase(text);
+  const OperatorSpec* best = nullptr;
+  size_t best_size = 0;
+  for (const OperatorSpec* s : st.tools)
+    for (const std::string& key : {lowercase(s->label), s->name}) {
+      if (key.size() <= best_size || typed.compare(0, key.size(), key) != 0) continue;
+      if (typed.size() == key.size() || typed[key.size()] == ' ' || typed[key.size()] == ':') {
+        best = s;
+        best_size = key.size();
+      }
+    }
+  if (best && rest) *rest = text.substr(best_size);
+  return best;
+}
+
+// The list shows "Label  (cli-name)" for the tools the typed text names or is part of.
 void refill(ToolDialog& st) {
-  const std::string typed = typed_name(st.input->value());
+  const std::string text = st.input->value();
+  const std::string typed = lowercase(text);
+  const OperatorSpec* named = typed_tool(st, text);
   st.list->clear();
-  for (const std::string& n : st.names)
-    if (n.find(typed) != std::string::npos) st.list->add(n.c_str());
+  for (const OperatorSpec* s : st.tools)
+    if (s == named || lowercase(s->label).find(typed) != std::string::npos || s->name.find(typed) != std::string::npos)
+      st.list->add((s->label + "  (" + s->name + ")").c_str(), const_cast<OperatorSpec*>(s));
   if (st.list->size() > 0) st.list->select(1);
+}
+
+const OperatorSpec* listed_tool(const ToolDialog& st) {
+  return st.list->value() > 0 ? static_cast<const OperatorSpec*>(st.list->data(st.list->value())) : nullptr;
 }
 
 }  // namespace
 
+// The typed label or CLI name becomes the CLI name, so that "Catmull-Clark levels=2" and
+// "catmull-clark levels=2" give the same command; the parameters follow as typed.
 std::string ask_tool_command(const Registry& reg) {
   Fl_Window dlg(420, 330, "Tool by name");
   ToolDialog st;
   st.reg = &reg;
   for (const OperatorSpec& s : reg.all())
-    if (!s.creates_mesh) st.names.push_back(s.name);
-  Fl_Input input(10, 25, 400, 26, "Operator and parameters (e.g. catmull-clark levels=2):");
+    if (!s.creates_mesh) st.tools.push_back(&s);
+  Fl_Input input(10, 25, 400, 26, "Tool and parameters (e.g. Catmull-Clark levels=2):");
   input.align(FL_ALIGN_TOP_LEFT);
   input.when(FL_WHEN_CHANGED);
   st.input = &input;
@@ -129,8 +157,9 @@ std::string ask_tool_command(const Registry& reg) {
   list.callback(
       [](Fl_Widget*, void* d) {
         auto* s = static_cast<ToolDialog*>(d);
-        if (s->list->value() > 0 && Fl::event_clicks()) {
-          s->input->value(s->list->text(s->list->value()));
+        const OperatorSpec* picked = listed_tool(*s);
+        if (picked && Fl::event_clicks()) {
+          s->input->value(picked->name.c_str());
           s->accepted = true;
           s->input->window()->hide();
         }
@@ -149,11 +178,14 @@ std::string ask_tool_command(const Registry& reg) {
   input.take_focus();
   run_modal(dlg);
   if (!st.accepted) return "";
-  std::string text = input.value();
-  // A name that is no operator's becomes the first one listed.
-  const std::string name = typed_name(text.c_str());
-  if (!reg.find(name) && list.value() > 0) text = std::string(list.text(list.value())) + text.substr(name.size());
-  return text;
+  const std::string text = input.value();
+  std::string rest;
+  if (const OperatorSpec* named = typed_tool(st, text, &rest)) return named->name + rest;
+  // Text that names no tool becomes the first one listed, with what follows its first word.
+  const OperatorSpec* listed = listed_tool(st);
+  if (!listed) return text;
+  const size_t end = text.find_first_of(" :");
+  return listed->name + (end == std::string::npos ? "" : text.substr(end));
 }
 
 }  // namespace topmod

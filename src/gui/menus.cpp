@@ -3,6 +3,7 @@
 #include <FL/Fl.H>
 #include <FL/Fl_Menu_Bar.H>
 
+#include <algorithm>
 #include <map>
 
 #include "app/operator_table.h"
@@ -32,6 +33,25 @@ int tool_shortcut(const std::string& name) {
   };
   auto it = keys.find(name);
   return it == keys.end() ? 0 : it->second;
+}
+
+// The registry's operators in menu order: the Remeshing groups as users look for them
+// (the subdivision schemes first, then the conversions by what they make), the rest in
+// registry order. Groups the list does not name follow, in registry order.
+std::vector<const OperatorSpec*> menu_order(const Registry& reg) {
+  static const std::vector<std::string> remesh_groups = {"Subdivision", "Triangles", "Quads", "Pentagons",
+                                                         "Hexagons",    "Duals",     "Other"};
+  auto rank = [](const OperatorSpec* s) {
+    if (s->category != "Remeshing") return size_t(0);
+    auto it = std::find(remesh_groups.begin(), remesh_groups.end(), s->group);
+    return size_t(1 + (it - remesh_groups.begin()));
+  };
+  std::vector<const OperatorSpec*> order;
+  for (const auto& s : reg.all())
+    if (!s.menu_twin) order.push_back(&s);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](const OperatorSpec* a, const OperatorSpec* b) { return rank(a) < rank(b); });
+  return order;
 }
 
 }  // namespace
@@ -83,12 +103,20 @@ void MainWindow::build_menus() {
         label.c_str(), key, [](Fl_Widget* w, void* d) { reinterpret_cast<void (*)(MainWindow*)>(d)(window_of(w)); },
         reinterpret_cast<void*>(fn), flags);
   };
-  const Registry& reg = operator_registry();
-  for (const auto& s : reg.all())
-    if (s.creates_mesh)
-      menu_->add(("File/New/" + menu_escape(s.name)).c_str(), 0,
-                 [](Fl_Widget* w, void* d) { window_of(w)->new_from_primitive(*static_cast<const OperatorSpec*>(d)); },
-                 const_cast<OperatorSpec*>(&s));
+  const std::vector<const OperatorSpec*> operators = menu_order(operator_registry());
+  // A primitive without parameters replaces the mesh at once; one with parameters opens
+  // its panel, as a tool does.
+  for (const OperatorSpec* s : operators)
+    if (s->creates_mesh)
+      menu_->add(("File/New/" + menu_escape(s->label)).c_str(), 0,
+                 [](Fl_Widget* w, void* d) {
+                   const auto* spec = static_cast<const OperatorSpec*>(d);
+                   if (spec->params.empty())
+                     window_of(w)->new_from_primitive(*spec);
+                   else
+                     window_of(w)->action_tool(spec, false);
+                 },
+                 const_cast<OperatorSpec*>(s));
   add("File/Open...", FL_CTRL + 'o', [](MainWindow* m) { m->action_open(); });
   add(
       "File/Open Recent/(none)", 0, [](MainWindow*) {}, FL_MENU_INACTIVE);
@@ -187,20 +215,20 @@ void MainWindow::build_menus() {
         [](Fl_Widget* w, void* d) { window_of(w)->action_select(*static_cast<const SelectCommand*>(d)); },
         const_cast<SelectCommand*>(&c), c.divider_after ? FL_MENU_DIVIDER : 0);
 
-  // Tools and Remeshing, generated from the registry: one item per operator, in the
-  // registry's order, under its category (and group).
-  for (const auto& s : reg.all()) {
-    if (s.creates_mesh) continue;
-    std::string path = s.category == "Remeshing" ? "Remeshing/" : "Tools/" + menu_escape(s.category) + "/";
-    if (!s.group.empty()) path += menu_escape(s.group) + "/";
-    path += menu_escape(s.name);
+  // Tools and Remeshing, generated from the registry: one item per operator, by its
+  // label, under its category (and group).
+  for (const OperatorSpec* s : operators) {
+    if (s->creates_mesh) continue;
+    std::string path = s->category == "Remeshing" ? "Remeshing/" : "Tools/" + menu_escape(s->category) + "/";
+    if (!s->group.empty()) path += menu_escape(s->group) + "/";
+    path += menu_escape(s->label);
     menu_->add(
-        path.c_str(), tool_shortcut(s.name),
+        path.c_str(), tool_shortcut(s->name),
         [](Fl_Widget* w, void* d) {
           const bool quick = Fl::event() == FL_SHORTCUT || Fl::event() == FL_KEYBOARD;
           window_of(w)->action_tool(static_cast<const OperatorSpec*>(d), quick);
         },
-        const_cast<OperatorSpec*>(&s));
+        const_cast<OperatorSpec*>(s));
   }
   add("Tools/Geometry (move, rotate, scale)", 't', [](MainWindow* m) { m->action_geometry_tool(); });
   add("Tools/Tool by Name...", FL_F + 3, [](MainWindow* m) { m->action_tool_by_name(); });

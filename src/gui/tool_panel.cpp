@@ -201,7 +201,7 @@ void ToolPanel::show_session(const ToolSession* session, bool live) {
     return;
   }
   const OperatorSpec& spec = session->spec();
-  title_text_ = spec.name + "\n" + spec.description;
+  title_text_ = spec.label + "  (" + spec.name + ")\n" + spec.description;
   title_->label(title_text_.c_str());
   scroll_->begin();
   const int x = scroll_->x() + 10, w = scroll_->w() - 30;

@@ -20,7 +20,7 @@ namespace {
 using highgenus_detail::refuse_open_input;
 
 // An entry of the "High genus" category.
-OperatorSpec spec(std::string name, std::string desc, std::vector<ParamSpec> params, OperatorRun run) {
+OperatorSpec spec(OperatorName name, std::string desc, std::vector<ParamSpec> params, OperatorRun run) {
   return operator_spec("High genus", std::move(name), std::move(desc), std::move(params), std::move(run));
 }
 
@@ -70,10 +70,10 @@ OperatorResult genus_message(const Mesh& m, const std::string& what) {
 
 // A tool that takes the whole mesh and its options and is reported by the genus it leaves.
 template <class P, class R>
-OperatorSpec genus_tool(std::string name, std::string desc, const ParamSet<P>& options, R (*tool)(Mesh&, const P&),
+OperatorSpec genus_tool(OperatorName id, std::string desc, const ParamSet<P>& options, R (*tool)(Mesh&, const P&),
                         std::string what, ResultEstimate estimate) {
-  OperatorSpec s = spec(name, std::move(desc), options.specs(),
-                        [&options, tool, what, name](Mesh& m, const ParamValues& v, const OperatorContext&) {
+  OperatorSpec s = spec(id, std::move(desc), options.specs(),
+                        [&options, tool, what, name = id.name](Mesh& m, const ParamValues& v, const OperatorContext&) {
                           refuse_open_input(name.c_str(), m);
                           tool(m, options.read(v));
                           return genus_message(m, what);
@@ -121,13 +121,13 @@ size_t non_loop_edges(const Mesh& m) {
 }  // namespace
 
 void register_highgenus_operators(Registry& reg) {
-  OperatorSpec torus =
-      spec("create-torus", "A torus of S bridged cross-sections, with twists, triangulation or Scherk-Collins holes",
-           create_torus_params().specs(), [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-             auto t = create_torus(create_torus_params().read(v));
-             m = std::move(t.mesh);
-             return genus_message(m, "torus");
-           });
+  OperatorSpec torus = spec({"create-torus", "Create Torus"},
+                            "A torus of S bridged cross-sections, with twists, triangulation or Scherk-Collins holes",
+                            create_torus_params().specs(), [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+                              auto t = create_torus(create_torus_params().read(v));
+                              m = std::move(t.mesh);
+                              return genus_message(m, "torus");
+                            });
   torus.creates_mesh = true;
   // operators.md 5.1: Sm quads (2Sm triangles), and the Scherk-Collins holes of every band.
   torus.estimate_faces = [](const Mesh&, const ParamValues& v) {
@@ -139,7 +139,8 @@ void register_highgenus_operators(Registry& reg) {
   reg.add(std::move(torus));
 
   OperatorSpec linear = spec(
-      "add-handle", "A straight handle between two faces; the picked corners fix the correspondence",
+      {"add-handle", "Add Handle (Straight)"},
+      "A straight handle between two faces; the picked corners fix the correspondence",
       joined(handle_corners(), handle_params().specs()), [](Mesh& m, const ParamValues& v, const OperatorContext&) {
         return handle_result(
             m, add_handle(m, v.get_corner("c1").corner, v.get_corner("c2").corner, handle_params().read(v)));
@@ -149,15 +150,15 @@ void register_highgenus_operators(Registry& reg) {
   };
   reg.add(std::move(linear));
 
-  OperatorSpec closest =
-      spec("add-handle-closest", "A straight handle between two faces, matched at their closest corners",
-           joined({face("f1", "the first face").with_label("First face"),
-                   face("f2", "the second face").with_label("Second face")},
-                  closest_handle_params().specs()),
-           [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-             return handle_result(
-                 m, add_handle_closest(m, v.get_face("f1"), v.get_face("f2"), closest_handle_params().read(v)));
-           });
+  OperatorSpec closest = spec({"add-handle-closest", "Add Handle (Closest Corners)"},
+                              "A straight handle between two faces, matched at their closest corners",
+                              joined({face("f1", "the first face").with_label("First face"),
+                                      face("f2", "the second face").with_label("Second face")},
+                                     closest_handle_params().specs()),
+                              [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+                                return handle_result(m, add_handle_closest(m, v.get_face("f1"), v.get_face("f2"),
+                                                                           closest_handle_params().read(v)));
+                              });
   closest.estimate_faces = [](const Mesh& m, const ParamValues& v) {
     return handle_faces(m, handle_degree(m, v.get_face("f1"), v.get_face("f2")),
                         closest_handle_params().read(v).segments);
@@ -168,7 +169,8 @@ void register_highgenus_operators(Registry& reg) {
   const ParamSpec bend_direction =
       vec3("bend-direction", -1e300, 1e300, "faces pointing away from each other: direction to bend toward");
   OperatorSpec hermite = spec(
-      "add-handle-hermite", "A curved handle along a Hermite curve, the faces' shapes interpolated",
+      {"add-handle-hermite", "Add Handle (Hermite Curve)"},
+      "A curved handle along a Hermite curve, the faces' shapes interpolated",
       joined(handle_corners(), inserted_before(hermite_handle_params().specs(), "scherk-collins", {bend_direction})),
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
         HermiteHandleParams p = hermite_handle_params().read(v);
@@ -184,7 +186,8 @@ void register_highgenus_operators(Registry& reg) {
   reg.add(std::move(hermite));
 
   OperatorSpec bezier =
-      spec("add-handle-bezier", "A curved handle where every vertex pair follows its own cubic curve (equal degrees)",
+      spec({"add-handle-bezier", "Add Handle (Bezier Curves)"},
+           "A curved handle where every vertex pair follows its own cubic curve (equal degrees)",
            joined(handle_corners(), bezier_handle_params().specs()),
            [](Mesh& m, const ParamValues& v, const OperatorContext&) {
              return handle_result(m, add_handle_bezier(m, v.get_corner("c1").corner, v.get_corner("c2").corner,
@@ -197,13 +200,13 @@ void register_highgenus_operators(Registry& reg) {
 
   // The two rinds differ in their options (the amount first, cleanup last); the faces to
   // punch go between.
-  auto add_rind = [&]<class P>(std::string name, std::string desc, const ParamSet<P>& options,
+  auto add_rind = [&]<class P>(OperatorName id, std::string desc, const ParamSet<P>& options,
                                RindResult (*rind)(Mesh&, const std::vector<FaceId>&, const P&), double P::*amount) {
     const std::vector<ParamSpec> punch = {
         faces("faces", "faces to punch through the rind").optional(),
         face("same-degree-as", "also punch every face of this face's degree").optional()};
-    OperatorSpec s = spec(name, std::move(desc), inserted_before(options.specs(), "cleanup", punch),
-                          [&options, rind, name](Mesh& m, const ParamValues& v, const OperatorContext&) {
+    OperatorSpec s = spec(id, std::move(desc), inserted_before(options.specs(), "cleanup", punch),
+                          [&options, rind, name = id.name](Mesh& m, const ParamValues& v, const OperatorContext&) {
                             refuse_open_input(name.c_str(), m);
                             const std::vector<FaceId> faces = punch_list(m, v);
                             const RindResult r = rind(m, faces, options.read(v));
@@ -214,41 +217,43 @@ void register_highgenus_operators(Registry& reg) {
     };
     reg.add(std::move(s));
   };
-  add_rind("rind-scaling", "An inner (or outer) scaled copy as a rind, punched through at the given faces",
-           rind_scaling_params(), &rind_scaling, &RindScalingParams::scale);
-  add_rind("rind-thickness", "A rind of uniform thickness along the vertex normals, punched through at the given faces",
+  add_rind({"rind-scaling", "Rind Modeling (Scaling)"},
+           "An inner (or outer) scaled copy as a rind, punched through at the given faces", rind_scaling_params(),
+           &rind_scaling, &RindScalingParams::scale);
+  add_rind({"rind-thickness", "Rind Modeling (Thickness)"},
+           "A rind of uniform thickness along the vertex normals, punched through at the given faces",
            rind_thickness_params(), &rind_thickness, &RindThicknessParams::thickness);
 
   // operators.md 5.7, 5.8: 4E beam quads and two faces per old vertex.
   auto wireframe_faces = [](const Mesh& m, const ParamValues&) {
     return 4.0 * double(m.num_edges()) + 2.0 * double(m.num_vertices());
   };
-  reg.add(genus_tool("wireframe", "Every edge a beam, every face an opening", wireframe_params(), &wireframe,
-                     "wireframe", wireframe_faces));
-  reg.add(genus_tool("wireframe2", "Wireframe with beam depth and width set apart", wireframe2_params(), &wireframe2,
-                     "wireframe2", wireframe_faces));
+  reg.add(genus_tool({"wireframe", "Wireframe Modeling"}, "Every edge a beam, every face an opening",
+                     wireframe_params(), &wireframe, "wireframe", wireframe_faces));
+  reg.add(genus_tool({"wireframe2", "Wireframe Modeling 2"}, "Wireframe with beam depth and width set apart",
+                     wireframe2_params(), &wireframe2, "wireframe2", wireframe_faces));
   // operators.md 5.9 gives 8E + 2V for m = 4: mE bridge quads, 2V caps, and a strip between
   // each pair of neighbouring rings at a node (2E pairs), joining half-rings of floor(m/2)
   // and ceil(m/2) sides: m/2 quads for an even m, else m - 1 faces.
-  reg.add(genus_tool("columns", "Round struts along the edges joined at the vertices", columns_params(), &columns,
-                     "columns", [](const Mesh& m, const ParamValues& v) {
+  reg.add(genus_tool({"columns", "Column Modeling"}, "Round struts along the edges joined at the vertices",
+                     columns_params(), &columns, "columns", [](const Mesh& m, const ParamValues& v) {
                        const int s = columns_params().read(v).segments;
                        const double strip = s % 2 ? s - 1 : s / 2;
                        return (s + 2 * strip) * double(m.num_edges()) + 2.0 * double(m.num_vertices());
                      }));
 
-  OperatorSpec sierp =
-      spec("sierpinski", "Sierpinski construction: every vertex a corner pyramid touching its neighbours",
-           sierpinski_params().specs(), [](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
-             refuse_open_input("sierpinski", m);
-             // One level at a time, so that progress can be told between them.
-             const int levels = sierpinski_params().read(v).levels;
-             for (int i = 0; i < levels; ++i) {
-               ctx.report(double(i) / double(levels));
-               sierpinski(m, SierpinskiParams{});
-             }
-             return genus_message(m, "sierpinski");
-           });
+  OperatorSpec sierp = spec({"sierpinski", "Sierpinski Tetrahedra"},
+                            "Sierpinski construction: every vertex a corner pyramid touching its neighbours",
+                            sierpinski_params().specs(), [](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
+                              refuse_open_input("sierpinski", m);
+                              // One level at a time, so that progress can be told between them.
+                              const int levels = sierpinski_params().read(v).levels;
+                              for (int i = 0; i < levels; ++i) {
+                                ctx.report(double(i) / double(levels));
+                                sierpinski(m, SierpinskiParams{});
+                              }
+                              return genus_message(m, "sierpinski");
+                            });
   // operators.md 5.10 level by level, E_s the edges that are not self-loops: V' = V + E_s,
   // E' = E + 4E_s (4E_s of them not loops) and genus E_s - V + 1 give F' = V + E + E_s
   // (V + 2E on a mesh without self-loops).
@@ -266,13 +271,13 @@ void register_highgenus_operators(Registry& reg) {
   reg.add(std::move(sierp));
 
   // operators.md 5.12 without collapses: F' = V + 7E (each collapse can only lower it).
-  reg.add(genus_tool("menger-sponge", "Menger-like sponge: a tunnel through every face into an inner shell",
-                     menger_params(), &menger_sponge, "menger sponge", [](const Mesh& m, const ParamValues&) {
-                       return double(m.num_vertices()) + 7.0 * double(m.num_edges());
-                     }));
+  reg.add(genus_tool(
+      {"menger-sponge", "Menger Sponge"}, "Menger-like sponge: a tunnel through every face into an inner shell",
+      menger_params(), &menger_sponge, "menger sponge",
+      [](const Mesh& m, const ParamValues&) { return double(m.num_vertices()) + 7.0 * double(m.num_edges()); }));
 
   reg.add(spec(
-      "multi-face-handle",
+      {"multi-face-handle", "Multi-face Handle"},
       "One junction joining three or more faces: a convex hull bridged to each, or quads between their closest edges",
       joined({faces("faces", "the faces to join (at least 3)")}, multi_face_handle_params().specs()),
       [](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {

@@ -513,14 +513,14 @@ double faces_after_cleanup(const Mesh& m, const ParamValues&) {
 }  // namespace
 
 void register_basic_operators(Registry& reg) {
-  auto add = [&](std::string name, std::string desc, std::vector<ParamSpec> params, OperatorRun run,
+  auto add = [&](OperatorName name, std::string desc, std::vector<ParamSpec> params, OperatorRun run,
                  ResultEstimate estimate = same_face_count) {
     OperatorSpec s = operator_spec("Basics", std::move(name), std::move(desc), std::move(params), std::move(run));
     s.estimate_faces = std::move(estimate);
     reg.add(std::move(s));
   };
   add(
-      "collapse-edge", "Collapse an edge to its midpoint (triangles next to it vanish)",
+      {"collapse-edge", "Collapse Edge"}, "Collapse an edge to its midpoint (triangles next to it vanish)",
       {edge("edge", "the edge to collapse")},
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
         auto r = collapse_edge(m, v.get_edge("edge"));
@@ -529,7 +529,7 @@ void register_basic_operators(Registry& reg) {
         return res;
       },
       faces_after_collapse);
-  add("subdivide-edge", "Split edges into n equal pieces (edges=all: every edge)",
+  add({"subdivide-edge", "Subdivide Edge"}, "Split edges into n equal pieces (edges=all: every edge)",
       joined({edges("edges", "the edges to subdivide (or all)")}, subdivide_edge_params().specs()),
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
         std::vector<VertexId> made;
@@ -539,7 +539,8 @@ void register_basic_operators(Registry& reg) {
       });
   // operators.md 1.7: corners of two faces merge them, corners of one face split it.
   add(
-      "splice-corners", "Identify the vertices of two corners (different faces: a handle; same face: a pinch)",
+      {"splice-corners", "Splice Corners"},
+      "Identify the vertices of two corners (different faces: a handle; same face: a pinch)",
       {corner("c1", "f1", "first corner: corner c1 of face f1"),
        corner("c2", "f2", "second corner: corner c2 of face f2")},
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
@@ -548,7 +549,8 @@ void register_basic_operators(Registry& reg) {
       [](const Mesh& m, const ParamValues& v) {
         return double(m.num_faces()) + (v.get_corner("c1").face == v.get_corner("c2").face ? 1 : -1);
       });
-  add("connect-edges", "Connect two edge sides with a quad (sides picked as corners: corner c starts its side)",
+  add({"connect-edges", "Connect Edges"},
+      "Connect two edge sides with a quad (sides picked as corners: corner c starts its side)",
       {corner("c1", "f1", "first side: the side started by corner c1 of face f1"),
        corner("c2", "f2", "second side: the side started by corner c2 of face f2")},
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
@@ -558,37 +560,39 @@ void register_basic_operators(Registry& reg) {
         return res;
       });
   add(
-      "cleanup-2gons", "Remove every 2-gon (delete one of its edges)", {},
+      {"cleanup-2gons", "Cleanup 2-gons"}, "Remove every 2-gon (delete one of its edges)", {},
       [](Mesh& m, const ParamValues&, const OperatorContext&) {
         OperatorResult res;
         res.message = std::to_string(cleanup_2gons(m)) + " 2-gon(s) removed";
         return res;
       },
       faces_after_cleanup);
-  add("remove-valence2-vertices", "Remove every valence-2 vertex, joining its two edges", {},
-      [](Mesh& m, const ParamValues&, const OperatorContext&) {
+  add({"remove-valence2-vertices", "Remove Valence-2 Vertices"}, "Remove every valence-2 vertex, joining its two edges",
+      {}, [](Mesh& m, const ParamValues&, const OperatorContext&) {
         OperatorResult res;
         res.message = std::to_string(remove_valence2_vertices(m)) + " vertex(es) removed";
         return res;
       });
-  add("split-valence2-vertices", "Split every valence-2 vertex in two along its edges", split_valence2_params().specs(),
-      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+  add({"split-valence2-vertices", "Split Valence-2 Vertices"}, "Split every valence-2 vertex in two along its edges",
+      split_valence2_params().specs(), [](Mesh& m, const ParamValues& v, const OperatorContext&) {
         return made_vertices(split_valence2_vertices(m, split_valence2_params().read(v)));
       });
   add(
-      "subdivide-face", "Subdivide faces around their centroids (quads to edge midpoints, or triangles)",
+      {"subdivide-face", "Subdivide Face"},
+      "Subdivide faces around their centroids (quads to edge midpoints, or triangles)",
       joined({faces("faces", "the faces (or all)")}, subdivide_face_params().specs()),
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
         return subdivided(subdivide_faces(m, v.get_faces("faces"), subdivide_face_params().read(v)));
       },
       faces_after_subdivision);
   add(
-      "triangulate-face", "Fan faces into triangles around their centroids", {faces("faces", "the faces (or all)")},
+      {"triangulate-face", "Triangulate Face"}, "Fan faces into triangles around their centroids",
+      {faces("faces", "the faces (or all)")},
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
         return subdivided(subdivide_faces(m, v.get_faces("faces"), {.use_quads = false}));
       },
       faces_after_subdivision);
-  add("reorder-face", "Make a corner the first corner of its face",
+  add({"reorder-face", "Reorder Face"}, "Make a corner the first corner of its face",
       {corner("c1", "f1", "the corner c1 of face f1 that becomes first")},
       [](Mesh& m, const ParamValues& v, const OperatorContext&) {
         auto pick = v.get_corner("c1");
@@ -597,16 +601,19 @@ void register_basic_operators(Registry& reg) {
         res.faces = {pick.face};
         return res;
       });
-  add("reverse-orientation", "Reverse every face's orientation (normals flip; geometry unchanged)", {},
-      whole_mesh(reverse_orientation));
-  add("planarize", "Move vertices toward the planes of their faces", {}, whole_mesh(planarize));
-  add("spheralize", "Project every vertex on a sphere around the vertex centroid", spheralize_params().specs(),
-      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+  add({"reverse-orientation", "Reverse Orientation"},
+      "Reverse every face's orientation (normals flip; geometry unchanged)", {}, whole_mesh(reverse_orientation));
+  add({"planarize", "Planarize All Faces"}, "Move vertices toward the planes of their faces", {},
+      whole_mesh(planarize));
+  add({"spheralize", "Make Object Spherical"}, "Project every vertex on a sphere around the vertex centroid",
+      spheralize_params().specs(), [](Mesh& m, const ParamValues& v, const OperatorContext&) {
         spheralize(m, spheralize_params().read(v));
         return OperatorResult{};
       });
-  add("smooth", "One tangential relaxation pass toward the adjacent face centroids", {}, whole_mesh(smooth));
-  add("transform", "Translate, rotate (degrees, x then y then z) and scale a selection about its centroid",
+  add({"smooth", "Make Object Smooth"}, "One tangential relaxation pass toward the adjacent face centroids", {},
+      whole_mesh(smooth));
+  add({"transform", "Transform"},
+      "Translate, rotate (degrees, x then y then z) and scale a selection about its centroid",
       joined({vertices("vertices", "vertices to move (default: the whole mesh)").optional(),
               faces("faces", "faces whose vertices move (default: the whole mesh)").optional()},
              transform_params().specs()),

@@ -497,7 +497,7 @@ const ParamSet<CutParams>& cut_params() {
 }
 
 void register_conical_operators(Registry& reg) {
-  auto add = [&](std::string name, std::string desc, std::vector<ParamSpec> params, OperatorRun run,
+  auto add = [&](OperatorName name, std::string desc, std::vector<ParamSpec> params, OperatorRun run,
                  ResultEstimate estimate) {
     OperatorSpec s = operator_spec("Conical", std::move(name), std::move(desc), std::move(params), std::move(run));
     s.estimate_faces = std::move(estimate);
@@ -513,20 +513,21 @@ void register_conical_operators(Registry& reg) {
   // slab and leaves the cap in its place. Cuts that overlap make fewer (a cut whose seed an
   // earlier one took off is skipped).
   add(
-      "cut-edges", "Chamfer edges by planes", joined({edges("edges", "the edges (or all)")}, cut_params().specs()),
+      {"cut-edges", "Cut by Edge"}, "Chamfer edges by planes",
+      joined({edges("edges", "the edges (or all)")}, cut_params().specs()),
       [=](Mesh& m, const ParamValues& v, const OperatorContext&) {
         return result(cut_edges(m, v.get_edges("edges"), cut_params().read(v)));
       },
       [](const Mesh& m, const ParamValues& v) { return double(m.num_faces() + v.get_edges("edges").size()); });
   add(
-      "cut-vertices", "Truncate vertices by planes",
+      {"cut-vertices", "Cut by Vertex"}, "Truncate vertices by planes",
       joined({vertices("vertices", "the vertices (or all)")}, cut_params().specs()),
       [=](Mesh& m, const ParamValues& v, const OperatorContext&) {
         return result(cut_vertices(m, v.get_vertices("vertices"), cut_params().read(v)));
       },
       [](const Mesh& m, const ParamValues& v) { return double(m.num_faces() + v.get_vertices("vertices").size()); });
   add(
-      "cut-faces", "Cut a slab off faces by planes parallel to them",
+      {"cut-faces", "Cut by Face"}, "Cut a slab off faces by planes parallel to them",
       joined({faces("faces", "the faces (or all)")}, cut_params().specs()),
       [=](Mesh& m, const ParamValues& v, const OperatorContext&) {
         return result(cut_faces(m, v.get_faces("faces"), cut_params().read(v)));
@@ -534,10 +535,12 @@ void register_conical_operators(Registry& reg) {
       same_face_count);
   // A hull of V points in convex position has 2V - 4 triangles; the tangent planes of the
   // dual hull bound one face per hull vertex.
-  add("convex-hull", "Replace the mesh by the convex hull of its vertices (triangles)", {}, whole_mesh(convex_hull),
+  add({"convex-hull", "Convex Hull"}, "Replace the mesh by the convex hull of its vertices (triangles)", {},
+      whole_mesh(convex_hull),
       [](const Mesh& m, const ParamValues&) { return std::max(0.0, 2.0 * double(m.num_vertices()) - 4); });
-  add("dual-convex-hull", "Replace the mesh by the polytope of the tangent planes at its hull's vertices", {},
-      whole_mesh(dual_convex_hull), [](const Mesh& m, const ParamValues&) { return double(m.num_vertices()); });
+  add({"dual-convex-hull", "Dual Convex Hull"},
+      "Replace the mesh by the polytope of the tangent planes at its hull's vertices", {}, whole_mesh(dual_convex_hull),
+      [](const Mesh& m, const ParamValues&) { return double(m.num_vertices()); });
 }
 
 }  // namespace topmod

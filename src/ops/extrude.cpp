@@ -654,7 +654,7 @@ void register_extrusion_operators(Registry& reg) {
   // Each extrusion takes the faces to extrude, then the options of its struct; `per_step`
   // is the faces each extruded face of degree n adds per segment (the counts of
   // operators.md 2.x), for the result-size estimate.
-  auto add = [&]<class P>(std::string name, std::string desc, const ParamSet<P>& options,
+  auto add = [&]<class P>(OperatorName name, std::string desc, const ParamSet<P>& options,
                           std::vector<ExtrudeResult> (*extrude)(Mesh&, const std::vector<FaceId>&, const P&),
                           auto per_face) {
     OperatorSpec s = operator_spec("Extrusion", std::move(name), std::move(desc),
@@ -670,27 +670,29 @@ void register_extrusion_operators(Registry& reg) {
     };
     reg.add(std::move(s));
   };
-  add("extrude-cubical", "Extrude faces into prisms (optionally triangulated, or with Scherk-Collins holes)",
-      cubical_extrude_params(), &extrude_cubical,
+  add({"extrude-cubical", "Cubical Extrusion"},
+      "Extrude faces into prisms (optionally triangulated, or with Scherk-Collins holes)", cubical_extrude_params(),
+      &extrude_cubical,
       [](uint32_t n, const CubicalExtrudeParams& p) { return double(p.segments) * n * (p.triangulate ? 2.0 : 1.0); });
-  add("extrude-doo-sabin", "Extrude faces with the Doo-Sabin mask (rounded, optionally twisted)",
-      doo_sabin_extrude_params(), &extrude_doo_sabin,
-      [](uint32_t n, const DooSabinExtrudeParams& p) { return double(p.segments) * 2.0 * n; });
-  add("extrude-octahedral", "Dual extrusion: a band of triangles to points over the edge midpoints",
-      octahedral_extrude_params(), &extrude_octahedral,
-      [](uint32_t n, const OctahedralExtrudeParams& p) { return double(p.segments) * 2.0 * n; });
-  add("stellate-face", "Fan faces to an apex above their centroids", stellate_face_params(), &stellate_faces,
-      [](uint32_t n, const StellateFaceParams&) { return double(n) - 1; });
-  add("double-stellate-face", "Stellate faces, stellate the triangles again, lift the first apex",
-      stellate_face_params(), &double_stellate_faces,
-      [](uint32_t n, const StellateFaceParams&) { return 3.0 * n - 1; });
-  add("extrude-dodecahedral", "Grow a dodecahedron's worth of pentagons on faces", dodecahedral_extrude_params(),
-      &extrude_dodecahedral,
+  add({"extrude-doo-sabin", "Doo-Sabin Extrusion"},
+      "Extrude faces with the Doo-Sabin mask (rounded, optionally twisted)", doo_sabin_extrude_params(),
+      &extrude_doo_sabin, [](uint32_t n, const DooSabinExtrudeParams& p) { return double(p.segments) * 2.0 * n; });
+  add({"extrude-octahedral", "Octahedral Extrusion"},
+      "Dual extrusion: a band of triangles to points over the edge midpoints", octahedral_extrude_params(),
+      &extrude_octahedral, [](uint32_t n, const OctahedralExtrudeParams& p) { return double(p.segments) * 2.0 * n; });
+  add({"stellate-face", "Stellate Face"}, "Fan faces to an apex above their centroids", stellate_face_params(),
+      &stellate_faces, [](uint32_t n, const StellateFaceParams&) { return double(n) - 1; });
+  add({"double-stellate-face", "Double Stellate Face"},
+      "Stellate faces, stellate the triangles again, lift the first apex", stellate_face_params(),
+      &double_stellate_faces, [](uint32_t n, const StellateFaceParams&) { return 3.0 * n - 1; });
+  add({"extrude-dodecahedral", "Dodecahedral Extrusion"}, "Grow a dodecahedron's worth of pentagons on faces",
+      dodecahedral_extrude_params(), &extrude_dodecahedral,
       [](uint32_t n, const DodecahedralExtrudeParams& p) { return double(p.segments) * 2.0 * n; });
-  add("extrude-icosahedral", "Grow an icosahedron's worth of triangles on faces", icosahedral_extrude_params(),
-      &extrude_icosahedral, [](uint32_t n, const IcosahedralExtrudeParams& p) { return double(p.segments) * 6.0 * n; });
-  add("extrude-dome", "Five Doo-Sabin steps and a low apex: a dome on faces", dome_extrude_params(), &extrude_dome,
-      [](uint32_t n, const DomeExtrudeParams&) { return 6.0 * n - 1; });
+  add({"extrude-icosahedral", "Icosahedral Extrusion"}, "Grow an icosahedron's worth of triangles on faces",
+      icosahedral_extrude_params(), &extrude_icosahedral,
+      [](uint32_t n, const IcosahedralExtrudeParams& p) { return double(p.segments) * 6.0 * n; });
+  add({"extrude-dome", "Dome Extrusion"}, "Five Doo-Sabin steps and a low apex: a dome on faces", dome_extrude_params(),
+      &extrude_dome, [](uint32_t n, const DomeExtrudeParams&) { return 6.0 * n - 1; });
 }
 
 }  // namespace topmod

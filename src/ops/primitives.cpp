@@ -430,12 +430,13 @@ const ParamSet<TorusParams>& torus_params() {
 namespace {
 
 // A primitive's entry: `faces` is its face count from the parsed values (the counts above).
-void add_primitive(Registry& reg, std::string name, std::string desc, std::vector<ParamSpec> params,
+void add_primitive(Registry& reg, OperatorName name, std::string desc, std::vector<ParamSpec> params,
                    std::function<Mesh(const ParamValues&)> make, std::function<double(const ParamValues&)> faces,
-                   std::vector<std::string> aliases = {}) {
+                   std::vector<std::string> aliases = {}, bool menu_twin = false) {
   OperatorSpec s = operator_spec("Primitives", std::move(name), std::move(desc), std::move(params), {});
   s.creates_mesh = true;
   s.aliases = std::move(aliases);
+  s.menu_twin = menu_twin;
   s.run = [make = std::move(make)](Mesh& m, const ParamValues& v, const OperatorContext&) {
     m = make(v);
     OperatorResult r;
@@ -448,7 +449,7 @@ void add_primitive(Registry& reg, std::string name, std::string desc, std::vecto
 }
 
 // A primitive without parameters, of `faces` faces.
-void add_solid(Registry& reg, std::string name, std::string desc, Mesh (*make)(), double faces,
+void add_solid(Registry& reg, OperatorName name, std::string desc, Mesh (*make)(), double faces,
                std::vector<std::string> aliases = {}) {
   add_primitive(
       reg, std::move(name), std::move(desc), {}, [make](const ParamValues&) { return make(); },
@@ -465,7 +466,7 @@ double lattice_triangles(const ParamValues& v) {
 
 void register_primitive_operators(Registry& reg) {
   add_primitive(
-      reg, "point-sphere", "A lone vertex (a point-sphere) at x, y, z",
+      reg, {"point-sphere", "Point Sphere"}, "A lone vertex (a point-sphere) at x, y, z",
       {number("x", -1e300, 1e300, "x coordinate").with_default("0"),
        number("y", -1e300, 1e300, "y coordinate").with_default("0"),
        number("z", -1e300, 1e300, "z coordinate").with_default("0")},
@@ -473,15 +474,18 @@ void register_primitive_operators(Registry& reg) {
         return make_point_sphere({v.get_double("x"), v.get_double("y"), v.get_double("z")});
       },
       [](const ParamValues&) { return 1.0; });
-  add_solid(reg, "tetrahedron", "Regular tetrahedron inscribed in the cube (4/6/4)", make_tetrahedron, 4);
-  add_solid(reg, "cube", "Cube with corners at +-1 (8/12/6)", make_cube, 6);
-  add_solid(reg, "octahedron", "Regular octahedron on the unit sphere (6/12/8)", make_octahedron, 8);
-  add_solid(reg, "dodecahedron", "Regular dodecahedron around the cube (20/30/12)", make_dodecahedron, 12);
-  add_solid(reg, "icosahedron", "Regular icosahedron of edge length 2 (12/30/20)", make_icosahedron, 20);
-  add_solid(reg, "soccer-ball", "Truncated icosahedron: 12 pentagons, 20 hexagons (60/90/32)", make_soccer_ball, 32,
-            {"truncated-icosahedron"});
+  add_solid(reg, {"tetrahedron", "Tetrahedron"}, "Regular tetrahedron inscribed in the cube (4/6/4)", make_tetrahedron,
+            4);
+  add_solid(reg, {"cube", "Cube"}, "Cube with corners at +-1 (8/12/6)", make_cube, 6);
+  add_solid(reg, {"octahedron", "Octahedron"}, "Regular octahedron on the unit sphere (6/12/8)", make_octahedron, 8);
+  add_solid(reg, {"dodecahedron", "Dodecahedron"}, "Regular dodecahedron around the cube (20/30/12)", make_dodecahedron,
+            12);
+  add_solid(reg, {"icosahedron", "Icosahedron"}, "Regular icosahedron of edge length 2 (12/30/20)", make_icosahedron,
+            20);
+  add_solid(reg, {"soccer-ball", "Soccer Ball"}, "Truncated icosahedron: 12 pentagons, 20 hexagons (60/90/32)",
+            make_soccer_ball, 32, {"truncated-icosahedron"});
   add_primitive(
-      reg, "spherical-cube", "Cube of n x n quads a side on the unit sphere (n=4: 98/192/96)",
+      reg, {"spherical-cube", "Spherical Cube"}, "Cube of n x n quads a side on the unit sphere (n=4: 98/192/96)",
       spherical_cube_params().specs(),
       [](const ParamValues& v) { return make_spherical_cube(spherical_cube_params().read(v)); },
       [](const ParamValues& v) {
@@ -489,21 +493,23 @@ void register_primitive_operators(Registry& reg) {
         return 6 * n * n;
       });
   add_primitive(
-      reg, "geodesic-dome", "Geodesic sphere of class (h,k) on the icosahedron ((3,3): 272/810/540)",
+      reg, {"geodesic-dome", "Geodesic Dome"}, "Geodesic sphere of class (h,k) on the icosahedron ((3,3): 272/810/540)",
       geodesic_params().specs(), [](const ParamValues& v) { return make_geodesic_dome(geodesic_params().read(v)); },
       [](const ParamValues& v) { return 20 * lattice_triangles(v); });
   add_primitive(
-      reg, "buckminsterfullerene", "Dual of the geodesic dome: 12 pentagons and 10T-10 hexagons ((3,3): 540/810/272)",
-      geodesic_params().specs(),
+      reg, {"buckminsterfullerene", "Buckminsterfullerene"},
+      "Dual of the geodesic dome: 12 pentagons and 10T-10 hexagons ((3,3): 540/810/272)", geodesic_params().specs(),
       [](const ParamValues& v) { return make_buckminsterfullerene(geodesic_params().read(v)); },
       [](const ParamValues& v) { return 10 * lattice_triangles(v) + 2; }, {"buckyball"});
+  // File > New offers create-torus's panel for both.
   add_primitive(
-      reg, "torus", "Torus of segments x cross-section-vertices quads, genus 1 (8 x 8: 64/128/64)",
+      reg, {"torus", "Plain Torus"}, "Torus of segments x cross-section-vertices quads, genus 1 (8 x 8: 64/128/64)",
       torus_params().specs(), [](const ParamValues& v) { return make_torus(torus_params().read(v)); },
       [](const ParamValues& v) {
         const TorusParams p = torus_params().read(v);
         return double(p.segments) * p.section_vertices * (p.triangulate ? 2 : 1);
-      });
+      },
+      {}, /*menu_twin=*/true);
 }
 
 }  // namespace topmod

@@ -498,10 +498,11 @@ std::string word_refusal(const InvalidInput& e, const OperatorSpec* spec, Wordin
   return e.what();
 }
 
-OperatorSpec operator_spec(std::string category, std::string name, std::string description,
+OperatorSpec operator_spec(std::string category, OperatorName name, std::string description,
                            std::vector<ParamSpec> params, OperatorRun run) {
   OperatorSpec s;
-  s.name = std::move(name);
+  s.name = std::move(name.name);
+  s.label = std::move(name.label);
   s.category = std::move(category);
   s.description = std::move(description);
   s.params = std::move(params);
@@ -514,7 +515,7 @@ OperatorSpec operator_spec(std::string category, std::string name, std::string d
 void register_core_operators(Registry& reg) {
   {
     OperatorSpec s =
-        operator_spec("Core", "create-vertex", "Add an isolated vertex (a point-sphere) at x, y, z",
+        operator_spec("Core", {"create-vertex", "Create Vertex"}, "Add an isolated vertex (a point-sphere) at x, y, z",
                       {number("x", -1e300, 1e300, "x coordinate").with_default("0"),
                        number("y", -1e300, 1e300, "y coordinate").with_default("0"),
                        number("z", -1e300, 1e300, "z coordinate").with_default("0")},
@@ -530,8 +531,8 @@ void register_core_operators(Registry& reg) {
   }
   {
     OperatorSpec s = operator_spec(
-        "Core", "delete-vertex", "Delete an isolated vertex (a point-sphere)", {vertex("v", "the vertex to delete")},
-        [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+        "Core", {"delete-vertex", "Delete Vertex"}, "Delete an isolated vertex (a point-sphere)",
+        {vertex("v", "the vertex to delete")}, [](Mesh& m, const ParamValues& v, const OperatorContext&) {
           const VertexId vx = v.get_vertex("v");
           // Refused here so that the message names the vertex by the number the user gave.
           if (!m.is_point_sphere(vx))
@@ -545,37 +546,39 @@ void register_core_operators(Registry& reg) {
     reg.add(std::move(s));
   }
   {
-    OperatorSpec s = operator_spec(
-        "Core", "insert-edge", "Insert an edge between two corners: splits a face or merges two (a handle or a join)",
-        {corner("c1", "f1", "first corner: corner c1 of face f1"),
-         corner("c2", "f2", "second corner: corner c2 of face f2")},
-        [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-          auto r = m.insert_edge(v.get_corner("c1").corner, v.get_corner("c2").corner);
-          OperatorResult res;
-          if (r.edge) {
-            res.edges = {r.edge};
-            res.faces = {r.face};
-            if (r.split) res.faces.push_back(r.other_face);
-          } else {
-            res.message = "the two corners are the same: nothing to do";
-          }
-          return res;
-        });
+    OperatorSpec s =
+        operator_spec("Core", {"insert-edge", "Insert Edge"},
+                      "Insert an edge between two corners: splits a face or merges two (a handle or a join)",
+                      {corner("c1", "f1", "first corner: corner c1 of face f1"),
+                       corner("c2", "f2", "second corner: corner c2 of face f2")},
+                      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+                        auto r = m.insert_edge(v.get_corner("c1").corner, v.get_corner("c2").corner);
+                        OperatorResult res;
+                        if (r.edge) {
+                          res.edges = {r.edge};
+                          res.faces = {r.face};
+                          if (r.split) res.faces.push_back(r.other_face);
+                        } else {
+                          res.message = "the two corners are the same: nothing to do";
+                        }
+                        return res;
+                      });
     s.estimate_faces = [](const Mesh& m, const ParamValues&) { return double(m.num_faces() + 1); };
     reg.add(std::move(s));
   }
   {
-    OperatorSpec s = operator_spec(
-        "Core", "delete-edge", "Delete an edge: merges its two faces or splits its face (the inverse of insert-edge)",
-        {edge("e", "the edge to delete"),
-         flag("cleanup", "remove the isolated vertices the deletion leaves").with_default("true")},
-        [](Mesh& m, const ParamValues& v, const OperatorContext&) {
-          auto r = m.delete_edge(v.get_edge("e"), v.get_bool("cleanup"));
-          OperatorResult res;
-          res.faces = {r.face};
-          if (r.split && m.is_alive(r.other_face)) res.faces.push_back(r.other_face);
-          return res;
-        });
+    OperatorSpec s =
+        operator_spec("Core", {"delete-edge", "Delete Edge"},
+                      "Delete an edge: merges its two faces or splits its face (the inverse of insert-edge)",
+                      {edge("e", "the edge to delete"),
+                       flag("cleanup", "remove the isolated vertices the deletion leaves").with_default("true")},
+                      [](Mesh& m, const ParamValues& v, const OperatorContext&) {
+                        auto r = m.delete_edge(v.get_edge("e"), v.get_bool("cleanup"));
+                        OperatorResult res;
+                        res.faces = {r.face};
+                        if (r.split && m.is_alive(r.other_face)) res.faces.push_back(r.other_face);
+                        return res;
+                      });
     s.estimate_faces = [](const Mesh& m, const ParamValues&) { return double(m.num_faces() + 1); };
     reg.add(std::move(s));
   }

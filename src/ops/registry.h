@@ -56,15 +56,26 @@ struct OperatorSpec {
   OperatorRun run;                   // runs on the mesh
   bool creates_mesh = false;         // primitives: the mesh is replaced, not modified
   std::vector<std::string> aliases;  // other names it answers to
+  bool menu_twin = false;            // menus leave it out: another entry offers the same (torus: create-torus)
   ResultEstimate estimate_faces;     // may be empty: no estimate
 
   // The parameter with this key or alias, or null.
   const ParamSpec* find_param(const std::string& key) const;
 };
 
+// An operator's CLI name and the label people read, declared together where it is
+// registered: {"catmull-clark", "Catmull-Clark"}. A bare name leaves the label to be
+// derived from it.
+struct OperatorName {
+  OperatorName(const char* n) : name(n) {}
+  OperatorName(std::string n, std::string l = {}) : name(std::move(n)), label(std::move(l)) {}
+  std::string name;
+  std::string label;
+};
+
 // A spec from the fields every operator has; group, aliases and creates_mesh keep their
 // defaults for the caller to set.
-OperatorSpec operator_spec(std::string category, std::string name, std::string description,
+OperatorSpec operator_spec(std::string category, OperatorName name, std::string description,
                            std::vector<ParamSpec> params, OperatorRun run);
 
 class Registry {

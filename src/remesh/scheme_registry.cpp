@@ -50,15 +50,15 @@ OperatorResult run_levels(const RemeshScheme& scheme, Mesh& m, const ParamValues
 }
 }  // namespace
 
-void add_remesh_scheme(Registry& reg, const std::string& name, const std::string& group, const std::string& description,
-                       std::vector<ParamSpec> params, RemeshScheme scheme, ResultEstimate estimate,
-                       std::vector<std::string> aliases) {
+void add_remesh_scheme(Registry& reg, const OperatorName& name, const std::string& group,
+                       const std::string& description, std::vector<ParamSpec> params, RemeshScheme scheme,
+                       ResultEstimate estimate, std::vector<std::string> aliases) {
   params.insert(params.begin(), integer("levels", 1, 10, "how many times to apply the scheme").with_default("1"));
   OperatorSpec s = operator_spec("Remeshing", name, description, std::move(params), {});
   s.group = group;
   s.aliases = std::move(aliases);
   s.estimate_faces = std::move(estimate);
-  s.run = [scheme, name](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
+  s.run = [scheme, name = name.name](Mesh& m, const ParamValues& v, const OperatorContext& ctx) {
     const long levels = v.get_int("levels");
     try {
       return run_levels(scheme, m, v, ctx, levels);
@@ -71,8 +71,9 @@ void add_remesh_scheme(Registry& reg, const std::string& name, const std::string
   reg.add(std::move(s));
 }
 
-void add_remesh_scheme(Registry& reg, const std::string& name, const std::string& group, const std::string& description,
-                       Mesh (*scheme)(const Mesh&), ResultEstimate estimate, std::vector<std::string> aliases) {
+void add_remesh_scheme(Registry& reg, const OperatorName& name, const std::string& group,
+                       const std::string& description, Mesh (*scheme)(const Mesh&), ResultEstimate estimate,
+                       std::vector<std::string> aliases) {
   add_remesh_scheme(
       reg, name, group, description, std::vector<ParamSpec>{},
       [scheme](const Mesh& m, const ParamValues&) { return scheme(m); }, std::move(estimate), std::move(aliases));

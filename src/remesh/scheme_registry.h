@@ -1,6 +1,6 @@
 #pragma once
-// How a remeshing scheme becomes a registry entry: category "Remeshing", its
-// catalogue group, a `levels` parameter (1..10) that repeats it with progress and
+// How a remeshing scheme becomes a registry entry: category "Remeshing", its label and
+// group (its submenu of Remeshing), a `levels` parameter (1..10) that repeats it with progress and
 // cancellation between levels, and a message with the result's counts.
 //
 // Point-spheres (isolated vertices) in the input, one rule for every scheme of the
@@ -38,14 +38,15 @@ using LevelCounts = ElementCounts (*)(const ElementCounts&);
 ResultEstimate estimate_by_levels(LevelCounts level);
 
 // `params` follow `levels`; `estimate` may be empty (no estimate).
-void add_remesh_scheme(Registry& reg, const std::string& name, const std::string& group, const std::string& description,
-                       std::vector<ParamSpec> params, RemeshScheme scheme, ResultEstimate estimate,
-                       std::vector<std::string> aliases = {});
+void add_remesh_scheme(Registry& reg, const OperatorName& name, const std::string& group,
+                       const std::string& description, std::vector<ParamSpec> params, RemeshScheme scheme,
+                       ResultEstimate estimate, std::vector<std::string> aliases = {});
 
 // A scheme whose parameters are the options struct P's, read from the parsed values.
 template <class P>
-void add_remesh_scheme(Registry& reg, const std::string& name, const std::string& group, const std::string& description,
-                       const ParamSet<P>& options, Mesh (*scheme)(const Mesh&, const P&), ResultEstimate estimate,
+void add_remesh_scheme(Registry& reg, const OperatorName& name, const std::string& group,
+                       const std::string& description, const ParamSet<P>& options,
+                       Mesh (*scheme)(const Mesh&, const P&), ResultEstimate estimate,
                        std::vector<std::string> aliases = {}) {
   add_remesh_scheme(
       reg, name, group, description, options.specs(),
@@ -54,7 +55,8 @@ void add_remesh_scheme(Registry& reg, const std::string& name, const std::string
 }
 
 // A scheme without parameters (but `levels`).
-void add_remesh_scheme(Registry& reg, const std::string& name, const std::string& group, const std::string& description,
-                       Mesh (*scheme)(const Mesh&), ResultEstimate estimate, std::vector<std::string> aliases = {});
+void add_remesh_scheme(Registry& reg, const OperatorName& name, const std::string& group,
+                       const std::string& description, Mesh (*scheme)(const Mesh&), ResultEstimate estimate,
+                       std::vector<std::string> aliases = {});
 
 }  // namespace topmod
