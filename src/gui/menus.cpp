@@ -4,6 +4,8 @@
 #include <FL/Fl_Menu_Bar.H>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 
 #include "app/operator_table.h"
@@ -14,6 +16,16 @@ namespace topmod {
 namespace {
 
 MainWindow* window_of(Fl_Widget* w) { return static_cast<MainWindow*>(w->window()); }
+
+bool trace() { return std::getenv("TOPMOD_TRACE") != nullptr; }
+
+// With TOPMOD_TRACE, the menu path of a picked operator ("menu Remeshing/Subdivision/
+// Catmull-Clark"): scenarios check they reached an item by its label.
+void trace_pick(Fl_Widget* menu) {
+  char path[512];
+  if (trace() && static_cast<Fl_Menu_*>(menu)->item_pathname(path, sizeof path) == 0)
+    std::fprintf(stderr, "menu %s\n", path);
+}
 
 // Menu labels treat '/', '&' and '_' specially.
 std::string menu_escape(const std::string& s) {
@@ -110,6 +122,7 @@ void MainWindow::build_menus() {
     if (s->creates_mesh)
       menu_->add(("File/New/" + menu_escape(s->label)).c_str(), 0,
                  [](Fl_Widget* w, void* d) {
+                   trace_pick(w);
                    const auto* spec = static_cast<const OperatorSpec*>(d);
                    if (spec->params.empty())
                      window_of(w)->new_from_primitive(*spec);
@@ -225,6 +238,7 @@ void MainWindow::build_menus() {
     menu_->add(
         path.c_str(), tool_shortcut(s->name),
         [](Fl_Widget* w, void* d) {
+          trace_pick(w);
           const bool quick = Fl::event() == FL_SHORTCUT || Fl::event() == FL_KEYBOARD;
           window_of(w)->action_tool(static_cast<const OperatorSpec*>(d), quick);
         },
