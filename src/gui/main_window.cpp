@@ -191,7 +191,7 @@ void MainWindow::update_status() {
   bool error = message_is_error_;
   std::string message = message_;
   if (session_) {
-    o << "  |  Tool: " << session_->spec().name;
+    o << "  |  Tool: " << session_->spec().label;
     if (session_->has_preview()) o << " (preview: Apply or Esc)";
     // What the tool says now replaces older messages (they are no longer true).
     if (!session_->message().empty() || session_->has_preview()) {

@@ -193,6 +193,7 @@ void ToolPanel::show_session(const ToolSession* session, bool live) {
   if (!session) {
     title_text_ = "No tool.\nChoose one in the Tools or Remeshing menu.";
     title_->label(title_text_.c_str());
+    title_->tooltip(nullptr);
     apply_->deactivate();
     close_->deactivate();
     message_text_.clear();
@@ -203,6 +204,7 @@ void ToolPanel::show_session(const ToolSession* session, bool live) {
   const OperatorSpec& spec = session->spec();
   title_text_ = spec.label + "  (" + spec.name + ")\n" + spec.description;
   title_->label(title_text_.c_str());
+  title_->tooltip(title_text_.c_str());  // the whole text where the box cuts a long description
   scroll_->begin();
   const int x = scroll_->x() + 10, w = scroll_->w() - 30;
   int y = scroll_->y() + 20;  // the first label sits above its field
