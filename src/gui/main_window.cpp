@@ -360,6 +360,11 @@ void MainWindow::preview_tool() {
   refresh_view();
 }
 
+void MainWindow::new_from_primitive_panel(const OperatorSpec& spec) {
+  if (!confirm_discard()) return;
+  action_tool(&spec, false);
+}
+
 void MainWindow::apply_tool() {
   if (!session_ || running_) return;
   const std::string name = session_->spec().name;
@@ -375,17 +380,31 @@ void MainWindow::apply_tool() {
   // The geometry tool moves what was selected: it stays selected.
   if (name == "transform") doc_.set_selection(picks);
   // For Repeat Last: the values typed (or suggested) for the parameters no click fills.
-  last_tool_ = &session_->spec();
-  last_values_.clear();
-  for (const ParamSpec& p : last_tool_->params) {
-    const bool picked = std::any_of(session_->slots().begin(), session_->slots().end(),
-                                    [&](const PickSlot& slot) { return slot.param == &p; });
-    if (!picked && session_->is_set(p.name)) last_values_[p.name] = session_->value(p.name);
+  // A primitive is not repeated: it would replace the mesh without asking.
+  if (!session_->spec().creates_mesh) {
+    last_tool_ = &session_->spec();
+    last_values_.clear();
+    for (const ParamSpec& p : last_tool_->params) {
+      const bool picked = std::any_of(session_->slots().begin(), session_->slots().end(),
+                                      [&](const PickSlot& slot) { return slot.param == &p; });
+      if (!picked && session_->is_set(p.name)) last_values_[p.name] = session_->value(p.name);
+    }
   }
   const MeshStats st = compute_stats(doc_.mesh());
   set_message(name + " applied: V " + std::to_string(st.vertices) + ", E " + std::to_string(st.edges) + ", F " +
               std::to_string(st.faces));
   if (trace()) std::fprintf(stderr, "applied %s V=%zu E=%zu F=%zu\n", name.c_str(), st.vertices, st.edges, st.faces);
+  if (session_->spec().creates_mesh) {
+    // A primitive from File > New starts a new document: no file name to save over, no
+    // history of the mesh it replaced.
+    Mesh made = doc_.mesh();
+    session_.reset();
+    panel_->show_session(nullptr, true);
+    doc_.reset(std::move(made));
+    refresh_view();
+    view_->frame_all();
+    return;
+  }
   // Tools of single picks stay open for the next picks; the others close.
   if (!only_single_picks(*session_)) {
     session_.reset();

@@ -35,6 +35,9 @@ class MainWindow : public Fl_Double_Window {
   // message is in the status bar and on stderr).
   bool open_file(const std::string& path);
   void new_from_primitive(const OperatorSpec& spec);
+  // File > New for a primitive with parameters: its panel, as a tool's; Apply makes the
+  // result a new untitled document, as new_from_primitive does.
+  void new_from_primitive_panel(const OperatorSpec& spec);
   // Offers the recovery file a crashed session left, if any (asks first).
   void offer_recovery();
   std::string recovery_path() const;

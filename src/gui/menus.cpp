@@ -127,7 +127,7 @@ void MainWindow::build_menus() {
                    if (spec->params.empty())
                      window_of(w)->new_from_primitive(*spec);
                    else
-                     window_of(w)->action_tool(spec, false);
+                     window_of(w)->new_from_primitive_panel(*spec);
                  },
                  const_cast<OperatorSpec*>(s));
   add("File/Open...", FL_CTRL + 'o', [](MainWindow* m) { m->action_open(); });
