@@ -245,13 +245,16 @@ std::string one_line(std::string s) {
   return s;
 }
 
-// Parses the call's parameters against the current mesh and runs it; the registry
-// restores the mesh if the operator throws.
-OperatorResult apply(const OpCall& call, Mesh& mesh) {
+// Parses the call's parameters against the current mesh and runs it. With
+// `keep_on_refusal` the registry restores the mesh if the operator throws; without it the
+// mesh is left as the operator left it (no copy of the input is made first), for a run
+// that discards the mesh after a refusal anyway.
+OperatorResult apply(const OpCall& call, Mesh& mesh, bool keep_on_refusal) {
   const std::string& name = call.spec->name;
   auto named = [&](const std::string& what) { return what.rfind(name + ":", 0) == 0 ? what : name + ": " + what; };
   try {
     ParamValues values = parse_params(*call.spec, mesh, call.raw);
+    if (!keep_on_refusal) return call.spec->run(mesh, values, OperatorContext{});
     return run_operator(*call.spec, mesh, values);
   } catch (const InvalidInput& e) {
     throw Refusal{named(e.what())};
@@ -419,7 +422,7 @@ int run(int argc, char** argv) {
     }
   } else if (primitive) {
     try {
-      apply(*primitive, mesh);
+      apply(*primitive, mesh, false);  // a refusal ends the run before anything else
     } catch (const Refusal& r) {
       std::cerr << "topmod-cli: error: " << one_line(r.message) << "\n";
       return kExitRefused;
@@ -428,11 +431,12 @@ int run(int argc, char** argv) {
   timings.read = ms_since(t0);
 
   // The operators, in order. The first refusal stops the run: nothing is written, and
-  // --stats describes the mesh as it was before the refused operator.
+  // --stats describes the mesh as it was before the refused operator. Only that needs
+  // the mesh restored after a refusal, so only --stats pays for the copy of each input.
   for (size_t i = 0; i < calls.size(); ++i) {
     t0 = Clock::now();
     try {
-      OperatorResult r = apply(calls[i], mesh);
+      OperatorResult r = apply(calls[i], mesh, opt.stats);
       texturing.note(*calls[i].spec, calls[i].raw, mesh);
       if (!r.message.empty()) std::cerr << "topmod-cli: " << calls[i].spec->name << ": " << one_line(r.message) << "\n";
     } catch (const Refusal& r) {

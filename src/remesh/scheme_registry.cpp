@@ -23,9 +23,10 @@ namespace {
 // `levels` levels of the scheme on a copy, with progress; the mesh replaced at the end.
 OperatorResult run_levels(const RemeshScheme& scheme, Mesh& m, const ParamValues& v, const OperatorContext& ctx,
                           long levels) {
-  // Work on a copy so that a refusal or a cancel at any level leaves the mesh as it was.
+  // Each level makes a new mesh, so a refusal or a cancel at any level leaves `m` as it
+  // was without a copy of it: the first level reads `m` itself, the later ones `cur`.
   // Point-spheres are the scheme function's to pass through (scheme_registry.h).
-  Mesh cur = m;
+  Mesh cur;
   for (long i = 0; i < levels; ++i) {
     ctx.report(double(i) / double(levels));
     // Inside the step too (remesh/step_progress.h), never going back: a scheme made of
@@ -36,7 +37,7 @@ OperatorResult run_levels(const RemeshScheme& scheme, Mesh& m, const ParamValues
       ctx.report((double(i) + done) / double(levels));
     };
     StepProgressScope scope(within);
-    cur = scheme(cur, v);
+    cur = scheme(i == 0 ? m : cur, v);
     // Holes stay holes: the faces a boundary face was cut into become one again, and
     // a point the scheme put inside a hole goes (remesh/holes.h).
     rejoin_holes(cur);
