@@ -9,6 +9,8 @@
 //   BM_InsertThenDelete   the same 100,000 splits, then the 100,000 new edges deleted again
 //                         (last inserted first), which gives back the starting surface
 //   BM_InsertDeletePairs  the same faces, each split and merged back at once
+//   BM_Stats              compute_stats() of cube:408 (what topmod-cli --stats counts)
+//   BM_Validate           validate() of cube:408 (its "valid" field)
 //
 // Every benchmark runs one batch per repetition (Iterations(1)) and reports min/max over
 // the repetitions. Per-operation counters are measured with their own clock around the
@@ -29,6 +31,7 @@
 
 #include "dlfl/builder.h"
 #include "dlfl/mesh.h"
+#include "dlfl/stats.h"
 #include "dlfl/validate.h"
 #include "mesh_generator.h"
 
@@ -182,6 +185,34 @@ void BM_InsertDeletePairs(benchmark::State& state) {
   }
 }
 
+const Mesh& cube408_mesh() {
+  static const Mesh m = build_polygon_mesh(cube408());
+  return m;
+}
+
+void BM_Stats(benchmark::State& state) {
+  const Mesh& m = cube408_mesh();
+  for (auto _ : state) {
+    const MeshStats s = compute_stats(m);
+    benchmark::DoNotOptimize(s);
+    state.PauseTiming();
+    // cube:408 is one sphere of quads: 6 * 408^2 faces, genus 0, valences 3 and 4 only.
+    if (s.faces != 998784 || s.genus != 0 || s.components != 1 || s.face_degrees.at(4) != s.faces ||
+        s.valences.at(3) != 8 || s.valences.at(4) != s.vertices - 8)
+      state.SkipWithError("wrong statistics of cube:408");
+    state.ResumeTiming();
+  }
+}
+
+void BM_Validate(benchmark::State& state) {
+  const Mesh& m = cube408_mesh();
+  for (auto _ : state) {
+    const bool ok = validate(m).ok();
+    benchmark::DoNotOptimize(ok);
+    if (!ok) state.SkipWithError("cube:408 reported invalid");
+  }
+}
+
 void configure(benchmark::internal::Benchmark* b) {
   b->Iterations(1)
       ->Repetitions(kRepetitions)
@@ -197,6 +228,8 @@ BENCHMARK(BM_BuildPolygonMesh)->Name("BM_BuildPolygonMesh/cube:408")->Apply(conf
 BENCHMARK(BM_InsertOnly)->Name("BM_InsertOnly/cube:256/100000")->Apply(configure);
 BENCHMARK(BM_InsertThenDelete)->Name("BM_InsertThenDelete/cube:256/100000")->Apply(configure);
 BENCHMARK(BM_InsertDeletePairs)->Name("BM_InsertDeletePairs/cube:256/100000")->Apply(configure);
+BENCHMARK(BM_Stats)->Name("BM_Stats/cube:408")->Apply(configure);
+BENCHMARK(BM_Validate)->Name("BM_Validate/cube:408")->Apply(configure);
 
 }  // namespace
 

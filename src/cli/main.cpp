@@ -17,6 +17,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <vector>
 
@@ -332,8 +333,17 @@ std::string timings_json(const Timings& t) {
 
 // The --stats object. `refused` names the operator that stopped the run, if any.
 std::string stats_json(const Mesh& mesh, const Timings* timings, const std::string& refused, size_t refused_index) {
-  const MeshStats s = compute_stats(mesh);
-  const ValidationReport report = validate(mesh);
+  // Both only read the mesh: the check runs on a second core while the counts are made.
+  ValidationReport report;
+  std::thread checker([&] { report = validate(mesh); });
+  MeshStats s;
+  try {
+    s = compute_stats(mesh);
+  } catch (...) {
+    checker.join();
+    throw;
+  }
+  checker.join();
   std::ostringstream o;
   o << "{\n";
   o << "  \"vertices\": " << s.vertices << ",\n";
