@@ -23,3 +23,12 @@ export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
 ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE "gui|slow"
 bash scripts/run_fuzz.sh build-asan
+
+# The threaded passes under ThreadSanitizer: clang, only the libraries those tests need and
+# only their test executable (a short stage; TOPMOD_THREADS is left to the tests, which
+# force one and two threads themselves).
+CC=clang CXX=clang++ cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  -DTOPMOD_SANITIZE=thread -DTOPMOD_BUILD_GUI=OFF -DTOPMOD_BUILD_BENCH=OFF
+cmake --build build-tsan -j"$jobs" --target remesh_thread_tests
+TSAN_OPTIONS="halt_on_error=1" ctest --test-dir build-tsan --output-on-failure -j"$jobs" -R "^StepThreads\."

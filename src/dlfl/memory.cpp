@@ -30,6 +30,18 @@ void advise_huge_pages(const void* data, size_t bytes) {
 #endif
 }
 
+void populate_for_writing(const void* data, size_t bytes) {
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+  constexpr uintptr_t kPage = 4096;
+  const uintptr_t b = (reinterpret_cast<uintptr_t>(data) + kPage - 1) & ~(kPage - 1);
+  const uintptr_t e = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(kPage - 1);
+  if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, MADV_POPULATE_WRITE);  // failure is harmless
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
 bool retain_freed_memory(size_t keep_bytes) {
 #if defined(__GLIBC__)
   // Without this, every block over the (adaptive, at most 32 MB) mmap threshold is its

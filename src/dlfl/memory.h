@@ -21,6 +21,13 @@ namespace topmod {
 // the system leaves them to madvise). Arrays under 4 MB are left alone.
 void advise_huge_pages(const void* data, size_t bytes);
 
+// Has the kernel map (and zero) every page of [data, data + bytes) now, ready to be written,
+// as the first writes would one page fault at a time (Linux 5.14+, MADV_POPULATE_WRITE;
+// elsewhere, or when refused, nothing happens and the writes fault the pages in later).
+// Only the whole pages inside the range are touched, and no byte is written: another
+// thread may call it on an array the owner writes only after it has returned.
+void populate_for_writing(const void* data, size_t bytes);
+
 // The part of [data, data + bytes) that advise_huge_pages hands to the kernel: the whole
 // 2 MB pages inside it (never a byte outside, which may belong to a neighbour), empty
 // (begin == end) for an array under 4 MB.

@@ -89,6 +89,12 @@ class MeshArrays {
   const Mesh::CornerRecord& corner_record(uint32_t c) const { return corners_[c]; }
   const Mesh::FaceRecord& face_record(uint32_t f) const { return faces_[f]; }
   uint32_t corner_vertex(uint32_t c) const { return corners_[c].vertex; }
+  // The corner and face records allocated by begin_corners() / begin_faces(), as bytes (for
+  // populate_for_writing, dlfl/memory.h: a step may have them mapped while it works on).
+  const void* corner_bytes() const { return corners_.data(); }
+  size_t corner_bytes_size() const { return corners_.size() * sizeof(Mesh::CornerRecord); }
+  const void* face_bytes() const { return faces_.data(); }
+  size_t face_bytes_size() const { return faces_.size() * sizeof(Mesh::FaceRecord); }
   // Face f: `size` corners, walked from `first` by next.
   void set_face(uint32_t f, uint32_t first, uint32_t size) {
     if (kCheckWrites && (f >= face_slots_ || first >= nc_ || size == 0 || size > nc_)) refuse_face(f, first, size);

@@ -17,6 +17,8 @@ add_library(topmod_remesh STATIC
   remesh_operators.cpp
   scheme_registry.cpp
   step_progress.cpp
+  step_threads.cpp
 )
-target_link_libraries(topmod_remesh PUBLIC topmod_ops)
+find_package(Threads REQUIRED)
+target_link_libraries(topmod_remesh PUBLIC topmod_ops Threads::Threads)  # two-thread steps
 topmod_warnings(topmod_remesh)

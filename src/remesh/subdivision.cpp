@@ -8,6 +8,7 @@
 #include "remesh/holes.h"
 #include "remesh/remesh_common.h"
 #include "remesh/step_progress.h"
+#include "remesh/step_threads.h"
 
 namespace topmod {
 
@@ -106,12 +107,14 @@ std::vector<uint32_t> corner_face_parents(const RecordView& in) {
 // mate(pv k), at v in the other face, whose side 4x+0 runs v -> m(e(pv k))).
 // Face points C(f) (vertex averages) written to p[base + f].
 void face_points(const RecordView& in, Vec3* p, uint32_t base) {
-  for (uint32_t f = 0; f < in.F; ++f) {
-    Vec3 s;
-    uint32_t k = in.fr[f].first;
-    for (uint32_t i = 0; i < in.fr[f].size; ++i, k = in.cr[k].next) s += in.pos[in.cr[k].vertex];
-    p[base + f] = s / double(in.fr[f].size);
-  }
+  split_range(in.F, [&](uint32_t f0, uint32_t f1) {
+    for (uint32_t f = f0; f < f1; ++f) {
+      Vec3 s;
+      uint32_t k = in.fr[f].first;
+      for (uint32_t i = 0; i < in.fr[f].size; ++i, k = in.cr[k].next) s += in.pos[in.cr[k].vertex];
+      p[base + f] = s / double(in.fr[f].size);
+    }
+  });
 }
 
 Mesh quad_split(const Mesh& mesh, bool smooth, const char* name) {
@@ -121,6 +124,11 @@ Mesh quad_split(const Mesh& mesh, bool smooth, const char* name) {
   const uint32_t V = in.V, E = in.E, N = in.N, F = in.F, eb = V, fb = V + E;
   const Mesh::CornerRecord* cr = in.cr;
   MeshArrays out(size_t(V) + E + F, N, 4 * size_t(N));
+  // The corner and face records (140 MB for 393k quads) are mapped on another thread
+  // while this one makes the points.
+  out.begin_corners();
+  out.begin_faces();
+  PrefaultAhead prefault({{out.corner_bytes(), out.corner_bytes_size()}, {out.face_bytes(), out.face_bytes_size()}});
   // Positions: face points first (the other points use them).
   std::vector<Vec3>& pos = out.positions;
   reserve_output(pos, size_t(V) + E + F);
@@ -161,28 +169,32 @@ Mesh quad_split(const Mesh& mesh, bool smooth, const char* name) {
     eid.push_back(e++);
   }
   if (late) fix_late_edge_numbers(in, eid);
-  if (!smooth) {
-    for (uint32_t v = 0; v < V; ++v) p[v] = in.pos[v];
-  } else {
-    for (uint32_t v = 0; v < V; ++v) {
+  split_range(V, [&](uint32_t v0, uint32_t v1) {
+    for (uint32_t v = v0; v < v1; ++v) {
+      if (!smooth) {
+        p[v] = in.pos[v];
+        continue;
+      }
       const double dv = d[v];
       p[v] = p[v] / (dv * dv) + in.pos[v] * ((dv - 2) / dv);
     }
-  }
+  });
   if (smooth) apply_boundary_rules(in, eid, p, eb);
-  out.begin_corners();
-  for (uint32_t k = 0; k < N; ++k) {
-    step_progress(k, N, 0.5, 1);
-    prefetch_mate(in, k);
-    const Mesh::CornerRecord& c = cr[k];
-    const uint32_t o = 4 * k;
-    const uint32_t m = in.mate(k), pv = c.prev;
-    out.set_corner(o, c.vertex, k, o + 1, o + 3, 4 * cr[m].next + 3);
-    out.set_corner(o + 1, eb + eid[k], k, o + 2, o, 4 * c.next + 2);
-    out.set_corner(o + 2, fb + c.face, k, o + 3, o + 1, 4 * pv + 1);
-    out.set_corner(o + 3, eb + eid[pv], k, o, o + 2, 4 * in.mate(pv));
-  }
-  out.begin_faces();
+  // The corner records, 80 bytes per old corner: old corner k writes quad k alone.
+  prefault.wait();
+  split_range(N, [&](uint32_t k0, uint32_t k1) {
+    for (uint32_t k = k0; k < k1; ++k) {
+      step_progress(k, k1, 0.5, 1);
+      prefetch_mate(in, k);
+      const Mesh::CornerRecord& c = cr[k];
+      const uint32_t o = 4 * k;
+      const uint32_t m = in.mate(k), pv = c.prev;
+      out.set_corner(o, c.vertex, k, o + 1, o + 3, 4 * cr[m].next + 3);
+      out.set_corner(o + 1, eb + eid[k], k, o + 2, o, 4 * c.next + 2);
+      out.set_corner(o + 2, fb + c.face, k, o + 3, o + 1, 4 * pv + 1);
+      out.set_corner(o + 3, eb + eid[pv], k, o, o + 2, 4 * in.mate(pv));
+    }
+  });
   for (uint32_t k = 0; k < N; ++k) out.set_face(k, 4 * k, 4);
   if (in.tex) {
     const std::vector<Vec2> fc = texcoord_centroids(in);

@@ -20,3 +20,6 @@ topmod_test(remesh_conversion_tests
     conversion_registry_test.cpp
   LIBS topmod_remesh
 )
+
+# The threaded passes alone, small enough for the ThreadSanitizer stage of scripts/run_tests.sh.
+topmod_test(remesh_thread_tests SOURCES step_threads_test.cpp LIBS topmod_remesh)
