@@ -232,15 +232,16 @@ InsertEdgeResult Mesh::insert_edge(CornerId c1h, CornerId c2h) {
     const uint32_t c1s = alloc_corner();
     const uint32_t c2s = alloc_corner();
     const uint32_t nf = alloc_face();
-    wcorner(c1s) = {corners_[c1].vertex, f1, kNone, kNone, kNone};
-    wcorner(c2s) = {corners_[c2].vertex, nf, kNone, kNone, kNone};
+    // The two new corners are written whole, once each (every write is a change-log
+    // mark), already linked and paired: (p1 c1s c2 ..) and (p2 c2s c1 ..).
+    wcorner(c1s) = {corners_[c1].vertex, f1, c2, p1, c2s | kPrimaryBit};
+    wcorner(c2s) = {corners_[c2].vertex, nf, c1, p2, c1s};
     copy_corner_attributes(c1, c1s);
     copy_corner_attributes(c2, c2s);
-    link(p1, c1s);
-    link(c1s, c2);
-    link(p2, c2s);
-    link(c2s, c1);
-    set_mates(c1s, c2s);
+    wcorner(p1).next = c1s;  // p1 != p2 and c1 != c2: four different fields
+    wcorner(c2).prev = c1s;
+    wcorner(p2).next = c2s;
+    wcorner(c1).prev = c2s;
     bool first_moved = false;
     const uint32_t n_new = assign_face(c1, c2s, nf, faces_[f1].first, &first_moved);
     const uint32_t old_size = faces_[f1].size;

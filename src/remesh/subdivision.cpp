@@ -225,6 +225,10 @@ Mesh loop_impl(const RecordView& in) {
   // Every record below is written exactly once, in place (the records are not zeroed first).
   MeshArrays out(size_t(V) + E, size_t(F) + N, 4 * size_t(N));
   out.begin_corners();
+  // The corner triangles' records, [N, 4N), are mapped on another thread during pass 1.
+  const size_t central_bytes = size_t(N) * sizeof(Mesh::CornerRecord);
+  PrefaultAhead prefault(
+      {{static_cast<const char*>(out.corner_bytes()) + central_bytes, out.corner_bytes_size() - central_bytes}});
   out.begin_vertex_corners();
   for (uint32_t v = 0; v < V; ++v) out.set_vertex_corner(v, N + 3 * in.vc[v]);
   // Pass 1: edge numbers and the central polygons (a sequential read and write).
@@ -262,6 +266,7 @@ Mesh loop_impl(const RecordView& in) {
   // Vertex points go first in the output, so their slots are reserved here and filled after;
   // until then they hold the neighbour sums (the edge points are appended within the
   // reserved capacity, so the slots do not move).
+  prefault.wait();
   std::vector<Vec3>& pos = out.positions;
   reserve_output(pos, size_t(V) + E);
   pos.resize(V);
