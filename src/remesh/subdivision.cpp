@@ -124,10 +124,14 @@ Mesh quad_split(const Mesh& mesh, bool smooth, const char* name) {
   const uint32_t V = in.V, E = in.E, N = in.N, F = in.F, eb = V, fb = V + E;
   const Mesh::CornerRecord* cr = in.cr;
   MeshArrays out(size_t(V) + E + F, N, 4 * size_t(N));
-  // The corner and face records (140 MB for 393k quads) are mapped on another thread
-  // while this one makes the points.
-  out.begin_corners();
-  out.begin_faces();
+  // With a second thread, the corner and face records (140 MB for 393k quads) are mapped
+  // there while this one makes the points. On one thread they are allocated where they are
+  // first written, so that a step repeated in one process gets the memory the last one freed.
+  const bool ahead = step_threads() > 1;
+  if (ahead) {
+    out.begin_corners();
+    out.begin_faces();
+  }
   PrefaultAhead prefault({{out.corner_bytes(), out.corner_bytes_size()}, {out.face_bytes(), out.face_bytes_size()}});
   // Positions: face points first (the other points use them).
   std::vector<Vec3>& pos = out.positions;
@@ -180,21 +184,23 @@ Mesh quad_split(const Mesh& mesh, bool smooth, const char* name) {
     }
   });
   if (smooth) apply_boundary_rules(in, eid, p, eb);
-  // The corner records, 80 bytes per old corner: old corner k writes quad k alone.
+  // The corner records, 80 bytes per old corner, on this thread: cut into two ranges they
+  // were no faster on a fresh process (the pages are mapped already) and slower in a warm
+  // one, where the second range waits for a core (docs/performance.md).
   prefault.wait();
-  split_range(N, [&](uint32_t k0, uint32_t k1) {
-    for (uint32_t k = k0; k < k1; ++k) {
-      step_progress(k, k1, 0.5, 1);
-      prefetch_mate(in, k);
-      const Mesh::CornerRecord& c = cr[k];
-      const uint32_t o = 4 * k;
-      const uint32_t m = in.mate(k), pv = c.prev;
-      out.set_corner(o, c.vertex, k, o + 1, o + 3, 4 * cr[m].next + 3);
-      out.set_corner(o + 1, eb + eid[k], k, o + 2, o, 4 * c.next + 2);
-      out.set_corner(o + 2, fb + c.face, k, o + 3, o + 1, 4 * pv + 1);
-      out.set_corner(o + 3, eb + eid[pv], k, o, o + 2, 4 * in.mate(pv));
-    }
-  });
+  if (!ahead) out.begin_corners();
+  for (uint32_t k = 0; k < N; ++k) {
+    step_progress(k, N, 0.5, 1);
+    prefetch_mate(in, k);
+    const Mesh::CornerRecord& c = cr[k];
+    const uint32_t o = 4 * k;
+    const uint32_t m = in.mate(k), pv = c.prev;
+    out.set_corner(o, c.vertex, k, o + 1, o + 3, 4 * cr[m].next + 3);
+    out.set_corner(o + 1, eb + eid[k], k, o + 2, o, 4 * c.next + 2);
+    out.set_corner(o + 2, fb + c.face, k, o + 3, o + 1, 4 * pv + 1);
+    out.set_corner(o + 3, eb + eid[pv], k, o, o + 2, 4 * in.mate(pv));
+  }
+  if (!ahead) out.begin_faces();
   for (uint32_t k = 0; k < N; ++k) out.set_face(k, 4 * k, 4);
   if (in.tex) {
     const std::vector<Vec2> fc = texcoord_centroids(in);
