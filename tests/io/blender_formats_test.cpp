@@ -255,5 +255,104 @@ TEST(BlenderFormats, SuzanneFromEveryFormatThroughTheRemeshersAndBack) {
   }
 }
 
+// Imports each file given and reports how far the normals it brings (Blender keeps a file's
+// normals as custom split normals) are from Blender's own split normals of the same surface
+// at 30 degrees (auto smooth), and from the face normal (for flat meshes): "NORMALS NAME CUSTOM LOOPS WORST_DEGREES
+// WORST_FROM_FACE_DEGREES". Blender's surface is rebuilt with vertices joined by position,
+// so that a vertex the file split for its normals counts once.
+constexpr const char* kCompareNormals = R"PY(
+import bpy, math, os, sys
+import numpy
+if not hasattr(numpy, 'bool'):
+    numpy.bool = bool  # Blender 3.4's glTF importer still uses it
+def angle(a, b):
+    d = sum(x * y for x, y in zip(a, b)) / max(1e-30, math.sqrt(sum(x * x for x in a) * sum(y * y for y in b)))
+    return math.degrees(math.acos(max(-1.0, min(1.0, d))))
+for path in sys.argv[sys.argv.index('--') + 1:]:
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+    ext = os.path.splitext(path)[1]
+    if ext == '.obj':
+        bpy.ops.wm.obj_import(filepath=path)
+    elif ext == '.glb':
+        bpy.ops.import_scene.gltf(filepath=path)
+    me = [o for o in bpy.context.scene.objects if o.type == 'MESH'][0].data
+    me.calc_normals_split()
+    index = {}
+    joined = [index.setdefault(tuple(round(c, 5) for c in v.co), len(index)) for v in me.vertices]
+    points = [None] * len(index)
+    for v, k in zip(me.vertices, joined):
+        points[k] = tuple(v.co)
+    ref = bpy.data.meshes.new('ref')
+    ref.from_pydata(points, [], [tuple(joined[i] for i in p.vertices) for p in me.polygons])
+    for p in ref.polygons:
+        p.use_smooth = True
+    ref.use_auto_smooth = True
+    ref.auto_smooth_angle = math.radians(30)
+    ref.calc_normals_split()
+    worst = max(angle(a.normal, b.normal) for a, b in zip(me.loops, ref.loops))
+    from_face = max(angle(me.loops[i].normal, p.normal) for p in me.polygons for i in p.loop_indices)
+    print('NORMALS', os.path.basename(path), int(me.has_custom_normals), len(me.loops), '%.4f' % worst,
+          '%.4f' % from_face)
+)PY";
+
+struct NormalsReport {
+  int custom = -1;
+  long loops = -1;
+  double worst = 1e9, from_face = 1e9;
+};
+std::map<std::string, NormalsReport> parse_normals(const std::string& output) {
+  std::map<std::string, NormalsReport> out;
+  std::istringstream in(output);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string word, name;
+    NormalsReport r;
+    if (ls >> word && word == "NORMALS" && ls >> name >> r.custom >> r.loops >> r.worst >> r.from_face) out[name] = r;
+  }
+  return out;
+}
+
+// The writers' normals as Blender reads them: a model with smooth parts and sharp ones (a
+// cube smoothed three times, one face extruded: 90-degree creases around the extrusion,
+// about 11 degrees between neighbours elsewhere) within 1 degree of Blender's own split
+// normals at 30 degrees in OBJ and glTF; a dodecahedron (63 degrees between neighbouring
+// faces) arrives flat from glTF. (Blender 3.4's PLY importer drops a file's normals, so PLY's
+// are checked by TopMod's own reader: tests/io/export_normals_test.cpp.)
+TEST(BlenderFormats, NormalsAreBlendersOwnSplitNormalsAtThirtyDegrees) {
+  const std::string dir = scratch_dir("blender_formats_normals");
+  const std::string cli = "'" TOPMOD_BINARY_DIR "/topmod-cli' ";
+  std::string args;
+  for (const std::string ext : {".obj", ".glb"}) {
+    const std::string out = dir + "/model" + ext;
+    const CommandResult r =
+        run_command(cli + "--primitive cube --op catmull-clark:levels=3 --op extrude-cubical:faces=1,length=0.5 -o " +
+                    shell_quote(out));
+    ASSERT_EQ(r.status, 0) << r.output;
+    args.append(" ").append(shell_quote(out));
+  }
+  const std::string dodecahedron = dir + "/dodecahedron.glb";
+  const CommandResult d = run_command(cli + "--primitive dodecahedron -o " + shell_quote(dodecahedron));
+  ASSERT_EQ(d.status, 0) << d.output;
+  args.append(" ").append(shell_quote(dodecahedron));
+  write_file_atomically(dir + "/normals.py", kCompareNormals);
+  const CommandResult r = run_blender(TOPMOD_BLENDER, dir + "/normals.py", args, dir);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto got = parse_normals(r.output);
+  // 384 quads, one of them extruded: 4 side quads more, 388 quads, 1552 corners (glTF: 776
+  // triangles, 2328).
+  const std::map<std::string, long> loops{{"model.obj", 1552}, {"model.glb", 2328}};
+  for (const auto& [name, n] : loops) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(got.count(name)) << r.output;
+    EXPECT_EQ(got.at(name).custom, 1) << "Blender did not take the file's normals";
+    EXPECT_EQ(got.at(name).loops, n);
+    EXPECT_LE(got.at(name).worst, 1.0);
+  }
+  ASSERT_TRUE(got.count("dodecahedron.glb")) << r.output;
+  EXPECT_LE(got.at("dodecahedron.glb").from_face, 1.0) << "the pentagons are not flat";
+  EXPECT_LE(got.at("dodecahedron.glb").worst, 1.0);
+}
+
 }  // namespace
 }  // namespace topmod
