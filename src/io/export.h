@@ -91,8 +91,9 @@ std::vector<MtlMaterial> read_mtl_text(std::string_view text, const std::string&
 // .mtl beside it with every material's Kd and map_Kd, and each material's image copied
 // beside the .obj under its bare file name. Every file is written atomically; an image
 // that cannot be found or read is a warning, not a failure. A .gltf or .glb without
-// WriteOptions::texture_image takes the first material image (glTF is written with one):
-// a .gltf refers to it copied beside itself, a .glb embeds it. Returns the warnings.
+// WriteOptions::texture_image gives each material its own image as its base colour
+// texture (a .gltf refers to it copied beside itself, a .glb embeds it) or, without one,
+// its Kd as its base colour. Returns the warnings.
 std::vector<std::string> export_mesh(const std::string& path, const Mesh& mesh, const WriteOptions& options = {});
 
 namespace io_detail {

@@ -3,6 +3,7 @@
 // accessor bounds, alignment and every check are done here.
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -173,40 +174,48 @@ std::string write_gltf_bytes(const Mesh& mesh, const WriteOptions& options, bool
   if (nrm) prim.attributes["NORMAL"] = add_float_accessor(model, normals, 3, TINYGLTF_TYPE_VEC3);
   if (tex) prim.attributes["TEXCOORD_0"] = add_float_accessor(model, uvs, 2, TINYGLTF_TYPE_VEC2);
 
-  // The texture, when there is an image and something to map it with.
-  int texture = -1;
-  if (!options.texture_image.empty()) {
-    if (!tex) {
-      if (warnings) warnings->push_back("the mesh has no texture coordinates, so the texture image is left out");
+  // The textures: one image for every material (texture_image), or each material's own
+  // (material_images), when there is something to map them with. Each distinct image is
+  // one glTF image and texture.
+  std::map<std::string, int> texture_of_image;
+  auto texture_for = [&](const std::string& path) -> int {
+    if (path.empty() || !tex) return -1;
+    if (auto it = texture_of_image.find(path); it != texture_of_image.end()) return it->second;
+    tinygltf::Image image;
+    std::filesystem::path p(path);
+    if (binary) {
+      const std::string file =
+          p.is_absolute() || base_dir.empty() ? p.string() : (std::filesystem::path(base_dir) / p).string();
+      const std::string bytes = read_file(file);
+      image.mimeType = image_mime_type(bytes, file);
+      image.bufferView = add_view(model, bytes.data(), bytes.size(), 0);
+      model.bufferViews.back().target = 0;  // image data is no vertex data
     } else {
-      tinygltf::Image image;
-      std::filesystem::path p(options.texture_image);
-      if (binary) {
-        const std::string file =
-            p.is_absolute() || base_dir.empty() ? p.string() : (std::filesystem::path(base_dir) / p).string();
-        const std::string bytes = read_file(file);
-        image.mimeType = image_mime_type(bytes, file);
-        image.bufferView = add_view(model, bytes.data(), bytes.size(), 0);
-        model.bufferViews.back().target = 0;  // image data is no vertex data
-      } else {
-        image.uri = uri_of_path(options.texture_image);
-      }
-      image.name = p.stem().string();
-      model.images.push_back(image);
+      image.uri = uri_of_path(path);
+    }
+    image.name = p.stem().string();
+    model.images.push_back(image);
+    if (model.samplers.empty()) {
       tinygltf::Sampler sampler;
       sampler.magFilter = kLinear;
       sampler.minFilter = kLinearMipmapLinear;
       sampler.wrapS = kClampToEdge;
       sampler.wrapT = kClampToEdge;
       model.samplers.push_back(sampler);
-      tinygltf::Texture t;
-      t.sampler = 0;
-      t.source = 0;
-      model.textures.push_back(t);
-      texture = 0;
     }
-  }
+    tinygltf::Texture t;
+    t.sampler = 0;
+    t.source = int(model.images.size() - 1);
+    model.textures.push_back(t);
+    return texture_of_image[path] = int(model.textures.size() - 1);
+  };
+  const bool any_image =
+      !options.texture_image.empty() || std::any_of(options.material_images.begin(), options.material_images.end(),
+                                                    [](const std::string& i) { return !i.empty(); });
+  if (any_image && !tex && warnings)
+    warnings->push_back("the mesh has no texture coordinates, so the texture image is left out");
 
+  static const std::string kNoImage;
   tinygltf::Mesh gmesh;
   gmesh.name = "topmod";
   for (auto& [material, idx] : indices_by_material) {
@@ -214,7 +223,15 @@ std::string write_gltf_bytes(const Mesh& mesh, const WriteOptions& options, bool
     mat.name = mesh.material_names()[material];
     mat.pbrMetallicRoughness.metallicFactor = 0;  // a diffuse surface, like the .mtl's
     mat.pbrMetallicRoughness.roughnessFactor = 1;
-    if (texture >= 0) mat.pbrMetallicRoughness.baseColorTexture.index = texture;
+    const std::string& image = !options.texture_image.empty()              ? options.texture_image
+                               : material < options.material_images.size() ? options.material_images[material]
+                                                                           : kNoImage;
+    if (const int texture = texture_for(image); texture >= 0) {
+      mat.pbrMetallicRoughness.baseColorTexture.index = texture;
+    } else if (mesh.material_look(material) != Mesh::MaterialLook{}) {  // its colour, as the .mtl's Kd
+      const Vec3 kd = mesh.material_look(material).kd;
+      mat.pbrMetallicRoughness.baseColorFactor = {kd.x, kd.y, kd.z, 1.0};
+    }
     model.materials.push_back(mat);
     tinygltf::Accessor a;
     a.bufferView = add_view(model, idx.data(), idx.size() * 4, kElementArrayBuffer);

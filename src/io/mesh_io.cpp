@@ -12,6 +12,7 @@
 #include <climits>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 
 #include "io/export.h"
 #include "io/text_scan.h"
@@ -383,33 +384,37 @@ bool library_says_the_same(const std::string& mtl_path, const Mesh& mesh) {
 
 }  // namespace
 
-// glTF takes one image for the whole mesh (io/export.h): the first material's image, when
-// no --texture names one. A .gltf refers to it beside itself (copied there); a .glb embeds it.
-std::vector<std::string> export_gltf_with_image(const std::string& path, const Mesh& mesh, WriteOptions options) {
+// glTF with the materials' own images, when no --texture names one for all: a .gltf
+// refers to each beside itself (copied there), a .glb embeds it; a missing image is a
+// warning, and its material keeps its colour.
+std::vector<std::string> export_gltf_with_images(const std::string& path, const Mesh& mesh, WriteOptions options) {
   std::vector<std::string> warnings;
-  std::string image;
-  size_t images = 0;
-  for (const Mesh::MaterialLook& look : mesh.material_looks())
-    if (!look.map_kd.empty() && look.map_kd != image) {
-      if (image.empty()) image = look.map_kd;
-      ++images;
+  std::map<std::string, std::string> written_as;  // image path -> what the glTF names
+  options.material_images.assign(mesh.material_names().size(), "");
+  for (uint32_t m = 0; m < mesh.material_names().size(); ++m) {
+    const std::string& image = mesh.material_look(m).map_kd;
+    if (image.empty()) continue;
+    if (auto it = written_as.find(image); it != written_as.end()) {
+      options.material_images[m] = it->second;
+      continue;
     }
-  if (images > 1)
-    warnings.push_back(path + ": glTF is written with one image: '" + image + "' (the mesh's materials name " +
-                       std::to_string(images) + ")");
-  if (!is_regular_file(image)) {
-    warnings.push_back(path + ": image '" + image + "' not found: written without it");
-  } else if (lower_extension(path) == ".glb") {
-    char absolute[PATH_MAX];
-    options.texture_image = ::realpath(image.c_str(), absolute) ? std::string(absolute) : image;
-  } else {
-    const std::string target = beside(path, bare_name(image));
-    struct stat from {
-    }, to{};
-    ::stat(image.c_str(), &from);
-    if (!(::stat(target.c_str(), &to) == 0 && to.st_dev == from.st_dev && to.st_ino == from.st_ino))
-      write_file_atomically(target, read_file(image));
-    options.texture_image = bare_name(image);
+    std::string& as = written_as[image];
+    if (!is_regular_file(image)) {
+      warnings.push_back(path + ": image '" + image + "' not found: material '" + mesh.material_names()[m] +
+                         "' written without it");
+    } else if (lower_extension(path) == ".glb") {
+      char absolute[PATH_MAX];
+      as = ::realpath(image.c_str(), absolute) ? std::string(absolute) : image;
+    } else {
+      const std::string target = beside(path, bare_name(image));
+      struct stat from {
+      }, to{};
+      ::stat(image.c_str(), &from);
+      if (!(::stat(target.c_str(), &to) == 0 && to.st_dev == from.st_dev && to.st_ino == from.st_ino))
+        write_file_atomically(target, read_file(image));
+      as = bare_name(image);
+    }
+    options.material_images[m] = as;
   }
   for (std::string& w : write_mesh(path, mesh, options)) warnings.push_back(std::move(w));
   return warnings;
@@ -420,7 +425,7 @@ std::vector<std::string> export_mesh(const std::string& path, const Mesh& mesh, 
   const bool own_image = std::any_of(mesh.material_looks().begin(), mesh.material_looks().end(),
                                      [](const Mesh::MaterialLook& l) { return !l.map_kd.empty(); });
   if ((ext == ".gltf" || ext == ".glb") && options.texture_image.empty() && own_image && mesh.has_texcoords())
-    return export_gltf_with_image(path, mesh, options);
+    return export_gltf_with_images(path, mesh, options);
   if (ext != ".obj" || !options.texture_image.empty() || !has_material_table(mesh))
     return write_mesh(path, mesh, options);
   // Named after the output, never the input's library (which may sit in the same folder).

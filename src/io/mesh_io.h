@@ -72,6 +72,10 @@ struct WriteOptions {
   // `map_Kd` this image, and the .obj gets `mtllib` and a `usemtl` for every face group;
   // .gltf refers to the image by uri, .glb embeds it (io/export.h).
   std::string texture_image;
+  // glTF without texture_image: per material index, the image its texture is (a path as
+  // texture_image is; empty: none, the material's Kd is its base colour). export_mesh
+  // fills it from the materials' looks, copying the images beside a .gltf.
+  std::vector<std::string> material_images;
   bool ascii = false;     // STL and PLY: ASCII instead of binary
   UpAxis up = UpAxis::z;  // STL and PLY: the file's up axis (see UpAxis)
 };

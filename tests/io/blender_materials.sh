@@ -54,8 +54,8 @@ expect_line "$r" "OBJECT Block faces 26 uv 1 Plain=26" "ds.obj"
 expect_line "$r" "OBJECT Cube faces 98 uv 1 Checker=98" "ds.obj"
 expect_line "$r" "MATERIAL Checker image checker.png loaded 1 kd 0.80 0.80 0.80" "ds.obj"
 # Every other export format, imported by Blender: triangles where the format holds only
-# triangles (24 quads + 6 quads = 60), polygons in PLY (30). glTF is written with one
-# image, the first material's (Plain gets it too: a known limit of the glTF writer).
+# triangles (24 quads + 6 quads = 60), polygons in PLY (30). In glTF each material has its
+# own look: Checker its image, Plain its colour.
 mkdir -p "$work/formats"  # a folder of their own: the .gltf's image must be copied there
 for ext in glb gltf stl ply; do
   "$cli" "$work/blender/scene.obj" -o "$work/formats/scene.$ext" 2>"$work/cli.err" || { cat "$work/cli.err"; fail "scene.$ext"; }
@@ -66,6 +66,7 @@ for ext in glb gltf; do
   expect_line "$r" "OBJECT topmod faces 60 uv 1 Checker=48 Plain=12" "scene.$ext"
   image=$([ $ext = glb ] && echo $image_of_glb || echo checker.png)
   expect_line "$r" "MATERIAL Checker image $image loaded 1 kd 0.80 0.80 0.80" "scene.$ext"
+  expect_line "$r" "MATERIAL Plain image - loaded 0 kd 0.20 0.40 0.60" "scene.$ext"
 done
 [ -f "$work/formats/checker.png" ] || fail "scene.gltf: the image was not copied beside it"
 r=$(report "$work/formats/scene.stl")

@@ -172,6 +172,45 @@ TEST(ExportGltf, OnePrimitivePerMaterialAndTheTextureEmbeddedOrBeside) {
   EXPECT_MESSAGE_HAS(io_error([&] { write_gltf_bytes(m, o, true, dir); }), "missing.png");
 }
 
+// Without one image for all, each material brings its own look: its image as its base
+// colour texture (two materials sharing an image share the texture), or its Kd as its
+// base colour.
+TEST(ExportGltf, EachMaterialItsOwnImageOrColour) {
+  const std::string dir = scratch_dir("export_gltf_material_images");
+  write_tiny_png(dir + "/a.png");
+  write_tiny_png(dir + "/b.png");
+  Mesh m = cube_mesh();
+  m.enable_texcoords();
+  for (CornerId c : m.corners()) m.set_texcoord(c, {0.5, 0.25});
+  const uint32_t a = m.add_material("a"), b = m.add_material("b"), b2 = m.add_material("b2"),
+                 plain = m.add_material("plain");
+  const uint32_t of_face[6] = {a, b, b2, plain, plain, a};
+  for (uint32_t f = 0; f < 6; ++f) m.set_material(FaceId(f), of_face[f]);
+  m.set_material_look(a, {{1, 1, 1}, dir + "/a.png"});
+  m.set_material_look(b, {{1, 1, 1}, dir + "/b.png"});
+  m.set_material_look(b2, {{1, 1, 1}, dir + "/b.png"});
+  m.set_material_look(plain, {{0.25, 0.5, 0.75}, ""});
+  ASSERT_TRUE(export_mesh(dir + "/out.gltf", m).empty());
+  const tinygltf::Model gl = parse(read_file(dir + "/out.gltf"), false);
+  ASSERT_EQ(gl.images.size(), 2u);
+  EXPECT_EQ(gl.images[0].uri, "a.png");
+  EXPECT_EQ(gl.images[1].uri, "b.png");
+  EXPECT_EQ(read_file(dir + "/b.png").size(), tiny_png().size());
+  std::map<std::string, const tinygltf::Material*> by_name;
+  for (const auto& mat : gl.materials) by_name[mat.name] = &mat;
+  ASSERT_EQ(by_name.size(), 4u);
+  auto texture_image = [&](const std::string& name) {
+    const int t = by_name.at(name)->pbrMetallicRoughness.baseColorTexture.index;
+    return t < 0 ? -1 : gl.textures[size_t(t)].source;
+  };
+  EXPECT_EQ(texture_image("a"), 0);
+  EXPECT_EQ(texture_image("b"), 1);
+  EXPECT_EQ(texture_image("b2"), 1);
+  EXPECT_EQ(texture_image("plain"), -1);
+  EXPECT_EQ(by_name.at("plain")->pbrMetallicRoughness.baseColorFactor, (std::vector<double>{0.25, 0.5, 0.75, 1.0}));
+  EXPECT_EQ(validate_gltf({dir + "/out.gltf"}).status, 0);
+}
+
 // Every export, textured or not, one or several materials, passes the Khronos validator
 // with zero errors, and assimp reads it with the right triangle count.
 TEST(ExportGltf, EveryExportPassesTheKhronosValidatorAndAssimp) {
