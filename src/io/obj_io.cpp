@@ -271,7 +271,9 @@ ReadResult read_obj_text(std::string_view text0, const std::string& name, const 
     } else if (kw == "o") {
       name_faces({std::string(s.rest_trimmed()), ""});  // a new object starts outside any group
     } else if (kw == "g") {
-      name_faces({current_names.object, std::string(s.rest_trimmed())});
+      // A `g` repeating the object's name (as the writer gives Maya) is no group of its own.
+      const std::string g(s.rest_trimmed());
+      name_faces({current_names.object, g == current_names.object ? std::string() : g});
     } else if (kw == "s") {
       const std::string_view value = s.rest_trimmed();
       uint32_t number = 0;
@@ -510,9 +512,13 @@ void io_detail::write_obj(ChunkWriter& out, const Mesh& mesh, const WriteOptions
         out.append(now.object);
         out.put_char('\n');
       }
-      if (now.group != was.group || (now.object != was.object && !now.group.empty())) {
-        out.append(now.group.empty() ? "g" : "g ");
-        out.append(now.group);
+      // Maya makes its objects from `g` and ignores `o`: a face of a named object with no
+      // group of its own gets the object's name as its `g` (the reader takes a `g` that
+      // repeats the object's name as no group, so the names round-trip).
+      const std::string& g = now.group.empty() ? now.object : now.group;
+      if (now.group != was.group || now.object != was.object) {
+        out.append(g.empty() ? "g" : "g ");
+        out.append(g);
         out.put_char('\n');
       }
       if (names_every_material)

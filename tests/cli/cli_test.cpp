@@ -733,8 +733,9 @@ TEST_F(Cli, ObjToObjKeepsObjectNamesMaterialsAndTheImage) {
   const Result plain = run("'" + path("in/two.obj") + "' -o '" + path("out/copy.obj") + "'");
   ASSERT_EQ(plain.code, 0) << plain.err;
   const std::string copy = read_text(path("out/copy.obj"));
-  EXPECT_NE(copy.find("o Box\nusemtl boxpaint\n"), std::string::npos) << copy;
-  EXPECT_NE(copy.find("o Tip\nusemtl tippaint\n"), std::string::npos) << copy;
+  // `g` repeats the object name for Maya, which makes its objects from `g`.
+  EXPECT_NE(copy.find("o Box\ng Box\nusemtl boxpaint\n"), std::string::npos) << copy;
+  EXPECT_NE(copy.find("o Tip\ng Tip\nusemtl tippaint\n"), std::string::npos) << copy;
   // Catmull-Clark: every n-gon becomes n quads: 6*4 + 4*3 = 36 faces, each in its
   // parent's object and material.
   const Result r = run("'" + path("in/two.obj") + "' --op catmull-clark -o '" + path("out/smooth.obj") + "'");

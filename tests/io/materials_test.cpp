@@ -221,8 +221,9 @@ TEST(ObjNames, ObjectsAndGroupsAreReadAndWrittenBack) {
   WriteOptions no_normals;
   no_normals.normals = NormalsMode::none;
   const std::string text = write_obj_text(r.mesh, no_normals);
-  // `o` once per object, `g` where the group changes.
-  EXPECT_NE(text.find("o Left\n"), std::string::npos) << text;
+  // `o` once per object, `g` where the group changes; an object without groups has its
+  // own name as its `g` (Maya makes objects from `g`), read back as no group.
+  EXPECT_NE(text.find("o Left\ng Left\nf"), std::string::npos) << text;
   EXPECT_NE(text.find("o Right\ng base\nf"), std::string::npos) << text;
   EXPECT_NE(text.find("g sides\nf"), std::string::npos) << text;
   const ReadResult back = read_obj_text(text, "back.obj");
