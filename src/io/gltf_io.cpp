@@ -560,7 +560,37 @@ ReadResult read_gltf_bytes(std::string_view bytes, const std::string& name, cons
   if (degenerate)
     src.warnings.push_back(
         located(name, 0, "dropped " + std::to_string(degenerate) + " triangles with two corners at one position"));
-  return build_from_polygons(std::move(src), name, options);
+  ReadResult r = build_from_polygons(std::move(src), name, options);
+  // The materials' looks, as the .mtl would give them: the base colour as Kd, and the
+  // base colour texture's image as map_Kd when it is a file (an image inside a .glb or a
+  // data URI has no file to name: the material keeps its colour, with a warning).
+  size_t embedded = 0;
+  for (const auto& [gltf_material, ours] : material_of) {
+    if (ours >= r.mesh.material_names().size()) continue;
+    const auto& pbr = model.materials[size_t(gltf_material)].pbrMetallicRoughness;
+    Mesh::MaterialLook look;
+    if (pbr.baseColorFactor.size() >= 3)
+      look.kd = Vec3(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]);
+    const int t = pbr.baseColorTexture.index;
+    if (t >= 0 && size_t(t) < model.textures.size()) {
+      const int source = model.textures[size_t(t)].source;
+      if (source >= 0 && size_t(source) < model.images.size()) {
+        const std::string& uri = model.images[size_t(source)].uri;
+        if (uri.empty() || uri.rfind("data:", 0) == 0) {
+          ++embedded;
+        } else {
+          std::filesystem::path p(uri);  // (tinygltf leaves %-escapes as written)
+          look.map_kd = (p.is_absolute() || base_dir.empty() ? p : std::filesystem::path(base_dir) / p).string();
+        }
+      }
+    }
+    if (!(look == Mesh::MaterialLook{})) r.mesh.set_material_look(ours, look);
+  }
+  if (embedded)
+    r.warnings.push_back(located(
+        name, 0,
+        std::to_string(embedded) + " materials' images are inside the file: they are not kept (their colours are)"));
+  return r;
 }
 
 }  // namespace topmod

@@ -3,7 +3,8 @@
 #   blender -b --factory-startup --python blender_materials.py -- report FILE.obj
 # make: a scene of two objects, "Cube" (a cube subdivided once: 24 quads, with UVs and the
 # material "Checker" whose colour is an image written here, checker.png) and "Block" (a
-# plain cube: 6 quads, material "Plain", Kd 0.2 0.4 0.6), exported as DIR/scene.obj.
+# plain cube: 6 quads, material "Plain", Kd 0.2 0.4 0.6), exported as DIR/scene.obj and as
+# DIR/gltf/scene.gltf (with its .bin and image beside it).
 # report: imports FILE (.obj, .gltf, .glb, .stl, .ply) and prints one line per object and
 # per material.
 import os
@@ -48,6 +49,9 @@ if args[0] == "make":
     block.data.materials.append(material("Plain", (0.2, 0.4, 0.6, 1)))
     bpy.ops.wm.obj_export(filepath=os.path.join(folder, "scene.obj"), export_materials=True, path_mode="RELATIVE",
                           export_uv=True, export_normals=True)
+    # The same scene as glTF with its image in a file of its own (.gltf + .bin + .png).
+    os.makedirs(os.path.join(folder, "gltf"), exist_ok=True)
+    bpy.ops.export_scene.gltf(filepath=os.path.join(folder, "gltf", "scene.gltf"), export_format="GLTF_SEPARATE")
 else:
     path = args[1]
     ext = os.path.splitext(path)[1].lower()

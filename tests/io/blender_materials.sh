@@ -53,6 +53,15 @@ r=$(report "$work/out/ds.obj")
 expect_line "$r" "OBJECT Block faces 26 uv 1 Plain=26" "ds.obj"
 expect_line "$r" "OBJECT Cube faces 98 uv 1 Checker=98" "ds.obj"
 expect_line "$r" "MATERIAL Checker image checker.png loaded 1 kd 0.80 0.80 0.80" "ds.obj"
+# Blender's glTF of the same scene read by TopMod: its materials keep their looks (the
+# image of Checker's base colour texture, Plain's base colour), through catmull-clark
+# (glTF holds triangles: 48 + 12, each making 3 quads) into an OBJ that Blender imports.
+"$cli" "$work/blender/gltf/scene.gltf" --op catmull-clark -o "$work/out/fromgltf.obj" 2>"$work/cli.err" || { cat "$work/cli.err"; fail "scene.gltf"; }
+r=$(report "$work/out/fromgltf.obj")
+expect_line "$r" "OBJECT fromgltf faces 180 uv 1 Checker=144 Plain=36" "fromgltf.obj"
+expect_line "$r" "MATERIAL Checker image checker.png loaded 1 kd 1.00 1.00 1.00" "fromgltf.obj"
+expect_line "$r" "MATERIAL Plain image - loaded 0 kd 0.20 0.40 0.60" "fromgltf.obj"
+
 # Every other export format, imported by Blender: triangles where the format holds only
 # triangles (24 quads + 6 quads = 60), polygons in PLY (30). In glTF each material has its
 # own look: Checker its image, Plain its colour.
