@@ -566,7 +566,9 @@ ReadResult read_gltf_bytes(std::string_view bytes, const std::string& name, cons
   // data URI has no file to name: the material keeps its colour, with a warning).
   size_t embedded = 0;
   for (const auto& [gltf_material, ours] : material_of) {
-    if (ours >= r.mesh.material_names().size()) continue;
+    // A primitive may name a material the file does not have (read as "materialN").
+    if (ours >= r.mesh.material_names().size() || gltf_material < 0 || size_t(gltf_material) >= model.materials.size())
+      continue;
     const auto& pbr = model.materials[size_t(gltf_material)].pbrMetallicRoughness;
     Mesh::MaterialLook look;
     if (pbr.baseColorFactor.size() >= 3)
