@@ -62,11 +62,13 @@ bool only_single_picks(const ToolSession& s) {
   return any;
 }
 
-// A pick tool with nothing to set but its picks applies once they are complete.
+// A pick tool with nothing to set but its picks and switches (delete-edge's cleanup, which
+// the original's click always used at its default) applies once the picks are complete:
+// delete-edge deletes the clicked edge, as in the original.
 bool applies_on_picks(const ToolSession& s) {
   if (!only_single_picks(s)) return false;
   for (const ParamSpec& p : s.spec().params)
-    if (pick_kind(p.type) == PickKind::None) return false;
+    if (pick_kind(p.type) == PickKind::None && p.type != ParamType::Bool) return false;
   return true;
 }
 

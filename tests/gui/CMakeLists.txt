@@ -4,7 +4,7 @@ topmod_test(gui_text_tests SOURCES drop_test.cpp LIBS topmod_gui_text)
 # The modeler itself under Xvfb, driven by xdotool: one script per scenario, each with its
 # own X server and HOME. Skipped (exit 77) only when Xvfb, xdotool or ImageMagick is missing.
 foreach(scenario scenario save_as autosave autosave_segv cancel preferences vertex_drag student rind_typed
-                repeat_last export_options remeshing_menu)
+                repeat_last export_options remeshing_menu delete_edge_click)
   if(scenario STREQUAL "scenario")
     set(test_name gui_scenario)
   else()
