@@ -10,7 +10,7 @@ packages=(
   xvfb xdotool imagemagick x11-utils
   desktop-file-utils
   assimp-utils
-  blender python3-numpy
+  blender python3 python3-numpy
   clang-format
   clang libclang-rt-14-dev
 )

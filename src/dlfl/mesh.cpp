@@ -139,11 +139,23 @@ void Mesh::copy_corner_attributes(uint32_t from, uint32_t to) {
   if (has_normals_) wnormal(to) = normals_[from];
 }
 
+// Every per-face attribute array of the table (a kFace array other than the face records
+// themselves) that this mesh has: f(ArrayAt<A>{}). An attribute added to the table is
+// copied, grown and cleared by the functions below with no change to them.
+template <class F>
+void Mesh::for_each_face_attribute(F&& f) {
+  for_each_array([&](auto at) {
+    if constexpr (at.slots == Slots::kFace && at.tag != MeshArray::kFaces)
+      if (!at.of(*this).empty()) f(at);
+  });
+}
+
 void Mesh::copy_face_attributes(uint32_t from, uint32_t to) {
-  if (!face_material_.empty()) wmaterial(to) = face_material_[from];
-  if (!face_boundary_.empty()) wboundary(to) = face_boundary_[from];
-  if (!face_group_.empty()) wgroup(to) = face_group_[from];
-  if (!face_smoothing_.empty()) wsmoothing(to) = face_smoothing_[from];
+  for_each_face_attribute([&](auto at) { written<at.tag>(to) = at.of(*this)[from]; });
+}
+
+void Mesh::clear_face_attributes(uint32_t f) {
+  for_each_face_attribute([&](auto at) { written<at.tag>(f) = typename decltype(at)::Element{}; });
 }
 
 // ---- slots -----------------------------------------------------------------------------
@@ -170,15 +182,9 @@ uint32_t Mesh::alloc_face() {
   } else {
     f = uint32_t(faces_.size());
     push<MeshArray::kFaces>({kNone, 0});
-    if (!face_material_.empty()) push<MeshArray::kFaceMaterials>(0);
-    if (!face_boundary_.empty()) push<MeshArray::kFaceBoundary>(0);
-    if (!face_group_.empty()) push<MeshArray::kFaceGroups>(0);
-    if (!face_smoothing_.empty()) push<MeshArray::kFaceSmoothing>(0);
+    for_each_face_attribute([&](auto at) { push<at.tag>(typename decltype(at)::Element{}); });
   }
-  if (!face_material_.empty()) wmaterial(f) = 0;
-  if (!face_boundary_.empty()) wboundary(f) = 0;
-  if (!face_group_.empty()) wgroup(f) = 0;
-  if (!face_smoothing_.empty()) wsmoothing(f) = 0;
+  clear_face_attributes(f);
   return f;
 }
 
@@ -205,10 +211,7 @@ void Mesh::free_vertex(uint32_t v) {
 void Mesh::free_face(uint32_t f) {
   --num_faces_;
   wface(f) = {kNone, 0};
-  if (!face_material_.empty()) wmaterial(f) = 0;
-  if (!face_boundary_.empty()) wboundary(f) = 0;
-  if (!face_group_.empty()) wgroup(f) = 0;
-  if (!face_smoothing_.empty()) wsmoothing(f) = 0;
+  clear_face_attributes(f);
   push<MeshArray::kFreeFaces>(f);
 }
 

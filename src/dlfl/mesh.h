@@ -489,7 +489,10 @@ class Mesh {
     wcorner(other).mate = primary;
   }
   void copy_corner_attributes(uint32_t from, uint32_t to);
-  void copy_face_attributes(uint32_t from, uint32_t to);  // every per-face attribute
+  template <class F>
+  void for_each_face_attribute(F&& f);
+  void copy_face_attributes(uint32_t from, uint32_t to);
+  void clear_face_attributes(uint32_t f);  // every per-face attribute
   // Sets face f on every corner from `from` up to and including `to` (walking next);
   // returns how many corners were visited and whether `watch` was among them.
   uint32_t assign_face(uint32_t from, uint32_t to, uint32_t f, uint32_t watch, bool* saw_watch);

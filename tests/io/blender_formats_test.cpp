@@ -27,21 +27,30 @@ using testing::run_command;
 using testing::scratch_dir;
 using testing::shell_quote;
 
+// The lines "WORD NAME FIELDS..." a Blender script printed, by NAME: `read` takes the
+// fields from the rest of the line into a Report and says whether they were all there.
+template <class Report, class Read>
+std::map<std::string, Report> parse_reports(const std::string& output, const std::string& word, Read read) {
+  std::map<std::string, Report> out;
+  std::istringstream in(output);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string first, name;
+    Report r;
+    if (ls >> first && first == word && ls >> name && read(ls, r)) out[name] = r;
+  }
+  return out;
+}
+
 // What Blender reports of a mesh: "COUNTS TAG V E F BOUNDARY_EDGES".
 struct BlenderCounts {
   long V = -1, E = -1, F = -1, boundary_edges = -1;
 };
 std::map<std::string, BlenderCounts> parse_counts(const std::string& output) {
-  std::map<std::string, BlenderCounts> out;
-  std::istringstream in(output);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream ls(line);
-    std::string word, tag;
-    BlenderCounts c;
-    if (ls >> word && word == "COUNTS" && ls >> tag >> c.V >> c.E >> c.F >> c.boundary_edges) out[tag] = c;
-  }
-  return out;
+  return parse_reports<BlenderCounts>(output, "COUNTS", [](std::istream& in, BlenderCounts& c) {
+    return bool(in >> c.V >> c.E >> c.F >> c.boundary_edges);
+  });
 }
 
 // Makes Suzanne and writes her in every format (Blender's default axes: OBJ and glTF
@@ -301,16 +310,9 @@ struct NormalsReport {
   double worst = 1e9, from_face = 1e9;
 };
 std::map<std::string, NormalsReport> parse_normals(const std::string& output) {
-  std::map<std::string, NormalsReport> out;
-  std::istringstream in(output);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream ls(line);
-    std::string word, name;
-    NormalsReport r;
-    if (ls >> word && word == "NORMALS" && ls >> name >> r.custom >> r.loops >> r.worst >> r.from_face) out[name] = r;
-  }
-  return out;
+  return parse_reports<NormalsReport>(output, "NORMALS", [](std::istream& in, NormalsReport& r) {
+    return bool(in >> r.custom >> r.loops >> r.worst >> r.from_face);
+  });
 }
 
 // The writers' normals as Blender reads them: a model with smooth parts and sharp ones (a
